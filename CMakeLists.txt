@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.16)
+project(strapdown VERSION 0.1.0 LANGUAGES CXX)
+
+# Optimised by default: a budget is ~10^5 RK4 steps of a few hundred states.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STRAPDOWN_BUILD_CLI "Build the strapdown_budget executable (needs yaml-cpp)" ON)
+option(STRAPDOWN_BUILD_TESTS "Build the test suite (needs Catch2 v2)" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# The model: headers only, Eigen only.
+add_library(strapdown INTERFACE)
+add_library(strapdown::strapdown ALIAS strapdown)
+target_include_directories(strapdown INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(strapdown INTERFACE Eigen3::Eigen)
+target_compile_features(strapdown INTERFACE cxx_std_17)
+
+set(strapdown_export_targets strapdown)
+
+# YAML configuration reading (strapdown/io/config.hpp): the model plus yaml-cpp.
+find_package(yaml-cpp QUIET)
+if(TARGET yaml-cpp)
+  add_library(strapdown_io INTERFACE)
+  add_library(strapdown::io ALIAS strapdown_io)
+  set_target_properties(strapdown_io PROPERTIES EXPORT_NAME io)
+  target_link_libraries(strapdown_io INTERFACE strapdown yaml-cpp)
+  list(APPEND strapdown_export_targets strapdown_io)
+endif()
+
+set(strapdown_warnings -Wall -Wextra -Wpedantic)
+
+if(STRAPDOWN_BUILD_CLI)
+  if(NOT TARGET yaml-cpp)
+    message(FATAL_ERROR "strapdown_budget needs yaml-cpp (Debian: libyaml-cpp-dev), "
+                        "or configure with -DSTRAPDOWN_BUILD_CLI=OFF")
+  endif()
+  add_executable(strapdown_budget src/main.cpp)
+  target_link_libraries(strapdown_budget PRIVATE strapdown::io)
+  target_compile_options(strapdown_budget PRIVATE ${strapdown_warnings})
+  target_compile_definitions(strapdown_budget PRIVATE STRAPDOWN_VERSION="${PROJECT_VERSION}")
+  install(TARGETS strapdown_budget RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# Installation with an exported package: find_package(strapdown) gives
+# strapdown::strapdown (and strapdown::io where yaml-cpp was found).
+install(DIRECTORY include/strapdown DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS ${strapdown_export_targets} EXPORT strapdownTargets)
+set(strapdown_cmake_dir ${CMAKE_INSTALL_DATADIR}/strapdown/cmake)
+install(EXPORT strapdownTargets NAMESPACE strapdown:: DESTINATION ${strapdown_cmake_dir})
+configure_package_config_file(cmake/strapdownConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/strapdownConfig.cmake
+  INSTALL_DESTINATION ${strapdown_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/strapdownConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/strapdownConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/strapdownConfigVersion.cmake
+        DESTINATION ${strapdown_cmake_dir})
+
+if(STRAPDOWN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,196 @@
+#pragma once
+/// @file budget.hpp
+/// The error budget at injection: each source's local-frame errors, the
+/// per-coefficient RSS rows (eq. 27), the group totals and the memo's orbit
+/// error (Table 5), plus the per-unit tables (Table 3 and per source).
+
+#include "strapdown/injection.hpp"
+#include "strapdown/instrument_errors.hpp"
+#include "strapdown/propagate.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace strapdown {
+
+/// One source's injection errors: local-frame components (vertical,
+/// horizontal, cross-track) and the linear orbit-element changes.
+template <typename T>
+struct SourceImpact {
+  Source<T> source;
+  Vector3<T> dv_local_m_s;  ///< (dVv, dVh, dVc), signed
+  Vector3<T> dr_local_m;    ///< (dRv, dRh, dRc), signed
+  OrbitError<T> orbit;
+};
+using SourceImpactd = SourceImpact<double>;
+
+/// Resolves every propagated source in the local frame at the nominal
+/// injection state (eqs. 28-29 generalised).
+template <typename T>
+std::vector<SourceImpact<T>> source_impacts(const Propagation<T>& p,
+                                            const std::vector<Source<T>>& sources, T mu) {
+  const Matrix3<T> L = local_frame(p.nominal.r_i, p.nominal.v_i);
+  std::vector<SourceImpact<T>> out;
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    const ErrorState<T>& e = p.errors[k];
+    out.push_back({sources[k], L * e.dv_i, L * e.dr_i,
+                   orbit_error(p.nominal.r_i, p.nominal.v_i, e.dr_i, e.dv_i, mu)});
+  }
+  return out;
+}
+
+/// A row of the budget: one coefficient (RSS over its axes) or a total.
+template <typename T>
+struct BudgetRow {
+  std::string group;        ///< gyro | accelerometer | all
+  std::string coefficient;  ///< e0 ... scale_factor, or total
+  bool total = false;
+  Vector3<T> value = Vector3<T>::Zero();  ///< configured per axis (config units)
+  std::string unit;
+  Vector3<T> dv_m_s = Vector3<T>::Zero();  ///< RSS of (dVv, dVh, dVc)
+  Vector3<T> dr_m = Vector3<T>::Zero();    ///< RSS of (dRv, dRh, dRc)
+  T dH_m = T(0);        ///< the memo's orbit error r E
+  T E = T(0);           ///< the memo's orbit-error ratio
+  T da_m = T(0);        ///< RSS of the semi-major-axis changes
+  T de = T(0);          ///< RSS of |d(eccentricity vector)|
+  T dplane_rad = T(0);  ///< RSS of the orbit-normal rotations
+};
+using BudgetRowd = BudgetRow<double>;
+
+/// The memo's orbit error from a row's magnitudes, with V = |V| and r = |R|
+/// at injection: E = sqrt((dVv/V)^2 + (2 dVh/V + dRv/r)^2).
+template <typename T>
+T memo_orbit_error_ratio(const Vector3<T>& dv_m_s, const Vector3<T>& dr_m, T speed_m_s,
+                         T radius_m) {
+  const T a = dv_m_s(0) / speed_m_s;
+  const T b = T(2) * dv_m_s(1) / speed_m_s + dr_m(0) / radius_m;
+  return std::sqrt(a * a + b * b);
+}
+
+namespace detail {
+/// Adds the squares of `x` into the accumulator row `acc` (every RSS column).
+template <typename T>
+void accumulate_squares(BudgetRow<T>& acc, const BudgetRow<T>& x) {
+  acc.dv_m_s += x.dv_m_s.cwiseAbs2();
+  acc.dr_m += x.dr_m.cwiseAbs2();
+  acc.dH_m += x.dH_m * x.dH_m;
+  acc.E += x.E * x.E;
+  acc.da_m += x.da_m * x.da_m;
+  acc.de += x.de * x.de;
+  acc.dplane_rad += x.dplane_rad * x.dplane_rad;
+}
+template <typename T>
+void take_roots(BudgetRow<T>& acc) {
+  acc.dv_m_s = acc.dv_m_s.cwiseSqrt();
+  acc.dr_m = acc.dr_m.cwiseSqrt();
+  acc.dH_m = std::sqrt(acc.dH_m);
+  acc.E = std::sqrt(acc.E);
+  acc.da_m = std::sqrt(acc.da_m);
+  acc.de = std::sqrt(acc.de);
+  acc.dplane_rad = std::sqrt(acc.dplane_rad);
+}
+template <typename T>
+BudgetRow<T> rss_total(const std::vector<BudgetRow<T>>& rows, const std::string& group,
+                       const std::string& of_group) {
+  BudgetRow<T> t;
+  t.group = group;
+  t.coefficient = "total";
+  t.total = true;
+  for (const BudgetRow<T>& r : rows)
+    if (of_group.empty() || r.group == of_group) accumulate_squares(t, r);
+  take_roots(t);
+  return t;
+}
+}  // namespace detail
+
+/// One row per coefficient (RSS over its sources, eq. 27), in budget order;
+/// dH and E from each row's magnitudes. `values` fills the value cells.
+template <typename T>
+std::vector<BudgetRow<T>> coefficient_rows(const InstrumentErrors<T>& values,
+                                           const std::vector<SourceImpact<T>>& impacts,
+                                           T speed_m_s, T radius_m) {
+  std::vector<BudgetRow<T>> rows;
+  for (Coefficient c : all_coefficients()) {
+    BudgetRow<T> row;
+    row.group = info(c).group_name;
+    row.coefficient = info(c).name;
+    row.value = values[c];
+    row.unit = info(c).unit;
+    for (const SourceImpact<T>& s : impacts) {
+      if (s.source.coefficient != c) continue;
+      BudgetRow<T> one;
+      one.dv_m_s = s.dv_local_m_s;
+      one.dr_m = s.dr_local_m;
+      one.da_m = s.orbit.da_m;
+      one.de = s.orbit.de;
+      one.dplane_rad = s.orbit.dplane_rad;
+      detail::accumulate_squares(row, one);
+    }
+    detail::take_roots(row);
+    row.E = memo_orbit_error_ratio(row.dv_m_s, row.dr_m, speed_m_s, radius_m);
+    row.dH_m = radius_m * row.E;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// Appends `gyro,total`, `accelerometer,total` and `all,total` (RSS of the
+/// rows, E and dH included, as the memo's Table 5 totals).
+template <typename T>
+void append_totals(std::vector<BudgetRow<T>>& rows) {
+  const BudgetRow<T> gyro = detail::rss_total(rows, "gyro", "gyro");
+  const BudgetRow<T> accel = detail::rss_total(rows, "accelerometer", "accelerometer");
+  rows.push_back(gyro);
+  rows.push_back(accel);
+  rows.push_back(detail::rss_total(std::vector<BudgetRow<T>>{gyro, accel}, "all", ""));
+}
+
+/// Default RK4 step of the memo's program (Appendix 3), s.
+constexpr double default_step_s = 0.01;
+
+/// The memo's Table 5 for an instrument package: the coefficient rows and
+/// the three totals.
+template <typename T>
+std::vector<BudgetRow<T>> budget(const Mission<T>& mission, const InstrumentErrors<T>& errors,
+                                 T step_s = T(default_step_s)) {
+  const std::vector<Source<T>> src = sources(errors);
+  const Propagation<T> p = propagate(mission, src, step_s);
+  std::vector<BudgetRow<T>> rows =
+      coefficient_rows(errors, source_impacts(p, src, mission.constants.mu_m3_s2),
+                       p.nominal.v_i.norm(), p.nominal.r_i.norm());
+  append_totals(rows);
+  return rows;
+}
+
+/// Unit coefficients on the axes where `errors` applies each coefficient
+/// (the memo's Table 3 convention).
+template <typename T>
+InstrumentErrors<T> unit_errors(const InstrumentErrors<T>& errors) {
+  InstrumentErrors<T> unit;
+  for (Coefficient c : all_coefficients())
+    for (int axis = 0; axis < 3; ++axis)
+      unit[c](axis) = errors[c](axis) != T(0) ? T(1) : T(0);
+  return unit;
+}
+
+/// The memo's Table 3: each coefficient at one unit where the package
+/// applies it, no totals.
+template <typename T>
+std::vector<BudgetRow<T>> sensitivity(const Mission<T>& mission, const InstrumentErrors<T>& errors,
+                                      T step_s = T(default_step_s)) {
+  std::vector<BudgetRow<T>> rows = budget(mission, unit_errors(errors), step_s);
+  rows.resize(coefficient_count);
+  return rows;
+}
+
+/// Signed injection errors of every (coefficient, axis) at one unit.
+template <typename T>
+std::vector<SourceImpact<T>> per_source(const Mission<T>& mission, T step_s = T(default_step_s)) {
+  std::vector<Source<T>> src;
+  for (Coefficient c : all_coefficients())
+    for (int axis = 0; axis < 3; ++axis) src.push_back({c, axis, T(1)});
+  return source_impacts(propagate(mission, src, step_s), src, mission.constants.mu_m3_s2);
+}
+
+}  // namespace strapdown

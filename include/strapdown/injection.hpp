@@ -1,0 +1,116 @@
+#pragma once
+/// @file injection.hpp
+/// The state at injection: the local vertical/horizontal/cross-track frame
+/// (eqs. 28-29 generalised), the osculating orbit, and the linear change of
+/// its elements caused by a position and velocity error.
+
+#include "strapdown/nominal.hpp"
+#include "strapdown/types.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace strapdown {
+
+/// Local frame at a state: rows are u_v = R/|R| (vertical), u_h = u_c x u_v
+/// (horizontal, downrange) and u_c = (R x V)/|R x V| (cross-track).
+template <typename T>
+Matrix3<T> local_frame(const Vector3<T>& r_i, const Vector3<T>& v_i) {
+  const Vector3<T> u_v = r_i.normalized();
+  const Vector3<T> u_c = r_i.cross(v_i).normalized();
+  const Vector3<T> u_h = u_c.cross(u_v);
+  Matrix3<T> L;
+  L.row(0) = u_v.transpose();
+  L.row(1) = u_h.transpose();
+  L.row(2) = u_c.transpose();
+  return L;
+}
+
+/// Osculating two-body elements of a state.
+template <typename T>
+struct Orbit {
+  T semi_major_axis_m;
+  Vector3<T> eccentricity_vector;
+  Vector3<T> angular_momentum;  ///< h = R x V, m^2/s
+};
+
+template <typename T>
+Orbit<T> orbit(const Vector3<T>& r_i, const Vector3<T>& v_i, T mu) {
+  const T r = r_i.norm();
+  const T v2 = v_i.squaredNorm();
+  Orbit<T> o;
+  o.semi_major_axis_m = T(1) / (T(2) / r - v2 / mu);
+  o.eccentricity_vector = ((v2 - mu / r) * r_i - r_i.dot(v_i) * v_i) / mu;
+  o.angular_momentum = r_i.cross(v_i);
+  return o;
+}
+
+/// Linear change of the elements for errors (dR, dV): the differential of
+/// `orbit` at (R, V).
+template <typename T>
+struct OrbitError {
+  T da_m;           ///< semi-major axis change, signed
+  T de;             ///< |d(eccentricity vector)|
+  T dplane_rad;     ///< rotation of the orbit normal |d(h/|h|)|
+};
+
+template <typename T>
+OrbitError<T> orbit_error(const Vector3<T>& r_i, const Vector3<T>& v_i, const Vector3<T>& dr_i,
+                          const Vector3<T>& dv_i, T mu) {
+  const T r = r_i.norm();
+  const T v2 = v_i.squaredNorm();
+  const T a = T(1) / (T(2) / r - v2 / mu);
+  const T dr_scalar = r_i.dot(dr_i) / r;  // d|R|
+  const T dv2 = T(2) * v_i.dot(dv_i);
+  // a = (2/r - v^2/mu)^-1  =>  da = a^2 (2 dr/r^2 + dv2/mu)
+  const T da = a * a * (T(2) * dr_scalar / (r * r) + dv2 / mu);
+  // mu e = (v^2 - mu/r) R - (R.V) V
+  const Vector3<T> de =
+      ((dv2 + mu * dr_scalar / (r * r)) * r_i + (v2 - mu / r) * dr_i -
+       (dr_i.dot(v_i) + r_i.dot(dv_i)) * v_i - r_i.dot(v_i) * dv_i) / mu;
+  const Vector3<T> h = r_i.cross(v_i);
+  const Vector3<T> dh = dr_i.cross(v_i) + r_i.cross(dv_i);
+  const T hn = h.norm();
+  const Vector3<T> dn = dh / hn - h * (h.dot(dh) / (hn * hn * hn));
+  return {da, de.norm(), dn.norm()};
+}
+
+/// The nominal injection conditions (SPEC section 8, `--table injection`).
+template <typename T>
+struct InjectionSummary {
+  T time_s;
+  T altitude_m;
+  T speed_m_s;
+  T horizontal_velocity_m_s;
+  T vertical_velocity_m_s;
+  T flight_path_angle_rad;
+  T eccentricity;
+  T semi_major_axis_m;
+  T range_angle_rad;  ///< angle between R(0) and R at injection
+  T range_m;          ///< R_e times the range angle
+};
+
+template <typename T>
+InjectionSummary<T> summarize_injection(const NavState<T>& launch, const NavState<T>& x, T time_s,
+                                        T mu, T earth_radius_m) {
+  using std::acos;
+  using std::atan2;
+  const Matrix3<T> L = local_frame(x.r_i, x.v_i);
+  const Vector3<T> v_local = L * x.v_i;
+  const Orbit<T> o = orbit(x.r_i, x.v_i, mu);
+  InjectionSummary<T> s;
+  s.time_s = time_s;
+  s.altitude_m = x.r_i.norm() - earth_radius_m;
+  s.speed_m_s = x.v_i.norm();
+  s.vertical_velocity_m_s = v_local(0);
+  s.horizontal_velocity_m_s = v_local(1);
+  s.flight_path_angle_rad = atan2(v_local(0), v_local(1));
+  s.eccentricity = o.eccentricity_vector.norm();
+  s.semi_major_axis_m = o.semi_major_axis_m;
+  const T c = launch.r_i.normalized().dot(x.r_i.normalized());
+  s.range_angle_rad = acos(std::min(T(1), std::max(T(-1), c)));
+  s.range_m = earth_radius_m * s.range_angle_rad;
+  return s;
+}
+
+}  // namespace strapdown

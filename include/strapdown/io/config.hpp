@@ -1,0 +1,419 @@
+#pragma once
+/// @file io/config.hpp
+/// Reads the YAML configuration of SPEC section 7 into a Mission and an
+/// instrument package, with errors that name the file, line, column and key.
+/// This is the only header that depends on yaml-cpp.
+
+#include "strapdown/budget.hpp"
+#include "strapdown/io/format.hpp"
+#include "strapdown/instrument_errors.hpp"
+#include "strapdown/propagate.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace strapdown::io {
+
+/// A configuration problem at a position in a file (1-based line and
+/// column; 0 when the problem has no position, such as a missing file).
+struct ConfigError : std::runtime_error {
+  ConfigError(std::string file_, int line_, int column_, const std::string& message_)
+      : std::runtime_error(format(file_, line_, column_, message_)),
+        file(std::move(file_)), line(line_), column(column_), message(message_) {}
+
+  std::string file;
+  int line;
+  int column;
+  std::string message;
+
+  /// `FILE:LINE:COL: message`, or `FILE: message` without a position.
+  static std::string format(const std::string& file, int line, int column,
+                            const std::string& message) {
+    std::ostringstream s;
+    s << file;
+    if (line > 0) s << ':' << line << ':' << column;
+    s << ": " << message;
+    return s.str();
+  }
+};
+
+/// A warning with the same position format as ConfigError.
+struct ConfigWarning {
+  std::string text;
+};
+
+/// Where an event time was given, so a step that does not divide it can be
+/// reported at its key.
+struct EventKey {
+  double time_s;
+  int line;
+  int column;
+  std::string key;
+};
+
+/// Everything a config file defines.
+struct Config {
+  std::string path;
+  std::string title;
+  Missiond mission;
+  InstrumentErrorsd instruments;
+  std::string method = "rk4";
+  double step_s = default_step_s;
+  std::vector<EventKey> event_keys;
+  std::vector<ConfigWarning> warnings;
+};
+
+/// Largest config file accepted, bytes. A hand-written or generated config
+/// is a few kB; the cap keeps a hostile file from exhausting memory.
+constexpr std::size_t max_config_bytes = 1u << 20;
+
+namespace detail {
+
+inline std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// Validating reader over one YAML document.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
+    const YAML::Mark m = at.Mark();  // null_mark (line -1) when a node has no position
+    throw ConfigError(file_, m.line >= 0 ? m.line + 1 : 0, m.line >= 0 ? m.column + 1 : 0, message);
+  }
+
+  std::string position(const YAML::Node& at) const {
+    const YAML::Mark m = at.Mark();
+    return ConfigError::format(file_, m.line + 1, m.column + 1, "");
+  }
+
+  void expect_map(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsMap()) fail(n, "'" + key + "' must be a map of keys" + found(n));
+  }
+
+  void expect_list(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence()) fail(n, "'" + key + "' must be a list" + found(n));
+  }
+
+  /// Rejects any key of map `n` (named `where`) that is not in `allowed`.
+  void only_keys(const YAML::Node& n, const std::string& where,
+                 const std::vector<std::string>& allowed) const {
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const YAML::Node key = it->first;
+      if (!key.IsScalar()) fail(key, "keys of '" + where + "' must be plain names");
+      const std::string k = key.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
+      std::string msg = "unknown key '" + k + "' in '" + where + "'";
+      std::string best;
+      std::size_t best_d = 3;  // suggest only near misses
+      for (const std::string& a : allowed) {
+        const std::size_t d = edit_distance(k, a);
+        if (d < best_d) best_d = d, best = a;
+      }
+      if (!best.empty()) msg += " (did you mean '" + best + "'?)";
+      else {
+        msg += "; valid keys:";
+        for (const std::string& a : allowed) msg += " " + a;
+      }
+      fail(key, msg);
+    }
+  }
+
+  YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& where) const {
+    const YAML::Node n = map[key];
+    if (!n) fail(map, "missing required key '" + key + "' in '" + where + "'");
+    return n;
+  }
+
+  /// A finite number at key path `key`.
+  double number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, "'" + key + "' must be a number" + found(n));
+    double x = 0;
+    try {
+      x = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, "'" + key + "' must be a number, not '" + n.Scalar() + "'");
+    }
+    if (!std::isfinite(x)) fail(n, "'" + key + "' must be finite, not '" + n.Scalar() + "'");
+    return x;
+  }
+
+  double positive(const YAML::Node& n, const std::string& key) const {
+    const double x = number(n, key);
+    if (!(x > 0)) fail(n, "'" + key + "' must be positive, not " + format_number(x));
+    return x;
+  }
+
+  double non_negative(const YAML::Node& n, const std::string& key) const {
+    const double x = number(n, key);
+    if (x < 0) fail(n, "'" + key + "' must not be negative, not " + format_number(x));
+    return x;
+  }
+
+  std::string text(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, "'" + key + "' must be a string" + found(n));
+    return n.Scalar();
+  }
+
+  Vector3d axes(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence() || n.size() != 3)
+      fail(n, "'" + key + "' must be a list of 3 numbers [x, y, z]" +
+                  (n.IsSequence() ? ", not " + std::to_string(n.size()) : found(n)));
+    Vector3d v;
+    for (std::size_t i = 0; i < 3; ++i) v(Eigen::Index(i)) = number(n[i], key + "[" + std::to_string(i) + "]");
+    return v;
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  static std::string found(const YAML::Node& n) {
+    if (n.IsMap()) return ", not a map";
+    if (n.IsSequence()) return ", not a list";
+    if (n.IsNull()) return ", not empty";
+    if (n.IsScalar()) return ", not '" + n.Scalar() + "'";
+    return "";
+  }
+
+  std::string file_;
+};
+
+inline int line_of(const YAML::Node& n) { return n.Mark().line + 1; }
+inline int column_of(const YAML::Node& n) { return n.Mark().column + 1; }
+
+}  // namespace detail
+
+/// Checks that every event time of `config` is a whole number of `step_s`
+/// steps; throws ConfigError at the offending key otherwise.
+inline void check_step(const Config& config, double step_s) {
+  if (!(step_s > 0) || !std::isfinite(step_s))
+    throw ConfigError(config.path, 0, 0,
+                      "the integration step must be a positive number of seconds, not " +
+                          format_number(step_s));
+  for (const EventKey& e : config.event_keys) {
+    try {
+      whole_steps(e.time_s, step_s, "'" + e.key + "'");
+    } catch (const TimelineError& err) {
+      throw ConfigError(config.path, e.line, e.column,
+                        std::string(err.what()) + " (choose a step that divides every event time)");
+    }
+  }
+}
+
+/// Parses a configuration from YAML text; `name` is used in messages.
+inline Config parse_config(const std::string& yaml_text, const std::string& name) {
+  detail::Reader rd(name);
+  Config cfg;
+  cfg.path = name;
+
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(name, e.mark.line + 1, e.mark.column + 1, "not valid YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(name, 0, 0, std::string("not valid YAML: ") + e.what());
+  }
+  if (!root || root.IsNull()) throw ConfigError(name, 0, 0, "the file is empty; expected a YAML map (see configs/nominal.yaml)");
+  if (!root.IsMap()) rd.fail(root, "the document must be a map of sections (title, launch, stages, ...)");
+  rd.only_keys(root, "top level",
+               {"title", "constants", "launch", "integration", "stages", "attitude_program",
+                "instruments"});
+
+  if (root["title"]) cfg.title = rd.text(root["title"], "title");
+
+  Constantsd& k = cfg.mission.constants;
+  if (const YAML::Node c = root["constants"]) {
+    rd.expect_map(c, "constants");
+    rd.only_keys(c, "constants", {"mu_m3_s2", "earth_radius_m", "g0_m_s2"});
+    if (c["mu_m3_s2"]) k.mu_m3_s2 = rd.positive(c["mu_m3_s2"], "constants.mu_m3_s2");
+    if (c["earth_radius_m"]) k.earth_radius_m = rd.positive(c["earth_radius_m"], "constants.earth_radius_m");
+    if (c["g0_m_s2"]) k.g0_m_s2 = rd.positive(c["g0_m_s2"], "constants.g0_m_s2");
+  }
+
+  const YAML::Node launch = rd.require(root, "launch", "top level");
+  rd.expect_map(launch, "launch");
+  rd.only_keys(launch, "launch", {"elevation_deg"});
+  {
+    const YAML::Node el = rd.require(launch, "elevation_deg", "launch");
+    const double deg = rd.number(el, "launch.elevation_deg");
+    if (!(deg > 0 && deg < 180))
+      rd.fail(el, "'launch.elevation_deg' must lie in (0, 180) degrees above the launch horizontal, not " +
+                      format_number(deg));
+    cfg.mission.elevation_rad = deg * units::rad_per_deg;
+  }
+
+  if (const YAML::Node in = root["integration"]) {
+    rd.expect_map(in, "integration");
+    rd.only_keys(in, "integration", {"method", "step_s"});
+    if (in["method"]) {
+      cfg.method = rd.text(in["method"], "integration.method");
+      if (cfg.method != "rk4") {
+        if (cfg.method == "cvode")
+          rd.fail(in["method"], "integration.method 'cvode' is not available in this build; use 'rk4'");
+        rd.fail(in["method"], "unknown integration.method '" + cfg.method + "' (valid: rk4)");
+      }
+    }
+    if (in["step_s"]) cfg.step_s = rd.positive(in["step_s"], "integration.step_s");
+  }
+
+  const YAML::Node stages = rd.require(root, "stages", "top level");
+  rd.expect_list(stages, "stages");
+  if (stages.size() == 0) rd.fail(stages, "'stages' must list at least one stage");
+  double t = 0;
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    const YAML::Node s = stages[i];
+    const std::string where = "stages[" + std::to_string(i) + "]";
+    rd.expect_map(s, where);
+    rd.only_keys(s, where, {"name", "total_mass_t", "burnout_mass_t", "thrust_tf", "isp_s", "burn_s", "coast_s"});
+    Staged st;
+    st.name = s["name"] ? rd.text(s["name"], where + ".name") : std::to_string(i + 1);
+    st.total_mass_t = rd.positive(rd.require(s, "total_mass_t", where), where + ".total_mass_t");
+    const YAML::Node bo = rd.require(s, "burnout_mass_t", where);
+    st.burnout_mass_t = rd.positive(bo, where + ".burnout_mass_t");
+    if (st.burnout_mass_t >= st.total_mass_t)
+      rd.fail(bo, "'" + where + ".burnout_mass_t' (" + format_number(st.burnout_mass_t) +
+                      " t) must be less than total_mass_t (" + format_number(st.total_mass_t) + " t)");
+    const YAML::Node thrust = rd.require(s, "thrust_tf", where);
+    st.thrust_tf = rd.positive(thrust, where + ".thrust_tf");
+    const YAML::Node isp = rd.require(s, "isp_s", where);
+    st.isp_s = rd.positive(isp, where + ".isp_s");
+    const YAML::Node burn = rd.require(s, "burn_s", where);
+    st.burn_s = rd.positive(burn, where + ".burn_s");
+    if (s["coast_s"]) st.coast_s = rd.non_negative(s["coast_s"], where + ".coast_s");
+
+    if (i == 0 && st.thrust_tf <= st.total_mass_t)
+      rd.fail(thrust, "'" + where + ".thrust_tf' (" + format_number(st.thrust_tf) +
+                          " tf) cannot lift the stage's " + format_number(st.total_mass_t) +
+                          " t at launch (thrust-to-weight must exceed 1)");
+    const double propellant = st.total_mass_t - st.burnout_mass_t;
+    const double from_isp = st.propellant_from_isp_t();
+    const double mismatch = std::abs(from_isp - propellant) / propellant;
+    if (mismatch > 0.02) {
+      std::ostringstream w;
+      w.precision(4);
+      w << rd.position(isp) << "warning: '" << where << ".isp_s': thrust x burn / isp gives "
+        << from_isp << " t of propellant, the masses give " << propellant << " t ("
+        << 100 * mismatch << " % apart); the masses are used";
+      cfg.warnings.push_back({w.str()});
+    }
+    cfg.event_keys.push_back({t + st.burn_s, detail::line_of(burn), detail::column_of(burn), where + ".burn_s"});
+    t += st.burn_s;
+    if (st.coast_s > 0) {
+      const YAML::Node c = s["coast_s"];
+      cfg.event_keys.push_back({t + st.coast_s, detail::line_of(c), detail::column_of(c), where + ".coast_s"});
+    }
+    t += st.coast_s;
+    cfg.mission.vehicle.stages.push_back(st);
+  }
+  const double end_s = cfg.mission.vehicle.injection_time_s();
+
+  if (const YAML::Node prog = root["attitude_program"]) {
+    rd.expect_list(prog, "attitude_program");
+    std::vector<std::pair<RateSegment<double>, YAML::Node>> segs;
+    for (std::size_t i = 0; i < prog.size(); ++i) {
+      const YAML::Node s = prog[i];
+      const std::string where = "attitude_program[" + std::to_string(i) + "]";
+      rd.expect_map(s, where);
+      rd.only_keys(s, where, {"from_s", "to_s", "roll_deg_s", "pitch_deg_s", "yaw_deg_s"});
+      RateSegment<double> seg;
+      const YAML::Node from = rd.require(s, "from_s", where);
+      const YAML::Node to = rd.require(s, "to_s", where);
+      seg.from_s = rd.non_negative(from, where + ".from_s");
+      seg.to_s = rd.number(to, where + ".to_s");
+      if (!(seg.to_s > seg.from_s))
+        rd.fail(to, "'" + where + ".to_s' (" + format_number(seg.to_s) +
+                        " s) must be later than from_s (" + format_number(seg.from_s) + " s)");
+      if (seg.to_s > end_s * (1 + 1e-12))
+        rd.fail(to, "'" + where + ".to_s' (" + format_number(seg.to_s) +
+                        " s) extends past injection at " + format_number(end_s) + " s");
+      const char* names[3] = {"roll_deg_s", "pitch_deg_s", "yaw_deg_s"};
+      for (int a = 0; a < 3; ++a)
+        if (s[names[a]]) seg.w_b(a) = rd.number(s[names[a]], where + "." + names[a]) * units::rad_per_deg;
+      cfg.event_keys.push_back({seg.from_s, detail::line_of(from), detail::column_of(from), where + ".from_s"});
+      cfg.event_keys.push_back({seg.to_s, detail::line_of(to), detail::column_of(to), where + ".to_s"});
+      segs.push_back({seg, s});
+    }
+    std::vector<std::size_t> order(segs.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return segs[a].first.from_s < segs[b].first.from_s;
+    });
+    for (std::size_t j = 1; j < order.size(); ++j) {
+      const auto& prev = segs[order[j - 1]];
+      const auto& cur = segs[order[j]];
+      if (cur.first.from_s < prev.first.to_s)
+        rd.fail(cur.second, "attitude_program[" + std::to_string(order[j]) + "] [" +
+                                format_number(cur.first.from_s) + ", " + format_number(cur.first.to_s) +
+                                ") s overlaps attitude_program[" + std::to_string(order[j - 1]) + "] [" +
+                                format_number(prev.first.from_s) + ", " + format_number(prev.first.to_s) + ") s");
+    }
+    for (std::size_t j : order) cfg.mission.program.segments.push_back(segs[j].first);
+  }
+
+  if (const YAML::Node ins = root["instruments"]) {
+    rd.expect_map(ins, "instruments");
+    rd.only_keys(ins, "instruments", {"gyro", "accelerometer"});
+    for (const char* group : {"gyro", "accelerometer"}) {
+      const YAML::Node g = ins[group];
+      if (!g) continue;
+      const std::string where = std::string("instruments.") + group;
+      rd.expect_map(g, where);
+      std::vector<std::string> keys;
+      for (Coefficient c : all_coefficients())
+        if (std::string(info(c).group_name) == group) keys.push_back(info(c).key);
+      rd.only_keys(g, where, keys);
+      for (Coefficient c : all_coefficients()) {
+        if (std::string(info(c).group_name) != group) continue;
+        if (const YAML::Node v = g[info(c).key]) cfg.instruments[c] = rd.axes(v, where + "." + info(c).key);
+      }
+    }
+  }
+
+  check_step(cfg, cfg.step_s);
+  return cfg;
+}
+
+/// Reads and parses a configuration file.
+inline Config load_config(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw ConfigError(path, 0, 0, "no such file");
+  if (fs::is_directory(path, ec)) throw ConfigError(path, 0, 0, "is a directory, not a config file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, 0, 0, "cannot open for reading");
+  std::string text;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_config_bytes)
+      throw ConfigError(path, 0, 0, "larger than " + std::to_string(max_config_bytes) +
+                                        " bytes; a config is a few kB");
+  }
+  if (text.find('\0') != std::string::npos)
+    throw ConfigError(path, 0, 0, "contains NUL bytes; not a YAML text file");
+  return parse_config(text, path);
+}
+
+}  // namespace strapdown::io

@@ -1,0 +1,97 @@
+#pragma once
+/// @file io/csv.hpp
+/// The CSV tables of SPEC section 8. Each writer returns the whole table as
+/// one string, so a caller can write it only once everything has succeeded.
+/// Cells are SI-derived display units (m/s, km, deg); numbers round-trip.
+
+#include "strapdown/budget.hpp"
+#include "strapdown/injection.hpp"
+#include "strapdown/io/format.hpp"
+
+#include <string>
+#include <vector>
+
+namespace strapdown::io {
+
+constexpr const char* budget_header =
+    "group,coefficient,value_x,value_y,value_z,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,"
+    "dH_km,E,da_km,de,dplane_deg";
+
+constexpr const char* per_source_header =
+    "group,coefficient,axis,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,da_km,de,dplane_deg";
+
+constexpr const char* injection_header = "quantity,value,unit";
+
+namespace detail {
+inline void cells(std::string& out, std::initializer_list<double> xs) {
+  for (double x : xs) {
+    out += ',';
+    out += format_number(x);
+  }
+}
+inline void local_cells(std::string& out, const Vector3d& dv_m_s, const Vector3d& dr_m) {
+  cells(out, {dv_m_s(0), dv_m_s(1), dv_m_s(2), dr_m(0) / 1e3, dr_m(1) / 1e3, dr_m(2) / 1e3});
+}
+}  // namespace detail
+
+/// `--table budget` and `--table sensitivity`: one row per coefficient, then
+/// the totals if present. Value and unit cells are empty on total rows.
+inline std::string budget_csv(const std::vector<BudgetRowd>& rows) {
+  std::string out = std::string(budget_header) + "\n";
+  for (const BudgetRowd& r : rows) {
+    out += r.group + "," + r.coefficient;
+    if (r.total) {
+      out += ",,,,";
+    } else {
+      detail::cells(out, {r.value(0), r.value(1), r.value(2)});
+      out += "," + r.unit;
+    }
+    detail::local_cells(out, r.dv_m_s, r.dr_m);
+    detail::cells(out, {r.dH_m / 1e3, r.E, r.da_m / 1e3, r.de, r.dplane_rad * units::deg_per_rad});
+    out += '\n';
+  }
+  return out;
+}
+
+/// `--table per-source`: signed errors per unit coefficient, every axis.
+inline std::string per_source_csv(const std::vector<SourceImpactd>& impacts) {
+  static const char* axis_names[3] = {"x", "y", "z"};
+  std::string out = std::string(per_source_header) + "\n";
+  for (const SourceImpactd& s : impacts) {
+    const CoefficientInfo& c = info(s.source.coefficient);
+    out += std::string(c.group_name) + "," + c.name + "," + axis_names[s.source.axis] + "," + c.unit;
+    detail::local_cells(out, s.dv_local_m_s, s.dr_local_m);
+    detail::cells(out, {s.orbit.da_m / 1e3, s.orbit.de, s.orbit.dplane_rad * units::deg_per_rad});
+    out += '\n';
+  }
+  return out;
+}
+
+/// `--table injection`: the nominal injection conditions.
+inline std::string injection_csv(const InjectionSummary<double>& s, double final_mass_t,
+                                 long long steps) {
+  struct Q {
+    const char* name;
+    double value;
+    const char* unit;
+  };
+  const Q rows[] = {
+      {"time_s", s.time_s, "s"},
+      {"altitude_km", s.altitude_m / 1e3, "km"},
+      {"speed_m_s", s.speed_m_s, "m/s"},
+      {"horizontal_velocity_m_s", s.horizontal_velocity_m_s, "m/s"},
+      {"vertical_velocity_m_s", s.vertical_velocity_m_s, "m/s"},
+      {"flight_path_angle_deg", s.flight_path_angle_rad * units::deg_per_rad, "deg"},
+      {"eccentricity", s.eccentricity, "-"},
+      {"semi_major_axis_km", s.semi_major_axis_m / 1e3, "km"},
+      {"range_angle_deg", s.range_angle_rad * units::deg_per_rad, "deg"},
+      {"range_km", s.range_m / 1e3, "km"},
+      {"final_mass_t", final_mass_t, "t"},
+      {"rk4_steps", static_cast<double>(steps), "-"},
+  };
+  std::string out = std::string(injection_header) + "\n";
+  for (const Q& q : rows) out += std::string(q.name) + "," + format_number(q.value) + "," + q.unit + "\n";
+  return out;
+}
+
+}  // namespace strapdown::io

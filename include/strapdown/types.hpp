@@ -1,0 +1,49 @@
+#pragma once
+/// @file types.hpp
+/// Fixed-size Eigen aliases, the skew matrix of eq. 16, physical constants and
+/// unit conversions. Everything inside the library is SI and radians.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace strapdown {
+
+template <typename T>
+using Vector3 = Eigen::Matrix<T, 3, 1>;
+template <typename T>
+using Matrix3 = Eigen::Matrix<T, 3, 3>;
+
+using Vector3d = Vector3<double>;
+using Matrix3d = Matrix3<double>;
+
+/// The skew (cross-product) matrix [w] of eq. 16: skew(w) * v == w.cross(v).
+template <typename Derived>
+Matrix3<typename Derived::Scalar> skew(const Eigen::MatrixBase<Derived>& w) {
+  using T = typename Derived::Scalar;
+  Matrix3<T> s;
+  s << T(0), -w(2), w(1),
+       w(2), T(0), -w(0),
+       -w(1), w(0), T(0);
+  return s;
+}
+
+/// Physical constants of the point-mass Earth (SPEC section 7, `constants`).
+template <typename T>
+struct Constants {
+  T mu_m3_s2 = T(3.986004418e14);   ///< gravitational parameter
+  T earth_radius_m = T(6378137.0);  ///< launch-site radius R_e
+  T g0_m_s2 = T(9.80665);           ///< standard gravity, also the unit "g"
+};
+using Constantsd = Constants<double>;
+
+namespace units {
+constexpr double pi = 3.14159265358979323846;
+constexpr double rad_per_deg = pi / 180.0;
+constexpr double deg_per_rad = 180.0 / pi;
+/// 1 deg/h in rad/s.
+constexpr double rad_s_per_deg_h = rad_per_deg / 3600.0;
+}  // namespace units
+
+}  // namespace strapdown

@@ -1,0 +1,85 @@
+#pragma once
+/// @file vehicle.hpp
+/// Stages, the burn/coast timeline and the thrust acceleration (the memo's
+/// THRUST and NACCEL subprograms, Table 1).
+
+#include "strapdown/types.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace strapdown {
+
+/// One stage as in the memo's Table 1. Masses include the upper stages.
+template <typename T>
+struct Stage {
+  std::string name;
+  T total_mass_t = T(0);    ///< mass at ignition, tonnes
+  T burnout_mass_t = T(0);  ///< mass at burnout, tonnes
+  T thrust_tf = T(0);       ///< thrust, tonne-force (so T g0 / m is m/s^2)
+  T isp_s = T(0);           ///< specific impulse, s (consistency check only)
+  T burn_s = T(0);          ///< burn time, s
+  T coast_s = T(0);         ///< coast after burnout, s
+
+  /// Propellant mass implied by thrust, burn time and Isp, tonnes.
+  T propellant_from_isp_t() const { return thrust_tf * burn_s / isp_s; }
+};
+using Staged = Stage<double>;
+
+/// A stretch of the timeline: one stage's burn or the coast after it.
+template <typename T>
+struct Phase {
+  enum class Kind { burn, coast };
+  Kind kind = Kind::burn;
+  std::size_t stage = 0;  ///< index into Vehicle::stages
+  T begin_s = T(0);
+  T end_s = T(0);
+  bool burning() const { return kind == Kind::burn; }
+};
+
+/// The stages in firing order; each burns, then coasts. Injection is the end
+/// of the last phase.
+template <typename T>
+struct Vehicle {
+  std::vector<Stage<T>> stages;
+
+  /// The burn and coast phases in time order (zero-length coasts omitted).
+  std::vector<Phase<T>> phases() const {
+    std::vector<Phase<T>> out;
+    T t = T(0);
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+      const Stage<T>& s = stages[k];
+      out.push_back({Phase<T>::Kind::burn, k, t, t + s.burn_s});
+      t += s.burn_s;
+      if (s.coast_s > T(0)) {
+        out.push_back({Phase<T>::Kind::coast, k, t, t + s.coast_s});
+        t += s.coast_s;
+      }
+    }
+    return out;
+  }
+
+  /// Time of injection: the end of the timeline, s.
+  T injection_time_s() const {
+    T t = T(0);
+    for (const Stage<T>& s : stages) t += s.burn_s + s.coast_s;
+    return t;
+  }
+
+  /// Mass at injection, tonnes (burnout mass of the last stage).
+  T final_mass_t() const { return stages.empty() ? T(0) : stages.back().burnout_mass_t; }
+
+  /// Thrust-axis specific force a_x at time t inside `phase`, m/s^2. The mass
+  /// falls linearly over the burn, so a_x varies continuously inside a step.
+  T thrust_acceleration(const Phase<T>& phase, T t, T g0) const {
+    if (!phase.burning()) return T(0);
+    const Stage<T>& s = stages[phase.stage];
+    const T mass_t =
+        s.total_mass_t - (s.total_mass_t - s.burnout_mass_t) * (t - phase.begin_s) / s.burn_s;
+    return s.thrust_tf * g0 / mass_t;
+  }
+};
+using Vehicled = Vehicle<double>;
+
+}  // namespace strapdown

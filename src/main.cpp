@@ -1,0 +1,186 @@
+// strapdown_budget: the command-line front end. Parse flags, load the config,
+// call the library, write one CSV table. No physics here.
+
+#include "strapdown/strapdown.hpp"
+#include "strapdown/io/config.hpp"
+#include "strapdown/io/csv.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <unistd.h>
+
+#ifndef STRAPDOWN_VERSION
+#define STRAPDOWN_VERSION "unknown"
+#endif
+
+namespace {
+
+constexpr const char* program = "strapdown_budget";
+
+/// Exit statuses (documented in --help and the README).
+enum Exit : int { ok = 0, usage_error = 2, config_error = 3, numerical_error = 4, output_error = 5 };
+
+constexpr const char* usage_text =
+    R"(usage: strapdown_budget [--table T] [--integrator rk4] [--step S] [-o FILE] CONFIG.yaml
+
+Linear error budget of a strapdown inertial package at orbit injection
+(NAL TM-225, the error-matrix method). Writes one CSV table to stdout or FILE.
+
+  --table T         budget       per-coefficient injection errors and totals (memo Table 5; default)
+                    sensitivity  the same per unit coefficient, no totals (memo Table 3)
+                    per-source   signed errors per unit coefficient, every axis
+                    injection    the nominal injection state
+  --integrator I    rk4 (fixed step; the only integrator in this build)
+  --step S          RK4 step in seconds (default: the config's, else 0.01);
+                    every event time must be a whole number of steps
+  -o FILE           write the table to FILE (created only on success)
+  -h, --help        this text
+  --version         the version
+
+Exit status: 0 success, 2 usage error, 3 config error, 4 numerical failure
+(non-finite state, trajectory below the surface), 5 cannot write the output.
+On any failure nothing is written to stdout and FILE is left untouched.
+)";
+
+struct Options {
+  std::string table = "budget";
+  std::optional<double> step_s;
+  std::string output;
+  std::string config;
+};
+
+[[noreturn]] void die(int status, const std::string& message) {
+  std::cerr << program << ": " << message << "\n";
+  std::exit(status);
+}
+
+[[noreturn]] void usage_failure(const std::string& message) {
+  std::cerr << program << ": " << message << "\n"
+            << "try '" << program << " --help'\n";
+  std::exit(usage_error);
+}
+
+Options parse_args(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    std::optional<std::string> inline_value;
+    if (arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos) {
+      inline_value = arg.substr(arg.find('=') + 1);
+      arg = arg.substr(0, arg.find('='));
+    }
+    const auto value = [&]() -> std::string {
+      if (inline_value) return *inline_value;
+      if (i + 1 >= argc) usage_failure("option '" + arg + "' needs a value");
+      return argv[++i];
+    };
+    if (arg == "-h" || arg == "--help") {
+      std::cout << usage_text;
+      std::exit(ok);
+    } else if (arg == "--version") {
+      std::cout << program << " " << STRAPDOWN_VERSION << "\n";
+      std::exit(ok);
+    } else if (arg == "--table") {
+      o.table = value();
+      if (o.table != "budget" && o.table != "sensitivity" && o.table != "per-source" &&
+          o.table != "injection")
+        usage_failure("unknown table '" + o.table + "' (budget, sensitivity, per-source, injection)");
+    } else if (arg == "--integrator") {
+      const std::string v = value();
+      if (v == "cvode") usage_failure("integrator 'cvode' is not available in this build; use rk4");
+      if (v != "rk4") usage_failure("unknown integrator '" + v + "' (rk4)");
+    } else if (arg == "--step") {
+      const std::string v = value();
+      char* end = nullptr;
+      const double s = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(s > 0) || !std::isfinite(s))
+        usage_failure("--step needs a positive number of seconds, not '" + v + "'");
+      o.step_s = s;
+    } else if (arg == "-o" || arg == "--output") {
+      o.output = value();
+    } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
+      usage_failure("unknown option '" + arg + "'");
+    } else {
+      if (!o.config.empty()) usage_failure("more than one config file given");
+      o.config = arg;
+    }
+  }
+  if (o.config.empty()) usage_failure("no config file given");
+  return o;
+}
+
+std::string make_table(const Options& o, const strapdown::io::Config& cfg, double step_s) {
+  using namespace strapdown;
+  const Missiond& m = cfg.mission;
+  if (o.table == "sensitivity") return io::budget_csv(sensitivity(m, cfg.instruments, step_s));
+  if (o.table == "per-source") return io::per_source_csv(per_source(m, step_s));
+  if (o.table == "injection") {
+    const Propagationd p = propagate(m, std::vector<Sourced>{}, step_s);
+    const auto s = summarize_injection(m.launch(), p.nominal, p.time_s, m.constants.mu_m3_s2,
+                                       m.constants.earth_radius_m);
+    return io::injection_csv(s, m.vehicle.final_mass_t(), p.steps);
+  }
+  return io::budget_csv(budget(m, cfg.instruments, step_s));
+}
+
+/// Writes `text` to `path` through a temporary file in the same folder, so
+/// an existing file is replaced only by a complete table.
+void write_atomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
+  const int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) die(output_error, path + ": cannot create a file in " + dir.string());
+  ::close(fd);
+  {
+    std::ofstream out(tmpl, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) {
+      std::remove(tmpl.c_str());
+      die(output_error, path + ": write failed");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmpl, target, ec);
+  if (ec) {
+    std::remove(tmpl.c_str());
+    die(output_error, path + ": cannot replace: " + ec.message());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse_args(argc, argv);
+  std::string table;
+  try {
+    const strapdown::io::Config cfg = strapdown::io::load_config(o.config);
+    for (const auto& w : cfg.warnings) std::cerr << program << ": " << w.text << "\n";
+    const double step_s = o.step_s.value_or(cfg.step_s);
+    if (o.step_s) strapdown::io::check_step(cfg, step_s);
+    table = make_table(o, cfg, step_s);
+  } catch (const strapdown::io::ConfigError& e) {
+    die(config_error, e.what());
+  } catch (const strapdown::TimelineError& e) {
+    die(config_error, o.config + ": " + e.what());
+  } catch (const strapdown::NumericalError& e) {
+    die(numerical_error, o.config + ": " + e.what());
+  } catch (const std::exception& e) {
+    die(numerical_error, o.config + ": " + e.what());
+  }
+  if (o.output.empty() || o.output == "-") {
+    std::cout << table;
+    std::cout.flush();
+    if (!std::cout) die(output_error, "cannot write to stdout");
+  } else {
+    write_atomically(o.output, table);
+  }
+  return ok;
+}

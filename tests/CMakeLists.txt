@@ -1,0 +1,43 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(strapdown_catch_main STATIC catch_main.cpp)
+target_link_libraries(strapdown_catch_main PUBLIC Catch2::Catch2)
+
+# One executable per test file; ctest names carry the file's family as a
+# prefix, so `ctest -R paper` or `ctest -R cli` runs one family.
+function(strapdown_test name)
+  add_executable(test_${name} test_${name}.cpp)
+  target_link_libraries(test_${name} PRIVATE strapdown::io strapdown_catch_main)
+  target_compile_options(test_${name} PRIVATE ${strapdown_warnings})
+  target_compile_definitions(test_${name} PRIVATE
+    STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STRAPDOWN_BUDGET_EXE="$<TARGET_FILE:strapdown_budget>")
+  catch_discover_tests(test_${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+foreach(name paper rk4 nominal instrument_errors error_matrix injection budget config cli)
+  strapdown_test(${name})
+endforeach()
+add_dependencies(test_cli strapdown_budget)
+
+# The installed package works for a consumer: install to a scratch prefix,
+# build examples/ against it with find_package(strapdown), run the example.
+set(consumer_dir ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+add_test(NAME package_install
+  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${consumer_dir}/prefix)
+add_test(NAME package_configure_example
+  COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR}/examples -B ${consumer_dir}/build
+          -DCMAKE_PREFIX_PATH=${consumer_dir}/prefix -DCMAKE_BUILD_TYPE=Release)
+add_test(NAME package_build_example
+  COMMAND ${CMAKE_COMMAND} --build ${consumer_dir}/build)
+add_test(NAME package_run_example COMMAND ${consumer_dir}/build/memo_budget)
+set_tests_properties(package_install PROPERTIES FIXTURES_SETUP installed)
+set_tests_properties(package_configure_example PROPERTIES
+  FIXTURES_REQUIRED installed FIXTURES_SETUP configured)
+set_tests_properties(package_build_example PROPERTIES
+  FIXTURES_REQUIRED configured FIXTURES_SETUP built)
+# The example prints the all-instruments row; it must be the memo's 11.15 km
+# dH to the model's accuracy (SPEC section 9: 2 %).
+set_tests_properties(package_run_example PROPERTIES
+  FIXTURES_REQUIRED built PASS_REGULAR_EXPRESSION "all instruments: .* dH = 1[01]\\.[0-9]+ km")

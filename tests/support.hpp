@@ -1,0 +1,35 @@
+#pragma once
+// Shared test fixtures: the memo's case loaded from configs/nominal.yaml, and
+// small hand-built missions for closed-form checks.
+
+#include "strapdown/io/config.hpp"
+#include "strapdown/strapdown.hpp"
+
+#include <string>
+
+namespace test {
+
+inline std::string source_path(const std::string& rel) {
+  return std::string(STRAPDOWN_SOURCE_DIR) + "/" + rel;
+}
+
+/// The memo's case, exactly as the CLI reads it.
+inline const strapdown::io::Config& nominal_config() {
+  static const strapdown::io::Config cfg = strapdown::io::load_config(source_path("configs/nominal.yaml"));
+  return cfg;
+}
+
+/// One stage, no rotation, optionally no gravity: the closed-form test bed.
+/// Burns `burn_s` seconds from total to burnout mass at thrust `thrust_tf`.
+inline strapdown::Missiond one_stage(double elevation_deg, double total_t, double burnout_t,
+                                     double thrust_tf, double burn_s, double mu) {
+  strapdown::Missiond m;
+  m.constants.mu_m3_s2 = mu;
+  m.elevation_rad = elevation_deg * strapdown::units::rad_per_deg;
+  m.vehicle.stages.push_back({"1", total_t, burnout_t, thrust_tf, 300.0, burn_s, 0.0});
+  return m;
+}
+
+inline double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+}  // namespace test

@@ -1,0 +1,205 @@
+// The strapdown_budget executable: tables, headers, exit statuses, and no
+// partial output on failure (SPEC section 8).
+
+#include "support.hpp"
+#include "strapdown/io/csv.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("strapdown_cli_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+Run run(const std::string& args) {
+  const fs::path out = scratch() / "stdout", err = scratch() / "stderr";
+  const std::string cmd = std::string("'") + STRAPDOWN_BUDGET_EXE + "' " + args + " > '" +
+                          out.string() + "' 2> '" + err.string() + "' < /dev/null";
+  const int raw = std::system(cmd.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+fs::path write_config(const std::string& name, const std::string& text) {
+  const fs::path p = scratch() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+const std::string nominal = test::source_path("configs/nominal.yaml");
+
+}  // namespace
+
+TEST_CASE("every table has its exact header and row count", "[cli]") {
+  struct Case {
+    const char* table;
+    const char* header;
+    std::size_t rows;
+  };
+  const Case cases[] = {
+      {"budget", strapdown::io::budget_header, 10},
+      {"sensitivity", strapdown::io::budget_header, 7},
+      {"per-source", strapdown::io::per_source_header, 21},
+      {"injection", strapdown::io::injection_header, 12},
+  };
+  // The headers as SPEC section 8 spells them.
+  CHECK(std::string(strapdown::io::budget_header) ==
+        "group,coefficient,value_x,value_y,value_z,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,dH_km,E,da_km,de,dplane_deg");
+  CHECK(std::string(strapdown::io::per_source_header) ==
+        "group,coefficient,axis,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,da_km,de,dplane_deg");
+  for (const Case& c : cases) {
+    INFO("--table " << c.table);
+    const Run r = run(std::string("--table ") + c.table + " '" + nominal + "'");
+    CHECK(r.status == 0);
+    CHECK(r.err.empty());
+    const std::vector<std::string> ls = lines(r.out);
+    REQUIRE(ls.size() == c.rows + 1);
+    CHECK(ls[0] == c.header);
+    const std::size_t commas = std::count(ls[0].begin(), ls[0].end(), ',');
+    for (const std::string& l : ls) CHECK(std::size_t(std::count(l.begin(), l.end(), ',')) == commas);
+  }
+}
+
+TEST_CASE("the default table is the budget, ending with the three totals", "[cli]") {
+  const Run r = run("'" + nominal + "'");
+  REQUIRE(r.status == 0);
+  const std::vector<std::string> ls = lines(r.out);
+  REQUIRE(ls.size() == 11);
+  CHECK(ls[1].rfind("gyro,e0,0.1,0.1,0.1,deg/h,", 0) == 0);
+  CHECK(ls[8].rfind("gyro,total,,,,,", 0) == 0);
+  CHECK(ls[9].rfind("accelerometer,total,,,,,", 0) == 0);
+  CHECK(ls[10].rfind("all,total,,,,,", 0) == 0);
+  // Same numbers as the library computes.
+  const strapdown::io::Config& cfg = test::nominal_config();
+  CHECK(r.out == strapdown::io::budget_csv(strapdown::budget(cfg.mission, cfg.instruments, cfg.step_s)));
+}
+
+TEST_CASE("-o writes the same table and --step changes the step", "[cli]") {
+  const fs::path out = scratch() / "table5.csv";
+  fs::remove(out);
+  const Run r = run("-o '" + out.string() + "' '" + nominal + "'");
+  CHECK(r.status == 0);
+  CHECK(r.out.empty());
+  CHECK(slurp(out) == run("'" + nominal + "'").out);
+  const Run coarse = run("--step 0.02 --table injection '" + nominal + "'");
+  CHECK(coarse.status == 0);
+  CHECK(coarse.out.find("rk4_steps,40500,") != std::string::npos);
+}
+
+TEST_CASE("another vehicle: three stages, roll and yaw rates, 70 deg", "[cli]") {
+  const Run r = run("'" + test::source_path("configs/three_stage_roll_yaw.yaml") + "'");
+  CHECK(r.status == 0);
+  CHECK(r.err.empty());
+  CHECK(lines(r.out).size() == 11);
+}
+
+TEST_CASE("help, version and usage errors", "[cli]") {
+  const Run help = run("--help");
+  CHECK(help.status == 0);
+  for (const char* word : {"budget", "sensitivity", "per-source", "injection", "--step", "Exit status"})
+    CHECK(help.out.find(word) != std::string::npos);
+  const Run version = run("--version");
+  CHECK(version.status == 0);
+  CHECK(version.out.rfind("strapdown_budget ", 0) == 0);
+  for (const char* args : {"", "--table nonsense x.yaml", "--step -1 x.yaml", "--step", "--bogus x.yaml",
+                           "a.yaml b.yaml"}) {
+    INFO("args: " << args);
+    const Run r = run(args);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.rfind("strapdown_budget: ", 0) == 0);
+  }
+}
+
+TEST_CASE("broken configs: exit 3, message with file and line, no output", "[cli]") {
+  const std::string base =
+      "launch: {elevation_deg: 80.0}\n"
+      "stages:\n"
+      "  - {total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0}\n";
+  struct Case {
+    const char* name;
+    std::string text;
+    int line;  // 0: no position
+    const char* needle;
+  };
+  const std::vector<Case> cases = {
+      {"unknown_key.yaml", base + "instrument: {}\n", 4, "did you mean 'instruments'"},
+      {"missing_key.yaml", "stages: []\n", 1, "missing required key 'launch'"},
+      {"wrong_type.yaml", base + "instruments: {accelerometer: {bias_g: [1e-4, x, 0]}}\n", 4, "must be a number"},
+      {"burnout.yaml", "launch: {elevation_deg: 80.0}\nstages:\n  - {total_mass_t: 10.0, burnout_mass_t: 12.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0}\n",
+       3, "must be less than total_mass_t"},
+      {"overlap.yaml", base + "attitude_program:\n  - {from_s: 0, to_s: 30}\n  - {from_s: 20, to_s: 40}\n", 6, "overlaps"},
+      {"not_whole.yaml", base + "attitude_program:\n  - {from_s: 0.001, to_s: 30}\n", 5, "not a whole number"},
+      {"not_yaml.yaml", "launch: [\n  {", 0, "not valid YAML"},
+      {"empty.yaml", "", 0, "empty"},
+  };
+  const fs::path out = scratch() / "keep.csv";
+  for (const Case& c : cases) {
+    INFO(c.name);
+    std::ofstream(out, std::ios::binary) << "precious\n";
+    const fs::path cfg = write_config(c.name, c.text);
+    const Run r = run("-o '" + out.string() + "' '" + cfg.string() + "'");
+    CHECK(r.status == 3);
+    CHECK(r.out.empty());
+    const std::string where = "strapdown_budget: " + cfg.string() + (c.line ? ":" + std::to_string(c.line) + ":" : ":");
+    INFO("stderr: " << r.err);
+    CHECK(r.err.rfind(where, 0) == 0);
+    CHECK(r.err.find(c.needle) != std::string::npos);
+    CHECK(slurp(out) == "precious\n");
+    // And without -o, stdout stays empty too.
+    CHECK(run("'" + cfg.string() + "'").out.empty());
+  }
+  const Run missing = run("'" + (scratch() / "absent.yaml").string() + "'");
+  CHECK(missing.status == 3);
+  CHECK(missing.err.find("no such file") != std::string::npos);
+}
+
+TEST_CASE("a trajectory that goes underground is a numerical failure, exit 4", "[cli]") {
+  // Thrust-to-weight 1.5 at 20 deg: the vertical thrust 0.51 g cannot hold
+  // the vehicle up, so it goes below the surface at once.
+  const fs::path cfg = write_config(
+      "underground.yaml",
+      "launch: {elevation_deg: 20.0}\nstages:\n  - {total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 15.0, isp_s: 150.0, burn_s: 60.0}\n");
+  const Run r = run("'" + cfg.string() + "'");
+  CHECK(r.status == 4);
+  CHECK(r.out.empty());
+  CHECK(r.err.find("below the Earth's surface") != std::string::npos);
+}

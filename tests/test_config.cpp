@@ -1,0 +1,158 @@
+// The YAML loader: the memo's config, and errors that name line and key.
+
+#include "support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <string>
+
+using namespace strapdown;
+
+namespace {
+
+// A minimal valid config; tests replace one line to break it.
+const std::string good =
+    "title: test\n"                                                                   // 1
+    "launch: {elevation_deg: 80.0}\n"                                                 // 2
+    "stages:\n"                                                                       // 3
+    "  - {name: '1', total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0, coast_s: 10.0}\n"  // 4
+    "attitude_program:\n"                                                             // 5
+    "  - {from_s: 10, to_s: 20, pitch_deg_s: 1.0}\n"                                  // 6
+    "instruments:\n"                                                                  // 7
+    "  gyro: {drift_deg_h: [0.1, 0.1, 0.1]}\n";                                       // 8
+
+std::string with_line(int line, const std::string& text) {
+  std::string out;
+  std::size_t pos = 0;
+  for (int i = 1; pos <= good.size(); ++i) {
+    const std::size_t nl = good.find('\n', pos);
+    const std::string cur = good.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+    if (nl == std::string::npos && cur.empty()) break;
+    out += (i == line ? text : cur) + "\n";
+    if (nl == std::string::npos) break;
+    pos = nl + 1;
+  }
+  return out;
+}
+
+/// Parses `text`; expects a ConfigError at `line` whose message contains `needle`.
+void expect_error(const std::string& text, int line, const std::string& needle) {
+  try {
+    io::parse_config(text, "bad.yaml");
+    FAIL("no error for:\n" << text);
+  } catch (const io::ConfigError& e) {
+    INFO(e.what());
+    CHECK(e.file == "bad.yaml");
+    CHECK(e.line == line);
+    CHECK(std::string(e.what()).find("bad.yaml:" + std::to_string(line) + ":") == 0);
+    CHECK(e.message.find(needle) != std::string::npos);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the memo's config loads as SPEC section 7 says", "[config]") {
+  const io::Config& cfg = test::nominal_config();
+  CHECK(cfg.title == "TM-225 nominal case");
+  CHECK(cfg.step_s == 0.01);
+  CHECK(cfg.mission.elevation_rad == Approx(80.0 * units::rad_per_deg));
+  REQUIRE(cfg.mission.vehicle.stages.size() == 4);
+  CHECK(cfg.mission.vehicle.stages[2].coast_s == 524.0);
+  CHECK(cfg.mission.vehicle.injection_time_s() == 810.0);
+  REQUIRE(cfg.mission.program.segments.size() == 10);
+  CHECK(cfg.mission.program.segments[7].w_b(1) == Approx(0.1006 * units::rad_per_deg));
+  CHECK(cfg.instruments[Coefficient::g_drift] == Vector3d(1.0, 0, 0));
+  CHECK(cfg.instruments[Coefficient::bias] == Vector3d(1e-4, 1e-4, 1e-4));
+  CHECK(cfg.warnings.empty());  // every stage's Isp agrees with its masses within 2 %
+}
+
+TEST_CASE("the minimal config is valid", "[config]") {
+  const io::Config cfg = io::parse_config(good, "good.yaml");
+  CHECK(cfg.mission.vehicle.stages.size() == 1);
+  CHECK(cfg.instruments[Coefficient::drift](2) == 0.1);
+  CHECK(cfg.instruments[Coefficient::bias].isZero(0));  // omitted keys are zero
+}
+
+TEST_CASE("bad configs name the line and the key", "[config]") {
+  SECTION("unknown key, with a suggestion") {
+    expect_error(with_line(4, "  - {name: '1', total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn: 60.0}"),
+                 4, "did you mean 'burn_s'");
+  }
+  SECTION("missing required key") {
+    expect_error(with_line(4, "  - {name: '1', total_mass_t: 10.0, burnout_mass_t: 4.0, isp_s: 300.0, burn_s: 60.0}"),
+                 4, "missing required key 'thrust_tf'");
+  }
+  SECTION("string where a number goes") {
+    expect_error(with_line(2, "launch: {elevation_deg: steep}"), 2, "must be a number");
+  }
+  SECTION("a map where a list goes") {
+    expect_error(with_line(8, "  gyro: {drift_deg_h: {x: 0.1}}"), 8, "list of 3 numbers");
+  }
+  SECTION("a 2-element axis vector") {
+    expect_error(with_line(8, "  gyro: {drift_deg_h: [0.1, 0.1]}"), 8, "not 2");
+  }
+  SECTION("NaN and infinity") {
+    expect_error(with_line(8, "  gyro: {drift_deg_h: [0.1, .nan, 0.1]}"), 8, "must be finite");
+    expect_error(with_line(2, "launch: {elevation_deg: .inf}"), 2, "must be finite");
+  }
+  SECTION("non-positive mass and burn time") {
+    expect_error(with_line(4, "  - {total_mass_t: -10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0}"),
+                 4, "total_mass_t' must be positive");
+    expect_error(with_line(4, "  - {total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 0}"),
+                 4, "burn_s' must be positive");
+  }
+  SECTION("burnout mass not below total mass") {
+    expect_error(with_line(4, "  - {total_mass_t: 10.0, burnout_mass_t: 10.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0}"),
+                 4, "must be less than total_mass_t");
+  }
+  SECTION("thrust that cannot lift the first stage") {
+    expect_error(with_line(4, "  - {total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 9.0, isp_s: 300.0, burn_s: 60.0}"),
+                 4, "thrust-to-weight");
+  }
+  SECTION("overlapping rate segments") {
+    expect_error(with_line(6, "  - {from_s: 10, to_s: 20, pitch_deg_s: 1.0}\n  - {from_s: 15, to_s: 25, yaw_deg_s: 1.0}"),
+                 7, "overlaps attitude_program[0]");
+  }
+  SECTION("a rate segment that runs backwards or past injection") {
+    expect_error(with_line(6, "  - {from_s: 20, to_s: 10, pitch_deg_s: 1.0}"), 6, "must be later than from_s");
+    expect_error(with_line(6, "  - {from_s: 20, to_s: 80, pitch_deg_s: 1.0}"), 6, "extends past injection at 70 s");
+  }
+  SECTION("an event that is not a whole number of steps") {
+    expect_error(with_line(6, "  - {from_s: 10.005, to_s: 20, pitch_deg_s: 1.0}"), 6, "not a whole number");
+  }
+  SECTION("unknown integration method") {
+    expect_error(good + "integration: {method: euler}\n", 9, "unknown integration.method 'euler'");
+  }
+  SECTION("not a map, not YAML, empty") {
+    expect_error("- 1\n- 2\n", 1, "must be a map");
+    expect_error("launch: {elevation_deg: [1, 2\n", 2, "not valid YAML");
+    CHECK_THROWS_AS(io::parse_config("", "bad.yaml"), io::ConfigError);
+  }
+}
+
+TEST_CASE("a step that does not divide an event is rejected at that key", "[config]") {
+  const io::Config cfg = io::parse_config(good, "good.yaml");
+  try {
+    io::check_step(cfg, 0.03);  // the coast ends at 70 s: not a whole number of 0.03 s steps
+    FAIL("no error");
+  } catch (const io::ConfigError& e) {
+    CHECK(e.line == 4);
+    CHECK(e.message.find("stages[0].coast_s") != std::string::npos);
+  }
+  CHECK_NOTHROW(io::check_step(cfg, 0.02));
+}
+
+TEST_CASE("Isp that disagrees with the masses gives a warning, not an error", "[config]") {
+  // 30 tf x 60 s / 200 s = 9 t against 6 t of propellant: 50 % apart.
+  const io::Config cfg = io::parse_config(
+      with_line(4, "  - {total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 200.0, burn_s: 60.0}"),
+      "warn.yaml");
+  REQUIRE(cfg.warnings.size() == 1);
+  CHECK(cfg.warnings[0].text.find("warn.yaml:4:") == 0);
+  CHECK(cfg.warnings[0].text.find("isp_s") != std::string::npos);
+}
+
+TEST_CASE("missing files and directories", "[config]") {
+  CHECK_THROWS_WITH(io::load_config("/nonexistent/x.yaml"), Catch::Contains("no such file"));
+  CHECK_THROWS_WITH(io::load_config(test::source_path("configs")), Catch::Contains("is a directory"));
+}

@@ -1,0 +1,103 @@
+// The error-matrix equations (eqs. 11, 12, 15) against closed forms that do
+// not come from the memo, and against the nonlinear navigation equations.
+
+#include "support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace strapdown;
+
+namespace {
+
+ErrorStated single_source(const Missiond& m, Coefficient c, int axis, double value, double step = 0.01) {
+  return propagate(m, std::vector<Sourced>{{c, axis, value}}, step).errors.at(0);
+}
+
+}  // namespace
+
+TEST_CASE("accelerometer bias without gravity or rotation: dR = b t^2 / 2", "[physics]") {
+  // mu = 0, zero rates: dA = C0 da with da = b g0 along the biased axis, so
+  // dV = b g0 t and dR = b g0 t^2 / 2 along that body axis. RK4 integrates
+  // these polynomials exactly, so only rounding remains.
+  const Missiond m = test::one_stage(90.0, 10.0, 4.0, 30.0, 60.0, 0.0);
+  const double b = 1e-4, g0 = m.constants.g0_m_s2, t = 60.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const ErrorStated e = single_source(m, Coefficient::bias, axis, b);
+    const Vector3d u = launch_attitude(m.elevation_rad).col(axis);
+    CHECK((e.dv_i - b * g0 * t * u).norm() < 1e-12 * b * g0 * t);
+    CHECK((e.dr_i - b * g0 * t * t / 2 * u).norm() < 1e-12 * b * g0 * t * t / 2);
+    CHECK(e.dC.isZero(0));
+  }
+}
+
+TEST_CASE("gyro drift under thrust without gravity: the cubic growth", "[physics]") {
+  // A pitch-gyro drift e gives the attitude error theta = e t about y, so
+  // dA = C0 (theta x a) = -C0 z_b e t a(t). With a = F/(M0 - q t) (linear
+  // mass flow, F = T g0) the integrals are closed forms:
+  //   dV = -C0 z_b e F I1(t),  I1 = -t/q - (M0/q^2) ln(1 - q t/M0)
+  //   dR = -C0 z_b e F I2(t),  I2 = -t^2/(2q) + M0 t/q^2 + (M0^2/q^3)(1 - kt) ln(1 - kt), k = q/M0
+  // For constant a (q -> 0) I2 -> t^3/(6 M0): the known cubic growth e a t^3/6.
+  const double M0 = 10.0, Mb = 4.0, T = 30.0, tb = 60.0;
+  const Missiond m = test::one_stage(90.0, M0, Mb, T, tb, 0.0);
+  const double e = 1.0 * units::rad_s_per_deg_h, F = T * m.constants.g0_m_s2;
+  const double q = (M0 - Mb) / tb, k = q / M0, t = tb;
+  const double I1 = -t / q - (M0 / (q * q)) * std::log(1 - k * t);
+  const double I2 = -t * t / (2 * q) + M0 * t / (q * q) + (M0 * M0 / (q * q * q)) * (1 - k * t) * std::log(1 - k * t);
+  const ErrorStated err = single_source(m, Coefficient::drift, 1, 1.0);
+  const Vector3d z_b = launch_attitude(m.elevation_rad).col(2);
+  INFO("dV " << err.dv_i.transpose() << " closed form " << (-z_b * e * F * I1).transpose());
+  CHECK((err.dv_i + z_b * e * F * I1).norm() < 1e-9 * e * F * I1);
+  CHECK((err.dr_i + z_b * e * F * I2).norm() < 1e-9 * e * F * I2);
+  // The cubic law bounds it: between constant thrust at the initial and at
+  // the final acceleration.
+  CHECK(err.dr_i.norm() > e * (F / M0) * t * t * t / 6);
+  CHECK(err.dr_i.norm() < e * (F / Mb) * t * t * t / 6);
+}
+
+TEST_CASE("gyro scale factor at a constant rate: dC = C [kg w t] (eq. 15)", "[physics]") {
+  // With w = (0, q, 0) constant, dw = kg q about y commutes with w, so the
+  // attitude error is the rotation C [theta] with theta = kg q t about y.
+  Missiond m = test::one_stage(80.0, 10.0, 4.0, 30.0, 60.0, 0.0);
+  RateSegment<double> seg;
+  seg.from_s = 0;
+  seg.to_s = 60;
+  seg.w_b << 0, 0.5 * units::rad_per_deg, 0;
+  m.program.segments.push_back(seg);
+  const double kg = 1e-3;
+  const Propagationd p = propagate(m, std::vector<Sourced>{{Coefficient::gyro_scale_factor, 1, kg}}, 0.01);
+  const Matrix3d expected = p.nominal.C_ib * skew(Vector3d(0, kg * seg.w_b(1) * 60.0, 0));
+  CHECK((p.errors[0].dC - expected).norm() < 1e-12);
+}
+
+TEST_CASE("the error matrix predicts the nonlinear navigation error", "[physics]") {
+  // Indicated minus true from the navigation computer's own nonlinear
+  // equations (C' = C'[w + dw], R'' = C'(a + da) - mu R'/|R'|^3) must match
+  // the linear prediction to second order in the coefficient. At the
+  // configured values the relative difference on (dR m, dV m/s) is small;
+  // the bound 1e-3 leaves room for the quadratic terms.
+  const char* files[] = {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"};
+  for (const char* file : files) {
+    const io::Config cfg = io::load_config(test::source_path(file));
+    const std::vector<Sourced> src = sources(cfg.instruments);
+    const Propagationd lin = propagate(cfg.mission, src, cfg.step_s);
+    for (std::size_t k = 0; k < src.size(); ++k) {
+      InstrumentErrorsd one;
+      one[src[k].coefficient](src[k].axis) = src[k].value;
+      const IndicatedFlight<double> fl = fly_indicated(cfg.mission, one, cfg.step_s);
+      Eigen::Matrix<double, 6, 1> nonlinear, linear;
+      nonlinear << fl.indicated.r_i - fl.truth.r_i, fl.indicated.v_i - fl.truth.v_i;
+      linear << lin.errors[k].dr_i, lin.errors[k].dv_i;
+      INFO(file << ": " << info(src[k].coefficient).group_name << "," << info(src[k].coefficient).name
+                << " axis " << src[k].axis << " |linear| " << linear.norm() << " |nonlinear| "
+                << nonlinear.norm());
+      if (linear.norm() == 0.0) {
+        // A scale factor on an axis that never turns: no error either way.
+        CHECK(nonlinear.norm() < 1e-9);
+        continue;
+      }
+      CHECK((nonlinear - linear).norm() / linear.norm() < 1e-3);
+    }
+  }
+}

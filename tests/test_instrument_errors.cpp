@@ -1,0 +1,49 @@
+// The instrument error model, eqs. 2-7 generalised to every axis.
+
+#include "support.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace strapdown;
+
+TEST_CASE("each coefficient enters as eqs. 2-7 say", "[physics]") {
+  const double g0 = 9.80665;
+  const Vector3d w(0.01, 0.02, 0.03);      // rad/s
+  const Vector3d f(2.5 * g0, 0.1, -0.2);   // m/s^2, thrust-axis load 2.5 g
+  const double k = units::rad_s_per_deg_h;
+  const auto one = [&](Coefficient c, int axis, double v) {
+    return output_errors(Sourced{c, axis, v}, w, f, g0);
+  };
+  CHECK(one(Coefficient::drift, 1, 0.5).dw_b.isApprox(Vector3d(0, 0.5 * k, 0)));
+  CHECK(one(Coefficient::g_drift, 0, 2.0).dw_b.isApprox(Vector3d(2.0 * k * 2.5, 0, 0)));
+  CHECK(one(Coefficient::g2_drift, 2, 0.15).dw_b.isApprox(Vector3d(0, 0, 0.15 * k * 6.25)));
+  CHECK(one(Coefficient::gyro_scale_factor, 2, 1e-3).dw_b.isApprox(Vector3d(0, 0, 1e-3 * 0.03)));
+  CHECK(one(Coefficient::bias, 1, 1e-4).df_b.isApprox(Vector3d(0, 1e-4 * g0, 0)));
+  CHECK(one(Coefficient::pulse_rebalance, 0, 1e-4).df_b.isApprox(Vector3d(1e-4 * 2.5 * g0, 0, 0)));
+  CHECK(one(Coefficient::accel_scale_factor, 2, 5e-4).df_b.isApprox(Vector3d(0, 0, 5e-4 * -0.2)));
+  // Gyro coefficients do not touch the accelerometer outputs and vice versa.
+  CHECK(one(Coefficient::drift, 1, 0.5).df_b.isZero(0));
+  CHECK(one(Coefficient::bias, 1, 1e-4).dw_b.isZero(0));
+}
+
+TEST_CASE("sources are the non-zero (coefficient, axis) pairs, and add up", "[physics]") {
+  const io::Config& cfg = test::nominal_config();
+  const std::vector<Sourced> src = sources(cfg.instruments);
+  // The memo's package: e0 x3, e1 x1, e2 x1, gyro SF x3, bias x3, pulse x3, accel SF x3.
+  CHECK(src.size() == 17);
+  CHECK(src.front().coefficient == Coefficient::drift);
+  CHECK(src[3].coefficient == Coefficient::g_drift);
+  CHECK(src[3].axis == 0);
+
+  const double g0 = 9.80665;
+  const Vector3d w(0.001, -0.002, 0.003), f(30.0, 0, 0);
+  OutputErrors<double> sum;
+  for (const Sourced& s : src) {
+    const OutputErrors<double> o = output_errors(s, w, f, g0);
+    sum.dw_b += o.dw_b;
+    sum.df_b += o.df_b;
+  }
+  const OutputErrors<double> all = output_errors(cfg.instruments, w, f, g0);
+  CHECK((all.dw_b - sum.dw_b).norm() <= 1e-15 * sum.dw_b.norm());
+  CHECK((all.df_b - sum.df_b).norm() <= 1e-15 * sum.df_b.norm());
+}
