@@ -8,6 +8,7 @@ endif()
 
 option(STRAPDOWN_BUILD_CLI "Build the strapdown_budget executable (needs yaml-cpp)" ON)
 option(STRAPDOWN_BUILD_TESTS "Build the test suite (needs Catch2 v2)" ON)
+option(STRAPDOWN_BUILD_BENCHMARKS "Build bench/ (needs Google Benchmark) when it is found" ON)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -63,6 +64,18 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/strapdownConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/strapdownConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/strapdownConfigVersion.cmake
         DESTINATION ${strapdown_cmake_dir})
+
+if(STRAPDOWN_BUILD_BENCHMARKS AND TARGET yaml-cpp)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(strapdown_bench bench/bench_budget.cpp)
+    target_link_libraries(strapdown_bench PRIVATE strapdown::io benchmark::benchmark)
+    target_compile_options(strapdown_bench PRIVATE ${strapdown_warnings})
+    target_compile_definitions(strapdown_bench PRIVATE STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  else()
+    message(STATUS "Google Benchmark not found (Debian: libbenchmark-dev): no strapdown_bench")
+  endif()
+endif()
 
 if(STRAPDOWN_BUILD_TESTS)
   enable_testing()

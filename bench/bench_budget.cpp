@@ -1,0 +1,90 @@
+// Benchmarks of the budget computation (Google Benchmark). Built by CMake,
+// not run by ctest; scripts/bench.sh runs it and prints the figures.
+
+#include "strapdown/io/config.hpp"
+#include "strapdown/strapdown.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+using namespace strapdown;
+
+namespace {
+
+const io::Config& nominal() {
+  static const io::Config cfg = io::load_config(std::string(STRAPDOWN_SOURCE_DIR) + "/configs/nominal.yaml");
+  return cfg;
+}
+
+/// n sources cycling through the 21 (coefficient, axis) pairs; past 21 the
+/// pairs repeat with another value, so every source is a separate state.
+std::vector<Sourced> n_sources(int n) {
+  std::vector<Sourced> out;
+  for (int k = 0; k < n; ++k)
+    out.push_back({all_coefficients()[std::size_t(k % 21) / 3], k % 3, 1.0 + double(k / 21)});
+  return out;
+}
+
+void set_counters(benchmark::State& state, double steps, double sources) {
+  state.counters["steps"] = steps;
+  state.counters["sources"] = sources;
+  state.counters["ns_per_step"] =
+      benchmark::Counter(steps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  if (sources > 0)
+    state.counters["ns_per_step_source"] = benchmark::Counter(
+        steps * sources, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+}  // namespace
+
+static void nominal_trajectory(benchmark::State& state) {
+  const Missiond& m = nominal().mission;
+  for (auto _ : state) benchmark::DoNotOptimize(propagate_nominal(m, default_step_s));
+  set_counters(state, 81000, 0);
+}
+BENCHMARK(nominal_trajectory)->Unit(benchmark::kMillisecond);
+
+static void budget_rk4(benchmark::State& state) {
+  const io::Config& cfg = nominal();
+  for (auto _ : state) benchmark::DoNotOptimize(budget(cfg.mission, cfg.instruments, default_step_s));
+  set_counters(state, 81000, double(sources(cfg.instruments).size()));
+}
+BENCHMARK(budget_rk4)->Unit(benchmark::kMillisecond);
+
+static void per_source_table(benchmark::State& state) {
+  const io::Config& cfg = nominal();
+  for (auto _ : state) benchmark::DoNotOptimize(per_source(cfg.mission, default_step_s));
+  set_counters(state, 81000, 21);
+}
+BENCHMARK(per_source_table)->Unit(benchmark::kMillisecond);
+
+static void monte_carlo_sample(benchmark::State& state) {
+  // One sample: the nonlinear navigation equations with every coefficient.
+  const io::Config& cfg = nominal();
+  for (auto _ : state) benchmark::DoNotOptimize(fly_indicated(cfg.mission, cfg.instruments, default_step_s));
+  set_counters(state, 81000, 0);
+}
+BENCHMARK(monte_carlo_sample)->Unit(benchmark::kMillisecond);
+
+static void scaling_sources(benchmark::State& state) {
+  const Missiond& m = nominal().mission;
+  const std::vector<Sourced> src = n_sources(int(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(propagate(m, src, default_step_s));
+  set_counters(state, 81000, double(src.size()));
+}
+BENCHMARK(scaling_sources)->Arg(1)->Arg(6)->Arg(12)->Arg(24)->Unit(benchmark::kMillisecond);
+
+static void scaling_step(benchmark::State& state) {
+  // The memo's 17 sources at steps of 0.04, 0.02, 0.01 and 0.005 s
+  // (argument in microseconds).
+  const io::Config& cfg = nominal();
+  const std::vector<Sourced> src = sources(cfg.instruments);
+  const double h = double(state.range(0)) * 1e-6;
+  for (auto _ : state) benchmark::DoNotOptimize(propagate(cfg.mission, src, h));
+  set_counters(state, 810.0 / h, double(src.size()));
+}
+BENCHMARK(scaling_step)->Arg(40000)->Arg(20000)->Arg(10000)->Arg(5000)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
