@@ -9,7 +9,7 @@ target_link_libraries(strapdown_catch_main PUBLIC Catch2::Catch2)
 function(strapdown_test name)
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE strapdown::io strapdown_catch_main)
-  target_compile_options(test_${name} PRIVATE ${strapdown_warnings})
+  target_compile_options(test_${name} PRIVATE ${strapdown_flags})
   target_compile_definitions(test_${name} PRIVATE
     STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STRAPDOWN_BUDGET_EXE="$<TARGET_FILE:strapdown_budget>")

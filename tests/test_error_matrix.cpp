@@ -1,6 +1,7 @@
 // The error-matrix equations (eqs. 11, 12, 15) against closed forms that do
 // not come from the memo, and against the nonlinear navigation equations.
 
+#include "reference_propagation.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>
@@ -98,6 +99,32 @@ TEST_CASE("the error matrix predicts the nonlinear navigation error", "[physics]
         continue;
       }
       CHECK((nonlinear - linear).norm() / linear.norm() < 1e-3);
+    }
+  }
+}
+
+TEST_CASE("the optimised propagation equals the memo's equations as printed", "[physics]") {
+  // reference_propagation.hpp integrates eq. 15 with the 9-element dC, one
+  // source per block. The library carries theta (dC = C [theta]) in
+  // structure-of-arrays form; dR and dV (every result) must agree to 1e-12
+  // relative. dC itself is C [theta] in one and integrated directly in the
+  // other, so the two RK4 discretisations of the rotation differ by their
+  // truncation error: 1.5e-12 relative measured at 0.01 s, bounded by 1e-11.
+  const char* files[] = {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"};
+  for (const char* file : files) {
+    const io::Config cfg = io::load_config(test::source_path(file));
+    const std::vector<Sourced> src = sources(cfg.instruments);
+    const Propagationd fast = propagate(cfg.mission, src, cfg.step_s);
+    const reference::Result ref = reference::propagate(cfg.mission, src, cfg.step_s);
+    CHECK((fast.nominal.r_i - ref.nominal.r_i).norm() <= 1e-12 * ref.nominal.r_i.norm());
+    for (std::size_t k = 0; k < src.size(); ++k) {
+      INFO(file << ": source " << k << " (" << info(src[k].coefficient).name << ", axis " << src[k].axis << ")");
+      const ErrorStated& e = fast.errors[k];
+      const double scale_r = ref.dr[k].norm(), scale_v = ref.dv[k].norm(), scale_c = ref.dC[k].norm();
+      CHECK((e.dr_i - ref.dr[k]).norm() <= 1e-12 * scale_r);
+      CHECK((e.dv_i - ref.dv[k]).norm() <= 1e-12 * scale_v);
+      INFO("dC diff " << (e.dC - ref.dC[k]).norm() << " of " << scale_c);
+      CHECK((e.dC - ref.dC[k]).norm() <= 1e-11 * scale_c);
     }
   }
 }

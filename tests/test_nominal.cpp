@@ -18,11 +18,10 @@ TEST_CASE("launch attitude (eq. 25): roll axis at the elevation above east", "[p
 
 TEST_CASE("a positive pitch rate lowers the nose toward downrange", "[physics]") {
   const Matrix3d C0 = launch_attitude(80.0 * units::rad_per_deg);
-  Matrix3d dC;
-  Vector3d dr, dv;
-  nominal_derivative(C0, Vector3d(0, 0, 6.4e6), Vector3d::Zero().eval(), Vector3d(0, 0.01, 0),
-                     Vector3d::Zero().eval(), 0.0, dC, dr, dv);
-  const Vector3d nose_rate = dC.col(0);
+  NavStated x, d;
+  x.C_ib = C0;
+  nominal_derivative(x, Vector3d(0, 0.01, 0), Vector3d::Zero().eval(), Vector3d::Zero().eval(), d);
+  const Vector3d nose_rate = d.C_ib.col(0);
   CHECK(nose_rate(0) > 0);  // toward east (downrange)
   CHECK(nose_rate(2) < 0);  // toward down
   CHECK(nose_rate(1) == 0);

@@ -94,24 +94,66 @@ struct OutputErrors {
   Vector3<T> df_b = Vector3<T>::Zero();  ///< m/s^2
 };
 
-/// Adds one source's term of eqs. 2-7 to `out`:
+/// What multiplies a coefficient in eqs. 2-7: every term is
+/// (value in SI) x (one of these functions of the true w_b, f_b), added to
+/// one output channel.
+enum class Basis {
+  one,      ///< e0:      1
+  load_g,   ///< e1:      a_x / g0
+  load_g2,  ///< e2:      (a_x / g0)^2
+  rate,     ///< kg:      w_i
+  gravity,  ///< bias:    g0 (the bias is in g)
+  force,    ///< eP, eS:  a_i
+};
+
+/// Where a source enters: output channel 0-2 are the gyro rates about x, y,
+/// z; 3-5 the specific forces along x, y, z.
+struct SourceInput {
+  int channel;
+  Basis basis;
+};
+
+/// Eqs. 2-7, generalised to every axis:
 ///   dw_i = e0_i + e1_i (a_x/g0) + e2_i (a_x/g0)^2 + kg_i w_i
 ///   da_i = bias_i g0 + (pulse_i + ka_i) a_i
-/// `value` is in config units, w_b in rad/s, f_b in m/s^2.
-template <typename T>
-void add_output_error(Coefficient c, int i, T value, const Vector3<T>& w_b,
-                      const Vector3<T>& f_b, T g0, OutputErrors<T>& out) {
-  const T k = value * T(info(c).si_per_unit);
-  const T load_g = f_b(0) / g0;  // thrust-axis load in g
+inline SourceInput source_input(Coefficient c, int axis) {
   switch (c) {
-    case Coefficient::drift: out.dw_b(i) += k; break;
-    case Coefficient::g_drift: out.dw_b(i) += k * load_g; break;
-    case Coefficient::g2_drift: out.dw_b(i) += k * load_g * load_g; break;
-    case Coefficient::gyro_scale_factor: out.dw_b(i) += k * w_b(i); break;
-    case Coefficient::bias: out.df_b(i) += k * g0; break;
+    case Coefficient::drift: return {axis, Basis::one};
+    case Coefficient::g_drift: return {axis, Basis::load_g};
+    case Coefficient::g2_drift: return {axis, Basis::load_g2};
+    case Coefficient::gyro_scale_factor: return {axis, Basis::rate};
+    case Coefficient::bias: return {3 + axis, Basis::gravity};
     case Coefficient::pulse_rebalance:
-    case Coefficient::accel_scale_factor: out.df_b(i) += k * f_b(i); break;
+    case Coefficient::accel_scale_factor: return {3 + axis, Basis::force};
   }
+  return {axis, Basis::one};
+}
+
+/// The value of a basis function at the true rates and specific force;
+/// `axis` is the source's body axis.
+template <typename T>
+T basis_value(Basis b, int axis, const Vector3<T>& w_b, const Vector3<T>& f_b, T g0) {
+  const T load_g = f_b(0) / g0;  // thrust-axis load in g
+  switch (b) {
+    case Basis::one: return T(1);
+    case Basis::load_g: return load_g;
+    case Basis::load_g2: return load_g * load_g;
+    case Basis::rate: return w_b(axis);
+    case Basis::gravity: return g0;
+    case Basis::force: return f_b(axis);
+  }
+  return T(0);
+}
+
+/// Adds one source's term of eqs. 2-7 to `out`. `value` is in config
+/// units, w_b in rad/s, f_b in m/s^2.
+template <typename T>
+void add_output_error(Coefficient c, int axis, T value, const Vector3<T>& w_b,
+                      const Vector3<T>& f_b, T g0, OutputErrors<T>& out) {
+  const SourceInput in = source_input(c, axis);
+  const T term = value * T(info(c).si_per_unit) * basis_value(in.basis, axis, w_b, f_b, g0);
+  if (in.channel < 3) out.dw_b(in.channel) += term;
+  else out.df_b(in.channel - 3) += term;
 }
 
 /// Output errors of one source (eqs. 2-7 with a single non-zero coefficient).

@@ -39,23 +39,36 @@ NavState<T> launch_state(T elevation_rad, T earth_radius_m) {
   return x;
 }
 
-/// Point-mass gravity -mu R / |R|^3 (the last term of eq. 9).
+/// Point-mass gravity at R: the acceleration -mu R/|R|^3 (the last term of
+/// eq. 9) and the two factors that eq. 11's gravity gradient needs.
 template <typename T>
-Vector3<T> gravity(const Vector3<T>& r_i, T mu) {
-  const T r = r_i.norm();
-  return -mu / (r * r * r) * r_i;
+struct Gravity {
+  Vector3<T> g_i;  ///< -mu R/|R|^3, m/s^2
+  T mu_r3;         ///< mu/|R|^3, 1/s^2
+  Vector3<T> u_r;  ///< R/|R|
+};
+
+template <typename T>
+Gravity<T> point_mass_gravity(const Vector3<T>& r_i, T mu) {
+  using std::sqrt;
+  const T inv_r = T(1) / sqrt(r_i.squaredNorm());
+  Gravity<T> g;
+  g.u_r = inv_r * r_i;
+  g.mu_r3 = mu * inv_r * inv_r * inv_r;
+  g.g_i = -g.mu_r3 * r_i;
+  return g;
 }
 
-/// Time derivative of the navigation state given body rates w_b and specific
-/// force f_b: C' = C[w] (eq. 14), R'' = C a - mu R/|R|^3 (eqs. 9, 10).
+/// Time derivative of the navigation state given body rates w_b, specific
+/// force f_b and the gravity g_i at R: C' = C[w] (eq. 14),
+/// R'' = C a + g (eqs. 9, 10).
 template <typename T>
-void nominal_derivative(const Matrix3<T>& C_ib, const Vector3<T>& r_i, const Vector3<T>& v_i,
-                        const Vector3<T>& w_b, const Vector3<T>& f_b, T mu,
-                        Matrix3<T>& dC_ib, Vector3<T>& dr_i, Vector3<T>& dv_i) {
-  dC_ib.noalias() = C_ib * skew(w_b);
-  dr_i = v_i;
-  dv_i.noalias() = C_ib * f_b;
-  dv_i += gravity(r_i, mu);
+void nominal_derivative(const NavState<T>& x, const Vector3<T>& w_b, const Vector3<T>& f_b,
+                        const Vector3<T>& g_i, NavState<T>& dxdt) {
+  dxdt.C_ib.noalias() = x.C_ib * skew(w_b);
+  dxdt.r_i = x.v_i;
+  dxdt.v_i.noalias() = x.C_ib * f_b;
+  dxdt.v_i += g_i;
 }
 
 }  // namespace strapdown

@@ -125,10 +125,24 @@ Timeline<T> make_timeline(const Mission<T>& m, T step_s) {
   return grid;
 }
 
-/// Packed state vector used by the integrator: the nominal (C column-major,
-/// R, V) followed by one block of the same shape per source (dC, dR, dV).
+/// The true instrument inputs at time t inside an interval: the body rates
+/// of the attitude program and the thrust-axis specific force.
+template <typename T>
+struct TrueOutputs {
+  Vector3<T> w_b;  ///< rad/s
+  Vector3<T> f_b;  ///< m/s^2
+};
+
+template <typename T>
+TrueOutputs<T> true_outputs(const Mission<T>& m, const Interval<T>& iv, T t) {
+  return {iv.w_b, Vector3<T>(m.vehicle.thrust_acceleration(iv.phase, t, m.constants.g0_m_s2), T(0), T(0))};
+}
+
+/// The packed state vector used by the integrator: the nominal (C
+/// column-major, R, V: 15 numbers) followed by the n sources' error states
+/// as structure of arrays (see error_derivative).
 namespace layout {
-constexpr Eigen::Index block = 15;
+constexpr Eigen::Index nav_block = 15;
 
 template <typename T>
 NavState<T> nav_state(const T* p) {
@@ -138,16 +152,29 @@ NavState<T> nav_state(const T* p) {
   x.v_i = Eigen::Map<const Vector3<T>>(p + 12);
   return x;
 }
+
 template <typename T>
-void store(const Matrix3<T>& C, const Vector3<T>& r, const Vector3<T>& v, T* p) {
-  Eigen::Map<Matrix3<T>>{p} = C;
-  Eigen::Map<Vector3<T>>{p + 9} = r;
-  Eigen::Map<Vector3<T>>{p + 12} = v;
+void store(const NavState<T>& x, T* p) {
+  Eigen::Map<Matrix3<T>>{p} = x.C_ib;
+  Eigen::Map<Vector3<T>>{p + 9} = x.r_i;
+  Eigen::Map<Vector3<T>>{p + 12} = x.v_i;
 }
+
+/// Size of the packed state for n sources.
+inline Eigen::Index size(std::size_t n) {
+  return nav_block + Eigen::Index(error_components * n);
+}
+
+/// Source k of n from a packed state: theta, dR, dV, and dC = C [theta].
 template <typename T>
-ErrorState<T> error_state(const T* p) {
-  const NavState<T> x = nav_state(p);
-  return {x.C_ib, x.r_i, x.v_i};
+ErrorState<T> error_state(const T* packed, std::size_t k, std::size_t n) {
+  const T* e = packed + nav_block;
+  ErrorState<T> s;
+  s.theta_b << e[k], e[n + k], e[2 * n + k];
+  s.dr_i << e[3 * n + k], e[4 * n + k], e[5 * n + k];
+  s.dv_i << e[6 * n + k], e[7 * n + k], e[8 * n + k];
+  s.dC = Eigen::Map<const Matrix3<T>>(packed) * skew(s.theta_b);
+  return s;
 }
 }  // namespace layout
 
@@ -162,43 +189,49 @@ struct Propagation {
 using Propagationd = Propagation<double>;
 
 /// The ODE system of the error-matrix method for one interval: eqs. 9 and 14
-/// for the nominal, eqs. 11, 12, 15 for each source, sharing one evaluation
-/// of the nominal's rates and specific force.
+/// for the nominal, eqs. 11, 12, 15 for every source, sharing one evaluation
+/// of the nominal per RK4 stage. Each source's output error (eqs. 2-7) is
+/// its value times one basis function on one channel; the other channels
+/// of the input array stay zero. Nothing is allocated per evaluation.
 template <typename T>
 class ErrorMatrixSystem {
  public:
   using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 
   ErrorMatrixSystem(const Mission<T>& mission, const std::vector<Source<T>>& sources)
-      : mission_(mission), sources_(sources) {}
+      : mission_(mission), n_(sources.size()), u_(State::Zero(Eigen::Index(6 * sources.size()))) {
+    for (const Source<T>& s : sources) {
+      inputs_.push_back(source_input(s.coefficient, s.axis));
+      axes_.push_back(s.axis);
+      values_si_.push_back(s.value * T(info(s.coefficient).si_per_unit));
+    }
+  }
 
   void set_interval(const Interval<T>& iv) { interval_ = &iv; }
 
-  void operator()(const State& x, State& dxdt, T t) const {
-    const T mu = mission_.constants.mu_m3_s2;
+  void operator()(const State& x, State& dxdt, T t) {
     const T g0 = mission_.constants.g0_m_s2;
-    const Vector3<T>& w_b = interval_->w_b;
-    const Vector3<T> f_b(mission_.vehicle.thrust_acceleration(interval_->phase, t, g0), T(0), T(0));
-
+    const TrueOutputs<T> in = true_outputs(mission_, *interval_, t);
     const NavState<T> nav = layout::nav_state(x.data());
+    const Gravity<T> g = point_mass_gravity(nav.r_i, mission_.constants.mu_m3_s2);
     NavState<T> d;
-    nominal_derivative(nav.C_ib, nav.r_i, nav.v_i, w_b, f_b, mu, d.C_ib, d.r_i, d.v_i);
-    layout::store(d.C_ib, d.r_i, d.v_i, dxdt.data());
+    nominal_derivative(nav, in.w_b, in.f_b, g.g_i, d);
+    layout::store(d, dxdt.data());
 
-    for (std::size_t k = 0; k < sources_.size(); ++k) {
-      const Eigen::Index offset = layout::block * static_cast<Eigen::Index>(k + 1);
-      const ErrorState<T> e = layout::error_state(x.data() + offset);
-      const OutputErrors<T> out = output_errors(sources_[k], w_b, f_b, g0);
-      ErrorState<T> de;
-      error_derivative(nav.C_ib, nav.r_i, w_b, f_b, mu, e.dC, e.dr_i, e.dv_i, out.dw_b, out.df_b,
-                       de.dC, de.dr_i, de.dv_i);
-      layout::store(de.dC, de.dr_i, de.dv_i, dxdt.data() + offset);
-    }
+    for (std::size_t k = 0; k < n_; ++k)
+      u_(Eigen::Index(std::size_t(inputs_[k].channel) * n_ + k)) =
+          values_si_[k] * basis_value(inputs_[k].basis, axes_[k], in.w_b, in.f_b, g0);
+    error_derivative(NominalPoint<T>{nav.C_ib, g.u_r, g.mu_r3, in.w_b, in.f_b}, u_.data(),
+                     x.data() + layout::nav_block, dxdt.data() + layout::nav_block, n_);
   }
 
  private:
   const Mission<T>& mission_;
-  const std::vector<Source<T>>& sources_;
+  std::size_t n_;
+  std::vector<SourceInput> inputs_;
+  std::vector<int> axes_;
+  std::vector<T> values_si_;
+  State u_;  ///< 6 x n output errors, structure of arrays
   const Interval<T>* interval_ = nullptr;
 };
 
@@ -212,17 +245,18 @@ void integrate_timeline(const Timeline<T>& grid, System& sys, T earth_radius_m,
                         Eigen::Matrix<T, Eigen::Dynamic, 1>& x, Observer&& obs) {
   using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
   Rk4<State> stepper;
+  const T floor2 = earth_radius_m * earth_radius_m * (T(1) - T(1e-12));
   const auto checked = [&](const State& xs, T t) {
-    const T r = Eigen::Map<const Vector3<T>>(xs.data() + 9).norm();
-    if (!std::isfinite(r)) {
+    const T r2 = Eigen::Map<const Vector3<T>>(xs.data() + 9).squaredNorm();
+    if (!std::isfinite(r2)) {
       std::ostringstream msg;
       msg << "the state is not finite at t = " << t << " s";
       throw NumericalError(msg.str());
     }
-    if (r < earth_radius_m * (T(1) - T(1e-12))) {
+    if (r2 < floor2) {
       std::ostringstream msg;
       msg << "the nominal trajectory goes below the Earth's surface at t = " << t
-          << " s (altitude " << (r - earth_radius_m) << " m); raise the thrust or the elevation";
+          << " s (altitude " << (std::sqrt(r2) - earth_radius_m) << " m); raise the thrust or the elevation";
       throw NumericalError(msg.str());
     }
     obs(xs, t);
@@ -237,15 +271,14 @@ void integrate_timeline(const Timeline<T>& grid, System& sys, T earth_radius_m,
 
 /// Propagates the nominal and every source from launch to injection with RK4
 /// at step_s. Each source starts from zero errors (eqs. 24, 26). The observer
-/// sees the packed state (see `layout`) after every step.
+/// sees the packed state (see `layout`) and the time after every step.
 template <typename T, typename Observer>
 Propagation<T> propagate(const Mission<T>& mission, const std::vector<Source<T>>& sources,
                          T step_s, Observer&& obs) {
   const Timeline<T> grid = make_timeline(mission, step_s);
   Eigen::Matrix<T, Eigen::Dynamic, 1> x =
-      Eigen::Matrix<T, Eigen::Dynamic, 1>::Zero(layout::block * Eigen::Index(sources.size() + 1));
-  const NavState<T> x0 = mission.launch();
-  layout::store(x0.C_ib, x0.r_i, x0.v_i, x.data());
+      Eigen::Matrix<T, Eigen::Dynamic, 1>::Zero(layout::size(sources.size()));
+  layout::store(mission.launch(), x.data());
 
   ErrorMatrixSystem<T> sys(mission, sources);
   integrate_timeline(grid, sys, mission.constants.earth_radius_m, x, obs);
@@ -255,7 +288,7 @@ Propagation<T> propagate(const Mission<T>& mission, const std::vector<Source<T>>
   out.time_s = grid.time_at(out.steps);
   out.nominal = layout::nav_state(x.data());
   for (std::size_t k = 0; k < sources.size(); ++k)
-    out.errors.push_back(layout::error_state(x.data() + layout::block * Eigen::Index(k + 1)));
+    out.errors.push_back(layout::error_state(x.data(), k, sources.size()));
   return out;
 }
 
@@ -296,20 +329,15 @@ class IndicatedSystem {
 
   void operator()(const State& x, State& dxdt, T t) const {
     const T mu = mission_.constants.mu_m3_s2;
-    const T g0 = mission_.constants.g0_m_s2;
-    const Vector3<T>& w_b = interval_->w_b;
-    const Vector3<T> f_b(mission_.vehicle.thrust_acceleration(interval_->phase, t, g0), T(0), T(0));
-    const OutputErrors<T> out = output_errors(errors_, w_b, f_b, g0);
-    const Vector3<T> w_meas = w_b + out.dw_b;
-    const Vector3<T> f_meas = f_b + out.df_b;
-
+    const TrueOutputs<T> in = true_outputs(mission_, *interval_, t);
+    const OutputErrors<T> err = output_errors(errors_, in.w_b, in.f_b, mission_.constants.g0_m_s2);
+    const TrueOutputs<T> measured{in.w_b + err.dw_b, in.f_b + err.df_b};
     for (int k = 0; k < 2; ++k) {
-      const T* in = x.data() + k * layout::block;
-      const NavState<T> nav = layout::nav_state(in);
+      const TrueOutputs<T>& o = k == 0 ? in : measured;
+      const NavState<T> nav = layout::nav_state(x.data() + k * layout::nav_block);
       NavState<T> d;
-      nominal_derivative(nav.C_ib, nav.r_i, nav.v_i, k == 0 ? w_b : w_meas,
-                         k == 0 ? f_b : f_meas, mu, d.C_ib, d.r_i, d.v_i);
-      layout::store(d.C_ib, d.r_i, d.v_i, dxdt.data() + k * layout::block);
+      nominal_derivative(nav, o.w_b, o.f_b, point_mass_gravity(nav.r_i, mu).g_i, d);
+      layout::store(d, dxdt.data() + k * layout::nav_block);
     }
   }
 
@@ -324,12 +352,11 @@ template <typename T>
 IndicatedFlight<T> fly_indicated(const Mission<T>& mission, const InstrumentErrors<T>& errors,
                                  T step_s) {
   const Timeline<T> grid = make_timeline(mission, step_s);
-  Eigen::Matrix<T, Eigen::Dynamic, 1> x(2 * layout::block);
-  const NavState<T> x0 = mission.launch();
-  for (int k = 0; k < 2; ++k) layout::store(x0.C_ib, x0.r_i, x0.v_i, x.data() + k * layout::block);
+  Eigen::Matrix<T, Eigen::Dynamic, 1> x(2 * layout::nav_block);
+  for (int k = 0; k < 2; ++k) layout::store(mission.launch(), x.data() + k * layout::nav_block);
   IndicatedSystem<T> sys(mission, errors);
   integrate_timeline(grid, sys, mission.constants.earth_radius_m, x, [](const auto&, T) {});
-  return {layout::nav_state(x.data()), layout::nav_state(x.data() + layout::block)};
+  return {layout::nav_state(x.data()), layout::nav_state(x.data() + layout::nav_block)};
 }
 
 }  // namespace strapdown
