@@ -4,6 +4,9 @@
 #include "strapdown/strapdown.hpp"
 #include "strapdown/io/config.hpp"
 #include "strapdown/io/csv.hpp"
+#ifdef STRAPDOWN_HAVE_CVODE
+#include "strapdown/cvode.hpp"
+#endif
 
 #include <cstdio>
 #include <cstdlib>
@@ -26,7 +29,7 @@ constexpr const char* program = "strapdown_budget";
 enum Exit : int { ok = 0, usage_error = 2, config_error = 3, numerical_error = 4, output_error = 5 };
 
 constexpr const char* usage_text =
-    R"(usage: strapdown_budget [--table T] [--integrator rk4] [--step S] [-o FILE] CONFIG.yaml
+    R"(usage: strapdown_budget [--table T] [--integrator rk4|cvode] [--step S] [-o FILE] CONFIG.yaml
 
 Linear error budget of a strapdown inertial package at orbit injection
 (NAL TM-225, the error-matrix method). Writes one CSV table to stdout or FILE.
@@ -35,7 +38,9 @@ Linear error budget of a strapdown inertial package at orbit injection
                     sensitivity  the same per unit coefficient, no totals (memo Table 3)
                     per-source   signed errors per unit coefficient, every axis
                     injection    the nominal injection state
-  --integrator I    rk4 (fixed step; the only integrator in this build)
+  --integrator I    rk4    fixed-step RK4 (default unless the config says cvode)
+                    cvode  SUNDIALS CVODE, Adams, integration.rtol/atol of the
+                           config (default 1e-10, 1e-12)
   --step S          RK4 step in seconds (default: the config's, else 0.01);
                     every event time must be a whole number of steps
   -o FILE           write the table to FILE (created only on success)
@@ -47,8 +52,15 @@ Exit status: 0 success, 2 usage error, 3 config error, 4 numerical failure
 On any failure nothing is written to stdout and FILE is left untouched.
 )";
 
+#ifdef STRAPDOWN_HAVE_CVODE
+constexpr bool have_cvode = true;
+#else
+constexpr bool have_cvode = false;
+#endif
+
 struct Options {
   std::string table = "budget";
+  std::optional<std::string> integrator;
   std::optional<double> step_s;
   std::string output;
   std::string config;
@@ -92,8 +104,10 @@ Options parse_args(int argc, char** argv) {
         usage_failure("unknown table '" + o.table + "' (budget, sensitivity, per-source, injection)");
     } else if (arg == "--integrator") {
       const std::string v = value();
-      if (v == "cvode") usage_failure("integrator 'cvode' is not available in this build; use rk4");
-      if (v != "rk4") usage_failure("unknown integrator '" + v + "' (rk4)");
+      if (v != "rk4" && v != "cvode") usage_failure("unknown integrator '" + v + "' (rk4, cvode)");
+      if (v == "cvode" && !have_cvode)
+        usage_failure("integrator 'cvode' is not available: this build has no SUNDIALS");
+      o.integrator = v;
     } else if (arg == "--step") {
       const std::string v = value();
       char* end = nullptr;
@@ -114,18 +128,35 @@ Options parse_args(int argc, char** argv) {
   return o;
 }
 
-std::string make_table(const Options& o, const strapdown::io::Config& cfg, double step_s) {
+template <typename Propagator>
+std::string make_table(const Options& o, const strapdown::io::Config& cfg, const Propagator& prop) {
   using namespace strapdown;
   const Missiond& m = cfg.mission;
-  if (o.table == "sensitivity") return io::budget_csv(sensitivity(m, cfg.instruments, step_s));
-  if (o.table == "per-source") return io::per_source_csv(per_source(m, step_s));
+  if (o.table == "sensitivity") return io::budget_csv(sensitivity(m, cfg.instruments, prop));
+  if (o.table == "per-source") return io::per_source_csv(per_source(m, prop));
   if (o.table == "injection") {
-    const Propagationd p = propagate(m, std::vector<Sourced>{}, step_s);
+    const Propagationd p = prop(m, std::vector<Sourced>{});
     const auto s = summarize_injection(m.launch(), p.nominal, p.time_s, m.constants.mu_m3_s2,
                                        m.constants.earth_radius_m);
-    return io::injection_csv(s, m.vehicle.final_mass_t(), p.steps);
+    return io::injection_csv(s, m.vehicle.final_mass_t(), p.steps, p.integrator);
   }
-  return io::budget_csv(budget(m, cfg.instruments, step_s));
+  return io::budget_csv(budget(m, cfg.instruments, prop));
+}
+
+/// The integrator the flags and the config ask for.
+std::string run(const Options& o, const strapdown::io::Config& cfg) {
+  const std::string method = o.integrator.value_or(cfg.method);
+  if (method == "cvode") {
+#ifdef STRAPDOWN_HAVE_CVODE
+    return make_table(o, cfg, strapdown::CvodePropagator{cfg.rtol, cfg.atol});
+#else
+    throw strapdown::io::ConfigError(cfg.path, cfg.method_line, cfg.method_column,
+                                     "integration.method 'cvode' is not available: this build has no SUNDIALS");
+#endif
+  }
+  const double step_s = o.step_s.value_or(cfg.step_s);
+  strapdown::io::check_step(cfg, step_s);
+  return make_table(o, cfg, strapdown::Rk4Propagatord{step_s});
 }
 
 /// Writes `text` to `path` through a temporary file in the same folder, so
@@ -163,9 +194,7 @@ int main(int argc, char** argv) {
   try {
     const strapdown::io::Config cfg = strapdown::io::load_config(o.config);
     for (const auto& w : cfg.warnings) std::cerr << program << ": " << w.text << "\n";
-    const double step_s = o.step_s.value_or(cfg.step_s);
-    if (o.step_s) strapdown::io::check_step(cfg, step_s);
-    table = make_table(o, cfg, step_s);
+    table = run(o, cfg);
   } catch (const strapdown::io::ConfigError& e) {
     die(config_error, e.what());
   } catch (const strapdown::TimelineError& e) {

@@ -8,7 +8,8 @@ target_link_libraries(strapdown_catch_main PUBLIC Catch2::Catch2)
 # prefix, so `ctest -R paper` or `ctest -R cli` runs one family.
 function(strapdown_test name)
   add_executable(test_${name} test_${name}.cpp)
-  target_link_libraries(test_${name} PRIVATE strapdown::io strapdown_catch_main)
+  target_link_libraries(test_${name} PRIVATE strapdown::io strapdown_catch_main
+                        $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
   target_compile_options(test_${name} PRIVATE ${strapdown_flags})
   target_compile_definitions(test_${name} PRIVATE
     STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -19,6 +20,9 @@ endfunction()
 foreach(name paper rk4 nominal instrument_errors error_matrix injection budget config cli)
   strapdown_test(${name})
 endforeach()
+if(TARGET strapdown_cvode)
+  strapdown_test(cvode)
+endif()
 add_dependencies(test_cli strapdown_budget)
 
 # The installed package works for a consumer: install to a scratch prefix,

@@ -124,6 +124,27 @@ TEST_CASE("-o writes the same table and --step changes the step", "[cli]") {
   CHECK(coarse.out.find("rk4_steps,40500,") != std::string::npos);
 }
 
+TEST_CASE("the CVODE integrator from the command line and from the config", "[cli]") {
+#ifdef STRAPDOWN_HAVE_CVODE
+  const Run r = run("--integrator cvode --table injection '" + nominal + "'");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("\ncvode_steps,") != std::string::npos);
+  CHECK(r.out.find("rk4_steps") == std::string::npos);
+  std::string text = slurp(nominal);
+  text.replace(text.find("method: rk4, step_s: 0.01"), 25, "method: cvode, rtol: 1e-9");
+  const fs::path cv = write_config("cvode.yaml", text);
+  const Run fromcfg = run("--table injection '" + cv.string() + "'");
+  CHECK(fromcfg.status == 0);
+  CHECK(fromcfg.out.find("\ncvode_steps,") != std::string::npos);
+  // The flag wins over the config.
+  CHECK(run("--integrator rk4 --table injection '" + cv.string() + "'").out.find("\nrk4_steps,81000,") != std::string::npos);
+#else
+  const Run r = run("--integrator cvode '" + nominal + "'");
+  CHECK(r.status == 2);
+  CHECK(r.err.find("no SUNDIALS") != std::string::npos);
+#endif
+}
+
 TEST_CASE("another vehicle: three stages, roll and yaw rates, 70 deg", "[cli]") {
   const Run r = run("'" + test::source_path("configs/three_stage_roll_yaw.yaml") + "'");
   CHECK(r.status == 0);

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace strapdown {
@@ -146,21 +147,25 @@ void append_totals(std::vector<BudgetRow<T>>& rows) {
   rows.push_back(detail::rss_total(std::vector<BudgetRow<T>>{gyro, accel}, "all", ""));
 }
 
-/// Default RK4 step of the memo's program (Appendix 3), s.
-constexpr double default_step_s = 0.01;
-
 /// The memo's Table 5 for an instrument package: the coefficient rows and
-/// the three totals.
-template <typename T>
+/// the three totals, propagated by `propagator` (see Rk4Propagator).
+template <typename T, typename Propagator, typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
 std::vector<BudgetRow<T>> budget(const Mission<T>& mission, const InstrumentErrors<T>& errors,
-                                 T step_s = T(default_step_s)) {
+                                 const Propagator& propagator) {
   const std::vector<Source<T>> src = sources(errors);
-  const Propagation<T> p = propagate(mission, src, step_s);
+  const Propagation<T> p = propagator(mission, src);
   std::vector<BudgetRow<T>> rows =
       coefficient_rows(errors, source_impacts(p, src, mission.constants.mu_m3_s2),
                        p.nominal.v_i.norm(), p.nominal.r_i.norm());
   append_totals(rows);
   return rows;
+}
+
+/// The budget with RK4 at step_s.
+template <typename T>
+std::vector<BudgetRow<T>> budget(const Mission<T>& mission, const InstrumentErrors<T>& errors,
+                                 T step_s = T(default_step_s)) {
+  return budget(mission, errors, Rk4Propagator<T>{step_s});
 }
 
 /// Unit coefficients on the axes where `errors` applies each coefficient
@@ -176,21 +181,39 @@ InstrumentErrors<T> unit_errors(const InstrumentErrors<T>& errors) {
 
 /// The memo's Table 3: each coefficient at one unit where the package
 /// applies it, no totals.
-template <typename T>
+template <typename T, typename Propagator, typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
 std::vector<BudgetRow<T>> sensitivity(const Mission<T>& mission, const InstrumentErrors<T>& errors,
-                                      T step_s = T(default_step_s)) {
-  std::vector<BudgetRow<T>> rows = budget(mission, unit_errors(errors), step_s);
+                                      const Propagator& propagator) {
+  std::vector<BudgetRow<T>> rows = budget(mission, unit_errors(errors), propagator);
   rows.resize(coefficient_count);
   return rows;
 }
 
-/// Signed injection errors of every (coefficient, axis) at one unit.
 template <typename T>
-std::vector<SourceImpact<T>> per_source(const Mission<T>& mission, T step_s = T(default_step_s)) {
+std::vector<BudgetRow<T>> sensitivity(const Mission<T>& mission, const InstrumentErrors<T>& errors,
+                                      T step_s = T(default_step_s)) {
+  return sensitivity(mission, errors, Rk4Propagator<T>{step_s});
+}
+
+/// Every (coefficient, axis) at one unit, in budget order.
+template <typename T>
+std::vector<Source<T>> unit_sources() {
   std::vector<Source<T>> src;
   for (Coefficient c : all_coefficients())
     for (int axis = 0; axis < 3; ++axis) src.push_back({c, axis, T(1)});
-  return source_impacts(propagate(mission, src, step_s), src, mission.constants.mu_m3_s2);
+  return src;
+}
+
+/// Signed injection errors of every (coefficient, axis) at one unit.
+template <typename T, typename Propagator, typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
+std::vector<SourceImpact<T>> per_source(const Mission<T>& mission, const Propagator& propagator) {
+  const std::vector<Source<T>> src = unit_sources<T>();
+  return source_impacts(propagator(mission, src), src, mission.constants.mu_m3_s2);
+}
+
+template <typename T>
+std::vector<SourceImpact<T>> per_source(const Mission<T>& mission, T step_s = T(default_step_s)) {
+  return per_source(mission, Rk4Propagator<T>{step_s});
 }
 
 }  // namespace strapdown

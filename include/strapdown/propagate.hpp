@@ -38,12 +38,15 @@ struct Mission {
 };
 using Missiond = Mission<double>;
 
-/// A run of whole RK4 steps between two consecutive events, inside which the
-/// thrust phase and the body rates do not change.
+/// A stretch between two consecutive events, inside which the thrust phase
+/// and the body rates do not change. On a step grid it is a run of whole
+/// RK4 steps.
 template <typename T>
 struct Interval {
-  std::int64_t first_step = 0;
-  std::int64_t steps = 0;
+  T begin_s = T(0);
+  T end_s = T(0);
+  std::int64_t first_step = 0;  ///< on a Timeline: step index of begin_s
+  std::int64_t steps = 0;       ///< on a Timeline: number of steps
   Phase<T> phase;
   Vector3<T> w_b = Vector3<T>::Zero();
 };
@@ -66,7 +69,8 @@ struct TimelineError : std::invalid_argument {
 };
 
 /// Thrown when the integration produces a state that is not a flight: a
-/// non-finite number, or a nominal below the Earth's surface.
+/// non-finite number, or a nominal below the Earth's surface; or when an
+/// adaptive integrator fails.
 struct NumericalError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -85,42 +89,71 @@ std::int64_t whole_steps(T t, T step_s, const std::string& what) {
   return static_cast<std::int64_t>(n);
 }
 
-/// Lays the mission's events on a grid of step_s.
+/// A time at which the thrust phase or the body rates change.
+template <typename T>
+struct Event {
+  T time_s;
+  std::string what;
+};
+
+/// Every event from launch to injection, in time order: phase boundaries
+/// and the rate changes strictly inside the flight.
+template <typename T>
+std::vector<Event<T>> events(const Mission<T>& m) {
+  const std::vector<Phase<T>> phases = m.vehicle.phases();
+  if (phases.empty()) throw TimelineError("the vehicle has no stages");
+  std::vector<Event<T>> out;
+  for (const Phase<T>& p : phases) {
+    const std::string name =
+        "stage '" + m.vehicle.stages[p.stage].name + "' " + (p.burning() ? "burn" : "coast");
+    out.push_back({p.begin_s, name + " start"});
+    out.push_back({p.end_s, name + " end"});
+  }
+  const T end = phases.back().end_s;
+  for (const RateSegment<T>& s : m.program.segments)
+    for (T t : {s.from_s, s.to_s})
+      if (t > T(0) && t < end) out.push_back({t, "attitude-rate change"});
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Event<T>& a, const Event<T>& b) { return a.time_s < b.time_s; });
+  return out;
+}
+
+/// The intervals between consecutive distinct events, each with the phase
+/// and rates at its midpoint (the grid fields are zero).
+template <typename T>
+std::vector<Interval<T>> event_intervals(const Mission<T>& m) {
+  const std::vector<Event<T>> ev = events(m);
+  const std::vector<Phase<T>> phases = m.vehicle.phases();
+  std::vector<Interval<T>> out;
+  std::size_t phase = 0;
+  for (std::size_t k = 0; k + 1 < ev.size(); ++k) {
+    const T a = ev[k].time_s, b = ev[k + 1].time_s;
+    if (!(b - a > T(1e-9) * std::max(T(1), std::abs(b)))) continue;  // the same event twice
+    Interval<T> iv;
+    iv.begin_s = a;
+    iv.end_s = b;
+    const T mid = (a + b) / T(2);
+    while (phase + 1 < phases.size() && mid >= phases[phase].end_s) ++phase;
+    iv.phase = phases[phase];
+    iv.w_b = m.program.rates_at(mid);
+    out.push_back(iv);
+  }
+  return out;
+}
+
+/// Lays the mission's events on a grid of step_s; throws TimelineError
+/// naming the first event that is not a whole number of steps.
 template <typename T>
 Timeline<T> make_timeline(const Mission<T>& m, T step_s) {
   if (!(step_s > T(0)) || !std::isfinite(step_s))
     throw TimelineError("the integration step must be a positive finite number of seconds");
-  const std::vector<Phase<T>> phases = m.vehicle.phases();
-  if (phases.empty()) throw TimelineError("the vehicle has no stages");
-  std::vector<std::int64_t> events;
-  for (const Phase<T>& p : phases) {
-    const std::string name = "stage '" + m.vehicle.stages[p.stage].name + "' " +
-                             (p.burning() ? "burn" : "coast");
-    events.push_back(whole_steps(p.begin_s, step_s, name + " start"));
-    events.push_back(whole_steps(p.end_s, step_s, name + " end"));
-  }
-  const std::int64_t end = events.back();
-  for (const RateSegment<T>& s : m.program.segments) {
-    for (T t : {s.from_s, s.to_s}) {
-      const std::int64_t n = whole_steps(t, step_s, std::string("attitude-rate change"));
-      if (n > 0 && n < end) events.push_back(n);
-    }
-  }
-  std::sort(events.begin(), events.end());
-  events.erase(std::unique(events.begin(), events.end()), events.end());
-
+  for (const Event<T>& e : events(m)) whole_steps(e.time_s, step_s, e.what);
   Timeline<T> grid;
   grid.step_s = step_s;
-  std::size_t phase = 0;
-  for (std::size_t k = 0; k + 1 < events.size(); ++k) {
-    Interval<T> iv;
-    iv.first_step = events[k];
-    iv.steps = events[k + 1] - events[k];
-    const T mid = (static_cast<T>(events[k]) + static_cast<T>(iv.steps) / T(2)) * step_s;
-    while (phase + 1 < phases.size() && mid >= phases[phase].end_s) ++phase;
-    iv.phase = phases[phase];
-    iv.w_b = m.program.rates_at(mid);
-    grid.intervals.push_back(iv);
+  grid.intervals = event_intervals(m);
+  for (Interval<T>& iv : grid.intervals) {
+    iv.first_step = whole_steps(iv.begin_s, step_s, std::string("event"));
+    iv.steps = whole_steps(iv.end_s, step_s, std::string("event")) - iv.first_step;
   }
   return grid;
 }
@@ -178,11 +211,15 @@ ErrorState<T> error_state(const T* packed, std::size_t k, std::size_t n) {
 }
 }  // namespace layout
 
+/// Default RK4 step of the memo's program (Appendix 3), s.
+constexpr double default_step_s = 0.01;
+
 /// Nominal plus every source at the end of a propagation.
 template <typename T>
 struct Propagation {
   T time_s = T(0);
-  std::int64_t steps = 0;
+  std::int64_t steps = 0;  ///< integrator steps taken
+  const char* integrator = "rk4";
   NavState<T> nominal;
   std::vector<ErrorState<T>> errors;  ///< one per source, in the order given
 };
@@ -209,7 +246,9 @@ class ErrorMatrixSystem {
 
   void set_interval(const Interval<T>& iv) { interval_ = &iv; }
 
-  void operator()(const State& x, State& dxdt, T t) {
+  /// x and dxdt: any contiguous vectors of layout::size(n) numbers.
+  template <typename In, typename Out>
+  void operator()(const In& x, Out& dxdt, T t) {
     const T g0 = mission_.constants.g0_m_s2;
     const TrueOutputs<T> in = true_outputs(mission_, *interval_, t);
     const NavState<T> nav = layout::nav_state(x.data());
@@ -297,6 +336,18 @@ Propagation<T> propagate(const Mission<T>& mission, const std::vector<Source<T>>
                          T step_s) {
   return propagate(mission, sources, step_s, [](const auto&, T) {});
 }
+
+/// The fixed-step RK4 propagation as a propagator object: anything callable
+/// as `p(mission, sources)` returning a Propagation can stand in for it in
+/// the budget functions (CvodePropagator in cvode.hpp is the other one).
+template <typename T>
+struct Rk4Propagator {
+  T step_s = T(default_step_s);
+  Propagation<T> operator()(const Mission<T>& mission, const std::vector<Source<T>>& sources) const {
+    return propagate(mission, sources, step_s);
+  }
+};
+using Rk4Propagatord = Rk4Propagator<double>;
 
 /// The nominal trajectory alone.
 template <typename T>

@@ -66,8 +66,12 @@ struct Config {
   std::string title;
   Missiond mission;
   InstrumentErrorsd instruments;
-  std::string method = "rk4";
-  double step_s = default_step_s;
+  std::string method = "rk4";     ///< rk4 | cvode
+  int method_line = 0;            ///< where `integration.method` was given (0: default)
+  int method_column = 0;
+  double step_s = default_step_s; ///< RK4 step
+  double rtol = 1e-10;            ///< CVODE relative tolerance
+  double atol = 1e-12;            ///< CVODE absolute tolerance
   std::vector<EventKey> event_keys;
   std::vector<ConfigWarning> warnings;
 };
@@ -266,16 +270,17 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
 
   if (const YAML::Node in = root["integration"]) {
     rd.expect_map(in, "integration");
-    rd.only_keys(in, "integration", {"method", "step_s"});
-    if (in["method"]) {
-      cfg.method = rd.text(in["method"], "integration.method");
-      if (cfg.method != "rk4") {
-        if (cfg.method == "cvode")
-          rd.fail(in["method"], "integration.method 'cvode' is not available in this build; use 'rk4'");
-        rd.fail(in["method"], "unknown integration.method '" + cfg.method + "' (valid: rk4)");
-      }
+    rd.only_keys(in, "integration", {"method", "step_s", "rtol", "atol"});
+    if (const YAML::Node m = in["method"]) {
+      cfg.method = rd.text(m, "integration.method");
+      if (cfg.method != "rk4" && cfg.method != "cvode")
+        rd.fail(m, "unknown integration.method '" + cfg.method + "' (valid: rk4, cvode)");
+      cfg.method_line = detail::line_of(m);
+      cfg.method_column = detail::column_of(m);
     }
     if (in["step_s"]) cfg.step_s = rd.positive(in["step_s"], "integration.step_s");
+    if (in["rtol"]) cfg.rtol = rd.positive(in["rtol"], "integration.rtol");
+    if (in["atol"]) cfg.atol = rd.positive(in["atol"], "integration.atol");
   }
 
   const YAML::Node stages = rd.require(root, "stages", "top level");
@@ -391,7 +396,7 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
     }
   }
 
-  check_step(cfg, cfg.step_s);
+  if (cfg.method == "rk4") check_step(cfg, cfg.step_s);
   return cfg;
 }
 

@@ -69,7 +69,7 @@ inline std::string per_source_csv(const std::vector<SourceImpactd>& impacts) {
 
 /// `--table injection`: the nominal injection conditions.
 inline std::string injection_csv(const InjectionSummary<double>& s, double final_mass_t,
-                                 long long steps) {
+                                 long long steps, const std::string& integrator) {
   struct Q {
     const char* name;
     double value;
@@ -87,10 +87,11 @@ inline std::string injection_csv(const InjectionSummary<double>& s, double final
       {"range_angle_deg", s.range_angle_rad * units::deg_per_rad, "deg"},
       {"range_km", s.range_m / 1e3, "km"},
       {"final_mass_t", final_mass_t, "t"},
-      {"rk4_steps", static_cast<double>(steps), "-"},
   };
   std::string out = std::string(injection_header) + "\n";
   for (const Q& q : rows) out += std::string(q.name) + "," + format_number(q.value) + "," + q.unit + "\n";
+  // The integrator's own step count: RK4's grid, or CVODE's adaptive steps.
+  out += integrator + "_steps," + format_number(static_cast<double>(steps)) + ",-\n";
   return out;
 }
 

@@ -1,0 +1,111 @@
+#pragma once
+/// @file cvode.hpp
+/// The same propagation as propagate.hpp (nominal plus every source, one
+/// state) with SUNDIALS CVODE: Adams-Moulton with a fixed-point nonlinear
+/// solver (the problem is not stiff, so no linear solver is needed),
+/// stopping exactly at every event and restarting there, since the
+/// right-hand side jumps at burn and rate changes. Needs SUNDIALS >= 6
+/// (Debian 12: libsundials-dev 6.4.1); link SUNDIALS::cvode and
+/// SUNDIALS::nvecserial.
+
+#include "strapdown/propagate.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace strapdown {
+
+/// CVODE (Adams, fixed point) with scalar tolerances. Every component of
+/// the state shares them: rtol governs the large nominal components, atol
+/// the error states, which start at zero.
+struct CvodePropagator {
+  double rtol = 1e-10;
+  double atol = 1e-12;
+  long max_steps_per_interval = 5'000'000;
+
+  Propagation<double> operator()(const Missiond& mission, const std::vector<Sourced>& sources) const {
+    struct Context {
+      SUNContext ctx = nullptr;
+      ~Context() { if (ctx) SUNContext_Free(&ctx); }
+    } context;
+    if (SUNContext_Create(nullptr, &context.ctx) != 0) throw NumericalError("CVODE: cannot create a SUNDIALS context");
+
+    const sunindextype n = sunindextype(layout::size(sources.size()));
+    std::unique_ptr<_generic_N_Vector, void (*)(N_Vector)> y(N_VNew_Serial(n, context.ctx), N_VDestroy);
+    if (!y) throw NumericalError("CVODE: cannot allocate the state vector");
+    double* y_data = N_VGetArrayPointer(y.get());
+    std::fill(y_data, y_data + n, 0.0);
+    layout::store(mission.launch(), y_data);
+
+    const auto free_mem = [](void* m) { CVodeFree(&m); };
+    std::unique_ptr<void, decltype(free_mem)> mem(CVodeCreate(CV_ADAMS, context.ctx), free_mem);
+    std::unique_ptr<_generic_SUNNonlinearSolver, int (*)(SUNNonlinearSolver)> nls(
+        SUNNonlinSol_FixedPoint(y.get(), 0, context.ctx), SUNNonlinSolFree);
+    if (!mem || !nls) throw NumericalError("CVODE: cannot create the integrator");
+
+    ErrorMatrixSystem<double> sys(mission, sources);
+    check(CVodeInit(mem.get(), &rhs, 0.0, y.get()), "CVodeInit");
+    check(CVodeSStolerances(mem.get(), rtol, atol), "CVodeSStolerances");
+    check(CVodeSetUserData(mem.get(), &sys), "CVodeSetUserData");
+    check(CVodeSetNonlinearSolver(mem.get(), nls.get()), "CVodeSetNonlinearSolver");
+    check(CVodeSetMaxNumSteps(mem.get(), max_steps_per_interval), "CVodeSetMaxNumSteps");
+
+    const std::vector<Interval<double>> intervals = event_intervals(mission);
+    const double r_min = mission.constants.earth_radius_m * (1 - 1e-12);
+    Propagation<double> out;
+    out.integrator = "cvode";
+    for (std::size_t i = 0; i < intervals.size(); ++i) {
+      const Interval<double>& iv = intervals[i];
+      sys.set_interval(iv);
+      // Restart at every event: the right-hand side is discontinuous there.
+      if (i > 0) check(CVodeReInit(mem.get(), iv.begin_s, y.get()), "CVodeReInit");
+      check(CVodeSetStopTime(mem.get(), iv.end_s), "CVodeSetStopTime");
+      double t = iv.begin_s;
+      const int flag = CVode(mem.get(), iv.end_s, y.get(), &t, CV_NORMAL);
+      if (flag < 0) {
+        std::ostringstream msg;
+        msg << "CVODE failed at t = " << t << " s: " << CVodeGetReturnFlagName(flag);
+        throw NumericalError(msg.str());
+      }
+      long steps = 0;
+      CVodeGetNumSteps(mem.get(), &steps);  // counters restart with CVodeReInit
+      out.steps += steps;
+      const double r = Eigen::Map<const Vector3d>(y_data + 9).norm();
+      if (!std::isfinite(r)) throw NumericalError("the state is not finite at an event");
+      if (r < r_min) {
+        std::ostringstream msg;
+        msg << "the nominal trajectory is below the Earth's surface at t = " << iv.end_s << " s";
+        throw NumericalError(msg.str());
+      }
+    }
+    out.time_s = intervals.back().end_s;
+    out.nominal = layout::nav_state(static_cast<const double*>(y_data));
+    for (std::size_t k = 0; k < sources.size(); ++k)
+      out.errors.push_back(layout::error_state(static_cast<const double*>(y_data), k, sources.size()));
+    return out;
+  }
+
+ private:
+  static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
+    auto& sys = *static_cast<ErrorMatrixSystem<double>*>(user);
+    const sunindextype n = N_VGetLength_Serial(y);
+    const Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), n);
+    Eigen::Map<Eigen::VectorXd> dx(N_VGetArrayPointer(ydot), n);
+    sys(x, dx, t);
+    return 0;
+  }
+
+  static void check(int flag, const char* what) {
+    if (flag != CV_SUCCESS)
+      throw NumericalError(std::string("CVODE: ") + what + " failed: " + CVodeGetReturnFlagName(flag));
+  }
+};
+
+}  // namespace strapdown
