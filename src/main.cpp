@@ -8,6 +8,9 @@
 #include "strapdown/cvode.hpp"
 #endif
 
+#include <cerrno>
+#include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -38,11 +41,19 @@ Linear error budget of a strapdown inertial package at orbit injection
                     sensitivity  the same per unit coefficient, no totals (memo Table 3)
                     per-source   signed errors per unit coefficient, every axis
                     injection    the nominal injection state
+                    validation   linear prediction against the nonlinear navigation
+                                 equations, each source at 1, 10, 100, 1000 x its value
+                    monte-carlo  every coefficient drawn from N(0, value^2), nonlinear
+                                 flights: sample RMS against the linear budget
   --integrator I    rk4    fixed-step RK4 (default unless the config says cvode)
                     cvode  SUNDIALS CVODE, Adams, integration.rtol/atol of the
                            config (default 1e-10, 1e-12)
   --step S          RK4 step in seconds (default: the config's, else 0.01);
                     every event time must be a whole number of steps
+  --samples N       monte-carlo: number of samples (default 1000)
+  --seed S          monte-carlo: seed of the random streams (default 1); the
+                    result is the same for a seed whatever the thread count
+  --threads T       validation, monte-carlo: threads (default: all cores)
   -o FILE           write the table to FILE (created only on success)
   -h, --help        this text
   --version         the version
@@ -62,6 +73,9 @@ struct Options {
   std::string table = "budget";
   std::optional<std::string> integrator;
   std::optional<double> step_s;
+  std::size_t samples = 1000;
+  std::uint64_t seed = 1;
+  unsigned threads = 0;
   std::string output;
   std::string config;
 };
@@ -75,6 +89,31 @@ struct Options {
   std::cerr << program << ": " << message << "\n"
             << "try '" << program << " --help'\n";
   std::exit(usage_error);
+}
+
+std::uint64_t whole_number(const std::string& flag, const std::string& v, std::uint64_t min) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long x = std::strtoull(v.c_str(), &end, 10);
+  if (v.empty() || v[0] == '-' || *end != '\0' || errno == ERANGE || x < min)
+    usage_failure(flag + " needs a whole number >= " + std::to_string(min) + ", not '" + v + "'");
+  return x;
+}
+
+/// Progress on stderr, only once a run has taken more than a second.
+strapdown::Progress progress_reporter(const std::string& what) {
+  const auto start = std::chrono::steady_clock::now();
+  const bool tty = ::isatty(2);
+  return [=](std::size_t done, std::size_t total) {
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    if (elapsed.count() < 1.0) return;
+    if (tty) {  // one line, rewritten in place
+      std::cerr << "\r" << program << ": " << what << " " << done << "/" << total << std::flush;
+      if (done == total) std::cerr << "\n";
+    } else if (done == total) {  // a log gets one line
+      std::cerr << program << ": " << what << " " << done << "/" << total << " in " << elapsed.count() << " s\n";
+    }
+  };
 }
 
 Options parse_args(int argc, char** argv) {
@@ -100,8 +139,9 @@ Options parse_args(int argc, char** argv) {
     } else if (arg == "--table") {
       o.table = value();
       if (o.table != "budget" && o.table != "sensitivity" && o.table != "per-source" &&
-          o.table != "injection")
-        usage_failure("unknown table '" + o.table + "' (budget, sensitivity, per-source, injection)");
+          o.table != "injection" && o.table != "validation" && o.table != "monte-carlo")
+        usage_failure("unknown table '" + o.table +
+                      "' (budget, sensitivity, per-source, injection, validation, monte-carlo)");
     } else if (arg == "--integrator") {
       const std::string v = value();
       if (v != "rk4" && v != "cvode") usage_failure("unknown integrator '" + v + "' (rk4, cvode)");
@@ -115,6 +155,12 @@ Options parse_args(int argc, char** argv) {
       if (v.empty() || *end != '\0' || !(s > 0) || !std::isfinite(s))
         usage_failure("--step needs a positive number of seconds, not '" + v + "'");
       o.step_s = s;
+    } else if (arg == "--samples") {
+      o.samples = std::size_t(whole_number(arg, value(), 1));
+    } else if (arg == "--seed") {
+      o.seed = whole_number(arg, value(), 0);
+    } else if (arg == "--threads") {
+      o.threads = unsigned(whole_number(arg, value(), 1));
     } else if (arg == "-o" || arg == "--output") {
       o.output = value();
     } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
@@ -134,6 +180,18 @@ std::string make_table(const Options& o, const strapdown::io::Config& cfg, const
   const Missiond& m = cfg.mission;
   if (o.table == "sensitivity") return io::budget_csv(sensitivity(m, cfg.instruments, prop));
   if (o.table == "per-source") return io::per_source_csv(per_source(m, prop));
+  if (o.table == "validation") {
+    io::check_step(cfg, o.step_s.value_or(cfg.step_s));  // the nonlinear flights use RK4
+    return io::validation_csv(validation(m, cfg.instruments, prop, o.step_s.value_or(cfg.step_s),
+                                         {1, 10, 100, 1000}, o.threads, progress_reporter("validation flights")));
+  }
+  if (o.table == "monte-carlo") {
+    const double step_s = o.step_s.value_or(cfg.step_s);
+    io::check_step(cfg, step_s);
+    const MonteCarlo mc = monte_carlo(m, cfg.instruments, o.samples, o.seed, step_s, o.threads,
+                                      progress_reporter("monte-carlo samples"));
+    return io::monte_carlo_csv(mc.rms, budget(m, cfg.instruments, prop).back());
+  }
   if (o.table == "injection") {
     const Propagationd p = prop(m, std::vector<Sourced>{});
     const auto s = summarize_injection(m.launch(), p.nominal, p.time_s, m.constants.mu_m3_s2,

@@ -69,27 +69,30 @@ T memo_orbit_error_ratio(const Vector3<T>& dv_m_s, const Vector3<T>& dr_m, T spe
   return std::sqrt(a * a + b * b);
 }
 
+/// Applies f(out_column, in_column) to every numeric column of a row pair
+/// (the six local components, dH, E, da, de, dplane).
+template <typename T, typename F>
+void for_each_column(BudgetRow<T>& out, const BudgetRow<T>& in, F&& f) {
+  for (int i = 0; i < 3; ++i) {
+    f(out.dv_m_s(i), in.dv_m_s(i));
+    f(out.dr_m(i), in.dr_m(i));
+  }
+  f(out.dH_m, in.dH_m);
+  f(out.E, in.E);
+  f(out.da_m, in.da_m);
+  f(out.de, in.de);
+  f(out.dplane_rad, in.dplane_rad);
+}
+
 namespace detail {
 /// Adds the squares of `x` into the accumulator row `acc` (every RSS column).
 template <typename T>
 void accumulate_squares(BudgetRow<T>& acc, const BudgetRow<T>& x) {
-  acc.dv_m_s += x.dv_m_s.cwiseAbs2();
-  acc.dr_m += x.dr_m.cwiseAbs2();
-  acc.dH_m += x.dH_m * x.dH_m;
-  acc.E += x.E * x.E;
-  acc.da_m += x.da_m * x.da_m;
-  acc.de += x.de * x.de;
-  acc.dplane_rad += x.dplane_rad * x.dplane_rad;
+  for_each_column(acc, x, [](T& a, T b) { a += b * b; });
 }
 template <typename T>
 void take_roots(BudgetRow<T>& acc) {
-  acc.dv_m_s = acc.dv_m_s.cwiseSqrt();
-  acc.dr_m = acc.dr_m.cwiseSqrt();
-  acc.dH_m = std::sqrt(acc.dH_m);
-  acc.E = std::sqrt(acc.E);
-  acc.da_m = std::sqrt(acc.da_m);
-  acc.de = std::sqrt(acc.de);
-  acc.dplane_rad = std::sqrt(acc.dplane_rad);
+  for_each_column(acc, acc, [](T& a, T) { a = std::sqrt(a); });
 }
 template <typename T>
 BudgetRow<T> rss_total(const std::vector<BudgetRow<T>>& rows, const std::string& group,

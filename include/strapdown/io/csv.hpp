@@ -7,6 +7,7 @@
 #include "strapdown/budget.hpp"
 #include "strapdown/injection.hpp"
 #include "strapdown/io/format.hpp"
+#include "strapdown/validation.hpp"
 
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ constexpr const char* per_source_header =
     "group,coefficient,axis,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,da_km,de,dplane_deg";
 
 constexpr const char* injection_header = "quantity,value,unit";
+
+constexpr const char* validation_header =
+    "group,coefficient,axis,value,scale,linear_dR_m,linear_dV_m_s,nonlinear_dR_m,nonlinear_dV_m_s,rel_diff";
 
 namespace detail {
 inline void cells(std::string& out, std::initializer_list<double> xs) {
@@ -53,9 +57,10 @@ inline std::string budget_csv(const std::vector<BudgetRowd>& rows) {
   return out;
 }
 
+constexpr const char* axis_names[3] = {"x", "y", "z"};
+
 /// `--table per-source`: signed errors per unit coefficient, every axis.
 inline std::string per_source_csv(const std::vector<SourceImpactd>& impacts) {
-  static const char* axis_names[3] = {"x", "y", "z"};
   std::string out = std::string(per_source_header) + "\n";
   for (const SourceImpactd& s : impacts) {
     const CoefficientInfo& c = info(s.source.coefficient);
@@ -64,6 +69,34 @@ inline std::string per_source_csv(const std::vector<SourceImpactd>& impacts) {
     detail::cells(out, {s.orbit.da_m / 1e3, s.orbit.de, s.orbit.dplane_rad * units::deg_per_rad});
     out += '\n';
   }
+  return out;
+}
+
+/// `--table validation`: linear against nonlinear, per source and scale.
+inline std::string validation_csv(const std::vector<ValidationRow>& rows) {
+  std::string out = std::string(validation_header) + "\n";
+  for (const ValidationRow& r : rows) {
+    const CoefficientInfo& c = info(r.source.coefficient);
+    out += std::string(c.group_name) + "," + c.name + "," + axis_names[r.source.axis];
+    detail::cells(out, {r.source.value, r.scale, r.linear_dr_m, r.linear_dv_m_s, r.nonlinear_dr_m,
+                        r.nonlinear_dv_m_s, r.rel_diff});
+    out += '\n';
+  }
+  return out;
+}
+
+/// `--table monte-carlo`: in the budget's columns, the sample RMS (`rms`),
+/// the linear budget's all-instruments RSS (`linear`), and `ratio`, rms over
+/// linear column by column (dimensionless, so not converted to km or deg).
+inline std::string monte_carlo_csv(const BudgetRowd& rms, const BudgetRowd& linear_total) {
+  BudgetRowd lin = linear_total;
+  lin.coefficient = "linear";
+  const BudgetRowd ratio = column_ratio(rms, lin);
+  std::string out = budget_csv({rms, lin});
+  out += "all,ratio,,,,";
+  detail::cells(out, {ratio.dv_m_s(0), ratio.dv_m_s(1), ratio.dv_m_s(2), ratio.dr_m(0), ratio.dr_m(1),
+                      ratio.dr_m(2), ratio.dH_m, ratio.E, ratio.da_m, ratio.de, ratio.dplane_rad});
+  out += '\n';
   return out;
 }
 

@@ -1,0 +1,162 @@
+#pragma once
+/// @file validation.hpp
+/// Evidence for the linear model from the same tool: the navigation
+/// computer's nonlinear equations flown with erroneous instruments (see
+/// IndicatedSystem), source by source against the error-matrix prediction,
+/// and all sources at once with random coefficients (Monte Carlo).
+
+#include "strapdown/budget.hpp"
+#include "strapdown/parallel.hpp"
+#include "strapdown/propagate.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace strapdown {
+
+/// One source at `scale` times its configured value: the magnitudes of the
+/// inertial errors at injection, linear and nonlinear.
+struct ValidationRow {
+  Sourced source;  ///< at its configured value
+  double scale = 1;
+  double linear_dr_m = 0, linear_dv_m_s = 0;
+  double nonlinear_dr_m = 0, nonlinear_dv_m_s = 0;
+  /// |nonlinear - linear| / |linear| on the 6-vector (dR in m, dV in m/s);
+  /// 0 when both are zero (a scale factor on an axis that never turns).
+  double rel_diff = 0;
+};
+
+/// Indicated minus true at injection, for an instrument package.
+inline Eigen::Matrix<double, 6, 1> nonlinear_error(const Missiond& mission, const InstrumentErrorsd& errors,
+                                                   double step_s) {
+  const IndicatedFlight<double> f = fly_indicated(mission, errors, step_s);
+  Eigen::Matrix<double, 6, 1> e;
+  e << f.indicated.r_i - f.truth.r_i, f.indicated.v_i - f.truth.v_i;
+  return e;
+}
+
+/// Every source with a non-zero value at each scale: the linear prediction
+/// (scale times the error-matrix result, exact by linearity) against the
+/// nonlinear equations flown with RK4 at step_s. Rows are source-major.
+template <typename Propagator>
+std::vector<ValidationRow> validation(const Missiond& mission, const InstrumentErrorsd& errors,
+                                      const Propagator& linear, double step_s,
+                                      const std::vector<double>& scales = {1, 10, 100, 1000},
+                                      unsigned threads = 0, const Progress& progress = {}) {
+  const std::vector<Sourced> src = sources(errors);
+  const Propagationd lin = linear(mission, src);
+  std::vector<ValidationRow> rows(src.size() * scales.size());
+  parallel_for(rows.size(), threads, [&](std::size_t i) {
+    const std::size_t k = i / scales.size();
+    const double scale = scales[i % scales.size()];
+    InstrumentErrorsd one;
+    one[src[k].coefficient](src[k].axis) = scale * src[k].value;
+    Eigen::Matrix<double, 6, 1> l;
+    l << scale * lin.errors[k].dr_i, scale * lin.errors[k].dv_i;
+    const Eigen::Matrix<double, 6, 1> nl = nonlinear_error(mission, one, step_s);
+    ValidationRow& r = rows[i];
+    r.source = src[k];
+    r.scale = scale;
+    r.linear_dr_m = l.head<3>().norm();
+    r.linear_dv_m_s = l.tail<3>().norm();
+    r.nonlinear_dr_m = nl.head<3>().norm();
+    r.nonlinear_dv_m_s = nl.tail<3>().norm();
+    const double diff = (nl - l).norm(), ref = l.norm();
+    r.rel_diff = ref > 0 ? diff / ref : (diff > 0 ? INFINITY : 0.0);
+  }, progress);
+  return rows;
+}
+
+/// One Monte Carlo sample's injection errors (indicated minus true) in the
+/// local frame at the true injection state, with the memo's orbit error and
+/// the exact element differences.
+struct MonteCarloSample {
+  Vector3d dv_local_m_s;
+  Vector3d dr_local_m;
+  double dH_m, E, da_m, de, dplane_rad;
+};
+
+/// The coefficients of sample `index`: every configured (coefficient, axis)
+/// drawn from N(0, value^2), from a random stream of its own seeded by
+/// (seed, index), so results do not depend on threads or order.
+inline InstrumentErrorsd draw_errors(const InstrumentErrorsd& sigma, std::uint64_t seed,
+                                     std::uint64_t index) {
+  std::seed_seq seq{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(index),
+                    std::uint32_t(index >> 32)};
+  std::mt19937_64 rng(seq);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  InstrumentErrorsd out;
+  for (Coefficient c : all_coefficients())
+    for (int axis = 0; axis < 3; ++axis)
+      if (sigma[c](axis) != 0) out[c](axis) = sigma[c](axis) * normal(rng);
+  return out;
+}
+
+/// Flies one sample of the nonlinear equations with every coefficient drawn.
+inline MonteCarloSample monte_carlo_sample(const Missiond& mission, const InstrumentErrorsd& sigma,
+                                           std::uint64_t seed, std::uint64_t index, double step_s) {
+  const IndicatedFlight<double> f = fly_indicated(mission, draw_errors(sigma, seed, index), step_s);
+  const Vector3d& r = f.truth.r_i;
+  const Vector3d& v = f.truth.v_i;
+  const Matrix3d L = local_frame(r, v);
+  MonteCarloSample s;
+  s.dv_local_m_s = L * (f.indicated.v_i - v);
+  s.dr_local_m = L * (f.indicated.r_i - r);
+  // The memo's orbit error with the sample's signed components.
+  const double a = s.dv_local_m_s(0) / v.norm();
+  const double b = 2 * s.dv_local_m_s(1) / v.norm() + s.dr_local_m(0) / r.norm();
+  s.E = std::sqrt(a * a + b * b);
+  s.dH_m = r.norm() * s.E;
+  const double mu = mission.constants.mu_m3_s2;
+  const Orbit<double> o = orbit(r, v, mu), oi = orbit(f.indicated.r_i, f.indicated.v_i, mu);
+  s.da_m = oi.semi_major_axis_m - o.semi_major_axis_m;
+  s.de = (oi.eccentricity_vector - o.eccentricity_vector).norm();
+  s.dplane_rad = (oi.angular_momentum.normalized() - o.angular_momentum.normalized()).norm();
+  return s;
+}
+
+/// Column by column a / b (0 where b is 0): the `ratio` row.
+inline BudgetRowd column_ratio(const BudgetRowd& a, const BudgetRowd& b) {
+  BudgetRowd r = a;
+  for_each_column(r, b, [](double& x, double y) { x = y != 0 ? x / y : 0.0; });
+  return r;
+}
+
+/// N samples and the sample RMS of every budget column.
+struct MonteCarlo {
+  std::vector<MonteCarloSample> samples;
+  BudgetRowd rms;
+};
+
+inline MonteCarlo monte_carlo(const Missiond& mission, const InstrumentErrorsd& sigma, std::size_t n,
+                              std::uint64_t seed, double step_s, unsigned threads = 0,
+                              const Progress& progress = {}) {
+  MonteCarlo mc;
+  mc.samples.resize(n);
+  parallel_for(n, threads, [&](std::size_t i) {
+    mc.samples[i] = monte_carlo_sample(mission, sigma, seed, i, step_s);
+  }, progress);
+  BudgetRowd& acc = mc.rms;
+  acc.group = "all";
+  acc.coefficient = "rms";
+  acc.total = true;
+  for (const MonteCarloSample& s : mc.samples) {  // in sample order: bit-identical sums
+    BudgetRowd one;
+    one.dv_m_s = s.dv_local_m_s;
+    one.dr_m = s.dr_local_m;
+    one.dH_m = s.dH_m;
+    one.E = s.E;
+    one.da_m = s.da_m;
+    one.de = s.de;
+    one.dplane_rad = s.dplane_rad;
+    detail::accumulate_squares(acc, one);
+  }
+  const double inv_n = n > 0 ? 1.0 / double(n) : 0.0;
+  for_each_column(acc, acc, [&](double& a, double) { a = std::sqrt(a * inv_n); });
+  return mc;
+}
+
+}  // namespace strapdown
