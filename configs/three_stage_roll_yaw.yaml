@@ -1,7 +1,7 @@
 title: three stages, roll and yaw rates, 70 deg elevation (not from the memo)
 # A suborbital test vehicle (injection at 536 km, e = 0.41) that exercises
 # what the memo's planar case does not: roll and yaw rates, three stages,
-# another elevation, and every coefficient on every axis.
+# another elevation, and every coefficient on every axis, alignment included.
 launch: {elevation_deg: 70.0}
 integration: {method: rk4, step_s: 0.01}
 stages:
@@ -15,5 +15,6 @@ attitude_program:
   - {from_s: 135, to_s: 335, pitch_deg_s: 0.08, roll_deg_s: -0.1}
   - {from_s: 335, to_s: 445, pitch_deg_s: 0.05, yaw_deg_s: -0.02}
 instruments:
+  initial_misalignment_deg: [0.01, 0.02, 0.03]
   gyro:          {drift_deg_h: [0.1, 0.2, 0.3], g_drift_deg_h_g: [1.0, 0.5, 0.2], g2_drift_deg_h_g2: [0.15, 0.1, 0.05], scale_factor: [5.0e-4, 3.0e-4, 2.0e-4]}
   accelerometer: {bias_g: [1.0e-4, 2.0e-4, 3.0e-4], pulse_rebalance: [1.0e-4, 1.0e-4, 1.0e-4], scale_factor: [5.0e-4, 2.0e-4, 1.0e-4]}

@@ -38,6 +38,12 @@ inline Result propagate(const Missiond& m, const std::vector<Sourced>& src, doub
   const Eigen::Index nb = 15;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(nb * Eigen::Index(src.size() + 1));
   layout::store(m.launch(), x.data());
+  for (std::size_t k = 0; k < src.size(); ++k) {  // an alignment error: dC(0) = C0 [phi]
+    if (src[k].coefficient != Coefficient::misalignment) continue;
+    Vector3d phi = Vector3d::Zero();
+    phi(src[k].axis) = src[k].value * units::rad_per_deg;
+    Eigen::Map<Matrix3d>{x.data() + nb * Eigen::Index(k + 1)} = m.launch().C_ib * skew(phi);
+  }
   const Interval<double>* iv = nullptr;
   const auto sys = [&](const Eigen::VectorXd& s, Eigen::VectorXd& ds, double t) {
     const TrueOutputs<double> in = true_outputs(m, *iv, t);

@@ -5,6 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <map>
+#include <string>
+
 using namespace strapdown;
 
 namespace {
@@ -40,6 +43,7 @@ TEST_CASE("Table 5 is Table 3 times the coefficient (eqs. 30-35)", "[physics]") 
   const std::vector<BudgetRowd> rows = budget(cfg.mission, cfg.instruments, cfg.step_s);
   for (std::size_t i = 0; i < unit.size(); ++i) {
     const double value = rows[i].value.maxCoeff();
+    if (value == 0) continue;  // misalignment: not in the memo's package
     check_scaled(rows[i], unit[i], value, 1e-9);
     CHECK(unit[i].value.maxCoeff() == 1.0);
   }
@@ -49,7 +53,7 @@ TEST_CASE("rows are the RSS over axes of the signed per-source errors", "[physic
   for (const char* file : config_files) {
     const io::Config cfg = io::load_config(test::source_path(file));
     const std::vector<SourceImpactd> each = per_source(cfg.mission, cfg.step_s);
-    REQUIRE(each.size() == 21);
+    REQUIRE(each.size() == 24);
     const std::vector<BudgetRowd> rows = budget(cfg.mission, cfg.instruments, cfg.step_s);
     for (std::size_t c = 0; c < coefficient_count; ++c) {
       Vector3d dv2 = Vector3d::Zero(), dr2 = Vector3d::Zero();
@@ -66,22 +70,31 @@ TEST_CASE("rows are the RSS over axes of the signed per-source errors", "[physic
   }
 }
 
-TEST_CASE("totals: gyro and accelerometer RSS their rows, all RSS both", "[physics]") {
-  const io::Config& cfg = test::nominal_config();
-  const std::vector<BudgetRowd> rows = budget(cfg.mission, cfg.instruments, cfg.step_s);
-  REQUIRE(rows.size() == 10);
-  double gyro_dH2 = 0, accel_dH2 = 0, gyro_dVc2 = 0;
-  for (std::size_t i = 0; i < 7; ++i) {
-    (rows[i].group == "gyro" ? gyro_dH2 : accel_dH2) += rows[i].dH_m * rows[i].dH_m;
-    if (rows[i].group == "gyro") gyro_dVc2 += rows[i].dv_m_s(2) * rows[i].dv_m_s(2);
+TEST_CASE("totals: each group RSS its rows, all RSS the groups", "[physics]") {
+  const io::Config cfg = io::load_config(test::source_path("configs/three_stage_roll_yaw.yaml"));
+  InstrumentErrorsd errors = cfg.instruments;
+  errors[Coefficient::misalignment] << 0.01, 0.02, 0.0;  // so that every group has a row
+  const std::vector<BudgetRowd> rows = budget(cfg.mission, errors, cfg.step_s);
+  REQUIRE(rows.size() == 12);
+  std::map<std::string, double> dH2, dVc2;
+  for (std::size_t i = 0; i < 8; ++i) {
+    dH2[rows[i].group] += rows[i].dH_m * rows[i].dH_m;
+    dVc2[rows[i].group] += rows[i].dv_m_s(2) * rows[i].dv_m_s(2);
   }
-  CHECK(rows[7].coefficient == "total");
-  CHECK(rows[7].group == "gyro");
-  CHECK(rows[7].dH_m == Approx(std::sqrt(gyro_dH2)).epsilon(1e-14));
-  CHECK(rows[7].dv_m_s(2) == Approx(std::sqrt(gyro_dVc2)).epsilon(1e-14));
-  CHECK(rows[8].dH_m == Approx(std::sqrt(accel_dH2)).epsilon(1e-14));
-  CHECK(rows[9].group == "all");
-  CHECK(rows[9].dH_m == Approx(std::sqrt(gyro_dH2 + accel_dH2)).epsilon(1e-14));
+  const char* groups[] = {"gyro", "accelerometer", "alignment"};
+  double all2 = 0;
+  for (int g = 0; g < 3; ++g) {
+    const BudgetRowd& t = rows[8 + g];
+    INFO(groups[g]);
+    CHECK(t.group == groups[g]);
+    CHECK(t.coefficient == "total");
+    CHECK(t.dH_m > 0);
+    CHECK(t.dH_m == Approx(std::sqrt(dH2[groups[g]])).epsilon(1e-14));
+    CHECK(t.dv_m_s(2) == Approx(std::sqrt(dVc2[groups[g]])).epsilon(1e-14));
+    all2 += t.dH_m * t.dH_m;
+  }
+  CHECK(rows[11].group == "all");
+  CHECK(rows[11].dH_m == Approx(std::sqrt(all2)).epsilon(1e-14));
 }
 
 TEST_CASE("a coefficient that is not configured has a zero row", "[physics]") {
@@ -89,10 +102,10 @@ TEST_CASE("a coefficient that is not configured has a zero row", "[physics]") {
   InstrumentErrorsd only_bias;
   only_bias[Coefficient::bias] = cfg.instruments[Coefficient::bias];
   const std::vector<BudgetRowd> rows = budget(cfg.mission, only_bias, cfg.step_s);
-  for (std::size_t i = 0; i < 7; ++i) {
+  for (std::size_t i = 0; i < 8; ++i) {
     INFO(rows[i].coefficient);
     if (rows[i].coefficient == "bias") CHECK(rows[i].dH_m > 0);
     else CHECK((rows[i].dv_m_s.norm() == 0 && rows[i].dr_m.norm() == 0 && rows[i].dH_m == 0));
   }
-  CHECK(rows[7].dH_m == 0);  // gyro total
+  CHECK(rows[8].dH_m == 0);  // gyro total
 }

@@ -75,9 +75,9 @@ TEST_CASE("every table has its exact header and row count", "[cli]") {
     std::size_t rows;
   };
   const Case cases[] = {
-      {"budget", strapdown::io::budget_header, 10},
-      {"sensitivity", strapdown::io::budget_header, 7},
-      {"per-source", strapdown::io::per_source_header, 21},
+      {"budget", strapdown::io::budget_header, 12},
+      {"sensitivity", strapdown::io::budget_header, 8},
+      {"per-source", strapdown::io::per_source_header, 24},
       {"injection", strapdown::io::injection_header, 12},
       {"validation", strapdown::io::validation_header, 17 * 4},
       {"monte-carlo --samples 4 --step 0.02", strapdown::io::budget_header, 3},
@@ -101,15 +101,17 @@ TEST_CASE("every table has its exact header and row count", "[cli]") {
   }
 }
 
-TEST_CASE("the default table is the budget, ending with the three totals", "[cli]") {
+TEST_CASE("the default table is the budget, ending with the totals", "[cli]") {
   const Run r = run("'" + nominal + "'");
   REQUIRE(r.status == 0);
   const std::vector<std::string> ls = lines(r.out);
-  REQUIRE(ls.size() == 11);
+  REQUIRE(ls.size() == 13);  // header, 8 coefficients, 4 totals
   CHECK(ls[1].rfind("gyro,e0,0.1,0.1,0.1,deg/h,", 0) == 0);
-  CHECK(ls[8].rfind("gyro,total,,,,,", 0) == 0);
-  CHECK(ls[9].rfind("accelerometer,total,,,,,", 0) == 0);
-  CHECK(ls[10].rfind("all,total,,,,,", 0) == 0);
+  CHECK(ls[8].rfind("alignment,misalignment,0,0,0,deg,", 0) == 0);
+  CHECK(ls[9].rfind("gyro,total,,,,,", 0) == 0);
+  CHECK(ls[10].rfind("accelerometer,total,,,,,", 0) == 0);
+  CHECK(ls[11].rfind("alignment,total,,,,,", 0) == 0);
+  CHECK(ls[12].rfind("all,total,,,,,", 0) == 0);
   // Same numbers as the library computes.
   const strapdown::io::Config& cfg = test::nominal_config();
   CHECK(r.out == strapdown::io::budget_csv(strapdown::budget(cfg.mission, cfg.instruments, cfg.step_s)));
@@ -152,7 +154,7 @@ TEST_CASE("another vehicle: three stages, roll and yaw rates, 70 deg", "[cli]") 
   const Run r = run("'" + test::source_path("configs/three_stage_roll_yaw.yaml") + "'");
   CHECK(r.status == 0);
   CHECK(r.err.empty());
-  CHECK(lines(r.out).size() == 11);
+  CHECK(lines(r.out).size() == 13);
 }
 
 TEST_CASE("help, version and usage errors", "[cli]") {

@@ -57,6 +57,26 @@ TEST_CASE("gyro drift under thrust without gravity: the cubic growth", "[physics
   CHECK(err.dr_i.norm() < e * (F / Mb) * t * t * t / 6);
 }
 
+TEST_CASE("initial misalignment without gravity: |dV| = |a| phi t across the thrust", "[physics]") {
+  // dC(0) = C0 [phi] with phi about y and no rotation: dA = C0 (phi x a) for
+  // all t, a = a_x(t) x_b, so dV = -C0 z_b phi Integral(a dt), perpendicular
+  // to the thrust. The rocket equation gives Integral(a dt) = (F/q) ln(M0/(M0 - q t)).
+  const double M0 = 10.0, Mb = 4.0, T = 30.0, tb = 60.0;
+  const Missiond m = test::one_stage(90.0, M0, Mb, T, tb, 0.0);
+  const double phi_deg = 0.05, phi = phi_deg * units::rad_per_deg;
+  const double q = (M0 - Mb) / tb, F = T * m.constants.g0_m_s2;
+  const double dv_closed = phi * (F / q) * std::log(M0 / Mb);
+  const ErrorStated e = single_source(m, Coefficient::misalignment, 1, phi_deg);
+  const Matrix3d C0 = launch_attitude(m.elevation_rad);
+  CHECK((e.dv_i + C0.col(2) * dv_closed).norm() < 1e-10 * dv_closed);
+  CHECK(std::abs(e.dv_i.dot(C0.col(0))) < 1e-12 * dv_closed);  // perpendicular to the thrust
+  CHECK((e.theta_b - Vector3d(0, phi, 0)).norm() < 1e-15);     // no rotation: theta stays phi
+  // A constant thrust would give exactly |a| phi t; here a grows, so the
+  // error lies between the launch and the burnout acceleration.
+  CHECK(e.dv_i.norm() > (F / M0) * phi * tb);
+  CHECK(e.dv_i.norm() < (F / Mb) * phi * tb);
+}
+
 TEST_CASE("gyro scale factor at a constant rate: dC = C [kg w t] (eq. 15)", "[physics]") {
   // With w = (0, q, 0) constant, dw = kg q about y commutes with w, so the
   // attitude error is the rotation C [theta] with theta = kg q t about y.

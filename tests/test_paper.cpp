@@ -87,7 +87,7 @@ TEST_CASE("Table 3: injection-error gradients per unit coefficient", "[paper]") 
   }};
   const io::Config& cfg = test::nominal_config();
   const std::vector<BudgetRowd> rows = sensitivity(cfg.mission, cfg.instruments, cfg.step_s);
-  REQUIRE(rows.size() == 7);
+  REQUIRE(rows.size() == 8);  // the memo's seven and the (unconfigured) misalignment
   for (std::size_t i = 0; i < table3.size(); ++i) {
     const BudgetRowd& r = row(rows, table3[i].group, table3[i].coefficient);
     check_local(r, table3[i], i < 3 ? 1.0 : 1e-3);
@@ -112,7 +112,7 @@ TEST_CASE("Table 5: the budget of the GG87 gyro and GG116 accelerometer", "[pape
   }};
   const io::Config& cfg = test::nominal_config();
   const std::vector<BudgetRowd> rows = budget(cfg.mission, cfg.instruments, cfg.step_s);
-  REQUIRE(rows.size() == 10);
+  REQUIRE(rows.size() == 12);  // with the misalignment row and alignment,total, both zero here
   for (const MemoRow& memo : table5) {
     const BudgetRowd& r = row(rows, memo.group, memo.coefficient);
     check_local(r, memo, 1.0);

@@ -139,15 +139,17 @@ std::vector<BudgetRow<T>> coefficient_rows(const InstrumentErrors<T>& values,
   return rows;
 }
 
-/// Appends `gyro,total`, `accelerometer,total` and `all,total` (RSS of the
-/// rows, E and dH included, as the memo's Table 5 totals).
+/// Appends `gyro,total`, `accelerometer,total`, `alignment,total` and
+/// `all,total` (RSS of the rows, E and dH included, as the memo's Table 5
+/// totals; the memo has no alignment errors, so its all-instruments row is
+/// the RSS of the first two).
 template <typename T>
 void append_totals(std::vector<BudgetRow<T>>& rows) {
-  const BudgetRow<T> gyro = detail::rss_total(rows, "gyro", "gyro");
-  const BudgetRow<T> accel = detail::rss_total(rows, "accelerometer", "accelerometer");
-  rows.push_back(gyro);
-  rows.push_back(accel);
-  rows.push_back(detail::rss_total(std::vector<BudgetRow<T>>{gyro, accel}, "all", ""));
+  std::vector<BudgetRow<T>> totals;
+  for (const char* group : {"gyro", "accelerometer", "alignment"})
+    totals.push_back(detail::rss_total(rows, group, group));
+  rows.insert(rows.end(), totals.begin(), totals.end());
+  rows.push_back(detail::rss_total(totals, "all", ""));
 }
 
 /// The memo's Table 5 for an instrument package: the coefficient rows and

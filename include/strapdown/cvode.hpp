@@ -41,8 +41,8 @@ struct CvodePropagator {
     std::unique_ptr<_generic_N_Vector, void (*)(N_Vector)> y(N_VNew_Serial(n, context.ctx), N_VDestroy);
     if (!y) throw NumericalError("CVODE: cannot allocate the state vector");
     double* y_data = N_VGetArrayPointer(y.get());
-    std::fill(y_data, y_data + n, 0.0);
-    layout::store(mission.launch(), y_data);
+    const Eigen::VectorXd x0 = launch_packed(mission, sources);
+    std::copy(x0.data(), x0.data() + n, y_data);
 
     const auto free_mem = [](void* m) { CVodeFree(&m); };
     std::unique_ptr<void, decltype(free_mem)> mem(CVodeCreate(CV_ADAMS, context.ctx), free_mem);

@@ -8,11 +8,12 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace strapdown {
 
-enum class Group { gyro, accelerometer };
+enum class Group { gyro, accelerometer, alignment };
 
 /// The memo's seven error coefficients, in budget order.
 enum class Coefficient : int {
@@ -23,15 +24,16 @@ enum class Coefficient : int {
   bias,                ///< eB, accelerometer bias, g
   pulse_rebalance,     ///< eP, pulse-rebalance electronics error, dimensionless
   accel_scale_factor,  ///< eS of the accelerometers, dimensionless
+  misalignment,        ///< initial alignment error about each body axis, deg (not in the memo)
 };
-constexpr std::size_t coefficient_count = 7;
+constexpr std::size_t coefficient_count = 8;
 
 /// Names and units of a coefficient, as they appear in YAML and CSV.
 struct CoefficientInfo {
   Group group;
   const char* group_name;  ///< CSV `group`
   const char* name;        ///< CSV `coefficient`
-  const char* key;         ///< YAML key under instruments.<group>
+  const char* key;         ///< YAML key under instruments.<group> (alignment: instruments.<key>)
   const char* unit;        ///< CSV `unit` (config units)
   double si_per_unit;      ///< factor from config units to the SI used in eqs. 2-7
 };
@@ -45,14 +47,15 @@ inline const CoefficientInfo& info(Coefficient c) {
       {Group::accelerometer, "accelerometer", "bias", "bias_g", "g", 1.0},
       {Group::accelerometer, "accelerometer", "pulse_rebalance", "pulse_rebalance", "-", 1.0},
       {Group::accelerometer, "accelerometer", "scale_factor", "scale_factor", "-", 1.0},
+      {Group::alignment, "alignment", "misalignment", "initial_misalignment_deg", "deg", units::rad_per_deg},
   }};
   return table[static_cast<std::size_t>(c)];
 }
 
 inline constexpr std::array<Coefficient, coefficient_count> all_coefficients() {
-  return {Coefficient::drift,      Coefficient::g_drift,         Coefficient::g2_drift,
-          Coefficient::gyro_scale_factor, Coefficient::bias, Coefficient::pulse_rebalance,
-          Coefficient::accel_scale_factor};
+  return {Coefficient::drift,           Coefficient::g_drift,         Coefficient::g2_drift,
+          Coefficient::gyro_scale_factor, Coefficient::bias,            Coefficient::pulse_rebalance,
+          Coefficient::accel_scale_factor, Coefficient::misalignment};
 }
 
 /// Error coefficients per body axis (x, y, z), in config units.
@@ -68,12 +71,20 @@ struct InstrumentErrors {
 };
 using InstrumentErrorsd = InstrumentErrors<double>;
 
-/// One (coefficient, axis) pair: the unit of the error budget.
+/// One (coefficient, axis) pair: the unit of the error budget. A source
+/// acts only inside its window [window_begin_s, window_end_s) (the whole
+/// flight by default), which splits an error by flight phase; an alignment
+/// error acts at launch, so it counts in the window that holds t = 0.
 template <typename T>
 struct Source {
   Coefficient coefficient = Coefficient::drift;
   int axis = 0;      ///< 0 = x (roll), 1 = y (pitch), 2 = z (yaw)
   T value = T(0);    ///< config units
+  T window_begin_s = -std::numeric_limits<T>::infinity();
+  T window_end_s = std::numeric_limits<T>::infinity();
+
+  bool active_on(T begin_s, T end_s) const { return begin_s >= window_begin_s && end_s <= window_end_s; }
+  bool active_at_launch() const { return window_begin_s <= T(0) && T(0) < window_end_s; }
 };
 using Sourced = Source<double>;
 
@@ -83,7 +94,7 @@ std::vector<Source<T>> sources(const InstrumentErrors<T>& errors) {
   std::vector<Source<T>> out;
   for (Coefficient c : all_coefficients())
     for (int axis = 0; axis < 3; ++axis)
-      if (errors[c](axis) != T(0)) out.push_back({c, axis, errors[c](axis)});
+      if (errors[c](axis) != T(0)) out.push_back(Source<T>{c, axis, errors[c](axis)});
   return out;
 }
 
@@ -104,6 +115,7 @@ enum class Basis {
   rate,     ///< kg:      w_i
   gravity,  ///< bias:    g0 (the bias is in g)
   force,    ///< eP, eS:  a_i
+  initial,  ///< misalignment: no output error, an initial attitude error
 };
 
 /// Where a source enters: output channel 0-2 are the gyro rates about x, y,
@@ -125,6 +137,7 @@ inline SourceInput source_input(Coefficient c, int axis) {
     case Coefficient::bias: return {3 + axis, Basis::gravity};
     case Coefficient::pulse_rebalance:
     case Coefficient::accel_scale_factor: return {3 + axis, Basis::force};
+    case Coefficient::misalignment: return {axis, Basis::initial};
   }
   return {axis, Basis::one};
 }
@@ -141,6 +154,7 @@ T basis_value(Basis b, int axis, const Vector3<T>& w_b, const Vector3<T>& f_b, T
     case Basis::rate: return w_b(axis);
     case Basis::gravity: return g0;
     case Basis::force: return f_b(axis);
+    case Basis::initial: return T(0);
   }
   return T(0);
 }
@@ -163,6 +177,13 @@ OutputErrors<T> output_errors(const Source<T>& s, const Vector3<T>& w_b, const V
   OutputErrors<T> out;
   add_output_error(s.coefficient, s.axis, s.value, w_b, f_b, g0, out);
   return out;
+}
+
+/// Initial attitude error of a package: the alignment angles in rad, so
+/// that dC(0) = C0 [phi] (or C'(0) = C0 exp([phi]) in the nonlinear flight).
+template <typename T>
+Vector3<T> initial_attitude_error(const InstrumentErrors<T>& errors) {
+  return errors[Coefficient::misalignment] * T(info(Coefficient::misalignment).si_per_unit);
 }
 
 /// Output errors of a whole instrument package, all coefficients at once.

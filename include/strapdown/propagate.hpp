@@ -214,6 +214,23 @@ ErrorState<T> error_state(const T* packed, std::size_t k, std::size_t n) {
 /// Default RK4 step of the memo's program (Appendix 3), s.
 constexpr double default_step_s = 0.01;
 
+/// The packed state at launch: the nominal of eqs. 22-25, every error zero
+/// (eqs. 24, 26) except theta(0) = phi for an alignment source, so that
+/// dC(0) = C0 [phi].
+template <typename T>
+Eigen::Matrix<T, Eigen::Dynamic, 1> launch_packed(const Mission<T>& mission,
+                                                  const std::vector<Source<T>>& sources) {
+  Eigen::Matrix<T, Eigen::Dynamic, 1> x =
+      Eigen::Matrix<T, Eigen::Dynamic, 1>::Zero(layout::size(sources.size()));
+  layout::store(mission.launch(), x.data());
+  for (std::size_t k = 0; k < sources.size(); ++k)
+    if (source_input(sources[k].coefficient, sources[k].axis).basis == Basis::initial &&
+        sources[k].active_at_launch())
+      x(layout::nav_block + Eigen::Index(std::size_t(sources[k].axis) * sources.size() + k)) =
+          sources[k].value * T(info(sources[k].coefficient).si_per_unit);
+  return x;
+}
+
 /// Nominal plus every source at the end of a propagation.
 template <typename T>
 struct Propagation {
@@ -236,15 +253,22 @@ class ErrorMatrixSystem {
   using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 
   ErrorMatrixSystem(const Mission<T>& mission, const std::vector<Source<T>>& sources)
-      : mission_(mission), n_(sources.size()), u_(State::Zero(Eigen::Index(6 * sources.size()))) {
+      : mission_(mission), sources_(sources), n_(sources.size()),
+        u_(State::Zero(Eigen::Index(6 * sources.size()))) {
     for (const Source<T>& s : sources) {
       inputs_.push_back(source_input(s.coefficient, s.axis));
       axes_.push_back(s.axis);
       values_si_.push_back(s.value * T(info(s.coefficient).si_per_unit));
     }
+    active_si_ = values_si_;
   }
 
-  void set_interval(const Interval<T>& iv) { interval_ = &iv; }
+  /// Enters an interval: a source outside its window has no input there.
+  void set_interval(const Interval<T>& iv) {
+    interval_ = &iv;
+    for (std::size_t k = 0; k < n_; ++k)
+      active_si_[k] = sources_[k].active_on(iv.begin_s, iv.end_s) ? values_si_[k] : T(0);
+  }
 
   /// x and dxdt: any contiguous vectors of layout::size(n) numbers.
   template <typename In, typename Out>
@@ -259,17 +283,19 @@ class ErrorMatrixSystem {
 
     for (std::size_t k = 0; k < n_; ++k)
       u_(Eigen::Index(std::size_t(inputs_[k].channel) * n_ + k)) =
-          values_si_[k] * basis_value(inputs_[k].basis, axes_[k], in.w_b, in.f_b, g0);
+          active_si_[k] * basis_value(inputs_[k].basis, axes_[k], in.w_b, in.f_b, g0);
     error_derivative(NominalPoint<T>{nav.C_ib, g.u_r, g.mu_r3, in.w_b, in.f_b}, u_.data(),
                      x.data() + layout::nav_block, dxdt.data() + layout::nav_block, n_);
   }
 
  private:
   const Mission<T>& mission_;
+  const std::vector<Source<T>>& sources_;
   std::size_t n_;
   std::vector<SourceInput> inputs_;
   std::vector<int> axes_;
   std::vector<T> values_si_;
+  std::vector<T> active_si_;  ///< values_si_ inside each source's window, else 0
   State u_;  ///< 6 x n output errors, structure of arrays
   const Interval<T>* interval_ = nullptr;
 };
@@ -315,10 +341,7 @@ template <typename T, typename Observer>
 Propagation<T> propagate(const Mission<T>& mission, const std::vector<Source<T>>& sources,
                          T step_s, Observer&& obs) {
   const Timeline<T> grid = make_timeline(mission, step_s);
-  Eigen::Matrix<T, Eigen::Dynamic, 1> x =
-      Eigen::Matrix<T, Eigen::Dynamic, 1>::Zero(layout::size(sources.size()));
-  layout::store(mission.launch(), x.data());
-
+  Eigen::Matrix<T, Eigen::Dynamic, 1> x = launch_packed(mission, sources);
   ErrorMatrixSystem<T> sys(mission, sources);
   integrate_timeline(grid, sys, mission.constants.earth_radius_m, x, obs);
 
@@ -404,7 +427,13 @@ IndicatedFlight<T> fly_indicated(const Mission<T>& mission, const InstrumentErro
                                  T step_s) {
   const Timeline<T> grid = make_timeline(mission, step_s);
   Eigen::Matrix<T, Eigen::Dynamic, 1> x(2 * layout::nav_block);
-  for (int k = 0; k < 2; ++k) layout::store(mission.launch(), x.data() + k * layout::nav_block);
+  layout::store(mission.launch(), x.data());
+  // The computer starts from the misaligned attitude C0 exp([phi]).
+  NavState<T> indicated = mission.launch();
+  const Vector3<T> phi = initial_attitude_error(errors);
+  if (phi.norm() > T(0))
+    indicated.C_ib = indicated.C_ib * Eigen::AngleAxis<T>(phi.norm(), phi.normalized()).toRotationMatrix();
+  layout::store(indicated, x.data() + layout::nav_block);
   IndicatedSystem<T> sys(mission, errors);
   integrate_timeline(grid, sys, mission.constants.earth_radius_m, x, [](const auto&, T) {});
   return {layout::nav_state(x.data()), layout::nav_state(x.data() + layout::nav_block)};

@@ -379,7 +379,10 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
 
   if (const YAML::Node ins = root["instruments"]) {
     rd.expect_map(ins, "instruments");
-    rd.only_keys(ins, "instruments", {"gyro", "accelerometer"});
+    rd.only_keys(ins, "instruments", {"gyro", "accelerometer", info(Coefficient::misalignment).key});
+    if (const YAML::Node v = ins[info(Coefficient::misalignment).key])
+      cfg.instruments[Coefficient::misalignment] =
+          rd.axes(v, std::string("instruments.") + info(Coefficient::misalignment).key);
     for (const char* group : {"gyro", "accelerometer"}) {
       const YAML::Node g = ins[group];
       if (!g) continue;
