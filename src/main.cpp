@@ -45,6 +45,11 @@ Linear error budget of a strapdown inertial package at orbit injection
                                  equations, each source at 1, 10, 100, 1000 x its value
                     monte-carlo  every coefficient drawn from N(0, value^2), nonlinear
                                  flights: sample RMS against the linear budget
+                    requirements instrument accuracy from the config's `requirements`
+                                 tolerances: alone, balanced, and the spec's margin
+                    phases       signed contribution of each coefficient during each
+                                 stage burn and coast
+                    history      RSS errors per coefficient over time (RK4)
   --integrator I    rk4    fixed-step RK4 (default unless the config says cvode)
                     cvode  SUNDIALS CVODE, Adams, integration.rtol/atol of the
                            config (default 1e-10, 1e-12)
@@ -54,6 +59,7 @@ Linear error budget of a strapdown inertial package at orbit injection
   --seed S          monte-carlo: seed of the random streams (default 1); the
                     result is the same for a seed whatever the thread count
   --threads T       validation, monte-carlo: threads (default: all cores)
+  --every S         history: interval in seconds (default 10), whole RK4 steps
   -o FILE           write the table to FILE (created only on success)
   -h, --help        this text
   --version         the version
@@ -76,6 +82,7 @@ struct Options {
   std::size_t samples = 1000;
   std::uint64_t seed = 1;
   unsigned threads = 0;
+  double every_s = 10.0;
   std::string output;
   std::string config;
 };
@@ -98,6 +105,14 @@ std::uint64_t whole_number(const std::string& flag, const std::string& v, std::u
   if (v.empty() || v[0] == '-' || *end != '\0' || errno == ERANGE || x < min)
     usage_failure(flag + " needs a whole number >= " + std::to_string(min) + ", not '" + v + "'");
   return x;
+}
+
+double positive_seconds(const std::string& flag, const std::string& v) {
+  char* end = nullptr;
+  const double s = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !(s > 0) || !std::isfinite(s))
+    usage_failure(flag + " needs a positive number of seconds, not '" + v + "'");
+  return s;
 }
 
 /// Progress on stderr, only once a run has taken more than a second.
@@ -139,9 +154,11 @@ Options parse_args(int argc, char** argv) {
     } else if (arg == "--table") {
       o.table = value();
       if (o.table != "budget" && o.table != "sensitivity" && o.table != "per-source" &&
-          o.table != "injection" && o.table != "validation" && o.table != "monte-carlo")
+          o.table != "injection" && o.table != "validation" && o.table != "monte-carlo" &&
+          o.table != "requirements" && o.table != "phases" && o.table != "history")
         usage_failure("unknown table '" + o.table +
-                      "' (budget, sensitivity, per-source, injection, validation, monte-carlo)");
+                      "' (budget, sensitivity, per-source, injection, validation, monte-carlo, "
+                      "requirements, phases, history)");
     } else if (arg == "--integrator") {
       const std::string v = value();
       if (v != "rk4" && v != "cvode") usage_failure("unknown integrator '" + v + "' (rk4, cvode)");
@@ -149,12 +166,9 @@ Options parse_args(int argc, char** argv) {
         usage_failure("integrator 'cvode' is not available: this build has no SUNDIALS");
       o.integrator = v;
     } else if (arg == "--step") {
-      const std::string v = value();
-      char* end = nullptr;
-      const double s = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !(s > 0) || !std::isfinite(s))
-        usage_failure("--step needs a positive number of seconds, not '" + v + "'");
-      o.step_s = s;
+      o.step_s = positive_seconds(arg, value());
+    } else if (arg == "--every") {
+      o.every_s = positive_seconds(arg, value());
     } else if (arg == "--samples") {
       o.samples = std::size_t(whole_number(arg, value(), 1));
     } else if (arg == "--seed") {
@@ -191,6 +205,23 @@ std::string make_table(const Options& o, const strapdown::io::Config& cfg, const
     const MonteCarlo mc = monte_carlo(m, cfg.instruments, o.samples, o.seed, step_s, o.threads,
                                       progress_reporter("monte-carlo samples"));
     return io::monte_carlo_csv(mc.rms, budget(m, cfg.instruments, prop).back());
+  }
+  if (o.table == "requirements") {
+    if (cfg.requirements.empty())
+      throw io::ConfigError(cfg.path, 0, 0,
+                            "--table requirements needs a 'requirements' section of tolerances, "
+                            "e.g. requirements: {dVv_m_s: 5.0, dH_km: 5.0}");
+    return io::requirements_csv(requirements(m, cfg.instruments, cfg.requirements, prop));
+  }
+  if (o.table == "phases") return io::phases_csv(phase_breakdown(m, cfg.instruments, prop).rows);
+  if (o.table == "history") {
+    const double step_s = o.step_s.value_or(cfg.step_s);
+    io::check_step(cfg, step_s);
+    try {
+      return io::history_csv(history(m, cfg.instruments, step_s, o.every_s));
+    } catch (const TimelineError& e) {
+      usage_failure(std::string("--every: ") + e.what());
+    }
   }
   if (o.table == "injection") {
     const Propagationd p = prop(m, std::vector<Sourced>{});

@@ -81,6 +81,8 @@ TEST_CASE("every table has its exact header and row count", "[cli]") {
       {"injection", strapdown::io::injection_header, 12},
       {"validation", strapdown::io::validation_header, 17 * 4},
       {"monte-carlo --samples 4 --step 0.02", strapdown::io::budget_header, 3},
+      {"phases", strapdown::io::phases_header, 7 * 7},
+      {"history --every 90", strapdown::io::history_header, 7 * 10},
   };
   // The headers as SPEC section 8 spells them.
   CHECK(std::string(strapdown::io::budget_header) ==
@@ -150,6 +152,24 @@ TEST_CASE("the CVODE integrator from the command line and from the config", "[cl
 #endif
 }
 
+TEST_CASE("the requirements table needs tolerances in the config", "[cli]") {
+  const Run none = run("--table requirements '" + nominal + "'");
+  CHECK(none.status == 3);
+  CHECK(none.out.empty());
+  CHECK(none.err.find("'requirements' section") != std::string::npos);
+  const fs::path cfg = write_config("req.yaml", slurp(nominal) + "requirements: {dVv_m_s: 5.0, dVh_m_s: 5.0, dVc_m_s: 10.0, dRv_km: 2.0, dH_km: 5.0}\n");
+  const Run r = run("--table requirements '" + cfg.string() + "'");
+  CHECK(r.status == 0);
+  const std::vector<std::string> ls = lines(r.out);
+  REQUIRE(ls.size() == 1 + 7 + 1);
+  CHECK(ls[0] == strapdown::io::requirements_header);
+  CHECK(ls[8].rfind("all,spec_scale,,,,", 0) == 0);
+  const fs::path bad = write_config("badreq.yaml", slurp(nominal) + "requirements: {dH_m: 5.0}\n");
+  const Run b = run("--table requirements '" + bad.string() + "'");
+  CHECK(b.status == 3);
+  CHECK(b.err.find("did you mean 'dH_km'") != std::string::npos);
+}
+
 TEST_CASE("another vehicle: three stages, roll and yaw rates, 70 deg", "[cli]") {
   const Run r = run("'" + test::source_path("configs/three_stage_roll_yaw.yaml") + "'");
   CHECK(r.status == 0);
@@ -166,7 +186,7 @@ TEST_CASE("help, version and usage errors", "[cli]") {
   CHECK(version.status == 0);
   CHECK(version.out.rfind("strapdown_budget ", 0) == 0);
   for (const char* args : {"", "--table nonsense x.yaml", "--step -1 x.yaml", "--step", "--bogus x.yaml",
-                           "a.yaml b.yaml", "--samples 0 x.yaml", "--seed -3 x.yaml", "--threads two x.yaml"}) {
+                           "a.yaml b.yaml", "--samples 0 x.yaml", "--seed -3 x.yaml", "--threads two x.yaml", "--every 0 x.yaml"}) {
     INFO("args: " << args);
     const Run r = run(args);
     CHECK(r.status == 2);

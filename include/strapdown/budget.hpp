@@ -8,6 +8,7 @@
 #include "strapdown/instrument_errors.hpp"
 #include "strapdown/propagate.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -59,8 +60,9 @@ struct BudgetRow {
 };
 using BudgetRowd = BudgetRow<double>;
 
-/// The memo's orbit error from a row's magnitudes, with V = |V| and r = |R|
-/// at injection: E = sqrt((dVv/V)^2 + (2 dVh/V + dRv/r)^2).
+/// The memo's orbit error from a row's magnitudes (or one error's signed
+/// components), with V = |V| and r = |R| at injection:
+/// E = sqrt((dVv/V)^2 + (2 dVh/V + dRv/r)^2).
 template <typename T>
 T memo_orbit_error_ratio(const Vector3<T>& dv_m_s, const Vector3<T>& dr_m, T speed_m_s,
                          T radius_m) {
@@ -69,19 +71,47 @@ T memo_orbit_error_ratio(const Vector3<T>& dv_m_s, const Vector3<T>& dr_m, T spe
   return std::sqrt(a * a + b * b);
 }
 
-/// Applies f(out_column, in_column) to every numeric column of a row pair
-/// (the six local components, dH, E, da, de, dplane).
+/// The budget's numeric columns in CSV order, with the factor from the CSV
+/// unit to the SI a BudgetRow holds.
+struct ColumnInfo {
+  const char* name;
+  double si_per_unit;
+};
+constexpr std::size_t column_count = 11;
+inline const std::array<ColumnInfo, column_count>& columns() {
+  static const std::array<ColumnInfo, column_count> table{{
+      {"dVv_m_s", 1.0}, {"dVh_m_s", 1.0}, {"dVc_m_s", 1.0}, {"dRv_km", 1e3}, {"dRh_km", 1e3},
+      {"dRc_km", 1e3}, {"dH_km", 1e3}, {"E", 1.0}, {"da_km", 1e3}, {"de", 1.0},
+      {"dplane_deg", units::rad_per_deg},
+  }};
+  return table;
+}
+
+/// Applies f(out_column, in_column) to every numeric column of a row pair,
+/// in CSV order (dVv, dVh, dVc, dRv, dRh, dRc, dH, E, da, de, dplane).
 template <typename T, typename F>
 void for_each_column(BudgetRow<T>& out, const BudgetRow<T>& in, F&& f) {
-  for (int i = 0; i < 3; ++i) {
-    f(out.dv_m_s(i), in.dv_m_s(i));
-    f(out.dr_m(i), in.dr_m(i));
-  }
+  for (int i = 0; i < 3; ++i) f(out.dv_m_s(i), in.dv_m_s(i));
+  for (int i = 0; i < 3; ++i) f(out.dr_m(i), in.dr_m(i));
   f(out.dH_m, in.dH_m);
   f(out.E, in.E);
   f(out.da_m, in.da_m);
   f(out.de, in.de);
   f(out.dplane_rad, in.dplane_rad);
+}
+
+/// Column c (CSV order) of a row, SI.
+template <typename T>
+T column_value(const BudgetRow<T>& row, std::size_t c) {
+  if (c < 3) return row.dv_m_s(Eigen::Index(c));
+  if (c < 6) return row.dr_m(Eigen::Index(c - 3));
+  switch (c) {
+    case 6: return row.dH_m;
+    case 7: return row.E;
+    case 8: return row.da_m;
+    case 9: return row.de;
+    default: return row.dplane_rad;
+  }
 }
 
 namespace detail {

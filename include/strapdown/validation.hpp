@@ -106,9 +106,7 @@ inline MonteCarloSample monte_carlo_sample(const Missiond& mission, const Instru
   s.dv_local_m_s = L * (f.indicated.v_i - v);
   s.dr_local_m = L * (f.indicated.r_i - r);
   // The memo's orbit error with the sample's signed components.
-  const double a = s.dv_local_m_s(0) / v.norm();
-  const double b = 2 * s.dv_local_m_s(1) / v.norm() + s.dr_local_m(0) / r.norm();
-  s.E = std::sqrt(a * a + b * b);
+  s.E = memo_orbit_error_ratio(s.dv_local_m_s, s.dr_local_m, v.norm(), r.norm());
   s.dH_m = r.norm() * s.E;
   const double mu = mission.constants.mu_m3_s2;
   const Orbit<double> o = orbit(r, v, mu), oi = orbit(f.indicated.r_i, f.indicated.v_i, mu);

@@ -8,6 +8,7 @@
 #include "strapdown/io/format.hpp"
 #include "strapdown/instrument_errors.hpp"
 #include "strapdown/propagate.hpp"
+#include "strapdown/requirements.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -72,6 +73,7 @@ struct Config {
   double step_s = default_step_s; ///< RK4 step
   double rtol = 1e-10;            ///< CVODE relative tolerance
   double atol = 1e-12;            ///< CVODE absolute tolerance
+  std::vector<Tolerance> requirements;  ///< `requirements:`, SI; empty when absent
   std::vector<EventKey> event_keys;
   std::vector<ConfigWarning> warnings;
 };
@@ -243,7 +245,7 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
   if (!root.IsMap()) rd.fail(root, "the document must be a map of sections (title, launch, stages, ...)");
   rd.only_keys(root, "top level",
                {"title", "constants", "launch", "integration", "stages", "attitude_program",
-                "instruments"});
+                "instruments", "requirements"});
 
   if (root["title"]) cfg.title = rd.text(root["title"], "title");
 
@@ -397,6 +399,18 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
         if (const YAML::Node v = g[info(c).key]) cfg.instruments[c] = rd.axes(v, where + "." + info(c).key);
       }
     }
+  }
+
+  if (const YAML::Node req = root["requirements"]) {
+    rd.expect_map(req, "requirements");
+    std::vector<std::string> names;
+    for (const ColumnInfo& c : columns()) names.push_back(c.name);
+    rd.only_keys(req, "requirements", names);
+    for (std::size_t c = 0; c < columns().size(); ++c)
+      if (const YAML::Node v = req[columns()[c].name])
+        cfg.requirements.push_back(
+            {c, rd.positive(v, std::string("requirements.") + columns()[c].name) * columns()[c].si_per_unit});
+    if (cfg.requirements.empty()) rd.fail(req, "'requirements' must give at least one tolerance");
   }
 
   if (cfg.method == "rk4") check_step(cfg, cfg.step_s);

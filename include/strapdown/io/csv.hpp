@@ -7,6 +7,8 @@
 #include "strapdown/budget.hpp"
 #include "strapdown/injection.hpp"
 #include "strapdown/io/format.hpp"
+#include "strapdown/breakdown.hpp"
+#include "strapdown/requirements.hpp"
 #include "strapdown/validation.hpp"
 
 #include <string>
@@ -22,6 +24,14 @@ constexpr const char* per_source_header =
     "group,coefficient,axis,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,da_km,de,dplane_deg";
 
 constexpr const char* injection_header = "quantity,value,unit";
+
+constexpr const char* requirements_header = "group,coefficient,unit,configured,alone_max,balanced,binding";
+
+constexpr const char* phases_header =
+    "group,coefficient,phase,value_x,value_y,value_z,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,"
+    "dH_km,E,da_km,de,dplane_deg";
+
+constexpr const char* history_header = "t_s,group,coefficient,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km";
 
 constexpr const char* validation_header =
     "group,coefficient,axis,value,scale,linear_dR_m,linear_dV_m_s,nonlinear_dR_m,nonlinear_dV_m_s,rel_diff";
@@ -97,6 +107,47 @@ inline std::string monte_carlo_csv(const BudgetRowd& rms, const BudgetRowd& line
   detail::cells(out, {ratio.dv_m_s(0), ratio.dv_m_s(1), ratio.dv_m_s(2), ratio.dr_m(0), ratio.dr_m(1),
                       ratio.dr_m(2), ratio.dH_m, ratio.E, ratio.da_m, ratio.de, ratio.dplane_rad});
   out += '\n';
+  return out;
+}
+
+/// `--table requirements`: the allocation per coefficient (config units) and
+/// the factor on the whole spec; `binding` names the limiting column.
+inline std::string requirements_csv(const Requirements& req) {
+  std::string out = std::string(requirements_header) + "\n";
+  for (const RequirementRow& r : req.rows) {
+    const CoefficientInfo& c = info(r.coefficient);
+    out += std::string(c.group_name) + "," + c.name + "," + c.unit;
+    detail::cells(out, {r.configured, r.alone_max, r.balanced});
+    out += std::string(",") + columns()[r.binding].name + "\n";
+  }
+  out += "all,spec_scale,,,," + format_number(req.spec_scale) + "," + columns()[req.spec_binding].name + "\n";
+  return out;
+}
+
+/// `--table phases`: signed contributions per coefficient and phase.
+inline std::string phases_csv(const std::vector<PhaseRow>& rows) {
+  std::string out = std::string(phases_header) + "\n";
+  for (const PhaseRow& r : rows) {
+    const CoefficientInfo& c = info(r.coefficient);
+    out += std::string(c.group_name) + "," + c.name + "," + r.phase;
+    detail::cells(out, {r.value(0), r.value(1), r.value(2)});
+    out += std::string(",") + c.unit;
+    detail::local_cells(out, r.dv_local_m_s, r.dr_local_m);
+    detail::cells(out, {r.dH_m / 1e3, r.E, r.orbit.da_m / 1e3, r.orbit.de, r.orbit.dplane_rad * units::deg_per_rad});
+    out += '\n';
+  }
+  return out;
+}
+
+/// `--table history`: RSS rows over time in the local frame at each time.
+inline std::string history_csv(const std::vector<HistoryRow>& rows) {
+  std::string out = std::string(history_header) + "\n";
+  for (const HistoryRow& r : rows) {
+    const CoefficientInfo& c = info(r.coefficient);
+    out += format_number(r.t_s) + "," + c.group_name + "," + c.name;
+    detail::local_cells(out, r.dv_m_s, r.dr_m);
+    out += '\n';
+  }
   return out;
 }
 

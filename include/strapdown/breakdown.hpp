@@ -1,0 +1,145 @@
+#pragma once
+/// @file breakdown.hpp
+/// Where the injection error comes from: the contribution of each flight
+/// phase (a source switched on only inside that window, still propagated to
+/// injection), and the error growth over time. Both follow from linearity:
+/// the phase contributions of a source add up to its full-run error.
+
+#include "strapdown/budget.hpp"
+#include "strapdown/injection.hpp"
+#include "strapdown/propagate.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace strapdown {
+
+/// A named phase of the timeline: `<stage name> burn` or `<stage name> coast`.
+struct NamedPhase {
+  std::string name;
+  Phase<double> phase;
+};
+
+inline std::vector<NamedPhase> named_phases(const Missiond& mission) {
+  std::vector<NamedPhase> out;
+  for (const Phase<double>& p : mission.vehicle.phases())
+    out.push_back({mission.vehicle.stages[p.stage].name + (p.burning() ? " burn" : " coast"), p});
+  return out;
+}
+
+/// One coefficient during one phase: its axes at their configured values
+/// (signed, summed over axes, so that the phases of a coefficient add up),
+/// in the local frame at the nominal injection state.
+struct PhaseRow {
+  Coefficient coefficient;
+  std::string phase;
+  Vector3d value;           ///< configured per axis (config units)
+  Vector3d dv_local_m_s;    ///< signed (dVv, dVh, dVc)
+  Vector3d dr_local_m;      ///< signed (dRv, dRh, dRc)
+  double dH_m, E;           ///< the memo's orbit error of these signed components
+  OrbitError<double> orbit; ///< da signed (adds up); |de| and |dplane| of the summed errors
+};
+
+/// The phase breakdown and the windowed sources behind it.
+struct PhaseBreakdown {
+  std::vector<NamedPhase> phases;
+  std::vector<Sourced> sources;         ///< each configured source once per phase, phase-minor
+  std::vector<ErrorStated> errors;      ///< at injection, one per entry of `sources`
+  std::vector<PhaseRow> rows;           ///< coefficient-major, phases in time order
+};
+
+template <typename Propagator>
+PhaseBreakdown phase_breakdown(const Missiond& mission, const InstrumentErrorsd& errors,
+                               const Propagator& propagator) {
+  PhaseBreakdown out;
+  out.phases = named_phases(mission);
+  for (const Sourced& s : sources(errors))
+    for (const NamedPhase& p : out.phases) {
+      Sourced w = s;
+      w.window_begin_s = p.phase.begin_s;
+      w.window_end_s = p.phase.end_s;
+      out.sources.push_back(w);
+    }
+  const Propagationd prop = propagator(mission, out.sources);
+  out.errors = prop.errors;
+  const Vector3d& r = prop.nominal.r_i;
+  const Vector3d& v = prop.nominal.v_i;
+  const Matrix3d L = local_frame(r, v);
+  for (Coefficient c : all_coefficients()) {
+    if (errors[c].isZero(0)) continue;
+    for (std::size_t p = 0; p < out.phases.size(); ++p) {
+      Vector3d dr = Vector3d::Zero(), dv = Vector3d::Zero();
+      for (std::size_t k = 0; k < out.sources.size(); ++k)
+        if (out.sources[k].coefficient == c && k % out.phases.size() == p) {
+          dr += prop.errors[k].dr_i;
+          dv += prop.errors[k].dv_i;
+        }
+      PhaseRow row{c, out.phases[p].name, errors[c], L * dv, L * dr, 0, 0,
+                   orbit_error(r, v, dr, dv, mission.constants.mu_m3_s2)};
+      row.E = memo_orbit_error_ratio(row.dv_local_m_s, row.dr_local_m, v.norm(), r.norm());
+      row.dH_m = r.norm() * row.E;
+      out.rows.push_back(row);
+    }
+  }
+  return out;
+}
+
+/// A coefficient's errors at time t: RSS over its axes of the components in
+/// the local frame of the nominal state at t.
+struct HistoryRow {
+  double t_s;
+  Coefficient coefficient;
+  Vector3d dv_m_s;  ///< RSS of (dVv, dVh, dVc)
+  Vector3d dr_m;    ///< RSS of (dRv, dRh, dRc)
+};
+
+/// The local frame at any time of the flight. At launch V = 0, so the
+/// cross-track axis is the launch frame's Y (north) and the vertical R(0).
+inline Matrix3d local_frame_in_flight(const Vector3d& r, const Vector3d& v) {
+  const Vector3d h = r.cross(v);
+  if (h.norm() > 1e-12 * r.norm() * std::max(v.norm(), 1e-300)) return local_frame(r, v);
+  const Vector3d u_v = r.normalized(), u_c = Vector3d::UnitY();
+  Matrix3d L;
+  L.row(0) = u_v.transpose();
+  L.row(1) = u_c.cross(u_v).transpose();
+  L.row(2) = u_c.transpose();
+  return L;
+}
+
+/// Rows for every configured coefficient at t = 0, every `every_s` seconds
+/// and at injection, RK4 at step_s (every_s must be a whole number of
+/// steps). The last time is injection and matches the budget.
+inline std::vector<HistoryRow> history(const Missiond& mission, const InstrumentErrorsd& errors,
+                                       double step_s, double every_s) {
+  const std::int64_t stride = whole_steps(every_s, step_s, std::string("the history interval"));
+  if (stride <= 0) throw TimelineError("the history interval must be at least one step");
+  const std::vector<Sourced> src = sources(errors);
+  const std::int64_t last = make_timeline(mission, step_s).total_steps();
+  std::vector<HistoryRow> rows;
+  const auto record = [&](const Eigen::VectorXd& x, double t) {
+    const NavStated nav = layout::nav_state(x.data());
+    const Matrix3d L = local_frame_in_flight(nav.r_i, nav.v_i);
+    for (Coefficient c : all_coefficients()) {
+      if (errors[c].isZero(0)) continue;
+      HistoryRow row{t, c, Vector3d::Zero(), Vector3d::Zero()};
+      for (std::size_t k = 0; k < src.size(); ++k) {
+        if (src[k].coefficient != c) continue;
+        const ErrorStated e = layout::error_state(x.data(), k, src.size());
+        row.dv_m_s += (L * e.dv_i).cwiseAbs2();
+        row.dr_m += (L * e.dr_i).cwiseAbs2();
+      }
+      row.dv_m_s = row.dv_m_s.cwiseSqrt();
+      row.dr_m = row.dr_m.cwiseSqrt();
+      rows.push_back(row);
+    }
+  };
+  record(launch_packed(mission, src), 0.0);
+  propagate(mission, src, step_s, [&](const Eigen::VectorXd& x, double t) {
+    const std::int64_t n = std::llround(t / step_s);
+    if (n % stride == 0 || n == last) record(x, t);
+  });
+  return rows;
+}
+
+}  // namespace strapdown
