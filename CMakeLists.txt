@@ -54,7 +54,9 @@ if(STRAPDOWN_WITH_CVODE)
   endif()
 endif()
 
-set(strapdown_flags -Wall -Wextra -Wpedantic)
+# -fno-math-errno: nothing here reads errno, and without it every sqrt on
+# the nominal's critical path carries a branch (about 20 % of the nominal).
+set(strapdown_flags -Wall -Wextra -Wpedantic -fno-math-errno)
 # The loop over sources vectorises; wider vectors pay (AVX2/AVX-512 against
 # the x86-64 baseline's SSE2). Only this project's own executables get the
 # flag: the installed INTERFACE target leaves flags to its users.

@@ -117,6 +117,7 @@ enum class Basis {
   force,    ///< eP, eS:  a_i
   initial,  ///< misalignment: no output error, an initial attitude error
 };
+constexpr std::size_t basis_count = 7;
 
 /// Where a source enters: output channel 0-2 are the gyro rates about x, y,
 /// z; 3-5 the specific forces along x, y, z.

@@ -59,13 +59,14 @@ Gravity<T> point_mass_gravity(const Vector3<T>& r_i, T mu) {
   return g;
 }
 
-/// Time derivative of the navigation state given body rates w_b, specific
-/// force f_b and the gravity g_i at R: C' = C[w] (eq. 14),
-/// R'' = C a + g (eqs. 9, 10).
-template <typename T>
-void nominal_derivative(const NavState<T>& x, const Vector3<T>& w_b, const Vector3<T>& f_b,
-                        const Vector3<T>& g_i, NavState<T>& dxdt) {
-  dxdt.C_ib.noalias() = x.C_ib * skew(w_b);
+/// Time derivative of the navigation state given the skew matrix of the
+/// body rates W_b = [w_b] (eq. 16), the specific force f_b and the gravity
+/// g_i at R: C' = C[w] (eq. 14), R'' = C a + g (eqs. 9, 10). `x` and `dxdt`
+/// are NavState or the views of layout::NavMap (members C_ib, r_i, v_i).
+template <typename T, typename Nav, typename NavOut>
+void nominal_derivative(const Nav& x, const Matrix3<T>& W_b, const Vector3<T>& f_b,
+                        const Vector3<T>& g_i, NavOut&& dxdt) {
+  dxdt.C_ib.noalias() = x.C_ib * W_b;
   dxdt.r_i = x.v_i;
   dxdt.v_i.noalias() = x.C_ib * f_b;
   dxdt.v_i += g_i;

@@ -16,12 +16,14 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace strapdown {
@@ -193,6 +195,18 @@ void store(const NavState<T>& x, T* p) {
   Eigen::Map<Vector3<T>>{p + 12} = x.v_i;
 }
 
+/// Views of a navigation state inside a packed vector, without copies.
+template <typename Scalar>
+struct NavMap {
+  using T = std::remove_const_t<Scalar>;
+  using M = std::conditional_t<std::is_const_v<Scalar>, const Matrix3<T>, Matrix3<T>>;
+  using V = std::conditional_t<std::is_const_v<Scalar>, const Vector3<T>, Vector3<T>>;
+  explicit NavMap(Scalar* p) : C_ib(p), r_i(p + 9), v_i(p + 12) {}
+  Eigen::Map<M> C_ib;
+  Eigen::Map<V> r_i;
+  Eigen::Map<V> v_i;
+};
+
 /// Size of the packed state for n sources.
 inline Eigen::Index size(std::size_t n) {
   return nav_block + Eigen::Index(error_components * n);
@@ -255,9 +269,11 @@ class ErrorMatrixSystem {
   ErrorMatrixSystem(const Mission<T>& mission, const std::vector<Source<T>>& sources)
       : mission_(mission), sources_(sources), n_(sources.size()),
         u_(State::Zero(Eigen::Index(6 * sources.size()))) {
-    for (const Source<T>& s : sources) {
-      inputs_.push_back(source_input(s.coefficient, s.axis));
-      axes_.push_back(s.axis);
+    for (std::size_t k = 0; k < n_; ++k) {
+      const Source<T>& s = sources[k];
+      const SourceInput in = source_input(s.coefficient, s.axis);
+      offsets_.push_back(std::size_t(in.channel) * n_ + k);
+      basis_index_.push_back(std::size_t(in.basis) * 3 + std::size_t(s.axis));
       values_si_.push_back(s.value * T(info(s.coefficient).si_per_unit));
     }
     active_si_ = values_si_;
@@ -266,6 +282,7 @@ class ErrorMatrixSystem {
   /// Enters an interval: a source outside its window has no input there.
   void set_interval(const Interval<T>& iv) {
     interval_ = &iv;
+    W_b_ = skew(iv.w_b);
     for (std::size_t k = 0; k < n_; ++k)
       active_si_[k] = sources_[k].active_on(iv.begin_s, iv.end_s) ? values_si_[k] : T(0);
   }
@@ -275,16 +292,18 @@ class ErrorMatrixSystem {
   void operator()(const In& x, Out& dxdt, T t) {
     const T g0 = mission_.constants.g0_m_s2;
     const TrueOutputs<T> in = true_outputs(mission_, *interval_, t);
-    const NavState<T> nav = layout::nav_state(x.data());
-    const Gravity<T> g = point_mass_gravity(nav.r_i, mission_.constants.mu_m3_s2);
-    NavState<T> d;
-    nominal_derivative(nav, in.w_b, in.f_b, g.g_i, d);
-    layout::store(d, dxdt.data());
+    const layout::NavMap<const T> nav(x.data());
+    const Gravity<T> g = point_mass_gravity(Vector3<T>(nav.r_i), mission_.constants.mu_m3_s2);
+    nominal_derivative(nav, W_b_, in.f_b, g.g_i, layout::NavMap<T>(dxdt.data()));
 
-    for (std::size_t k = 0; k < n_; ++k)
-      u_(Eigen::Index(std::size_t(inputs_[k].channel) * n_ + k)) =
-          active_si_[k] * basis_value(inputs_[k].basis, axes_[k], in.w_b, in.f_b, g0);
-    error_derivative(NominalPoint<T>{nav.C_ib, g.u_r, g.mu_r3, in.w_b, in.f_b}, u_.data(),
+    // Every basis function on every axis once per evaluation, then each
+    // source's single input term.
+    std::array<T, basis_count * 3> basis;
+    for (std::size_t b = 0; b < basis_count; ++b)
+      for (int axis = 0; axis < 3; ++axis)
+        basis[b * 3 + std::size_t(axis)] = basis_value(Basis(b), axis, in.w_b, in.f_b, g0);
+    for (std::size_t k = 0; k < n_; ++k) u_(Eigen::Index(offsets_[k])) = active_si_[k] * basis[basis_index_[k]];
+    error_derivative(NominalPoint<T>{Matrix3<T>(nav.C_ib), g.u_r, g.mu_r3, in.w_b, in.f_b}, u_.data(),
                      x.data() + layout::nav_block, dxdt.data() + layout::nav_block, n_);
   }
 
@@ -292,12 +311,13 @@ class ErrorMatrixSystem {
   const Mission<T>& mission_;
   const std::vector<Source<T>>& sources_;
   std::size_t n_;
-  std::vector<SourceInput> inputs_;
-  std::vector<int> axes_;
+  std::vector<std::size_t> offsets_;      ///< where each source's term goes in u_
+  std::vector<std::size_t> basis_index_;  ///< basis * 3 + axis
   std::vector<T> values_si_;
   std::vector<T> active_si_;  ///< values_si_ inside each source's window, else 0
   State u_;  ///< 6 x n output errors, structure of arrays
   const Interval<T>* interval_ = nullptr;
+  Matrix3<T> W_b_ = Matrix3<T>::Zero();  ///< [w] of the current interval
 };
 
 /// Integrates the system over the whole timeline, interval by interval, so
@@ -408,10 +428,9 @@ class IndicatedSystem {
     const TrueOutputs<T> measured{in.w_b + err.dw_b, in.f_b + err.df_b};
     for (int k = 0; k < 2; ++k) {
       const TrueOutputs<T>& o = k == 0 ? in : measured;
-      const NavState<T> nav = layout::nav_state(x.data() + k * layout::nav_block);
-      NavState<T> d;
-      nominal_derivative(nav, o.w_b, o.f_b, point_mass_gravity(nav.r_i, mu).g_i, d);
-      layout::store(d, dxdt.data() + k * layout::nav_block);
+      const layout::NavMap<const T> nav(x.data() + k * layout::nav_block);
+      nominal_derivative(nav, skew(o.w_b), o.f_b, point_mass_gravity(Vector3<T>(nav.r_i), mu).g_i,
+                         layout::NavMap<T>(dxdt.data() + k * layout::nav_block));
     }
   }
 
