@@ -4,6 +4,10 @@
 #include "strapdown/io/config.hpp"
 #include "strapdown/strapdown.hpp"
 
+#ifdef STRAPDOWN_HAVE_CVODE
+#include "strapdown/cvode.hpp"
+#endif
+
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -53,10 +57,23 @@ static void budget_rk4(benchmark::State& state) {
 }
 BENCHMARK(budget_rk4)->Unit(benchmark::kMillisecond);
 
+#ifdef STRAPDOWN_HAVE_CVODE
+static void budget_cvode(benchmark::State& state) {
+  const io::Config& cfg = nominal();
+  long steps = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(budget(cfg.mission, cfg.instruments, CvodePropagator{1e-10, 1e-12}));
+  }
+  steps = long(CvodePropagator{1e-10, 1e-12}(cfg.mission, sources(cfg.instruments)).steps);
+  set_counters(state, double(steps), double(sources(cfg.instruments).size()));
+}
+BENCHMARK(budget_cvode)->Unit(benchmark::kMillisecond);
+#endif
+
 static void per_source_table(benchmark::State& state) {
   const io::Config& cfg = nominal();
   for (auto _ : state) benchmark::DoNotOptimize(per_source(cfg.mission, default_step_s));
-  set_counters(state, 81000, 21);
+  set_counters(state, 81000, 24);
 }
 BENCHMARK(per_source_table)->Unit(benchmark::kMillisecond);
 

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Runs the benchmarks and prints the figures: Google Benchmark medians of
+# the library cases, then the CLI end to end (YAML in, CSV out) for
+# configs/nominal.yaml, median of 21 runs. Needs a configured build with
+# Google Benchmark (libbenchmark-dev): BUILD=build by default.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${BUILD:-build}
+reps=${REPS:-10}
+
+cmake --build "$build" -j2 --target strapdown_bench strapdown_budget >&2
+if [ ! -x "$build/strapdown_bench" ]; then
+  echo "scripts/bench.sh: $build/strapdown_bench was not built (install libbenchmark-dev and reconfigure)" >&2
+  exit 1
+fi
+
+echo "== library (median of $reps repetitions; ns_per_step_source = time / steps / sources)"
+"$build/strapdown_bench" --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true \
+  --benchmark_enable_random_interleaving=true 2>/dev/null | grep -E "^(Benchmark|[a-z_/0-9]+_median)"
+
+echo
+echo "== CLI end to end: $build/strapdown_budget configs/nominal.yaml > /dev/null (21 runs)"
+python3 - "$build/strapdown_budget" <<'PY'
+import statistics, subprocess, sys, time
+exe = sys.argv[1]
+times = []
+for _ in range(21):
+    t0 = time.perf_counter()
+    subprocess.run([exe, "configs/nominal.yaml"], stdout=subprocess.DEVNULL, check=True)
+    times.append(time.perf_counter() - t0)
+print(f"median {1e3 * statistics.median(times):.1f} ms, min {1e3 * min(times):.1f} ms, max {1e3 * max(times):.1f} ms")
+PY
