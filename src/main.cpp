@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 
@@ -61,6 +62,7 @@ Linear error budget of a strapdown inertial package at orbit injection
   --threads T       validation, monte-carlo: threads (default: all cores)
   --every S         history: interval in seconds (default 10), whole RK4 steps
   -o FILE           write the table to FILE (created only on success)
+  --check           validate CONFIG and print a one-line summary; no integration
   -h, --help        this text
   --version         the version
 
@@ -85,6 +87,7 @@ struct Options {
   double every_s = 10.0;
   std::string output;
   std::string config;
+  bool check = false;
 };
 
 [[noreturn]] void die(int status, const std::string& message) {
@@ -175,6 +178,8 @@ Options parse_args(int argc, char** argv) {
       o.seed = whole_number(arg, value(), 0);
     } else if (arg == "--threads") {
       o.threads = unsigned(whole_number(arg, value(), 1));
+    } else if (arg == "--check") {
+      o.check = true;
     } else if (arg == "-o" || arg == "--output") {
       o.output = value();
     } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
@@ -232,6 +237,24 @@ std::string make_table(const Options& o, const strapdown::io::Config& cfg, const
   return io::budget_csv(budget(m, cfg.instruments, prop));
 }
 
+/// `--check`: what the config defines, without integrating.
+std::string summary(const Options& o, const strapdown::io::Config& cfg) {
+  using namespace strapdown;
+  const std::string method = o.integrator.value_or(cfg.method);
+  std::ostringstream s;
+  s << cfg.path << ": ok: " << cfg.mission.vehicle.stages.size() << " stages, "
+    << event_intervals(cfg.mission).size() + 1 << " events, " << cfg.mission.program.segments.size()
+    << " rate segments, " << sources(cfg.instruments).size() << " sources, " << method;
+  if (method == "rk4") {
+    const double step_s = o.step_s.value_or(cfg.step_s);
+    io::check_step(cfg, step_s);
+    s << " " << io::format_number(step_s) << " s (" << make_timeline(cfg.mission, step_s).total_steps() << " steps)";
+  }
+  s << ", injection at " << io::format_number(cfg.mission.vehicle.injection_time_s()) << " s";
+  if (!cfg.requirements.empty()) s << ", " << cfg.requirements.size() << " tolerances";
+  return s.str() + "\n";
+}
+
 /// The integrator the flags and the config ask for.
 std::string run(const Options& o, const strapdown::io::Config& cfg) {
   const std::string method = o.integrator.value_or(cfg.method);
@@ -283,7 +306,7 @@ int main(int argc, char** argv) {
   try {
     const strapdown::io::Config cfg = strapdown::io::load_config(o.config);
     for (const auto& w : cfg.warnings) std::cerr << program << ": " << w.text << "\n";
-    table = run(o, cfg);
+    table = o.check ? summary(o, cfg) : run(o, cfg);
   } catch (const strapdown::io::ConfigError& e) {
     die(config_error, e.what());
   } catch (const strapdown::TimelineError& e) {

@@ -119,7 +119,7 @@ TEST_CASE("the default table is the budget, ending with the totals", "[cli]") {
   CHECK(r.out == strapdown::io::budget_csv(strapdown::budget(cfg.mission, cfg.instruments, cfg.step_s)));
 }
 
-TEST_CASE("-o writes the same table and --step changes the step", "[cli]") {
+TEST_CASE("the -o flag writes the same table and --step changes the step", "[cli]") {
   const fs::path out = scratch() / "table5.csv";
   fs::remove(out);
   const Run r = run("-o '" + out.string() + "' '" + nominal + "'");
@@ -195,27 +195,52 @@ TEST_CASE("help, version and usage errors", "[cli]") {
   }
 }
 
-TEST_CASE("broken configs: exit 3, message with file and line, no output", "[cli]") {
-  const std::string base =
-      "launch: {elevation_deg: 80.0}\n"
-      "stages:\n"
+TEST_CASE("every class of bad config: exit 3, FILE:LINE:COL, no output, -o untouched", "[cli]") {
+  const std::string launch = "launch: {elevation_deg: 80.0}\n";
+  const std::string stage_line =
       "  - {total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0}\n";
+  const std::string base = launch + "stages:\n" + stage_line;
+  const auto with_stage = [&](const std::string& fields) { return launch + "stages:\n  - {" + fields + "}\n"; };
+  std::string bomb = base + "a0: &a0 [x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 10; ++i)
+    bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [*a" + std::to_string(i - 1) + ", *a" +
+            std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + "]\n";
   struct Case {
     const char* name;
     std::string text;
-    int line;  // 0: no position
+    int line;  // 0: the message has no position
     const char* needle;
   };
   const std::vector<Case> cases = {
+      {"empty.yaml", "", 0, "empty"},
+      {"nul.yaml", std::string("launch: {elevation_deg: 80.0}\n\0\x01\x02", 32), 0, "NUL bytes"},
+      {"not_yaml.yaml", "launch: [\n  {", 2, "not valid YAML"},
+      {"scalar.yaml", "42\n", 1, "must be a map"},
+      {"list.yaml", "- 1\n- 2\n", 1, "must be a map"},
       {"unknown_key.yaml", base + "instrument: {}\n", 4, "did you mean 'instruments'"},
       {"missing_key.yaml", "stages: []\n", 1, "missing required key 'launch'"},
-      {"wrong_type.yaml", base + "instruments: {accelerometer: {bias_g: [1e-4, x, 0]}}\n", 4, "must be a number"},
-      {"burnout.yaml", "launch: {elevation_deg: 80.0}\nstages:\n  - {total_mass_t: 10.0, burnout_mass_t: 12.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0}\n",
-       3, "must be less than total_mass_t"},
+      {"string_for_number.yaml", base + "instruments: {accelerometer: {bias_g: [1e-4, x, 0]}}\n", 4, "must be a number, not 'x'"},
+      {"map_for_list.yaml", base + "attitude_program: {from_s: 0, to_s: 10}\n", 4, "must be a list"},
+      {"two_axes.yaml", base + "instruments: {gyro: {drift_deg_h: [0.1, 0.1]}}\n", 4, "not 2"},
+      {"four_axes.yaml", base + "instruments: {gyro: {drift_deg_h: [0.1, 0.1, 0.1, 0.1]}}\n", 4, "not 4"},
+      {"nan.yaml", base + "instruments: {gyro: {drift_deg_h: [.nan, 0, 0]}}\n", 4, "must be finite, not '.nan'"},
+      {"inf.yaml", with_stage("total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: .inf, isp_s: 300.0, burn_s: 60.0"), 3, "must be finite"},
+      {"huge.yaml", with_stage("total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 1e308, isp_s: 300.0, burn_s: 60.0"), 3, "beyond the supported range"},
+      {"negative_mass.yaml", with_stage("total_mass_t: -10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0"), 3, "must be positive, not -10"},
+      {"zero_mass.yaml", with_stage("total_mass_t: 10.0, burnout_mass_t: 0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0"), 3, "burnout_mass_t' must be positive"},
+      {"zero_burn.yaml", with_stage("total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 0"), 3, "burn_s' must be positive"},
+      {"zero_step.yaml", base + "integration: {step_s: 0}\n", 4, "step_s' must be positive"},
+      {"burnout.yaml", with_stage("total_mass_t: 10.0, burnout_mass_t: 12.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0"), 3, "must be less than total_mass_t"},
+      {"cannot_lift.yaml", with_stage("total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 9.0, isp_s: 300.0, burn_s: 60.0"), 3, "thrust-to-weight"},
       {"overlap.yaml", base + "attitude_program:\n  - {from_s: 0, to_s: 30}\n  - {from_s: 20, to_s: 40}\n", 6, "overlaps"},
+      {"backwards.yaml", base + "attitude_program:\n  - {from_s: 30, to_s: 20}\n", 5, "must be later than from_s"},
+      {"past_end.yaml", base + "attitude_program:\n  - {from_s: 30, to_s: 90}\n", 5, "extends past injection at 60 s"},
       {"not_whole.yaml", base + "attitude_program:\n  - {from_s: 0.001, to_s: 30}\n", 5, "not a whole number"},
-      {"not_yaml.yaml", "launch: [\n  {", 0, "not valid YAML"},
-      {"empty.yaml", "", 0, "empty"},
+      {"too_many_steps.yaml", with_stage("total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 600000.0") + "integration: {step_s: 0.001}\n",
+       3, "RK4 steps"},
+      {"integrator.yaml", base + "integration: {method: euler}\n", 4, "unknown integration.method 'euler'"},
+      {"deep.yaml", base + "title: " + std::string(1000, '[') + std::string(1000, ']') + "\n", 4, "nested deeper than"},
+      {"alias_bomb.yaml", bomb, 4, "unknown key 'a0'"},  // refused before any alias is followed
   };
   const fs::path out = scratch() / "keep.csv";
   for (const Case& c : cases) {
@@ -223,19 +248,39 @@ TEST_CASE("broken configs: exit 3, message with file and line, no output", "[cli
     std::ofstream(out, std::ios::binary) << "precious\n";
     const fs::path cfg = write_config(c.name, c.text);
     const Run r = run("-o '" + out.string() + "' '" + cfg.string() + "'");
+    INFO("stderr: " << r.err);
     CHECK(r.status == 3);
     CHECK(r.out.empty());
-    const std::string where = "strapdown_budget: " + cfg.string() + (c.line ? ":" + std::to_string(c.line) + ":" : ":");
-    INFO("stderr: " << r.err);
+    const std::string where = "strapdown_budget: " + cfg.string() + (c.line ? ":" + std::to_string(c.line) + ":" : ": ");
     CHECK(r.err.rfind(where, 0) == 0);
     CHECK(r.err.find(c.needle) != std::string::npos);
     CHECK(slurp(out) == "precious\n");
-    // And without -o, stdout stays empty too.
     CHECK(run("'" + cfg.string() + "'").out.empty());
   }
-  const Run missing = run("'" + (scratch() / "absent.yaml").string() + "'");
-  CHECK(missing.status == 3);
-  CHECK(missing.err.find("no such file") != std::string::npos);
+
+  // Files that are not there, not files, or too large to be a config.
+  const fs::path big = write_config("big.yaml", base + "# " + std::string(2u << 20, 'x') + "\n");
+  for (const auto& [path, needle] : std::vector<std::pair<fs::path, std::string>>{
+           {scratch() / "absent.yaml", "no such file"}, {scratch(), "is a directory"}, {big, "larger than"}}) {
+    INFO(path);
+    const Run r = run("-o '" + out.string() + "' '" + path.string() + "'");
+    CHECK(r.status == 3);
+    CHECK(r.out.empty());
+    CHECK(r.err.rfind("strapdown_budget: " + path.string() + ": ", 0) == 0);
+    CHECK(r.err.find(needle) != std::string::npos);
+    CHECK(slurp(out) == "precious\n");
+  }
+}
+
+TEST_CASE("the --check flag validates without integrating", "[cli]") {
+  const Run ok = run("--check '" + nominal + "'");
+  CHECK(ok.status == 0);
+  CHECK(ok.out == nominal + ": ok: 4 stages, 13 events, 10 rate segments, 17 sources, rk4 0.01 s (81000 steps), injection at 810 s\n");
+  const fs::path bad = write_config("check_bad.yaml", "launch: {elevation_deg: 80.0}\nstages: 3\n");
+  const Run r = run("--check '" + bad.string() + "'");
+  CHECK(r.status == 3);
+  CHECK(r.out.empty());
+  CHECK(r.err.find(bad.string() + ":2:") != std::string::npos);
 }
 
 TEST_CASE("a trajectory that goes underground is a numerical failure, exit 4", "[cli]") {

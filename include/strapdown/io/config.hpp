@@ -78,6 +78,9 @@ struct Config {
   std::vector<ConfigWarning> warnings;
 };
 
+/// Most RK4 steps a config may ask for (about a minute of budget time).
+constexpr double max_rk4_steps = 1e8;
+
 /// Largest config file accepted, bytes. A hand-written or generated config
 /// is a few kB; the cap keeps a hostile file from exhausting memory.
 constexpr std::size_t max_config_bytes = 1u << 20;
@@ -165,15 +168,31 @@ class Reader {
     return x;
   }
 
-  double positive(const YAML::Node& n, const std::string& key) const {
+  /// A number in (0, max] (or [0, max] when zero is allowed); `unit` is
+  /// for the message. The upper bounds keep absurd inputs (1e308 t) from
+  /// turning into overflow deep inside the integration.
+  double positive(const YAML::Node& n, const std::string& key, double max = 1e300,
+                  const std::string& unit = "", bool zero_ok = false) const {
     const double x = number(n, key);
-    if (!(x > 0)) fail(n, "'" + key + "' must be positive, not " + format_number(x));
+    if (zero_ok ? x < 0 : !(x > 0))
+      fail(n, "'" + key + "' must be " + (zero_ok ? "non-negative" : "positive") + ", not " + format_number(x));
+    if (x > max)
+      fail(n, "'" + key + "' = " + format_number(x) + " is beyond the supported range (at most " +
+                  format_number(max) + (unit.empty() ? "" : " " + unit) + ")");
     return x;
   }
 
-  double non_negative(const YAML::Node& n, const std::string& key) const {
+  double non_negative(const YAML::Node& n, const std::string& key, double max = 1e300,
+                      const std::string& unit = "") const {
+    return positive(n, key, max, unit, true);
+  }
+
+  /// A number with |x| <= max.
+  double magnitude(const YAML::Node& n, const std::string& key, double max, const std::string& unit) const {
     const double x = number(n, key);
-    if (x < 0) fail(n, "'" + key + "' must not be negative, not " + format_number(x));
+    if (std::abs(x) > max)
+      fail(n, "'" + key + "' = " + format_number(x) + " is beyond the supported range (|x| <= " +
+                  format_number(max) + " " + unit + ")");
     return x;
   }
 
@@ -182,12 +201,14 @@ class Reader {
     return n.Scalar();
   }
 
-  Vector3d axes(const YAML::Node& n, const std::string& key) const {
+  /// Three numbers [x, y, z], each with |x| <= max.
+  Vector3d axes(const YAML::Node& n, const std::string& key, double max, const std::string& unit) const {
     if (!n.IsSequence() || n.size() != 3)
       fail(n, "'" + key + "' must be a list of 3 numbers [x, y, z]" +
                   (n.IsSequence() ? ", not " + std::to_string(n.size()) : found(n)));
     Vector3d v;
-    for (std::size_t i = 0; i < 3; ++i) v(Eigen::Index(i)) = number(n[i], key + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < 3; ++i)
+      v(Eigen::Index(i)) = magnitude(n[i], key + "[" + std::to_string(i) + "]", max, unit);
     return v;
   }
 
@@ -206,6 +227,19 @@ class Reader {
 };
 
 inline int line_of(const YAML::Node& n) { return n.Mark().line + 1; }
+
+/// Largest |value| accepted per coefficient, config units: well past any
+/// real instrument, inside the range where a linear model can mean anything.
+inline double coefficient_limit(Coefficient c) {
+  switch (c) {
+    case Coefficient::drift:
+    case Coefficient::g_drift:
+    case Coefficient::g2_drift: return 1e4;  // deg/h, deg/h/g, deg/h/g^2
+    case Coefficient::bias: return 1.0;      // g
+    case Coefficient::misalignment: return 10.0;  // deg
+    default: return 0.5;                     // scale factors, pulse rebalance
+  }
+}
 inline int column_of(const YAML::Node& n) { return n.Mark().column + 1; }
 
 }  // namespace detail
@@ -217,6 +251,15 @@ inline void check_step(const Config& config, double step_s) {
     throw ConfigError(config.path, 0, 0,
                       "the integration step must be a positive number of seconds, not " +
                           format_number(step_s));
+  const double steps = config.mission.vehicle.injection_time_s() / step_s;
+  if (steps > max_rk4_steps) {
+    const EventKey& last = config.event_keys.back();
+    throw ConfigError(config.path, last.line, last.column,
+                      "the flight (" + format_number(config.mission.vehicle.injection_time_s()) +
+                          " s) would take " + format_number(std::round(steps)) + " RK4 steps of " +
+                          format_number(step_s) + " s; the limit is " + format_number(max_rk4_steps) +
+                          " (use a longer step, or cvode)");
+  }
   for (const EventKey& e : config.event_keys) {
     try {
       whole_steps(e.time_s, step_s, "'" + e.key + "'");
@@ -227,11 +270,46 @@ inline void check_step(const Config& config, double step_s) {
   }
 }
 
+/// Deepest flow nesting ([ and {) a config may use. A config needs 3; the
+/// cap keeps a hostile file from driving the parser's recursion.
+constexpr int max_nesting = 32;
+
+namespace detail {
+/// Line and column where flow nesting first exceeds `limit` (quotes and
+/// comments skipped), or line 0.
+inline std::pair<int, int> too_deep(const std::string& text, int limit) {
+  int depth = 0, line = 1, column = 0;
+  char quote = 0;
+  bool comment = false;
+  for (char ch : text) {
+    ++column;
+    if (ch == '\n') {
+      ++line, column = 0, comment = false;
+      continue;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (ch == quote) quote = 0;
+      continue;
+    }
+    if (ch == '\'' || ch == '"') quote = ch;
+    else if (ch == '#') comment = true;
+    else if (ch == '[' || ch == '{') {
+      if (++depth > limit) return {line, column};
+    } else if ((ch == ']' || ch == '}') && depth > 0) --depth;
+  }
+  return {0, 0};
+}
+}  // namespace detail
+
 /// Parses a configuration from YAML text; `name` is used in messages.
 inline Config parse_config(const std::string& yaml_text, const std::string& name) {
   detail::Reader rd(name);
   Config cfg;
   cfg.path = name;
+  if (const auto deep = detail::too_deep(yaml_text, max_nesting); deep.first > 0)
+    throw ConfigError(name, deep.first, deep.second,
+                      "nested deeper than " + std::to_string(max_nesting) + " levels; a config needs 3");
 
   YAML::Node root;
   try {
@@ -253,9 +331,10 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
   if (const YAML::Node c = root["constants"]) {
     rd.expect_map(c, "constants");
     rd.only_keys(c, "constants", {"mu_m3_s2", "earth_radius_m", "g0_m_s2"});
-    if (c["mu_m3_s2"]) k.mu_m3_s2 = rd.positive(c["mu_m3_s2"], "constants.mu_m3_s2");
-    if (c["earth_radius_m"]) k.earth_radius_m = rd.positive(c["earth_radius_m"], "constants.earth_radius_m");
-    if (c["g0_m_s2"]) k.g0_m_s2 = rd.positive(c["g0_m_s2"], "constants.g0_m_s2");
+    if (c["mu_m3_s2"]) k.mu_m3_s2 = rd.positive(c["mu_m3_s2"], "constants.mu_m3_s2", 1e22, "m^3/s^2");
+    if (c["earth_radius_m"])
+      k.earth_radius_m = rd.positive(c["earth_radius_m"], "constants.earth_radius_m", 1e9, "m");
+    if (c["g0_m_s2"]) k.g0_m_s2 = rd.positive(c["g0_m_s2"], "constants.g0_m_s2", 1e3, "m/s^2");
   }
 
   const YAML::Node launch = rd.require(root, "launch", "top level");
@@ -280,9 +359,9 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
       cfg.method_line = detail::line_of(m);
       cfg.method_column = detail::column_of(m);
     }
-    if (in["step_s"]) cfg.step_s = rd.positive(in["step_s"], "integration.step_s");
-    if (in["rtol"]) cfg.rtol = rd.positive(in["rtol"], "integration.rtol");
-    if (in["atol"]) cfg.atol = rd.positive(in["atol"], "integration.atol");
+    if (in["step_s"]) cfg.step_s = rd.positive(in["step_s"], "integration.step_s", 100.0, "s");
+    if (in["rtol"]) cfg.rtol = rd.positive(in["rtol"], "integration.rtol", 1e-2);
+    if (in["atol"]) cfg.atol = rd.positive(in["atol"], "integration.atol", 1.0);
   }
 
   const YAML::Node stages = rd.require(root, "stages", "top level");
@@ -296,19 +375,19 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
     rd.only_keys(s, where, {"name", "total_mass_t", "burnout_mass_t", "thrust_tf", "isp_s", "burn_s", "coast_s"});
     Staged st;
     st.name = s["name"] ? rd.text(s["name"], where + ".name") : std::to_string(i + 1);
-    st.total_mass_t = rd.positive(rd.require(s, "total_mass_t", where), where + ".total_mass_t");
+    st.total_mass_t = rd.positive(rd.require(s, "total_mass_t", where), where + ".total_mass_t", 1e4, "t");
     const YAML::Node bo = rd.require(s, "burnout_mass_t", where);
-    st.burnout_mass_t = rd.positive(bo, where + ".burnout_mass_t");
+    st.burnout_mass_t = rd.positive(bo, where + ".burnout_mass_t", 1e4, "t");
     if (st.burnout_mass_t >= st.total_mass_t)
       rd.fail(bo, "'" + where + ".burnout_mass_t' (" + format_number(st.burnout_mass_t) +
                       " t) must be less than total_mass_t (" + format_number(st.total_mass_t) + " t)");
     const YAML::Node thrust = rd.require(s, "thrust_tf", where);
-    st.thrust_tf = rd.positive(thrust, where + ".thrust_tf");
+    st.thrust_tf = rd.positive(thrust, where + ".thrust_tf", 1e5, "tf");
     const YAML::Node isp = rd.require(s, "isp_s", where);
-    st.isp_s = rd.positive(isp, where + ".isp_s");
+    st.isp_s = rd.positive(isp, where + ".isp_s", 1e5, "s");
     const YAML::Node burn = rd.require(s, "burn_s", where);
-    st.burn_s = rd.positive(burn, where + ".burn_s");
-    if (s["coast_s"]) st.coast_s = rd.non_negative(s["coast_s"], where + ".coast_s");
+    st.burn_s = rd.positive(burn, where + ".burn_s", 1e6, "s");
+    if (s["coast_s"]) st.coast_s = rd.non_negative(s["coast_s"], where + ".coast_s", 1e6, "s");
 
     if (i == 0 && st.thrust_tf <= st.total_mass_t)
       rd.fail(thrust, "'" + where + ".thrust_tf' (" + format_number(st.thrust_tf) +
@@ -347,7 +426,7 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
       RateSegment<double> seg;
       const YAML::Node from = rd.require(s, "from_s", where);
       const YAML::Node to = rd.require(s, "to_s", where);
-      seg.from_s = rd.non_negative(from, where + ".from_s");
+      seg.from_s = rd.non_negative(from, where + ".from_s", 1e7, "s");
       seg.to_s = rd.number(to, where + ".to_s");
       if (!(seg.to_s > seg.from_s))
         rd.fail(to, "'" + where + ".to_s' (" + format_number(seg.to_s) +
@@ -357,7 +436,8 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
                         " s) extends past injection at " + format_number(end_s) + " s");
       const char* names[3] = {"roll_deg_s", "pitch_deg_s", "yaw_deg_s"};
       for (int a = 0; a < 3; ++a)
-        if (s[names[a]]) seg.w_b(a) = rd.number(s[names[a]], where + "." + names[a]) * units::rad_per_deg;
+        if (s[names[a]])
+          seg.w_b(a) = rd.magnitude(s[names[a]], where + "." + names[a], 360.0, "deg/s") * units::rad_per_deg;
       cfg.event_keys.push_back({seg.from_s, detail::line_of(from), detail::column_of(from), where + ".from_s"});
       cfg.event_keys.push_back({seg.to_s, detail::line_of(to), detail::column_of(to), where + ".to_s"});
       segs.push_back({seg, s});
@@ -384,7 +464,8 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
     rd.only_keys(ins, "instruments", {"gyro", "accelerometer", info(Coefficient::misalignment).key});
     if (const YAML::Node v = ins[info(Coefficient::misalignment).key])
       cfg.instruments[Coefficient::misalignment] =
-          rd.axes(v, std::string("instruments.") + info(Coefficient::misalignment).key);
+          rd.axes(v, std::string("instruments.") + info(Coefficient::misalignment).key,
+                  detail::coefficient_limit(Coefficient::misalignment), info(Coefficient::misalignment).unit);
     for (const char* group : {"gyro", "accelerometer"}) {
       const YAML::Node g = ins[group];
       if (!g) continue;
@@ -396,7 +477,8 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
       rd.only_keys(g, where, keys);
       for (Coefficient c : all_coefficients()) {
         if (std::string(info(c).group_name) != group) continue;
-        if (const YAML::Node v = g[info(c).key]) cfg.instruments[c] = rd.axes(v, where + "." + info(c).key);
+        if (const YAML::Node v = g[info(c).key])
+          cfg.instruments[c] = rd.axes(v, where + "." + info(c).key, detail::coefficient_limit(c), info(c).unit);
       }
     }
   }
@@ -409,7 +491,7 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
     for (std::size_t c = 0; c < columns().size(); ++c)
       if (const YAML::Node v = req[columns()[c].name])
         cfg.requirements.push_back(
-            {c, rd.positive(v, std::string("requirements.") + columns()[c].name) * columns()[c].si_per_unit});
+            {c, rd.positive(v, std::string("requirements.") + columns()[c].name, 1e12) * columns()[c].si_per_unit});
     if (cfg.requirements.empty()) rd.fail(req, "'requirements' must give at least one tolerance");
   }
 
