@@ -59,6 +59,7 @@ Linear error budget of a strapdown inertial package at orbit injection
   --samples N       monte-carlo: number of samples (default 1000)
   --seed S          monte-carlo: seed of the random streams (default 1); the
                     result is the same for a seed whatever the thread count
+  --samples-out F   monte-carlo: also write every sample's errors to F (CSV)
   --threads T       validation, monte-carlo: threads (default: all cores)
   --every S         history: interval in seconds (default 10), whole RK4 steps
   -o FILE           write the table to FILE (created only on success)
@@ -86,6 +87,7 @@ struct Options {
   unsigned threads = 0;
   double every_s = 10.0;
   std::string output;
+  std::string samples_out;
   std::string config;
   bool check = false;
 };
@@ -178,6 +180,8 @@ Options parse_args(int argc, char** argv) {
       o.seed = whole_number(arg, value(), 0);
     } else if (arg == "--threads") {
       o.threads = unsigned(whole_number(arg, value(), 1));
+    } else if (arg == "--samples-out") {
+      o.samples_out = value();
     } else if (arg == "--check") {
       o.check = true;
     } else if (arg == "-o" || arg == "--output") {
@@ -190,8 +194,12 @@ Options parse_args(int argc, char** argv) {
     }
   }
   if (o.config.empty()) usage_failure("no config file given");
+  if (!o.samples_out.empty() && o.table != "monte-carlo") usage_failure("--samples-out needs --table monte-carlo");
   return o;
 }
+
+/// Extra output beside the table (--samples-out), written only on success.
+std::string samples_text;
 
 template <typename Propagator>
 std::string make_table(const Options& o, const strapdown::io::Config& cfg, const Propagator& prop) {
@@ -209,6 +217,7 @@ std::string make_table(const Options& o, const strapdown::io::Config& cfg, const
     io::check_step(cfg, step_s);
     const MonteCarlo mc = monte_carlo(m, cfg.instruments, o.samples, o.seed, step_s, o.threads,
                                       progress_reporter("monte-carlo samples"));
+    if (!o.samples_out.empty()) samples_text = io::monte_carlo_samples_csv(mc.samples);
     return io::monte_carlo_csv(mc.rms, budget(m, cfg.instruments, prop).back());
   }
   if (o.table == "requirements") {
@@ -316,6 +325,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     die(numerical_error, o.config + ": " + e.what());
   }
+  if (!o.samples_out.empty()) write_atomically(o.samples_out, samples_text);
   if (o.output.empty() || o.output == "-") {
     std::cout << table;
     std::cout.flush();

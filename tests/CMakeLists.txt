@@ -45,3 +45,20 @@ set_tests_properties(package_build_example PROPERTIES
 # dH to the model's accuracy (SPEC section 9: 2 %).
 set_tests_properties(package_run_example PROPERTIES
   FIXTURES_REQUIRED built PASS_REGULAR_EXPRESSION "all instruments: .* dH = 1[01]\\.[0-9]+ km")
+
+# scripts/plot.py, tested with pytest on real output of strapdown_budget.
+# Debian's python3 (/usr/bin) has python3-matplotlib, python3-numpy,
+# python3-yaml and python3-pytest; another python3 on PATH may not.
+find_program(STRAPDOWN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(STRAPDOWN_PYTHON)
+  execute_process(COMMAND ${STRAPDOWN_PYTHON} -c "import matplotlib, numpy, yaml, pytest"
+                  RESULT_VARIABLE strapdown_python_missing OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(STRAPDOWN_PYTHON AND NOT strapdown_python_missing)
+  add_test(NAME plot_pytest
+           COMMAND ${STRAPDOWN_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(plot_pytest PROPERTIES ENVIRONMENT "STRAPDOWN_BUDGET=$<TARGET_FILE:strapdown_budget>")
+else()
+  message(STATUS "plot tests off: /usr/bin/python3 with matplotlib, numpy, yaml and pytest not found "
+                 "(Debian: python3-matplotlib python3-numpy python3-yaml python3-pytest)")
+endif()

@@ -33,6 +33,9 @@ constexpr const char* phases_header =
 
 constexpr const char* history_header = "t_s,group,coefficient,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km";
 
+constexpr const char* samples_header =
+    "sample,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,dH_km,E,da_km,de,dplane_deg";
+
 constexpr const char* validation_header =
     "group,coefficient,axis,value,scale,linear_dR_m,linear_dV_m_s,nonlinear_dR_m,nonlinear_dV_m_s,rel_diff";
 
@@ -146,6 +149,19 @@ inline std::string history_csv(const std::vector<HistoryRow>& rows) {
     const CoefficientInfo& c = info(r.coefficient);
     out += format_number(r.t_s) + "," + c.group_name + "," + c.name;
     detail::local_cells(out, r.dv_m_s, r.dr_m);
+    out += '\n';
+  }
+  return out;
+}
+
+/// `--samples-out`: every Monte Carlo sample's injection errors, signed.
+inline std::string monte_carlo_samples_csv(const std::vector<MonteCarloSample>& samples) {
+  std::string out = std::string(samples_header) + "\n";
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const MonteCarloSample& s = samples[i];
+    out += std::to_string(i);
+    detail::local_cells(out, s.dv_local_m_s, s.dr_local_m);
+    detail::cells(out, {s.dH_m / 1e3, s.E, s.da_m / 1e3, s.de, s.dplane_rad * units::deg_per_rad});
     out += '\n';
   }
   return out;
