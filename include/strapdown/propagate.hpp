@@ -84,7 +84,7 @@ std::int64_t whole_steps(T t, T step_s, const std::string& what) {
   const T n = std::round(t / step_s);
   if (std::abs(t - n * step_s) > T(1e-6) * step_s) {
     std::ostringstream msg;
-    msg.precision(17);
+    msg.precision(12);
     msg << what << " at t = " << t << " s is not a whole number of " << step_s << " s steps";
     throw TimelineError(msg.str());
   }
