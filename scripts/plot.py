@@ -8,7 +8,8 @@
                local component, one line per coefficient; --log for a log
                scale; --config CONFIG.yaml draws the stage events
   phases       the phase breakdown from --table phases as stacked bars for
-               one column (--column, default dH_km)
+               one column (--column, default da_km; the six local components
+               and da_km add up over phases, dH_km, E, de and dplane_deg do not)
   monte-carlo  scatter of the samples from --samples-out (dRv against dRh,
                dVv against dVh), with the linear 1-sigma and 3-sigma
                ellipses from --per-source PER_SOURCE.csv and the config's
@@ -213,7 +214,9 @@ def plot_phases(args):
     ax.set_xticks(range(len(coefficients)))
     ax.set_xticklabels(coefficients, rotation=30, ha="right")
     ax.set_ylabel(label(column))
-    ax.set_title(f"Where {label(column)} comes from: contribution of each phase (signed)")
+    additive = column in LOCAL or column == "da_km"
+    ax.set_title(f"Where {label(column)} comes from: contribution of each phase"
+                 + (" (signed, adds up)" if additive else " (not additive: magnitudes per phase)"))
     ax.legend(fontsize=8, ncol=2)
     ax.grid(axis="y", alpha=0.3)
     fig.tight_layout()
@@ -296,13 +299,15 @@ def main(argv=None):
     parser.add_argument("csv", nargs="?", default="-", help="strapdown_budget CSV (default: stdin)")
     parser.add_argument("-o", "--output", help="output file (default: KIND.png, or .svg with --svg)")
     parser.add_argument("--svg", action="store_true", help="write SVG instead of PNG")
-    parser.add_argument("--column", default="dH_km", help="budget and phases: the column to plot (default dH_km)")
+    parser.add_argument("--column", help="budget and phases: the column to plot (default dH_km; phases: da_km)")
     parser.add_argument("--compare-memo", action="store_true", help="budget: mark the memo's Table 5 values")
     parser.add_argument("--log", action="store_true", help="history: logarithmic error axis")
     parser.add_argument("--config", help="history: stage events from this config; monte-carlo: its coefficients")
     parser.add_argument("--per-source", help="monte-carlo: --table per-source CSV for the linear ellipses")
     args = parser.parse_args(argv)
     out = args.output or f"{args.kind}.{'svg' if args.svg else 'png'}"
+    if args.column is None:
+        args.column = "da_km" if args.kind == "phases" else "dH_km"
     try:
         fig = {"budget": plot_budget, "history": plot_history, "phases": plot_phases,
                "monte-carlo": plot_monte_carlo}[args.kind](args)
