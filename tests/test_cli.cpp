@@ -289,8 +289,12 @@ TEST_CASE("a trajectory that goes underground is a numerical failure, exit 4", "
   const fs::path cfg = write_config(
       "underground.yaml",
       "launch: {elevation_deg: 20.0}\nstages:\n  - {total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 15.0, isp_s: 150.0, burn_s: 60.0}\n");
-  const Run r = run("'" + cfg.string() + "'");
+  const fs::path out = scratch() / "keep4.csv";
+  std::ofstream(out, std::ios::binary) << "precious\n";
+  const Run r = run("-o '" + out.string() + "' '" + cfg.string() + "'");
   CHECK(r.status == 4);
   CHECK(r.out.empty());
-  CHECK(r.err.find("below the Earth's surface") != std::string::npos);
+  CHECK(r.err.rfind("strapdown_budget: " + cfg.string() + ": ", 0) == 0);
+  CHECK(r.err.find("below the Earth's surface at t = ") != std::string::npos);
+  CHECK(slurp(out) == "precious\n");
 }
