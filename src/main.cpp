@@ -33,7 +33,8 @@ constexpr const char* program = "strapdown_budget";
 enum Exit : int { ok = 0, usage_error = 2, config_error = 3, numerical_error = 4, output_error = 5 };
 
 constexpr const char* usage_text =
-    R"(usage: strapdown_budget [--table T] [--integrator rk4|cvode] [--step S] [-o FILE] CONFIG.yaml
+    R"(usage: strapdown_budget [--table T] [--integrator rk4|cvode] [--step S] [OPTIONS] [-o FILE] CONFIG.yaml
+       strapdown_budget --check CONFIG.yaml
 
 Linear error budget of a strapdown inertial package at orbit injection
 (NAL TM-225, the error-matrix method). Writes one CSV table to stdout or FILE.
