@@ -22,7 +22,7 @@ const io::Config& nominal() {
   return cfg;
 }
 
-/// n sources cycling through the 21 (coefficient, axis) pairs; past 21 the
+/// n sources cycling through the 21 instrument (coefficient, axis) pairs (the alignment pairs left out); past 21 the
 /// pairs repeat with another value, so every source is a separate state.
 std::vector<Sourced> n_sources(int n) {
   std::vector<Sourced> out;

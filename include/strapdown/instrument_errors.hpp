@@ -15,7 +15,7 @@ namespace strapdown {
 
 enum class Group { gyro, accelerometer, alignment };
 
-/// The memo's seven error coefficients, in budget order.
+/// The memo's seven error coefficients and the initial misalignment, in budget order.
 enum class Coefficient : int {
   drift = 0,           ///< e0, g-insensitive drift, deg/h
   g_drift,             ///< e1, g-sensitive (mass-unbalance) drift, deg/h/g
