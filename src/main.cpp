@@ -202,20 +202,20 @@ Options parse_args(int argc, char** argv) {
 /// Extra output beside the table (--samples-out), written only on success.
 std::string samples_text;
 
+/// `step_s` is the RK4 step, already checked against the events, for the
+/// tables that fly RK4 whatever the integrator (validation, monte-carlo,
+/// history) and for `prop` when it is RK4.
 template <typename Propagator>
-std::string make_table(const Options& o, const strapdown::io::Config& cfg, const Propagator& prop) {
+std::string make_table(const Options& o, const strapdown::io::Config& cfg, const Propagator& prop,
+                       double step_s) {
   using namespace strapdown;
   const Missiond& m = cfg.mission;
   if (o.table == "sensitivity") return io::budget_csv(sensitivity(m, cfg.instruments, prop));
   if (o.table == "per-source") return io::per_source_csv(per_source(m, prop));
-  if (o.table == "validation") {
-    io::check_step(cfg, o.step_s.value_or(cfg.step_s));  // the nonlinear flights use RK4
-    return io::validation_csv(validation(m, cfg.instruments, prop, o.step_s.value_or(cfg.step_s),
-                                         {1, 10, 100, 1000}, o.threads, progress_reporter("validation flights")));
-  }
+  if (o.table == "validation")
+    return io::validation_csv(validation(m, cfg.instruments, prop, step_s, {1, 10, 100, 1000}, o.threads,
+                                         progress_reporter("validation flights")));
   if (o.table == "monte-carlo") {
-    const double step_s = o.step_s.value_or(cfg.step_s);
-    io::check_step(cfg, step_s);
     const MonteCarlo mc = monte_carlo(m, cfg.instruments, o.samples, o.seed, step_s, o.threads,
                                       progress_reporter("monte-carlo samples"));
     if (!o.samples_out.empty()) samples_text = io::monte_carlo_samples_csv(mc.samples);
@@ -230,8 +230,6 @@ std::string make_table(const Options& o, const strapdown::io::Config& cfg, const
   }
   if (o.table == "phases") return io::phases_csv(phase_breakdown(m, cfg.instruments, prop).rows);
   if (o.table == "history") {
-    const double step_s = o.step_s.value_or(cfg.step_s);
-    io::check_step(cfg, step_s);
     try {
       return io::history_csv(history(m, cfg.instruments, step_s, o.every_s));
     } catch (const TimelineError& e) {
@@ -268,17 +266,19 @@ std::string summary(const Options& o, const strapdown::io::Config& cfg) {
 /// The integrator the flags and the config ask for.
 std::string run(const Options& o, const strapdown::io::Config& cfg) {
   const std::string method = o.integrator.value_or(cfg.method);
-  if (method == "cvode") {
-#ifdef STRAPDOWN_HAVE_CVODE
-    return make_table(o, cfg, strapdown::CvodePropagator{cfg.rtol, cfg.atol});
-#else
+#ifndef STRAPDOWN_HAVE_CVODE
+  if (method == "cvode")
     throw strapdown::io::ConfigError(cfg.path, cfg.method_line, cfg.method_column,
                                      "integration.method 'cvode' is not available: this build has no SUNDIALS");
 #endif
-  }
   const double step_s = o.step_s.value_or(cfg.step_s);
-  strapdown::io::check_step(cfg, step_s);
-  return make_table(o, cfg, strapdown::Rk4Propagatord{step_s});
+  const bool flies_rk4 = method == "rk4" || o.table == "validation" || o.table == "monte-carlo" ||
+                         o.table == "history";
+  if (flies_rk4) strapdown::io::check_step(cfg, step_s);
+#ifdef STRAPDOWN_HAVE_CVODE
+  if (method == "cvode") return make_table(o, cfg, strapdown::CvodePropagator{cfg.rtol, cfg.atol}, step_s);
+#endif
+  return make_table(o, cfg, strapdown::Rk4Propagatord{step_s}, step_s);
 }
 
 /// Writes `text` to `path` through a temporary file in the same folder, so

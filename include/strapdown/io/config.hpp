@@ -212,8 +212,6 @@ class Reader {
     return v;
   }
 
-  const std::string& file() const { return file_; }
-
  private:
   static std::string found(const YAML::Node& n) {
     if (n.IsMap()) return ", not a map";
