@@ -115,6 +115,7 @@ inline std::vector<HistoryRow> history(const Missiond& mission, const Instrument
   const std::int64_t stride = whole_steps(every_s, step_s, std::string("the history interval"));
   if (stride <= 0) throw TimelineError("the history interval must be at least one step");
   const std::vector<Sourced> src = sources(errors);
+  const layout::Lanes lanes = source_lanes(mission, src);
   const std::int64_t last = make_timeline(mission, step_s).total_steps();
   std::vector<HistoryRow> rows;
   const auto record = [&](const Eigen::VectorXd& x, double t) {
@@ -125,7 +126,7 @@ inline std::vector<HistoryRow> history(const Missiond& mission, const Instrument
       HistoryRow row{t, c, Vector3d::Zero(), Vector3d::Zero()};
       for (std::size_t k = 0; k < src.size(); ++k) {
         if (src[k].coefficient != c) continue;
-        const ErrorStated e = layout::error_state(x.data(), k, src.size());
+        const ErrorStated e = layout::error_state(x.data(), lanes, k);
         row.dv_m_s += (L * e.dv_i).cwiseAbs2();
         row.dr_m += (L * e.dr_i).cwiseAbs2();
       }
@@ -134,7 +135,7 @@ inline std::vector<HistoryRow> history(const Missiond& mission, const Instrument
       rows.push_back(row);
     }
   };
-  record(launch_packed(mission, src), 0.0);
+  record(launch_packed(mission, src, lanes), 0.0);
   propagate(mission, src, step_s, [&](const Eigen::VectorXd& x, double t) {
     const std::int64_t n = std::llround(t / step_s);
     if (n % stride == 0 || n == last) record(x, t);

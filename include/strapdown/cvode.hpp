@@ -37,11 +37,12 @@ struct CvodePropagator {
     } context;
     if (SUNContext_Create(nullptr, &context.ctx) != 0) throw NumericalError("CVODE: cannot create a SUNDIALS context");
 
-    const sunindextype n = sunindextype(layout::size(sources.size()));
+    ErrorMatrixSystem<double> sys(mission, sources);
+    const sunindextype n = sunindextype(layout::size(sys.lanes()));
     std::unique_ptr<_generic_N_Vector, void (*)(N_Vector)> y(N_VNew_Serial(n, context.ctx), N_VDestroy);
     if (!y) throw NumericalError("CVODE: cannot allocate the state vector");
     double* y_data = N_VGetArrayPointer(y.get());
-    const Eigen::VectorXd x0 = launch_packed(mission, sources);
+    const Eigen::VectorXd x0 = launch_packed(mission, sources, sys.lanes());
     std::copy(x0.data(), x0.data() + n, y_data);
 
     const auto free_mem = [](void* m) { CVodeFree(&m); };
@@ -50,7 +51,6 @@ struct CvodePropagator {
         SUNNonlinSol_FixedPoint(y.get(), 0, context.ctx), SUNNonlinSolFree);
     if (!mem || !nls) throw NumericalError("CVODE: cannot create the integrator");
 
-    ErrorMatrixSystem<double> sys(mission, sources);
     check(CVodeInit(mem.get(), &rhs, 0.0, y.get()), "CVodeInit");
     check(CVodeSStolerances(mem.get(), rtol, atol), "CVodeSStolerances");
     check(CVodeSetUserData(mem.get(), &sys), "CVodeSetUserData");
@@ -88,7 +88,7 @@ struct CvodePropagator {
     out.time_s = intervals.back().end_s;
     out.nominal = layout::nav_state(static_cast<const double*>(y_data));
     for (std::size_t k = 0; k < sources.size(); ++k)
-      out.errors.push_back(layout::error_state(static_cast<const double*>(y_data), k, sources.size()));
+      out.errors.push_back(layout::error_state(static_cast<const double*>(y_data), sys.lanes(), k));
     return out;
   }
 

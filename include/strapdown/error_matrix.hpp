@@ -6,7 +6,10 @@
 
 #include "strapdown/types.hpp"
 
+#include <array>
 #include <cstddef>
+#include <type_traits>
+#include <vector>
 
 // The sources' arrays never overlap; tell the compiler so that it vectorises
 // the loop over sources (GCC will not prove it for 18 streams by itself).
@@ -24,7 +27,7 @@
 namespace strapdown {
 
 /// Linear errors of one source. The memo carries the 3x3 error matrix dC of
-/// eq. 13; it always has the form dC = C [theta] (see error_derivative), so
+/// eq. 13; it always has the form dC = C [theta] (see error_rates), so
 /// the propagation carries the attitude-error angles theta and dC is
 /// derived from them.
 template <typename T>
@@ -40,8 +43,7 @@ using ErrorStated = ErrorState<double>;
 template <typename T>
 struct NominalPoint {
   Matrix3<T> C_ib;
-  Vector3<T> u_r;  ///< R/|R|
-  T mu_r3;         ///< mu/|R|^3, 1/s^2
+  Matrix3<T> G_i;  ///< gravity gradient dg/dR (see point_mass_gravity), 1/s^2
   Vector3<T> w_b;  ///< true body rates, rad/s
   Vector3<T> f_b;  ///< true specific force, m/s^2
 };
@@ -49,11 +51,10 @@ struct NominalPoint {
 /// Components of one source's error state: theta (3), dR (3), dV (3).
 constexpr std::size_t error_components = 9;
 
-/// Time derivative of n sources' error states about the nominal point p.
-///
-/// Layout (structure of arrays): x[c * n + k] is component c of source k,
-/// c = 0-2 theta, 3-5 dR, 6-8 dV; u[j * n + k] is source k's output error
-/// on channel j, j = 0-2 dw_b, 3-5 df_b (SI). dx has the layout of x.
+/// Eqs. 11, 12, 15 for one source about the nominal point p: e = (theta,
+/// dR, dV); writes de = e'. u is the source's output error on its own
+/// instrument triad (SI): the gyro rates dw_b when Attitude, else the
+/// specific force df_b.
 ///
 /// With dC = C [theta], eq. 15 gives
 ///   C [theta]' = C [w][theta] + C [theta'] = C [theta][w] + C [dw]
@@ -63,55 +64,157 @@ constexpr std::size_t error_components = 9;
 ///   theta' = theta x w + dw                             (eq. 15)
 ///   dA     = dC a + C da = C (theta x a + da)           (eq. 12)
 ///   dR''   = dA - mu/|R|^3 (dR - 3 (R.dR) R / |R|^2)    (eq. 11)
-template <typename T>
-void error_derivative(const NominalPoint<T>& p, const T* STRAPDOWN_RESTRICT u,
-                      const T* STRAPDOWN_RESTRICT x, T* STRAPDOWN_RESTRICT dx, std::size_t n) {
-  const T wx = p.w_b(0), wy = p.w_b(1), wz = p.w_b(2);
-  const T fx = p.f_b(0), fy = p.f_b(1), fz = p.f_b(2);
-  const T mu_r3 = p.mu_r3;
-  const T ux = p.u_r(0), uy = p.u_r(1), uz = p.u_r(2);
+///          = dA + G dR, G the gravity gradient.
+/// A gyro or alignment error has da = 0 (Attitude); an accelerometer error
+/// has dw = 0 and theta(0) = 0, so theta stays 0 and dA = C da: its theta
+/// is neither read nor written.
+template <bool Attitude, typename T>
+inline void error_rates(const NominalPoint<T>& p, const T (&u)[3], const T (&e)[error_components],
+                        T (&de)[error_components]) {
   const Matrix3<T>& C = p.C_ib;
-  const T c00 = C(0, 0), c01 = C(0, 1), c02 = C(0, 2);
-  const T c10 = C(1, 0), c11 = C(1, 1), c12 = C(1, 2);
-  const T c20 = C(2, 0), c21 = C(2, 1), c22 = C(2, 2);
-
-  const T* tx = x;
-  const T* ty = x + n;
-  const T* tz = x + 2 * n;
-  const T* rx = x + 3 * n;
-  const T* ry = x + 4 * n;
-  const T* rz = x + 5 * n;
-  const T* vx = x + 6 * n;
-  const T* vy = x + 7 * n;
-  const T* vz = x + 8 * n;
-  T* dtx = dx;
-  T* dty = dx + n;
-  T* dtz = dx + 2 * n;
-  T* drx = dx + 3 * n;
-  T* dry = dx + 4 * n;
-  T* drz = dx + 5 * n;
-  T* dvx = dx + 6 * n;
-  T* dvy = dx + 7 * n;
-  T* dvz = dx + 8 * n;
-
-  STRAPDOWN_IVDEP
-  for (std::size_t k = 0; k < n; ++k) {
+  const Matrix3<T>& G = p.G_i;
+  T qx, qy, qz;  // theta x a + da, body axes (eq. 12)
+  if constexpr (Attitude) {
+    const T wx = p.w_b(0), wy = p.w_b(1), wz = p.w_b(2);
+    const T fx = p.f_b(0), fy = p.f_b(1), fz = p.f_b(2);
+    const T tx = e[0], ty = e[1], tz = e[2];
     // eq. 15: theta' = theta x w + dw
-    dtx[k] = ty[k] * wz - tz[k] * wy + u[k];
-    dty[k] = tz[k] * wx - tx[k] * wz + u[n + k];
-    dtz[k] = tx[k] * wy - ty[k] * wx + u[2 * n + k];
-    // eq. 12, in body axes: theta x a + da
-    const T qx = ty[k] * fz - tz[k] * fy + u[3 * n + k];
-    const T qy = tz[k] * fx - tx[k] * fz + u[4 * n + k];
-    const T qz = tx[k] * fy - ty[k] * fx + u[5 * n + k];
-    // eq. 11
-    const T s = T(3) * (ux * rx[k] + uy * ry[k] + uz * rz[k]);
-    drx[k] = vx[k];
-    dry[k] = vy[k];
-    drz[k] = vz[k];
-    dvx[k] = c00 * qx + c01 * qy + c02 * qz - mu_r3 * (rx[k] - s * ux);
-    dvy[k] = c10 * qx + c11 * qy + c12 * qz - mu_r3 * (ry[k] - s * uy);
-    dvz[k] = c20 * qx + c21 * qy + c22 * qz - mu_r3 * (rz[k] - s * uz);
+    de[0] = ty * wz - tz * wy + u[0];
+    de[1] = tz * wx - tx * wz + u[1];
+    de[2] = tx * wy - ty * wx + u[2];
+    qx = ty * fz - tz * fy;
+    qy = tz * fx - tx * fz;
+    qz = tx * fy - ty * fx;
+  } else {
+    qx = u[0];
+    qy = u[1];
+    qz = u[2];
+  }
+  // eq. 11: dR'' = dA + G dR
+  de[3] = e[6];
+  de[4] = e[7];
+  de[5] = e[8];
+  de[6] = C(0, 0) * qx + C(0, 1) * qy + C(0, 2) * qz + G(0, 0) * e[3] + G(0, 1) * e[4] + G(0, 2) * e[5];
+  de[7] = C(1, 0) * qx + C(1, 1) * qy + C(1, 2) * qz + G(1, 0) * e[3] + G(1, 1) * e[4] + G(1, 2) * e[5];
+  de[8] = C(2, 0) * qx + C(2, 1) * qy + C(2, 2) * qz + G(2, 0) * e[3] + G(2, 1) * e[4] + G(2, 2) * e[5];
+}
+
+/// Sources are computed lane_width at a time (eight doubles: one AVX-512
+/// vector, two AVX2 ones), in blocks: block b holds lanes 8b to 8b + 7, and
+/// component c of its lane j is element c * lane_width + j of the block
+/// (c = 0-2 theta, 3-5 dR, 6-8 dV). Every address inside a block is then a
+/// compile-time offset, and the loop over a block's lanes is one vector
+/// operation per line with no remainder. Unused lanes stay zero.
+constexpr std::size_t lane_width = 8;
+/// Numbers per block of error states.
+constexpr std::size_t block_size = error_components * lane_width;
+
+/// The sources' inputs inside one interval, by block. Lane j of a block
+/// adds q(a) = c0 + c1 a + c2 a^2 (a the thrust-axis specific force, see
+/// basis_in_thrust) to axis i of its instrument triad where axis_i is 1 (0
+/// on the other two). Blocks [0, attitude_blocks) hold gyro and alignment
+/// errors, the rest accelerometer errors (their theta stays 0).
+template <typename T>
+struct SourceInputs {
+  /// Per block: c0, c1, c2, axis_x, axis_y, axis_z, lane_width each.
+  static constexpr std::size_t stride = 6 * lane_width;
+  std::size_t blocks = 0;
+  std::size_t attitude_blocks = 0;
+  std::vector<T> data;
+
+  const T* block(std::size_t b) const { return data.data() + b * stride; }
+  T* block(std::size_t b) { return data.data() + b * stride; }
+};
+
+namespace detail {
+/// Lane j's input on its triad at thrust-axis specific force a; `in` is one
+/// block of SourceInputs.
+template <typename T>
+inline void lane_input(const T* STRAPDOWN_RESTRICT in, std::size_t j, T a, T (&u)[3]) {
+  constexpr std::size_t W = lane_width;
+  const T q = in[j] + a * (in[W + j] + a * in[2 * W + j]);
+  for (std::size_t i = 0; i < 3; ++i) u[i] = in[(3 + i) * W + j] * q;
+}
+}  // namespace detail
+
+/// Time derivative of one block of error states about the nominal point p
+/// (error_rates for each lane). x, dx: one block each; in: its inputs.
+template <bool Attitude, typename T>
+void error_derivative_block(const NominalPoint<T>& p, const T* STRAPDOWN_RESTRICT in,
+                            const T* STRAPDOWN_RESTRICT x, T* STRAPDOWN_RESTRICT dx) {
+  constexpr std::size_t W = lane_width, m = error_components;
+  STRAPDOWN_IVDEP
+  for (std::size_t j = 0; j < W; ++j) {
+    T u[3], e[m], de[m];
+    detail::lane_input(in, j, p.f_b(0), u);
+    for (std::size_t c = 0; c < m; ++c) e[c] = x[c * W + j];
+    error_rates<Attitude>(p, u, e, de);
+    if constexpr (!Attitude)
+      for (std::size_t c = 0; c < 3; ++c) de[c] = T(0);
+    for (std::size_t c = 0; c < m; ++c) dx[c * W + j] = de[c];
+  }
+}
+
+/// Time derivative of every block (layout above) about the nominal point p.
+template <typename T>
+void error_derivative(const NominalPoint<T>& p, const SourceInputs<T>& in, const T* x, T* dx) {
+  for (std::size_t b = 0; b < in.blocks; ++b) {
+    const std::size_t o = b * block_size;
+    if (b < in.attitude_blocks) error_derivative_block<true>(p, in.block(b), x + o, dx + o);
+    else error_derivative_block<false>(p, in.block(b), x + o, dx + o);
+  }
+}
+
+/// The nominal at the four stages of one classical RK4 step from t to t + h
+/// (at t, t + h/2, t + h/2, t + h), as the sources' equations see it.
+template <typename T>
+using Rk4Stages = std::array<NominalPoint<T>, 4>;
+
+/// One classical RK4 step of one block, in place, given the nominal at the
+/// step's stages: each lane takes its four stages in registers, the block's
+/// lanes side by side in vectors.
+template <bool Attitude, typename T>
+void error_rk4_block(const Rk4Stages<T>& p, const T* STRAPDOWN_RESTRICT in, T* STRAPDOWN_RESTRICT x, T h) {
+  constexpr std::size_t W = lane_width, m = error_components;
+  constexpr std::size_t first = Attitude ? 0 : 3;  // an accelerometer error's theta stays 0
+  const T h2 = h / T(2), h6 = h / T(6);
+  STRAPDOWN_IVDEP
+  for (std::size_t j = 0; j < W; ++j) {
+    T x0[m], y[m], d[m], sum[m], u[3];
+    for (std::size_t c = 0; c < m; ++c) x0[c] = y[c] = c < first ? T(0) : x[c * W + j];
+    detail::lane_input(in, j, p[0].f_b(0), u);
+    error_rates<Attitude>(p[0], u, x0, d);  // k1
+    for (std::size_t c = first; c < m; ++c) {
+      sum[c] = d[c];
+      y[c] = x0[c] + h2 * d[c];
+    }
+    detail::lane_input(in, j, p[1].f_b(0), u);
+    error_rates<Attitude>(p[1], u, y, d);  // k2
+    for (std::size_t c = first; c < m; ++c) {
+      sum[c] += T(2) * d[c];
+      y[c] = x0[c] + h2 * d[c];
+    }
+    detail::lane_input(in, j, p[2].f_b(0), u);
+    error_rates<Attitude>(p[2], u, y, d);  // k3
+    for (std::size_t c = first; c < m; ++c) {
+      sum[c] += T(2) * d[c];
+      y[c] = x0[c] + h * d[c];
+    }
+    detail::lane_input(in, j, p[3].f_b(0), u);
+    error_rates<Attitude>(p[3], u, y, d);  // k4
+    for (std::size_t c = first; c < m; ++c) x[c * W + j] = x0[c] + h6 * (sum[c] + d[c]);
+  }
+}
+
+/// One classical RK4 step of every block (layout above), in place, given
+/// the nominal at the step's stages: the arithmetic of Rk4 on
+/// error_derivative, summed in another order (a test holds the two to
+/// 1e-12).
+template <typename T>
+void error_rk4_step(const Rk4Stages<T>& p, const SourceInputs<T>& in, T* x, T h) {
+  for (std::size_t b = 0; b < in.blocks; ++b) {
+    if (b < in.attitude_blocks) error_rk4_block<true>(p, in.block(b), x + b * block_size, h);
+    else error_rk4_block<false>(p, in.block(b), x + b * block_size, h);
   }
 }
 

@@ -160,6 +160,33 @@ T basis_value(Basis b, int axis, const Vector3<T>& w_b, const Vector3<T>& f_b, T
   return T(0);
 }
 
+/// c0 + c1 a + c2 a^2.
+template <typename T>
+struct Quadratic {
+  T c0 = T(0), c1 = T(0), c2 = T(0);
+  T operator()(T a) const { return c0 + a * (c1 + a * c2); }
+};
+
+/// A basis function along the flight, as a quadratic in the thrust-axis
+/// specific force a: the thrust is along body x (f_b = (a, 0, 0), see
+/// true_outputs in propagate.hpp) and the rates w_b are constant between
+/// events, so basis_value(b, axis, w_b, (a, 0, 0), g0) == basis_in_thrust(b,
+/// axis, w_b, g0)(a) for every a. The propagation uses this form: inside an
+/// interval a source's input is three numbers.
+template <typename T>
+Quadratic<T> basis_in_thrust(Basis b, int axis, const Vector3<T>& w_b, T g0) {
+  switch (b) {
+    case Basis::one: return {T(1), T(0), T(0)};
+    case Basis::load_g: return {T(0), T(1) / g0, T(0)};
+    case Basis::load_g2: return {T(0), T(0), T(1) / (g0 * g0)};
+    case Basis::rate: return {w_b(axis), T(0), T(0)};
+    case Basis::gravity: return {g0, T(0), T(0)};
+    case Basis::force: return {T(0), axis == 0 ? T(1) : T(0), T(0)};
+    case Basis::initial: return {};
+  }
+  return {};
+}
+
 /// Adds one source's term of eqs. 2-7 to `out`. `value` is in config
 /// units, w_b in rad/s, f_b in m/s^2.
 template <typename T>

@@ -40,23 +40,30 @@ NavState<T> launch_state(T elevation_rad, T earth_radius_m) {
 }
 
 /// Point-mass gravity at R: the acceleration -mu R/|R|^3 (the last term of
-/// eq. 9) and the two factors that eq. 11's gravity gradient needs.
+/// eq. 9) and its gradient, which eq. 11 applies to the position error.
 template <typename T>
 struct Gravity {
-  Vector3<T> g_i;  ///< -mu R/|R|^3, m/s^2
-  T mu_r3;         ///< mu/|R|^3, 1/s^2
-  Vector3<T> u_r;  ///< R/|R|
+  Vector3<T> g_i;       ///< -mu R/|R|^3, m/s^2
+  Matrix3<T> gradient;  ///< dg/dR = mu/|R|^3 (3 u u^T - I), u = R/|R|; 1/s^2
 };
 
 template <typename T>
 Gravity<T> point_mass_gravity(const Vector3<T>& r_i, T mu) {
   using std::sqrt;
   const T inv_r = T(1) / sqrt(r_i.squaredNorm());
+  const T mu_r3 = mu * inv_r * inv_r * inv_r;
+  const Vector3<T> u = inv_r * r_i;
   Gravity<T> g;
-  g.u_r = inv_r * r_i;
-  g.mu_r3 = mu * inv_r * inv_r * inv_r;
-  g.g_i = -g.mu_r3 * r_i;
+  g.g_i = -mu_r3 * r_i;
+  g.gradient = (T(3) * mu_r3) * (u * u.transpose());
+  g.gradient.diagonal().array() -= mu_r3;
   return g;
+}
+
+/// x + h dxdt, member by member: a stage of an explicit integrator.
+template <typename T>
+NavState<T> advanced(const NavState<T>& x, T h, const NavState<T>& dxdt) {
+  return {x.C_ib + h * dxdt.C_ib, x.r_i + h * dxdt.r_i, x.v_i + h * dxdt.v_i};
 }
 
 /// Time derivative of the navigation state given the skew matrix of the

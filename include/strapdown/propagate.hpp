@@ -178,6 +178,11 @@ TrueOutputs<T> true_outputs(const Mission<T>& m, const Interval<T>& iv, T t) {
 /// as structure of arrays (see error_derivative).
 namespace layout {
 constexpr Eigen::Index nav_block = 15;
+/// Where the sources' arrays begin: after the nominal and one number of
+/// padding, at 16 numbers (128 bytes), so that in Eigen's aligned storage
+/// every array of lanes starts on a vector boundary and the vectorised
+/// loops over lanes take no scalar iterations to reach one.
+constexpr Eigen::Index error_offset = 16;
 
 template <typename T>
 NavState<T> nav_state(const T* p) {
@@ -207,23 +212,81 @@ struct NavMap {
   Eigen::Map<V> v_i;
 };
 
-/// Size of the packed state for n sources.
-inline Eigen::Index size(std::size_t n) {
-  return nav_block + Eigen::Index(error_components * n);
+/// Where each source sits in the packed state (blocks of lane_width lanes,
+/// see SourceInputs): gyro and alignment errors in lanes [0, attitude),
+/// then accelerometer errors, each kind padded to whole blocks with lanes
+/// that stay zero. A source with no input anywhere in the flight and no
+/// initial error (a scale factor on an axis that never turns or is never
+/// loaded, a value of 0) has zero errors throughout, its equations being
+/// linear and homogeneous: it takes no lane.
+struct Lanes {
+  static constexpr std::size_t none = std::size_t(-1);
+  std::vector<std::size_t> of;  ///< the lane of each source, or none
+  std::size_t attitude = 0;     ///< lanes [0, attitude) carry theta
+  std::size_t total = 0;
+};
+
+/// Index in the packed state of component c (0-8: theta, dR, dV) of lane l.
+inline std::size_t index(std::size_t l, std::size_t c) {
+  return std::size_t(error_offset) + l / lane_width * block_size + c * lane_width + l % lane_width;
 }
 
-/// Source k of n from a packed state: theta, dR, dV, and dC = C [theta].
+/// Size of the packed state.
+inline Eigen::Index size(const Lanes& lanes) {
+  return error_offset + Eigen::Index(error_components * lanes.total);
+}
+
+/// Source k from a packed state: theta, dR, dV, and dC = C [theta].
 template <typename T>
-ErrorState<T> error_state(const T* packed, std::size_t k, std::size_t n) {
-  const T* e = packed + nav_block;
+ErrorState<T> error_state(const T* packed, const Lanes& lanes, std::size_t k) {
   ErrorState<T> s;
-  s.theta_b << e[k], e[n + k], e[2 * n + k];
-  s.dr_i << e[3 * n + k], e[4 * n + k], e[5 * n + k];
-  s.dv_i << e[6 * n + k], e[7 * n + k], e[8 * n + k];
+  const std::size_t l = lanes.of.at(k);
+  if (l == Lanes::none) return s;
+  const auto e = [&](std::size_t c) { return packed[index(l, c)]; };
+  s.theta_b << e(0), e(1), e(2);
+  s.dr_i << e(3), e(4), e(5);
+  s.dv_i << e(6), e(7), e(8);
   s.dC = Eigen::Map<const Matrix3<T>>(packed) * skew(s.theta_b);
   return s;
 }
 }  // namespace layout
+
+/// Source s's output error in interval iv (eqs. 2-7; SI), as a quadratic in
+/// the thrust acceleration; zero outside the source's window.
+template <typename T>
+Quadratic<T> source_input_in(const Mission<T>& mission, const Source<T>& s, const Interval<T>& iv) {
+  if (!s.active_on(iv.begin_s, iv.end_s)) return {};
+  const Quadratic<T> q =
+      basis_in_thrust(source_input(s.coefficient, s.axis).basis, s.axis, iv.w_b, mission.constants.g0_m_s2);
+  const T value_si = s.value * T(info(s.coefficient).si_per_unit);
+  return {value_si * q.c0, value_si * q.c1, value_si * q.c2};
+}
+
+/// Assigns the sources to lanes (see layout::Lanes).
+template <typename T>
+layout::Lanes source_lanes(const Mission<T>& mission, const std::vector<Source<T>>& sources) {
+  const std::vector<Interval<T>> intervals = sources.empty() ? std::vector<Interval<T>>{} : event_intervals(mission);
+  const auto live = [&](const Source<T>& s) {
+    if (source_input(s.coefficient, s.axis).basis == Basis::initial) return s.value != T(0) && s.active_at_launch();
+    for (const Interval<T>& iv : intervals) {
+      const Quadratic<T> q = source_input_in(mission, s, iv);
+      if (q.c0 != T(0) || q.c1 != T(0) || q.c2 != T(0)) return true;
+    }
+    return false;
+  };
+  const auto attitude = [](const Source<T>& s) { return source_input(s.coefficient, s.axis).channel < 3; };
+  layout::Lanes lanes;
+  lanes.of.assign(sources.size(), layout::Lanes::none);
+  std::size_t next = 0;
+  for (const bool kind : {true, false}) {
+    for (std::size_t k = 0; k < sources.size(); ++k)
+      if (attitude(sources[k]) == kind && live(sources[k])) lanes.of[k] = next++;
+    next = (next + lane_width - 1) / lane_width * lane_width;
+    if (kind) lanes.attitude = next;
+  }
+  lanes.total = next;
+  return lanes;
+}
 
 /// Default RK4 step of the memo's program (Appendix 3), s.
 constexpr double default_step_s = 0.01;
@@ -232,16 +295,16 @@ constexpr double default_step_s = 0.01;
 /// (eqs. 24, 26) except theta(0) = phi for an alignment source, so that
 /// dC(0) = C0 [phi].
 template <typename T>
-Eigen::Matrix<T, Eigen::Dynamic, 1> launch_packed(const Mission<T>& mission,
-                                                  const std::vector<Source<T>>& sources) {
-  Eigen::Matrix<T, Eigen::Dynamic, 1> x =
-      Eigen::Matrix<T, Eigen::Dynamic, 1>::Zero(layout::size(sources.size()));
+Eigen::Matrix<T, Eigen::Dynamic, 1> launch_packed(const Mission<T>& mission, const std::vector<Source<T>>& sources,
+                                                  const layout::Lanes& lanes) {
+  Eigen::Matrix<T, Eigen::Dynamic, 1> x = Eigen::Matrix<T, Eigen::Dynamic, 1>::Zero(layout::size(lanes));
   layout::store(mission.launch(), x.data());
-  for (std::size_t k = 0; k < sources.size(); ++k)
-    if (source_input(sources[k].coefficient, sources[k].axis).basis == Basis::initial &&
-        sources[k].active_at_launch())
-      x(layout::nav_block + Eigen::Index(std::size_t(sources[k].axis) * sources.size() + k)) =
-          sources[k].value * T(info(sources[k].coefficient).si_per_unit);
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    const Source<T>& s = sources[k];
+    if (lanes.of[k] == layout::Lanes::none || source_input(s.coefficient, s.axis).basis != Basis::initial) continue;
+    x(Eigen::Index(layout::index(lanes.of[k], std::size_t(s.axis)))) =
+        s.value * T(info(s.coefficient).si_per_unit);
+  }
   return x;
 }
 
@@ -259,77 +322,115 @@ using Propagationd = Propagation<double>;
 /// The ODE system of the error-matrix method for one interval: eqs. 9 and 14
 /// for the nominal, eqs. 11, 12, 15 for every source, sharing one evaluation
 /// of the nominal per RK4 stage. Each source's output error (eqs. 2-7) is
-/// its value times one basis function on one channel; the other channels
-/// of the input array stay zero. Nothing is allocated per evaluation.
+/// its value times one basis function on one channel, a quadratic in the
+/// thrust acceleration inside an interval (basis_in_thrust); the other
+/// channels stay zero. Nothing is allocated per evaluation.
 template <typename T>
 class ErrorMatrixSystem {
  public:
   using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 
   ErrorMatrixSystem(const Mission<T>& mission, const std::vector<Source<T>>& sources)
-      : mission_(mission), sources_(sources), n_(sources.size()),
-        u_(State::Zero(Eigen::Index(6 * sources.size()))) {
-    for (std::size_t k = 0; k < n_; ++k) {
-      const Source<T>& s = sources[k];
-      const SourceInput in = source_input(s.coefficient, s.axis);
-      offsets_.push_back(std::size_t(in.channel) * n_ + k);
-      basis_index_.push_back(std::size_t(in.basis) * 3 + std::size_t(s.axis));
-      values_si_.push_back(s.value * T(info(s.coefficient).si_per_unit));
-    }
-    active_si_ = values_si_;
+      : mission_(mission), sources_(sources), lanes_(source_lanes(mission, sources)) {
+    inputs_.blocks = lanes_.total / lane_width;
+    inputs_.attitude_blocks = lanes_.attitude / lane_width;
+    inputs_.data.assign(inputs_.blocks * SourceInputs<T>::stride, T(0));
+    for (std::size_t k = 0; k < sources.size(); ++k)
+      if (const std::size_t l = lanes_.of[k]; l != layout::Lanes::none)
+        input(l, 3 + std::size_t(sources[k].axis)) = T(1);
   }
 
-  /// Enters an interval: a source outside its window has no input there.
+  /// Enters an interval: the rates are constant in it, and a source outside
+  /// its window has no input there.
   void set_interval(const Interval<T>& iv) {
     interval_ = &iv;
     W_b_ = skew(iv.w_b);
-    for (std::size_t k = 0; k < n_; ++k)
-      active_si_[k] = sources_[k].active_on(iv.begin_s, iv.end_s) ? values_si_[k] : T(0);
+    for (std::size_t k = 0; k < sources_.size(); ++k) {
+      const std::size_t l = lanes_.of[k];
+      if (l == layout::Lanes::none) continue;
+      const Quadratic<T> q = source_input_in(mission_, sources_[k], iv);
+      input(l, 0) = q.c0;
+      input(l, 1) = q.c1;
+      input(l, 2) = q.c2;
+    }
   }
 
-  /// x and dxdt: any contiguous vectors of layout::size(n) numbers.
-  template <typename In, typename Out>
-  void operator()(const In& x, Out& dxdt, T t) {
-    const T g0 = mission_.constants.g0_m_s2;
+  /// Eqs. 9 and 14 for the nominal alone at stage state y (NavState or
+  /// layout::NavMap) and time t: writes y' to dydt and returns the nominal
+  /// point that the sources' equations need.
+  template <typename Nav, typename NavOut>
+  NominalPoint<T> nominal_rates(const Nav& y, T t, NavOut&& dydt) const {
     const TrueOutputs<T> in = true_outputs(mission_, *interval_, t);
-    const layout::NavMap<const T> nav(x.data());
-    const Gravity<T> g = point_mass_gravity(Vector3<T>(nav.r_i), mission_.constants.mu_m3_s2);
-    nominal_derivative(nav, W_b_, in.f_b, g.g_i, layout::NavMap<T>(dxdt.data()));
-
-    // Every basis function on every axis once per evaluation, then each
-    // source's single input term.
-    std::array<T, basis_count * 3> basis;
-    for (std::size_t b = 0; b < basis_count; ++b)
-      for (int axis = 0; axis < 3; ++axis)
-        basis[b * 3 + std::size_t(axis)] = basis_value(Basis(b), axis, in.w_b, in.f_b, g0);
-    for (std::size_t k = 0; k < n_; ++k) u_(Eigen::Index(offsets_[k])) = active_si_[k] * basis[basis_index_[k]];
-    error_derivative(NominalPoint<T>{Matrix3<T>(nav.C_ib), g.u_r, g.mu_r3, in.w_b, in.f_b}, u_.data(),
-                     x.data() + layout::nav_block, dxdt.data() + layout::nav_block, n_);
+    const Gravity<T> g = point_mass_gravity(Vector3<T>(y.r_i), mission_.constants.mu_m3_s2);
+    nominal_derivative(y, W_b_, in.f_b, g.g_i, dydt);
+    return {Matrix3<T>(y.C_ib), g.gradient, in.w_b, in.f_b};
   }
+
+  /// The whole right-hand side. x and dxdt: any contiguous vectors of
+  /// layout::size(lanes()) numbers.
+  template <typename In, typename Out>
+  void operator()(const In& x, Out& dxdt, T t) const {
+    const NominalPoint<T> p = nominal_rates(layout::NavMap<const T>(x.data()), t, layout::NavMap<T>(dxdt.data()));
+    error_derivative(p, inputs_, x.data() + layout::error_offset, dxdt.data() + layout::error_offset);
+  }
+
+  /// Where each source sits in the packed state.
+  const layout::Lanes& lanes() const { return lanes_; }
+  /// The sources' inputs in the current interval, by lane.
+  const SourceInputs<T>& inputs() const { return inputs_; }
 
  private:
+  /// Row r (c0, c1, c2, axis x, y, z) of lane l's inputs.
+  T& input(std::size_t l, std::size_t r) {
+    return inputs_.block(l / lane_width)[r * lane_width + l % lane_width];
+  }
+
   const Mission<T>& mission_;
   const std::vector<Source<T>>& sources_;
-  std::size_t n_;
-  std::vector<std::size_t> offsets_;      ///< where each source's term goes in u_
-  std::vector<std::size_t> basis_index_;  ///< basis * 3 + axis
-  std::vector<T> values_si_;
-  std::vector<T> active_si_;  ///< values_si_ inside each source's window, else 0
-  State u_;  ///< 6 x n output errors, structure of arrays
+  layout::Lanes lanes_;
+  SourceInputs<T> inputs_;
   const Interval<T>* interval_ = nullptr;
   Matrix3<T> W_b_ = Matrix3<T>::Zero();  ///< [w] of the current interval
 };
 
+/// Classical RK4 for ErrorMatrixSystem, fused: the method of Rk4 (a test
+/// holds the two to 1e-12) in two passes per step where Rk4 sweeps the whole
+/// packed state eight times. The nominal takes its four stages first, fixed
+/// size on the stack, leaving the nominal point of each; then every source
+/// takes its four stages at once (error_rk4_step).
+template <typename T>
+class ErrorMatrixRk4 {
+ public:
+  using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+
+  void do_step(ErrorMatrixSystem<T>& sys, State& x, T t, T h) {
+    const T h2 = h / T(2);
+    const NavState<T> x0 = layout::nav_state(x.data());
+    NavState<T> k1, k2, k3, k4;
+    Rk4Stages<T> p;
+    p[0] = sys.nominal_rates(x0, t, k1);
+    p[1] = sys.nominal_rates(advanced(x0, h2, k1), t + h2, k2);
+    p[2] = sys.nominal_rates(advanced(x0, h2, k2), t + h2, k3);
+    p[3] = sys.nominal_rates(advanced(x0, h, k3), t + h, k4);
+    const T h6 = h / T(6);
+    layout::store(NavState<T>{x0.C_ib + h6 * (k1.C_ib + T(2) * (k2.C_ib + k3.C_ib) + k4.C_ib),
+                              x0.r_i + h6 * (k1.r_i + T(2) * (k2.r_i + k3.r_i) + k4.r_i),
+                              x0.v_i + h6 * (k1.v_i + T(2) * (k2.v_i + k3.v_i) + k4.v_i)},
+                  x.data());
+    error_rk4_step(p, sys.inputs(), x.data() + layout::error_offset, h);
+  }
+};
+
 /// Integrates the system over the whole timeline, interval by interval, so
-/// that every step lies inside one thrust phase and one rate segment. The
-/// first block of x must be a navigation state (see `layout`); integration
-/// stops with NumericalError if it leaves the finite numbers or goes below
-/// the Earth's surface.
-template <typename T, typename System, typename Observer>
-void integrate_timeline(const Timeline<T>& grid, System& sys, T earth_radius_m,
+/// that every step lies inside one thrust phase and one rate segment, with
+/// `stepper` (Rk4, or ErrorMatrixRk4 for ErrorMatrixSystem). The first block
+/// of x must be a navigation state (see `layout`); integration stops with
+/// NumericalError if it leaves the finite numbers or goes below the Earth's
+/// surface.
+template <typename T, typename Stepper, typename System, typename Observer>
+void integrate_timeline(const Timeline<T>& grid, Stepper& stepper, System& sys, T earth_radius_m,
                         Eigen::Matrix<T, Eigen::Dynamic, 1>& x, Observer&& obs) {
   using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
-  Rk4<State> stepper;
   const T floor2 = earth_radius_m * earth_radius_m * (T(1) - T(1e-12));
   const auto checked = [&](const State& xs, T t) {
     const T r2 = Eigen::Map<const Vector3<T>>(xs.data() + 9).squaredNorm();
@@ -361,16 +462,17 @@ template <typename T, typename Observer>
 Propagation<T> propagate(const Mission<T>& mission, const std::vector<Source<T>>& sources,
                          T step_s, Observer&& obs) {
   const Timeline<T> grid = make_timeline(mission, step_s);
-  Eigen::Matrix<T, Eigen::Dynamic, 1> x = launch_packed(mission, sources);
   ErrorMatrixSystem<T> sys(mission, sources);
-  integrate_timeline(grid, sys, mission.constants.earth_radius_m, x, obs);
+  Eigen::Matrix<T, Eigen::Dynamic, 1> x = launch_packed(mission, sources, sys.lanes());
+  ErrorMatrixRk4<T> stepper;
+  integrate_timeline(grid, stepper, sys, mission.constants.earth_radius_m, x, obs);
 
   Propagation<T> out;
   out.steps = grid.total_steps();
   out.time_s = grid.time_at(out.steps);
   out.nominal = layout::nav_state(x.data());
   for (std::size_t k = 0; k < sources.size(); ++k)
-    out.errors.push_back(layout::error_state(x.data(), k, sources.size()));
+    out.errors.push_back(layout::error_state(x.data(), sys.lanes(), k));
   return out;
 }
 
@@ -454,7 +556,8 @@ IndicatedFlight<T> fly_indicated(const Mission<T>& mission, const InstrumentErro
     indicated.C_ib = indicated.C_ib * Eigen::AngleAxis<T>(phi.norm(), phi.normalized()).toRotationMatrix();
   layout::store(indicated, x.data() + layout::nav_block);
   IndicatedSystem<T> sys(mission, errors);
-  integrate_timeline(grid, sys, mission.constants.earth_radius_m, x, [](const auto&, T) {});
+  Rk4<Eigen::Matrix<T, Eigen::Dynamic, 1>> stepper;
+  integrate_timeline(grid, stepper, sys, mission.constants.earth_radius_m, x, [](const auto&, T) {});
   return {layout::nav_state(x.data()), layout::nav_state(x.data() + layout::nav_block)};
 }
 
