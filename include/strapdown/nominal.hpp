@@ -48,7 +48,7 @@ struct Gravity {
 };
 
 template <typename T>
-Gravity<T> point_mass_gravity(const Vector3<T>& r_i, T mu) {
+STRAPDOWN_INLINE Gravity<T> point_mass_gravity(const Vector3<T>& r_i, T mu) {
   using std::sqrt;
   const T inv_r = T(1) / sqrt(r_i.squaredNorm());
   const T mu_r3 = mu * inv_r * inv_r * inv_r;
@@ -62,7 +62,7 @@ Gravity<T> point_mass_gravity(const Vector3<T>& r_i, T mu) {
 
 /// x + h dxdt, member by member: a stage of an explicit integrator.
 template <typename T>
-NavState<T> advanced(const NavState<T>& x, T h, const NavState<T>& dxdt) {
+STRAPDOWN_INLINE NavState<T> advanced(const NavState<T>& x, T h, const NavState<T>& dxdt) {
   return {x.C_ib + h * dxdt.C_ib, x.r_i + h * dxdt.r_i, x.v_i + h * dxdt.v_i};
 }
 
@@ -71,8 +71,8 @@ NavState<T> advanced(const NavState<T>& x, T h, const NavState<T>& dxdt) {
 /// g_i at R: C' = C[w] (eq. 14), R'' = C a + g (eqs. 9, 10). `x` and `dxdt`
 /// are NavState or the views of layout::NavMap (members C_ib, r_i, v_i).
 template <typename T, typename Nav, typename NavOut>
-void nominal_derivative(const Nav& x, const Matrix3<T>& W_b, const Vector3<T>& f_b,
-                        const Vector3<T>& g_i, NavOut&& dxdt) {
+STRAPDOWN_INLINE void nominal_derivative(const Nav& x, const Matrix3<T>& W_b, const Vector3<T>& f_b,
+                                         const Vector3<T>& g_i, NavOut&& dxdt) {
   dxdt.C_ib.noalias() = x.C_ib * W_b;
   dxdt.r_i = x.v_i;
   dxdt.v_i.noalias() = x.C_ib * f_b;

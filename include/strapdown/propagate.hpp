@@ -169,7 +169,7 @@ struct TrueOutputs {
 };
 
 template <typename T>
-TrueOutputs<T> true_outputs(const Mission<T>& m, const Interval<T>& iv, T t) {
+STRAPDOWN_INLINE TrueOutputs<T> true_outputs(const Mission<T>& m, const Interval<T>& iv, T t) {
   return {iv.w_b, Vector3<T>(m.vehicle.thrust_acceleration(iv.phase, t, m.constants.g0_m_s2), T(0), T(0))};
 }
 
@@ -359,7 +359,7 @@ class ErrorMatrixSystem {
   /// layout::NavMap) and time t: writes y' to dydt and returns the nominal
   /// point that the sources' equations need.
   template <typename Nav, typename NavOut>
-  NominalPoint<T> nominal_rates(const Nav& y, T t, NavOut&& dydt) const {
+  STRAPDOWN_INLINE NominalPoint<T> nominal_rates(const Nav& y, T t, NavOut&& dydt) const {
     const TrueOutputs<T> in = true_outputs(mission_, *interval_, t);
     const Gravity<T> g = point_mass_gravity(Vector3<T>(y.r_i), mission_.constants.mu_m3_s2);
     nominal_derivative(y, W_b_, in.f_b, g.g_i, dydt);

@@ -8,6 +8,14 @@
 
 #include <cmath>
 
+/// For the few small functions on the nominal's critical path inside the RK4
+/// step, where a call would pass its result through memory.
+#if defined(__GNUC__) || defined(__clang__)
+#define STRAPDOWN_INLINE inline __attribute__((always_inline))
+#else
+#define STRAPDOWN_INLINE inline
+#endif
+
 namespace strapdown {
 
 template <typename T>
