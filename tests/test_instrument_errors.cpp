@@ -47,3 +47,19 @@ TEST_CASE("sources are the non-zero (coefficient, axis) pairs, and add up", "[ph
   CHECK((all.dw_b - sum.dw_b).norm() <= 1e-15 * sum.dw_b.norm());
   CHECK((all.df_b - sum.df_b).norm() <= 1e-15 * sum.df_b.norm());
 }
+
+TEST_CASE("along the flight every basis function is a quadratic in the thrust acceleration", "[physics]") {
+  // basis_in_thrust must reproduce basis_value at f_b = (a, 0, 0) for every
+  // basis, axis and load; the two differ only in rounding (a / g0 against
+  // a * (1 / g0)), so 1e-15 relative.
+  const double g0 = 9.80665;
+  const Vector3d w(0.01, -0.02, 0.03);
+  for (std::size_t b = 0; b < basis_count; ++b)
+    for (int axis = 0; axis < 3; ++axis)
+      for (double a : {0.0, 1.5, 9.80665, 47.3, -3.0}) {
+        const double expected = basis_value(Basis(b), axis, w, Vector3d(a, 0, 0), g0);
+        const double got = basis_in_thrust(Basis(b), axis, w, g0)(a);
+        INFO("basis " << b << " axis " << axis << " a " << a);
+        CHECK(std::abs(got - expected) <= 1e-15 * std::abs(expected));
+      }
+}

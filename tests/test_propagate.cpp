@@ -49,3 +49,83 @@ TEST_CASE("a source acts only inside its window", "[physics]") {
   CHECK(p.errors[1].dv_i.norm() == Approx(bg * 30.0).epsilon(1e-12));
   CHECK((p.errors[0].dv_i + p.errors[1].dv_i - p.errors[2].dv_i).norm() < 1e-12 * bg * 60.0);
 }
+
+TEST_CASE("sources take lanes by kind; a source with no input anywhere takes none", "[physics]") {
+  // The memo's 17 sources: the gyro scale factor about x and z (the vehicle
+  // only pitches) and the pulse-rebalance and scale factors of the y and z
+  // accelerometers (the thrust is along x) have no input: no lane. Six gyro
+  // sources fill one block of eight, five accelerometer sources the next.
+  const io::Config& cfg = test::nominal_config();
+  const std::vector<Sourced> src = sources(cfg.instruments);
+  REQUIRE(src.size() == 17);
+  const layout::Lanes lanes = source_lanes(cfg.mission, src);
+  CHECK(lanes.attitude == lane_width);
+  CHECK(lanes.total == 2 * lane_width);
+  std::size_t none = 0;
+  for (std::size_t k = 0; k < src.size(); ++k) {
+    const bool gyro = info(src[k].coefficient).group == Group::gyro;
+    INFO(info(src[k].coefficient).name << " axis " << src[k].axis);
+    if (lanes.of[k] == layout::Lanes::none) {
+      ++none;
+      CHECK((src[k].coefficient == Coefficient::gyro_scale_factor ? src[k].axis != 1 : src[k].axis != 0));
+      continue;
+    }
+    CHECK((lanes.of[k] < lanes.attitude) == gyro);
+  }
+  CHECK(none == 6);
+
+  // Their errors are exactly zero, as the full equations give them: the
+  // reference propagation integrates every source.
+  const Propagationd p = propagate(cfg.mission, src, cfg.step_s);
+  for (std::size_t k = 0; k < src.size(); ++k)
+    if (lanes.of[k] == layout::Lanes::none) {
+      CHECK(p.errors[k].dr_i.norm() == 0.0);
+      CHECK(p.errors[k].dv_i.norm() == 0.0);
+      CHECK(p.errors[k].theta_b.norm() == 0.0);
+    }
+
+  // An alignment error has no input but an initial error: it takes a lane,
+  // unless its window leaves out the launch.
+  Sourced phi{Coefficient::misalignment, 1, 0.01};
+  CHECK(source_lanes(cfg.mission, {phi}).of[0] == 0);
+  phi.window_begin_s = 100.0;
+  CHECK(source_lanes(cfg.mission, {phi}).of[0] == layout::Lanes::none);
+  // A bias confined to a window still has input there; a zero value has none.
+  Sourced bias{Coefficient::bias, 2, 1e-4};
+  bias.window_begin_s = 252.0;
+  CHECK(source_lanes(cfg.mission, {bias}).of[0] == 0);
+  CHECK(source_lanes(cfg.mission, {Sourced{Coefficient::drift, 0, 0.0}}).of[0] == layout::Lanes::none);
+}
+
+TEST_CASE("the fused RK4 step is RK4 on the system's right-hand side", "[physics]") {
+  // ErrorMatrixRk4 reorders the arithmetic of Rk4 applied to
+  // ErrorMatrixSystem::operator() (the right-hand side CVODE also uses);
+  // over the memo's 81,000 steps every number of the packed state must
+  // agree to 1e-12 relative to its component's scale.
+  for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"}) {
+    const io::Config cfg = io::load_config(test::source_path(file));
+    const std::vector<Sourced> src = sources(cfg.instruments);
+    const Timeline<double> grid = make_timeline(cfg.mission, cfg.step_s);
+    ErrorMatrixSystem<double> sys(cfg.mission, src);
+    Eigen::VectorXd fused = launch_packed(cfg.mission, src, sys.lanes());
+    Eigen::VectorXd plain = fused;
+    ErrorMatrixRk4<double> fused_stepper;
+    Rk4<Eigen::VectorXd> plain_stepper;
+    const double r_e = cfg.mission.constants.earth_radius_m;
+    integrate_timeline(grid, fused_stepper, sys, r_e, fused, [](const auto&, double) {});
+    integrate_timeline(grid, plain_stepper, sys, r_e, plain, [](const auto&, double) {});
+    INFO(file);
+    const NavStated nf = layout::nav_state(fused.data()), np = layout::nav_state(plain.data());
+    CHECK((nf.r_i - np.r_i).norm() <= 1e-12 * np.r_i.norm());
+    CHECK((nf.v_i - np.v_i).norm() <= 1e-12 * np.v_i.norm());
+    CHECK((nf.C_ib - np.C_ib).norm() <= 1e-12);
+    for (std::size_t k = 0; k < src.size(); ++k) {
+      const ErrorStated a = layout::error_state(fused.data(), sys.lanes(), k);
+      const ErrorStated b = layout::error_state(plain.data(), sys.lanes(), k);
+      INFO("source " << k << " (" << info(src[k].coefficient).name << ", axis " << src[k].axis << ")");
+      CHECK((a.dr_i - b.dr_i).norm() <= 1e-12 * b.dr_i.norm());
+      CHECK((a.dv_i - b.dv_i).norm() <= 1e-12 * b.dv_i.norm());
+      CHECK((a.theta_b - b.theta_b).norm() <= 1e-12 * b.theta_b.norm());
+    }
+  }
+}

@@ -174,14 +174,13 @@ STRAPDOWN_INLINE TrueOutputs<T> true_outputs(const Mission<T>& m, const Interval
 }
 
 /// The packed state vector used by the integrator: the nominal (C
-/// column-major, R, V: 15 numbers) followed by the n sources' error states
-/// as structure of arrays (see error_derivative).
+/// column-major, R, V: 15 numbers), one number of padding, then the
+/// sources' error states in blocks of lane_width lanes (see SourceInputs in
+/// error_matrix.hpp, and Lanes below for which source is in which lane).
 namespace layout {
 constexpr Eigen::Index nav_block = 15;
-/// Where the sources' arrays begin: after the nominal and one number of
-/// padding, at 16 numbers (128 bytes), so that in Eigen's aligned storage
-/// every array of lanes starts on a vector boundary and the vectorised
-/// loops over lanes take no scalar iterations to reach one.
+/// Where the blocks begin: at 16 numbers (128 bytes), so that in Eigen's
+/// aligned storage every block starts on a vector boundary.
 constexpr Eigen::Index error_offset = 16;
 
 template <typename T>
