@@ -22,18 +22,40 @@ const io::Config& nominal() {
   return cfg;
 }
 
-/// n sources cycling through the 21 instrument (coefficient, axis) pairs (the alignment pairs left out); past 21 the
-/// pairs repeat with another value, so every source is a separate state.
-std::vector<Sourced> n_sources(int n) {
+/// The (coefficient, axis) pairs that have an input in the memo's flight
+/// (the gyro scale factor only about the pitch axis, the pulse-rebalance
+/// and accelerometer scale factors only along the thrust): each takes a
+/// lane. A pair without input (gyro scale factor about x, say) costs
+/// nothing and would hide the cost per source.
+std::vector<Sourced> live_pairs() {
   std::vector<Sourced> out;
-  for (int k = 0; k < n; ++k)
-    out.push_back({all_coefficients()[std::size_t(k % 21) / 3], k % 3, 1.0 + double(k / 21)});
+  for (Coefficient c : all_coefficients())
+    for (int axis = 0; axis < 3; ++axis) {
+      const Sourced s{c, axis, 1.0};
+      if (source_lanes(nominal().mission, {s}).of[0] != layout::Lanes::none) out.push_back(s);
+    }
   return out;
 }
 
-void set_counters(benchmark::State& state, double steps, double sources) {
+/// n sources cycling through the live pairs; past them the pairs repeat
+/// with another value, so every source is a separate state.
+std::vector<Sourced> n_sources(int n) {
+  static const std::vector<Sourced> pairs = live_pairs();
+  std::vector<Sourced> out;
+  for (int k = 0; k < n; ++k) {
+    Sourced s = pairs[std::size_t(k) % pairs.size()];
+    s.value = 1.0 + double(std::size_t(k) / pairs.size());
+    out.push_back(s);
+  }
+  return out;
+}
+
+void set_counters(benchmark::State& state, double steps, const std::vector<Sourced>& src) {
+  const double sources = double(src.size());
+  const double lanes = double(source_lanes(nominal().mission, src).total);
   state.counters["steps"] = steps;
   state.counters["sources"] = sources;
+  state.counters["lanes"] = lanes;
   state.counters["ns_per_step"] =
       benchmark::Counter(steps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   if (sources > 0)
@@ -46,14 +68,14 @@ void set_counters(benchmark::State& state, double steps, double sources) {
 static void nominal_trajectory(benchmark::State& state) {
   const Missiond& m = nominal().mission;
   for (auto _ : state) benchmark::DoNotOptimize(propagate_nominal(m, default_step_s));
-  set_counters(state, 81000, 0);
+  set_counters(state, 81000, {});
 }
 BENCHMARK(nominal_trajectory)->Unit(benchmark::kMillisecond);
 
 static void budget_rk4(benchmark::State& state) {
   const io::Config& cfg = nominal();
   for (auto _ : state) benchmark::DoNotOptimize(budget(cfg.mission, cfg.instruments, default_step_s));
-  set_counters(state, 81000, double(sources(cfg.instruments).size()));
+  set_counters(state, 81000, sources(cfg.instruments));
 }
 BENCHMARK(budget_rk4)->Unit(benchmark::kMillisecond);
 
@@ -65,7 +87,7 @@ static void budget_cvode(benchmark::State& state) {
     benchmark::DoNotOptimize(budget(cfg.mission, cfg.instruments, CvodePropagator{1e-10, 1e-12}));
   }
   steps = long(CvodePropagator{1e-10, 1e-12}(cfg.mission, sources(cfg.instruments)).steps);
-  set_counters(state, double(steps), double(sources(cfg.instruments).size()));
+  set_counters(state, double(steps), sources(cfg.instruments));
 }
 BENCHMARK(budget_cvode)->Unit(benchmark::kMillisecond);
 #endif
@@ -73,7 +95,7 @@ BENCHMARK(budget_cvode)->Unit(benchmark::kMillisecond);
 static void per_source_table(benchmark::State& state) {
   const io::Config& cfg = nominal();
   for (auto _ : state) benchmark::DoNotOptimize(per_source(cfg.mission, default_step_s));
-  set_counters(state, 81000, 24);
+  set_counters(state, 81000, unit_sources<double>());
 }
 BENCHMARK(per_source_table)->Unit(benchmark::kMillisecond);
 
@@ -81,7 +103,7 @@ static void monte_carlo_sample(benchmark::State& state) {
   // One sample: the nonlinear navigation equations with every coefficient.
   const io::Config& cfg = nominal();
   for (auto _ : state) benchmark::DoNotOptimize(fly_indicated(cfg.mission, cfg.instruments, default_step_s));
-  set_counters(state, 81000, 0);
+  set_counters(state, 81000, {});
 }
 BENCHMARK(monte_carlo_sample)->Unit(benchmark::kMillisecond);
 
@@ -89,7 +111,7 @@ static void scaling_sources(benchmark::State& state) {
   const Missiond& m = nominal().mission;
   const std::vector<Sourced> src = n_sources(int(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(propagate(m, src, default_step_s));
-  set_counters(state, 81000, double(src.size()));
+  set_counters(state, 81000, src);
 }
 BENCHMARK(scaling_sources)->Arg(1)->Arg(6)->Arg(12)->Arg(24)->Unit(benchmark::kMillisecond);
 
@@ -100,7 +122,7 @@ static void scaling_step(benchmark::State& state) {
   const std::vector<Sourced> src = sources(cfg.instruments);
   const double h = double(state.range(0)) * 1e-6;
   for (auto _ : state) benchmark::DoNotOptimize(propagate(cfg.mission, src, h));
-  set_counters(state, 810.0 / h, double(src.size()));
+  set_counters(state, 810.0 / h, src);
 }
 BENCHMARK(scaling_step)->Arg(40000)->Arg(20000)->Arg(10000)->Arg(5000)->Unit(benchmark::kMillisecond);
 

@@ -370,6 +370,7 @@ class ErrorMatrixSystem {
   template <typename In, typename Out>
   void operator()(const In& x, Out& dxdt, T t) const {
     const NominalPoint<T> p = nominal_rates(layout::NavMap<const T>(x.data()), t, layout::NavMap<T>(dxdt.data()));
+    std::fill(dxdt.data() + layout::nav_block, dxdt.data() + layout::error_offset, T(0));  // the padding
     error_derivative(p, inputs_, x.data() + layout::error_offset, dxdt.data() + layout::error_offset);
   }
 
