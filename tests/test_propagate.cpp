@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 using namespace strapdown;
 
 TEST_CASE("event intervals carry the phase and rates of their segment", "[physics]") {
@@ -128,4 +130,20 @@ TEST_CASE("the fused RK4 step is RK4 on the system's right-hand side", "[physics
       CHECK((a.theta_b - b.theta_b).norm() <= 1e-12 * b.theta_b.norm());
     }
   }
+}
+
+TEST_CASE("the right-hand side writes every number of the packed derivative", "[physics]") {
+  // CVODE hands the system an uninitialised vector: the padding after the
+  // nominal and the padding lanes must come back as numbers (zero), not as
+  // whatever was there.
+  const io::Config& cfg = test::nominal_config();
+  const std::vector<Sourced> src = sources(cfg.instruments);
+  const Timeline<double> grid = make_timeline(cfg.mission, cfg.step_s);
+  ErrorMatrixSystem<double> sys(cfg.mission, src);
+  const Eigen::VectorXd x = launch_packed(cfg.mission, src, sys.lanes());
+  Eigen::VectorXd dx = Eigen::VectorXd::Constant(x.size(), std::numeric_limits<double>::quiet_NaN());
+  sys.set_interval(grid.intervals[1]);
+  sys(x, dx, 15.0);
+  CHECK(dx.allFinite());
+  CHECK(dx(layout::nav_block) == 0.0);
 }
