@@ -51,7 +51,7 @@ template <typename T>
 STRAPDOWN_INLINE Gravity<T> point_mass_gravity(const Vector3<T>& r_i, T mu) {
   using std::sqrt;
   const T inv_r = T(1) / sqrt(r_i.squaredNorm());
-  const T mu_r3 = mu * inv_r * inv_r * inv_r;
+  const T mu_r3 = (mu * inv_r) * (inv_r * inv_r);  // two multiplications deep, not three
   const Vector3<T> u = inv_r * r_i;
   Gravity<T> g;
   g.g_i = -mu_r3 * r_i;
