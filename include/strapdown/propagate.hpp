@@ -427,10 +427,9 @@ class ErrorMatrixRk4 {
 /// of x must be a navigation state (see `layout`); integration stops with
 /// NumericalError if it leaves the finite numbers or goes below the Earth's
 /// surface.
-template <typename T, typename Stepper, typename System, typename Observer>
-void integrate_timeline(const Timeline<T>& grid, Stepper& stepper, System& sys, T earth_radius_m,
-                        Eigen::Matrix<T, Eigen::Dynamic, 1>& x, Observer&& obs) {
-  using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+template <typename T, typename Stepper, typename System, typename State, typename Observer>
+void integrate_timeline(const Timeline<T>& grid, Stepper& stepper, System& sys, T earth_radius_m, State& x,
+                        Observer&& obs) {
   const T floor2 = earth_radius_m * earth_radius_m * (T(1) - T(1e-12));
   const auto checked = [&](const State& xs, T t) {
     const T r2 = Eigen::Map<const Vector3<T>>(xs.data() + 9).squaredNorm();
@@ -516,18 +515,30 @@ struct IndicatedFlight {
 template <typename T>
 class IndicatedSystem {
  public:
-  using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+  using State = Eigen::Matrix<T, 2 * layout::nav_block, 1>;  ///< true, then indicated
 
   IndicatedSystem(const Mission<T>& mission, const InstrumentErrors<T>& errors)
-      : mission_(mission), errors_(errors) {}
+      : mission_(mission), sources_(sources(errors)) {}
 
-  void set_interval(const Interval<T>& iv) { interval_ = &iv; }
+  /// Enters an interval: the package's output errors there, per channel, as
+  /// quadratics in the thrust acceleration (the sum of its sources').
+  void set_interval(const Interval<T>& iv) {
+    interval_ = &iv;
+    outputs_.fill(Quadratic<T>{});
+    for (const Source<T>& src : sources_) {
+      const Quadratic<T> q = source_input_in(mission_, src, iv);
+      Quadratic<T>& o = outputs_[std::size_t(source_input(src.coefficient, src.axis).channel)];
+      o = {o.c0 + q.c0, o.c1 + q.c1, o.c2 + q.c2};
+    }
+  }
 
   void operator()(const State& x, State& dxdt, T t) const {
     const T mu = mission_.constants.mu_m3_s2;
     const TrueOutputs<T> in = true_outputs(mission_, *interval_, t);
-    const OutputErrors<T> err = output_errors(errors_, in.w_b, in.f_b, mission_.constants.g0_m_s2);
-    const TrueOutputs<T> measured{in.w_b + err.dw_b, in.f_b + err.df_b};
+    const T a = in.f_b(0);
+    const TrueOutputs<T> measured{
+        in.w_b + Vector3<T>(outputs_[0](a), outputs_[1](a), outputs_[2](a)),
+        in.f_b + Vector3<T>(outputs_[3](a), outputs_[4](a), outputs_[5](a))};
     for (int k = 0; k < 2; ++k) {
       const TrueOutputs<T>& o = k == 0 ? in : measured;
       const layout::NavMap<const T> nav(x.data() + k * layout::nav_block);
@@ -538,7 +549,8 @@ class IndicatedSystem {
 
  private:
   const Mission<T>& mission_;
-  const InstrumentErrors<T>& errors_;
+  std::vector<Source<T>> sources_;
+  std::array<Quadratic<T>, 6> outputs_{};  ///< dw_b x, y, z, df_b x, y, z in the current interval
   const Interval<T>* interval_ = nullptr;
 };
 
@@ -547,7 +559,7 @@ template <typename T>
 IndicatedFlight<T> fly_indicated(const Mission<T>& mission, const InstrumentErrors<T>& errors,
                                  T step_s) {
   const Timeline<T> grid = make_timeline(mission, step_s);
-  Eigen::Matrix<T, Eigen::Dynamic, 1> x(2 * layout::nav_block);
+  typename IndicatedSystem<T>::State x;
   layout::store(mission.launch(), x.data());
   // The computer starts from the misaligned attitude C0 exp([phi]).
   NavState<T> indicated = mission.launch();
@@ -556,7 +568,7 @@ IndicatedFlight<T> fly_indicated(const Mission<T>& mission, const InstrumentErro
     indicated.C_ib = indicated.C_ib * Eigen::AngleAxis<T>(phi.norm(), phi.normalized()).toRotationMatrix();
   layout::store(indicated, x.data() + layout::nav_block);
   IndicatedSystem<T> sys(mission, errors);
-  Rk4<Eigen::Matrix<T, Eigen::Dynamic, 1>> stepper;
+  Rk4<typename IndicatedSystem<T>::State> stepper;
   integrate_timeline(grid, stepper, sys, mission.constants.earth_radius_m, x, [](const auto&, T) {});
   return {layout::nav_state(x.data()), layout::nav_state(x.data() + layout::nav_block)};
 }
