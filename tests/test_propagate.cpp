@@ -76,8 +76,9 @@ TEST_CASE("sources take lanes by kind; a source with no input anywhere takes non
   }
   CHECK(none == 6);
 
-  // Their errors are exactly zero, as the full equations give them: the
-  // reference propagation integrates every source.
+  // Their errors come out exactly zero. (The full equations give exactly
+  // zero too: the reference propagation in test_error_matrix integrates
+  // every source, and a zero reference leaves no tolerance there.)
   const Propagationd p = propagate(cfg.mission, src, cfg.step_s);
   for (std::size_t k = 0; k < src.size(); ++k)
     if (lanes.of[k] == layout::Lanes::none) {

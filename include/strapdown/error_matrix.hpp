@@ -4,15 +4,15 @@
 /// about the nominal (eqs. 11, 12, 15; the memo's EDIRIX and EGRAV), for a
 /// batch of sources laid out so that the compiler vectorises across them.
 
+#include "strapdown/instrument_errors.hpp"
 #include "strapdown/types.hpp"
 
 #include <array>
 #include <cstddef>
-#include <type_traits>
 #include <vector>
 
-// The sources' arrays never overlap; tell the compiler so that it vectorises
-// the loop over sources (GCC will not prove it for 18 streams by itself).
+// A block's state, inputs and output never overlap; tell the compiler so
+// that it vectorises the loop over a block's lanes.
 #if defined(__clang__)
 #define STRAPDOWN_RESTRICT __restrict__
 #define STRAPDOWN_IVDEP _Pragma("clang loop vectorize(assume_safety)")
@@ -132,7 +132,7 @@ namespace detail {
 template <typename T>
 inline void lane_input(const T* STRAPDOWN_RESTRICT in, std::size_t j, T a, T (&u)[3]) {
   constexpr std::size_t W = lane_width;
-  const T q = in[j] + a * (in[W + j] + a * in[2 * W + j]);
+  const T q = Quadratic<T>{in[j], in[W + j], in[2 * W + j]}(a);
   for (std::size_t i = 0; i < 3; ++i) u[i] = in[(3 + i) * W + j] * q;
 }
 }  // namespace detail

@@ -165,6 +165,13 @@ template <typename T>
 struct Quadratic {
   T c0 = T(0), c1 = T(0), c2 = T(0);
   T operator()(T a) const { return c0 + a * (c1 + a * c2); }
+  Quadratic operator*(T s) const { return {s * c0, s * c1, s * c2}; }
+  Quadratic& operator+=(const Quadratic& q) {
+    c0 += q.c0;
+    c1 += q.c1;
+    c2 += q.c2;
+    return *this;
+  }
 };
 
 /// A basis function along the flight, as a quadratic in the thrust-axis

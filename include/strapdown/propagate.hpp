@@ -255,10 +255,9 @@ ErrorState<T> error_state(const T* packed, const Lanes& lanes, std::size_t k) {
 template <typename T>
 Quadratic<T> source_input_in(const Mission<T>& mission, const Source<T>& s, const Interval<T>& iv) {
   if (!s.active_on(iv.begin_s, iv.end_s)) return {};
-  const Quadratic<T> q =
-      basis_in_thrust(source_input(s.coefficient, s.axis).basis, s.axis, iv.w_b, mission.constants.g0_m_s2);
   const T value_si = s.value * T(info(s.coefficient).si_per_unit);
-  return {value_si * q.c0, value_si * q.c1, value_si * q.c2};
+  return basis_in_thrust(source_input(s.coefficient, s.axis).basis, s.axis, iv.w_b, mission.constants.g0_m_s2) *
+         value_si;
 }
 
 /// Assigns the sources to lanes (see layout::Lanes).
@@ -526,9 +525,7 @@ class IndicatedSystem {
     interval_ = &iv;
     outputs_.fill(Quadratic<T>{});
     for (const Source<T>& src : sources_) {
-      const Quadratic<T> q = source_input_in(mission_, src, iv);
-      Quadratic<T>& o = outputs_[std::size_t(source_input(src.coefficient, src.axis).channel)];
-      o = {o.c0 + q.c0, o.c1 + q.c1, o.c2 + q.c2};
+      outputs_[std::size_t(source_input(src.coefficient, src.axis).channel)] += source_input_in(mission_, src, iv);
     }
   }
 
