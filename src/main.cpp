@@ -19,6 +19,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #ifndef STRAPDOWN_VERSION
@@ -290,6 +291,11 @@ void write_atomically(const std::string& path, const std::string& text) {
   std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) die(output_error, path + ": cannot create a file in " + dir.string());
+  // mkstemp creates the file 0600 and the rename keeps that mode: give it
+  // the mode any program's new file gets, 0666 less the user's umask.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
   ::close(fd);
   {
     std::ofstream out(tmpl, std::ios::binary | std::ios::trunc);

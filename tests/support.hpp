@@ -9,6 +9,21 @@
 
 namespace test {
 
+/// True in a build with AddressSanitizer (GCC's macro or clang's feature):
+/// statistical tests then run at a reduced sample count, still asserting,
+/// so that the sanitizer pass of .ci/run stays within its time.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool sanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool sanitized = true;
+#else
+constexpr bool sanitized = false;
+#endif
+#else
+constexpr bool sanitized = false;
+#endif
+
 inline std::string source_path(const std::string& rel) {
   return std::string(STRAPDOWN_SOURCE_DIR) + "/" + rel;
 }

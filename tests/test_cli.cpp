@@ -298,3 +298,39 @@ TEST_CASE("a trajectory that goes underground is a numerical failure, exit 4", "
   CHECK(r.err.find("below the Earth's surface at t = ") != std::string::npos);
   CHECK(slurp(out) == "precious\n");
 }
+
+TEST_CASE("-o creates its file with the mode the umask gives, as any program does", "[cli]") {
+  // mkstemp's 0600 must not survive the rename: 0666 & ~022 = 0644.
+  const fs::path out = scratch() / "mode.csv";
+  fs::remove(out);
+  const std::string cmd = "umask 022; '" + std::string(STRAPDOWN_BUDGET_EXE) + "' --table injection -o '" +
+                          out.string() + "' '" + nominal + "'";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  CHECK((fs::status(out).permissions() & fs::perms::all) ==
+        (fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read));
+}
+
+TEST_CASE("a text cell with a comma or a quote is quoted as RFC 4180 says", "[cli]") {
+  const fs::path cfg = write_config(
+      "comma.yaml",
+      "launch: {elevation_deg: 80.0}\nstages:\n"
+      "  - {name: \"1,a\", total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0}\n"
+      "  - {name: 'say \"b\"', total_mass_t: 3.0, burnout_mass_t: 1.0, thrust_tf: 10.0, isp_s: 300.0, burn_s: 60.0}\n"
+      "instruments: {accelerometer: {bias_g: [1e-4, 0, 0]}}\n");
+  const Run r = run("--table phases '" + cfg.string() + "'");
+  REQUIRE(r.status == 0);
+  const std::vector<std::string> rows = lines(r.out);
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[1].rfind("accelerometer,bias,\"1,a burn\",1e-04,0,0,g,", 0) == 0);
+  CHECK(rows[2].rfind("accelerometer,bias,\"say \"\"b\"\" burn\",1e-04,0,0,g,", 0) == 0);
+  // Every row still has the header's 18 cells once quoted commas are skipped.
+  for (const std::string& row : rows) {
+    std::size_t cells = 1;
+    bool quoted = false;
+    for (char ch : row) {
+      if (ch == '"') quoted = !quoted;
+      else if (ch == ',' && !quoted) ++cells;
+    }
+    CHECK(cells == 18);
+  }
+}

@@ -38,15 +38,19 @@ TEST_CASE("Monte Carlo: 400 samples match the linear RSS within 15 %", "[physics
   // 3.5 %; 15 % is the issue's bar. dH and E come out near 0.92: the memo's
   // formula adds the row magnitudes of 2 dVh/V and dRv/r, which overstates
   // the error when the two have opposite signs (README, Monte Carlo).
+  // Under the sanitizers (a 10x slower build) 50 samples: spread 10 %, bar
+  // 40 %, which still catches a wrong sign, axis or unit in the sampling.
+  const std::size_t n = test::sanitized ? 50 : 400;
+  const double bar = test::sanitized ? 0.40 : 0.15;
   const io::Config& cfg = test::nominal_config();
-  const MonteCarlo mc = monte_carlo(cfg.mission, cfg.instruments, 400, 20261213, cfg.step_s);
+  const MonteCarlo mc = monte_carlo(cfg.mission, cfg.instruments, n, 20261213, cfg.step_s);
   const BudgetRowd linear = budget(cfg.mission, cfg.instruments, cfg.step_s).back();
   BudgetRowd ratio = column_ratio(mc.rms, linear);
   int checked = 0;
   for_each_column(ratio, linear, [&](double& r, double lin) {
     if (lin == 0) return;
     INFO("ratio " << r);
-    CHECK(std::abs(r - 1) < 0.15);
+    CHECK(std::abs(r - 1) < bar);
     ++checked;
   });
   CHECK(checked == 11);

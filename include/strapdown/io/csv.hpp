@@ -132,7 +132,7 @@ inline std::string phases_csv(const std::vector<PhaseRow>& rows) {
   std::string out = std::string(phases_header) + "\n";
   for (const PhaseRow& r : rows) {
     const CoefficientInfo& c = info(r.coefficient);
-    out += std::string(c.group_name) + "," + c.name + "," + r.phase;
+    out += std::string(c.group_name) + "," + c.name + "," + csv_text(r.phase);
     detail::cells(out, {r.value(0), r.value(1), r.value(2)});
     out += std::string(",") + c.unit;
     detail::local_cells(out, r.dv_local_m_s, r.dr_local_m);

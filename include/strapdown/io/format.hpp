@@ -15,4 +15,16 @@ inline std::string format_number(double x) {
   return r.ec == std::errc() ? std::string(buf, r.ptr) : std::string("nan");
 }
 
+/// A text cell as RFC 4180 writes it: in double quotes, with every quote
+/// doubled, when it holds a comma, a quote or a line break; else as it is.
+inline std::string csv_text(const std::string& cell) {
+  if (cell.find_first_of(",\"\r\n") == std::string::npos) return cell;
+  std::string out = "\"";
+  for (char ch : cell) {
+    if (ch == '"') out += '"';
+    out += ch;
+  }
+  return out + '"';
+}
+
 }  // namespace strapdown::io
