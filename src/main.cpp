@@ -2,6 +2,7 @@
 // call the library, write one CSV table. No physics here.
 
 #include "strapdown/strapdown.hpp"
+#include "strapdown/export.hpp"
 #include "strapdown/io/config.hpp"
 #include "strapdown/io/csv.hpp"
 #ifdef STRAPDOWN_HAVE_CVODE
@@ -53,6 +54,9 @@ Linear error budget of a strapdown inertial package at orbit injection
                     phases       signed contribution of each coefficient during each
                                  stage burn and coast
                     history      RSS errors per coefficient over time (RK4)
+                    trajectory   the nominal as trajectory CSV (the format a config's
+                                 `trajectory: {file: ...}` reads): a sample every
+                                 --every seconds and a repeated pair at each event
   --integrator I    rk4    fixed-step RK4 (default unless the config says cvode)
                     cvode  SUNDIALS CVODE, Adams, integration.rtol/atol of the
                            config (default 1e-10, 1e-12)
@@ -63,7 +67,8 @@ Linear error budget of a strapdown inertial package at orbit injection
                     result is the same for a seed whatever the thread count
   --samples-out F   monte-carlo: also write every sample's errors to F (CSV)
   --threads T       validation, monte-carlo: threads (default: all cores)
-  --every S         history: interval in seconds (default 10), whole RK4 steps
+  --every S         history, trajectory: interval in seconds (default 10 for
+                    history, 0.1 for trajectory), whole RK4 steps
   -o FILE           write the table to FILE (created only on success)
   --check           validate CONFIG and print a one-line summary; no integration
   -h, --help        this text
@@ -87,7 +92,7 @@ struct Options {
   std::size_t samples = 1000;
   std::uint64_t seed = 1;
   unsigned threads = 0;
-  double every_s = 10.0;
+  std::optional<double> every_s;
   std::string output;
   std::string samples_out;
   std::string config;
@@ -162,10 +167,10 @@ Options parse_args(int argc, char** argv) {
       o.table = value();
       if (o.table != "budget" && o.table != "sensitivity" && o.table != "per-source" &&
           o.table != "injection" && o.table != "validation" && o.table != "monte-carlo" &&
-          o.table != "requirements" && o.table != "phases" && o.table != "history")
+          o.table != "requirements" && o.table != "phases" && o.table != "history" && o.table != "trajectory")
         usage_failure("unknown table '" + o.table +
                       "' (budget, sensitivity, per-source, injection, validation, monte-carlo, "
-                      "requirements, phases, history)");
+                      "requirements, phases, history, trajectory)");
     } else if (arg == "--integrator") {
       const std::string v = value();
       if (v != "rk4" && v != "cvode") usage_failure("unknown integrator '" + v + "' (rk4, cvode)");
@@ -206,11 +211,10 @@ std::string samples_text;
 /// `step_s` is the RK4 step, already checked against the events, for the
 /// tables that fly RK4 whatever the integrator (validation, monte-carlo,
 /// history) and for `prop` when it is RK4.
-template <typename Propagator>
-std::string make_table(const Options& o, const strapdown::io::Config& cfg, const Propagator& prop,
-                       double step_s) {
+template <typename Trajectory, typename Propagator>
+std::string make_table(const Options& o, const strapdown::io::Config& cfg, const Trajectory& m,
+                       const Propagator& prop, double step_s) {
   using namespace strapdown;
-  const Missiond& m = cfg.mission;
   if (o.table == "sensitivity") return io::budget_csv(sensitivity(m, cfg.instruments, prop));
   if (o.table == "per-source") return io::per_source_csv(per_source(m, prop));
   if (o.table == "validation")
@@ -232,16 +236,25 @@ std::string make_table(const Options& o, const strapdown::io::Config& cfg, const
   if (o.table == "phases") return io::phases_csv(phase_breakdown(m, cfg.instruments, prop).rows);
   if (o.table == "history") {
     try {
-      return io::history_csv(history(m, cfg.instruments, step_s, o.every_s));
+      return io::history_csv(history(m, cfg.instruments, step_s, o.every_s.value_or(10.0)));
+    } catch (const TimelineError& e) {
+      usage_failure(std::string("--every: ") + e.what());
+    }
+  }
+  if (o.table == "trajectory") {
+    try {
+      return io::trajectory_csv(sample_trajectory(m, step_s, o.every_s.value_or(0.1)));
     } catch (const TimelineError& e) {
       usage_failure(std::string("--every: ") + e.what());
     }
   }
   if (o.table == "injection") {
     const Propagationd p = prop(m, std::vector<Sourced>{});
-    const auto s = summarize_injection(m.launch(), p.nominal, p.time_s, m.constants.mu_m3_s2,
+    const auto s = summarize_injection(m.initial_state(), p.nominal, p.time_s, m.constants.mu_m3_s2,
                                        m.constants.earth_radius_m);
-    return io::injection_csv(s, m.vehicle.final_mass_t(), p.steps, p.integrator);
+    std::optional<double> mass;
+    if constexpr (std::is_same_v<Trajectory, Missiond>) mass = m.vehicle.final_mass_t();
+    return io::injection_csv(s, mass, p.steps, p.integrator);
   }
   return io::budget_csv(budget(m, cfg.instruments, prop));
 }
@@ -251,15 +264,30 @@ std::string summary(const Options& o, const strapdown::io::Config& cfg) {
   using namespace strapdown;
   const std::string method = o.integrator.value_or(cfg.method);
   std::ostringstream s;
-  s << cfg.path << ": ok: " << cfg.mission.vehicle.stages.size() << " stages, "
-    << event_intervals(cfg.mission).size() + 1 << " events, " << cfg.mission.program.segments.size()
-    << " rate segments, " << sources(cfg.instruments).size() << " sources, " << method;
+  if (cfg.trajectory) {
+    const SampledTrajectoryd& tr = *cfg.trajectory;
+    s << cfg.path << ": ok: trajectory " << cfg.trajectory_path << ", " << tr.samples().size() << " samples, "
+      << io::format_number(tr.samples().front().t_s) << " to " << io::format_number(tr.samples().back().t_s)
+      << " s, " << event_intervals(tr).size() + 1 << " events, " << (cfg.trajectory_derived ? "f and w derived, " : "")
+      << name(tr.gravity) << " gravity, " << sources(cfg.instruments).size() << " sources, " << method;
+  } else {
+    s << cfg.path << ": ok: " << cfg.mission.vehicle.stages.size() << " stages, "
+      << event_intervals(cfg.mission).size() + 1 << " events, " << cfg.mission.program.segments.size()
+      << " rate segments, " << sources(cfg.instruments).size() << " sources, " << method;
+  }
   if (method == "rk4") {
     const double step_s = o.step_s.value_or(cfg.step_s);
     io::check_step(cfg, step_s);
-    s << " " << io::format_number(step_s) << " s (" << make_timeline(cfg.mission, step_s).total_steps() << " steps)";
+    const std::int64_t steps = cfg.trajectory ? make_timeline(*cfg.trajectory, step_s).total_steps()
+                                              : make_timeline(cfg.mission, step_s).total_steps();
+    s << " " << io::format_number(step_s) << " s (" << steps << " steps)";
   }
-  s << ", injection at " << io::format_number(cfg.mission.vehicle.injection_time_s()) << " s";
+  s << ", injection at " << io::format_number(cfg.injection_time_s()) << " s";
+  if (cfg.trajectory) {
+    const AccelerationCheck<double> a = acceleration_check(*cfg.trajectory);
+    s << "; largest |dV/dt - (C f + g)| " << io::format_number(a.largest_m_s2) << " m/s^2 at t = "
+      << io::format_number(a.at_s) << " s";
+  }
   if (!cfg.requirements.empty()) s << ", " << cfg.requirements.size() << " tolerances";
   return s.str() + "\n";
 }
@@ -274,12 +302,16 @@ std::string run(const Options& o, const strapdown::io::Config& cfg) {
 #endif
   const double step_s = o.step_s.value_or(cfg.step_s);
   const bool flies_rk4 = method == "rk4" || o.table == "validation" || o.table == "monte-carlo" ||
-                         o.table == "history";
+                         o.table == "history" || o.table == "trajectory";
   if (flies_rk4) strapdown::io::check_step(cfg, step_s);
+  const auto with = [&](const auto& propagator) {
+    return cfg.trajectory ? make_table(o, cfg, *cfg.trajectory, propagator, step_s)
+                          : make_table(o, cfg, cfg.mission, propagator, step_s);
+  };
 #ifdef STRAPDOWN_HAVE_CVODE
-  if (method == "cvode") return make_table(o, cfg, strapdown::CvodePropagator{cfg.rtol, cfg.atol}, step_s);
+  if (method == "cvode") return with(strapdown::CvodePropagator{cfg.rtol, cfg.atol});
 #endif
-  return make_table(o, cfg, strapdown::Rk4Propagatord{step_s}, step_s);
+  return with(strapdown::Rk4Propagatord{step_s});
 }
 
 /// Writes `text` to `path` through a temporary file in the same folder, so

@@ -44,9 +44,9 @@ inline Result propagate(const Missiond& m, const std::vector<Sourced>& src, doub
     phi(src[k].axis) = src[k].value * units::rad_per_deg;
     Eigen::Map<Matrix3d>{x.data() + nb * Eigen::Index(k + 1)} = m.launch().C_ib * skew(phi);
   }
-  const Interval<double>* iv = nullptr;
+  Missiond::Segment seg;
   const auto sys = [&](const Eigen::VectorXd& s, Eigen::VectorXd& ds, double t) {
-    const TrueOutputs<double> in = true_outputs(m, *iv, t);
+    const TrueOutputs<double> in = m.outputs(seg, t);
     const NavStated nav = layout::nav_state(s.data());
     NavStated d;
     nominal_derivative(nav, skew(in.w_b), in.f_b, point_mass_gravity(nav.r_i, m.constants.mu_m3_s2).g_i, d);
@@ -63,7 +63,7 @@ inline Result propagate(const Missiond& m, const std::vector<Sourced>& src, doub
   };
   Rk4<Eigen::VectorXd> rk4;
   for (const Interval<double>& i : grid.intervals) {
-    iv = &i;
+    seg = m.segment(i);
     integrate_n_steps(rk4, sys, x, grid.time_at(i.first_step), grid.step_s, std::size_t(i.steps));
   }
   Result r;

@@ -64,6 +64,16 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
+std::vector<std::string> cells(const std::string& row) {
+  std::vector<std::string> out;
+  std::string cell;
+  for (char ch : row + ",") {
+    if (ch == ',') out.push_back(cell), cell.clear();
+    else cell += ch;
+  }
+  return out;
+}
+
 const std::string nominal = test::source_path("configs/nominal.yaml");
 
 }  // namespace
@@ -114,9 +124,20 @@ TEST_CASE("the default table is the budget, ending with the totals", "[cli]") {
   CHECK(ls[10].rfind("accelerometer,total,,,,,", 0) == 0);
   CHECK(ls[11].rfind("alignment,total,,,,,", 0) == 0);
   CHECK(ls[12].rfind("all,total,,,,,", 0) == 0);
-  // Same numbers as the library computes.
+  // Same numbers as the library computes, to rounding: the compiler may
+  // contract a multiply-add into an FMA differently in the two programs.
   const strapdown::io::Config& cfg = test::nominal_config();
-  CHECK(r.out == strapdown::io::budget_csv(strapdown::budget(cfg.mission, cfg.instruments, cfg.step_s)));
+  const std::vector<std::string> lib = lines(strapdown::io::budget_csv(strapdown::budget(cfg.mission, cfg.instruments, cfg.step_s)));
+  REQUIRE(lib.size() == ls.size());
+  for (std::size_t i = 1; i < ls.size(); ++i) {
+    const std::vector<std::string> a = cells(ls[i]), b = cells(lib[i]);
+    REQUIRE(a.size() == b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      INFO(ls[i] << " cell " << k);
+      if (k < 6) CHECK(a[k] == b[k]);
+      else CHECK(std::stod(a[k]) == Approx(std::stod(b[k])).epsilon(1e-13).margin(1e-15));
+    }
+  }
 }
 
 TEST_CASE("the -o flag writes the same table and --step changes the step", "[cli]") {
@@ -235,7 +256,9 @@ TEST_CASE("every class of bad config: exit 3, FILE:LINE:COL, no output, -o untou
       {"overlap.yaml", base + "attitude_program:\n  - {from_s: 0, to_s: 30}\n  - {from_s: 20, to_s: 40}\n", 6, "overlaps"},
       {"backwards.yaml", base + "attitude_program:\n  - {from_s: 30, to_s: 20}\n", 5, "must be later than from_s"},
       {"past_end.yaml", base + "attitude_program:\n  - {from_s: 30, to_s: 90}\n", 5, "extends past injection at 60 s"},
-      {"not_whole.yaml", base + "attitude_program:\n  - {from_s: 0.001, to_s: 30}\n", 5, "not a whole number"},
+      // Events need not fall on the step grid (issue 11); two that are
+      // closer than 1e-9 s without being the same event are an error.
+      {"close_events.yaml", base + "attitude_program:\n  - {from_s: 0, to_s: 59.9999999995}\n", 3, "closer than 1e-09 s"},
       {"too_many_steps.yaml", with_stage("total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 600000.0") + "integration: {step_s: 0.001}\n",
        3, "RK4 steps"},
       {"integrator.yaml", base + "integration: {method: euler}\n", 4, "unknown integration.method 'euler'"},
@@ -299,7 +322,7 @@ TEST_CASE("a trajectory that goes underground is a numerical failure, exit 4", "
   CHECK(slurp(out) == "precious\n");
 }
 
-TEST_CASE("-o creates its file with the mode the umask gives, as any program does", "[cli]") {
+TEST_CASE("the output file gets the mode the umask gives, as any program's does", "[cli]") {
   // mkstemp's 0600 must not survive the rename: 0666 & ~022 = 0644.
   const fs::path out = scratch() / "mode.csv";
   fs::remove(out);

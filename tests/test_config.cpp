@@ -117,8 +117,9 @@ TEST_CASE("bad configs name the line and the key", "[config]") {
     expect_error(with_line(6, "  - {from_s: 20, to_s: 10, pitch_deg_s: 1.0}"), 6, "must be later than from_s");
     expect_error(with_line(6, "  - {from_s: 20, to_s: 80, pitch_deg_s: 1.0}"), 6, "extends past injection at 70 s");
   }
-  SECTION("an event that is not a whole number of steps") {
-    expect_error(with_line(6, "  - {from_s: 10.005, to_s: 20, pitch_deg_s: 1.0}"), 6, "not a whole number");
+  SECTION("two events closer than 1e-9 s that are not the same event") {
+    // Events off the step grid are fine (issue 11); these two are not.
+    expect_error(with_line(6, "  - {from_s: 10, to_s: 60.0000000004, pitch_deg_s: 1.0}"), 6, "closer than 1e-09 s");
   }
   SECTION("unknown integration method") {
     expect_error(good + "integration: {method: euler}\n", 9, "unknown integration.method 'euler'");
@@ -130,16 +131,17 @@ TEST_CASE("bad configs name the line and the key", "[config]") {
   }
 }
 
-TEST_CASE("a step that does not divide an event is rejected at that key", "[config]") {
-  const io::Config cfg = io::parse_config(good, "good.yaml");
-  try {
-    io::check_step(cfg, 0.03);  // the coast ends at 70 s: not a whole number of 0.03 s steps
-    FAIL("no error");
-  } catch (const io::ConfigError& e) {
-    CHECK(e.line == 4);
-    CHECK(e.message.find("stages[0].coast_s") != std::string::npos);
-  }
-  CHECK_NOTHROW(io::check_step(cfg, 0.02));
+TEST_CASE("an event off the step grid is accepted: the step to it is shortened", "[config]") {
+  const io::Config cfg = io::parse_config(with_line(6, "  - {from_s: 10.005, to_s: 20, pitch_deg_s: 1.0}"), "off.yaml");
+  CHECK_NOTHROW(io::check_step(cfg, 0.01));
+  const Timeline<double> grid = make_timeline(cfg.mission, 0.01);
+  // [0, 10.005): 1000 full steps and a 0.005 s tail; [10.005, 20): a 0.005 s lead, then 999.
+  CHECK(grid.intervals[0].steps == 1000);
+  CHECK(grid.intervals[0].tail);
+  CHECK(grid.intervals[1].lead);
+  CHECK(grid.intervals[1].first_step == 1001);
+  CHECK(grid.intervals[1].steps == 999);
+  CHECK_THROWS_WITH(io::check_step(cfg, 1e-7), Catch::Contains("RK4 steps"));
 }
 
 TEST_CASE("Isp that disagrees with the masses gives a warning, not an error", "[config]") {

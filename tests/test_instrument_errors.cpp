@@ -48,18 +48,29 @@ TEST_CASE("sources are the non-zero (coefficient, axis) pairs, and add up", "[ph
   CHECK((all.df_b - sum.df_b).norm() <= 1e-15 * sum.df_b.norm());
 }
 
-TEST_CASE("along the flight every basis function is a quadratic in the thrust acceleration", "[physics]") {
-  // basis_in_thrust must reproduce basis_value at f_b = (a, 0, 0) for every
-  // basis, axis and load; the two differ only in rounding (a / g0 against
-  // a * (1 / g0)), so 1e-15 relative.
+TEST_CASE("a package's channel map gives the sum of its sources' output errors", "[physics]") {
+  // ChannelMap (the nonlinear flight's form of a package) against
+  // output_errors source by source, at a general f_b and w_b: 1e-15.
+  const io::Config& cfg = test::nominal_config();
+  const double g0 = cfg.mission.constants.g0_m_s2;
+  const Vector3d w(0.01, -0.02, 0.03), f(31.0, -2.5, 4.0);
+  ChannelMap<double> map;
+  for (const Sourced& s : sources(cfg.instruments)) {
+    const SourceInput<double> in = source_input(s.coefficient, s.axis, g0);
+    map.add(in, basis_weights(in, s.value));
+  }
+  const OutputErrors<double> all = output_errors(cfg.instruments, w, f, g0), got = map(w, f);
+  CHECK((got.dw_b - all.dw_b).norm() <= 1e-15 * all.dw_b.norm());
+  CHECK((got.df_b - all.df_b).norm() <= 1e-15 * all.df_b.norm());
+}
+
+TEST_CASE("the g-sensitive drifts read the specific force along body x, the others their own axis", "[physics]") {
   const double g0 = 9.80665;
-  const Vector3d w(0.01, -0.02, 0.03);
-  for (std::size_t b = 0; b < basis_count; ++b)
-    for (int axis = 0; axis < 3; ++axis)
-      for (double a : {0.0, 1.5, 9.80665, 47.3, -3.0}) {
-        const double expected = basis_value(Basis(b), axis, w, Vector3d(a, 0, 0), g0);
-        const double got = basis_in_thrust(Basis(b), axis, w, g0)(a);
-        INFO("basis " << b << " axis " << axis << " a " << a);
-        CHECK(std::abs(got - expected) <= 1e-15 * std::abs(expected));
-      }
+  for (int axis = 0; axis < 3; ++axis) {
+    CHECK(source_input(Coefficient::g_drift, axis, g0).input_axis == 0);
+    CHECK(source_input(Coefficient::g2_drift, axis, g0).input_axis == 0);
+    CHECK(source_input(Coefficient::gyro_scale_factor, axis, g0).input_axis == axis);
+    CHECK(source_input(Coefficient::accel_scale_factor, axis, g0).input_axis == axis);
+    CHECK(source_input(Coefficient::accel_scale_factor, axis, g0).channel == 3 + axis);
+  }
 }

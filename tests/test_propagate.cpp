@@ -11,19 +11,20 @@ using namespace strapdown;
 TEST_CASE("event intervals carry the phase and rates of their segment", "[physics]") {
   const Missiond& m = test::nominal_config().mission;
   const std::vector<Interval<double>> iv = event_intervals(m);
+  const auto seg = [&](std::size_t k) { return m.segment(iv[k]); };
   // Distinct events of the memo's case: 0, 10, 20, 40, 54, 55, 75, 109, 110,
   // 252, 752, 776, 810 s, so 12 intervals.
   REQUIRE(iv.size() == 12);
   CHECK(iv[1].begin_s == 10.0);
-  CHECK(iv[1].w_b(1) == Approx(3.2 * units::rad_per_deg));
+  CHECK(seg(1).w_b(1) == Approx(3.2 * units::rad_per_deg));
   CHECK(iv[4].begin_s == 54.0);  // stage 1 coast, still in the 40-55 s pitch segment
-  CHECK(!iv[4].phase.burning());
-  CHECK(iv[4].w_b(1) == Approx(0.328 * units::rad_per_deg));
+  CHECK(!seg(4).phase.burning());
+  CHECK(seg(4).w_b(1) == Approx(0.328 * units::rad_per_deg));
   CHECK(iv.back().end_s == 810.0);
-  CHECK(iv.back().phase.stage == 3);
+  CHECK(seg(iv.size() - 1).phase.stage == 3);
 }
 
-TEST_CASE("the step grid lands on every event, or says which one it misses", "[physics]") {
+TEST_CASE("the step grid lands on every event of the memo's case with whole steps", "[physics]") {
   const Missiond& m = test::nominal_config().mission;
   const Timeline<double> grid = make_timeline(m, 0.01);
   CHECK(grid.total_steps() == 81000);
@@ -31,7 +32,7 @@ TEST_CASE("the step grid lands on every event, or says which one it misses", "[p
     CHECK(grid.time_at(iv.first_step) == Approx(iv.begin_s).margin(1e-9));
     CHECK(grid.time_at(iv.first_step + iv.steps) == Approx(iv.end_s).margin(1e-9));
   }
-  CHECK_THROWS_WITH(make_timeline(m, 2.0), Catch::Contains("stage '1' coast end at t = 55 s is not a whole number of 2 s steps"));
+  for (const Interval<double>& iv : grid.intervals) CHECK((!iv.lead && !iv.tail));
   CHECK_THROWS_AS(make_timeline(m, 0.0), TimelineError);
 }
 
@@ -101,7 +102,7 @@ TEST_CASE("sources take lanes by kind; a source with no input anywhere takes non
 }
 
 TEST_CASE("the fused RK4 step is RK4 on the system's right-hand side", "[physics]") {
-  // ErrorMatrixRk4 reorders the arithmetic of Rk4 applied to
+  // The fused step (ErrorMatrixSystem::rk4_step) reorders the arithmetic of Rk4 applied to
   // ErrorMatrixSystem::operator() (the right-hand side CVODE also uses);
   // over the memo's 81,000 steps every number of the packed state must
   // agree to 1e-12 relative to its component's scale.
@@ -109,10 +110,10 @@ TEST_CASE("the fused RK4 step is RK4 on the system's right-hand side", "[physics
     const io::Config cfg = io::load_config(test::source_path(file));
     const std::vector<Sourced> src = sources(cfg.instruments);
     const Timeline<double> grid = make_timeline(cfg.mission, cfg.step_s);
-    ErrorMatrixSystem<double> sys(cfg.mission, src);
-    Eigen::VectorXd fused = launch_packed(cfg.mission, src, sys.lanes());
+    ErrorMatrixSystem<Missiond> sys(cfg.mission, src);
+    Eigen::VectorXd fused = initial_packed(cfg.mission, src, sys.lanes());
     Eigen::VectorXd plain = fused;
-    ErrorMatrixRk4<double> fused_stepper;
+    FusedRk4 fused_stepper;
     Rk4<Eigen::VectorXd> plain_stepper;
     const double r_e = cfg.mission.constants.earth_radius_m;
     integrate_timeline(grid, fused_stepper, sys, r_e, fused, [](const auto&, double) {});
@@ -140,8 +141,8 @@ TEST_CASE("the right-hand side writes every number of the packed derivative", "[
   const io::Config& cfg = test::nominal_config();
   const std::vector<Sourced> src = sources(cfg.instruments);
   const Timeline<double> grid = make_timeline(cfg.mission, cfg.step_s);
-  ErrorMatrixSystem<double> sys(cfg.mission, src);
-  const Eigen::VectorXd x = launch_packed(cfg.mission, src, sys.lanes());
+  ErrorMatrixSystem<Missiond> sys(cfg.mission, src);
+  const Eigen::VectorXd x = initial_packed(cfg.mission, src, sys.lanes());
   Eigen::VectorXd dx = Eigen::VectorXd::Constant(x.size(), std::numeric_limits<double>::quiet_NaN());
   sys.set_interval(grid.intervals[1]);
   sys(x, dx, 15.0);

@@ -15,19 +15,6 @@
 
 namespace strapdown {
 
-/// A named phase of the timeline: `<stage name> burn` or `<stage name> coast`.
-struct NamedPhase {
-  std::string name;
-  Phase<double> phase;
-};
-
-inline std::vector<NamedPhase> named_phases(const Missiond& mission) {
-  std::vector<NamedPhase> out;
-  for (const Phase<double>& p : mission.vehicle.phases())
-    out.push_back({mission.vehicle.stages[p.stage].name + (p.burning() ? " burn" : " coast"), p});
-  return out;
-}
-
 /// One coefficient during one phase: its axes at their configured values
 /// (signed, summed over axes, so that the phases of a coefficient add up),
 /// in the local frame at the nominal injection state.
@@ -43,22 +30,22 @@ struct PhaseRow {
 
 /// The phase breakdown and the windowed sources behind it.
 struct PhaseBreakdown {
-  std::vector<NamedPhase> phases;
+  std::vector<FlightPhase<double>> phases;  ///< the trajectory's phases()
   std::vector<Sourced> sources;         ///< each configured source once per phase, phase-minor
   std::vector<ErrorStated> errors;      ///< at injection, one per entry of `sources`
   std::vector<PhaseRow> rows;           ///< coefficient-major, phases in time order
 };
 
-template <typename Propagator>
-PhaseBreakdown phase_breakdown(const Missiond& mission, const InstrumentErrorsd& errors,
+template <typename Trajectory, typename Propagator>
+PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrorsd& errors,
                                const Propagator& propagator) {
   PhaseBreakdown out;
-  out.phases = named_phases(mission);
+  out.phases = mission.phases();
   for (const Sourced& s : sources(errors))
-    for (const NamedPhase& p : out.phases) {
+    for (const FlightPhase<double>& p : out.phases) {
       Sourced w = s;
-      w.window_begin_s = p.phase.begin_s;
-      w.window_end_s = p.phase.end_s;
+      w.window_begin_s = p.begin_s;
+      w.window_end_s = p.end_s;
       out.sources.push_back(w);
     }
   const Propagationd prop = propagator(mission, out.sources);
@@ -107,16 +94,17 @@ inline Matrix3d local_frame_in_flight(const Vector3d& r, const Vector3d& v) {
   return L;
 }
 
-/// Rows for every configured coefficient at t = 0, every `every_s` seconds
-/// and at injection, RK4 at step_s (every_s must be a whole number of
-/// steps). The last time is injection and matches the budget.
-inline std::vector<HistoryRow> history(const Missiond& mission, const InstrumentErrorsd& errors,
+/// Rows for every configured coefficient at the start, every `every_s`
+/// seconds of the grid and at injection, RK4 at step_s (every_s must be a
+/// whole number of steps). The last time is injection and matches the budget.
+template <typename Trajectory>
+std::vector<HistoryRow> history(const Trajectory& mission, const InstrumentErrorsd& errors,
                                        double step_s, double every_s) {
   const std::int64_t stride = whole_steps(every_s, step_s, std::string("the history interval"));
   if (stride <= 0) throw TimelineError("the history interval must be at least one step");
   const std::vector<Sourced> src = sources(errors);
   const layout::Lanes lanes = source_lanes(mission, src);
-  const std::int64_t last = make_timeline(mission, step_s).total_steps();
+  const double end_s = injection_time_s(mission);
   std::vector<HistoryRow> rows;
   const auto record = [&](const Eigen::VectorXd& x, double t) {
     const NavStated nav = layout::nav_state(x.data());
@@ -135,10 +123,12 @@ inline std::vector<HistoryRow> history(const Missiond& mission, const Instrument
       rows.push_back(row);
     }
   };
-  record(launch_packed(mission, src, lanes), 0.0);
+  record(initial_packed(mission, src, lanes), event_intervals(mission).front().begin_s);
   propagate(mission, src, step_s, [&](const Eigen::VectorXd& x, double t) {
+    // Steps end on the grid except where shortened to an event.
     const std::int64_t n = std::llround(t / step_s);
-    if (n % stride == 0 || n == last) record(x, t);
+    const bool on_grid = std::abs(t - double(n) * step_s) <= grid_tolerance * step_s;
+    if ((on_grid && n % stride == 0) || std::abs(t - end_s) <= grid_tolerance * step_s) record(x, t);
   });
   return rows;
 }

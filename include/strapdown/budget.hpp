@@ -6,7 +6,9 @@
 
 #include "strapdown/injection.hpp"
 #include "strapdown/instrument_errors.hpp"
+#include "strapdown/mission.hpp"
 #include "strapdown/propagate.hpp"
+#include "strapdown/trajectory.hpp"
 
 #include <array>
 #include <cmath>
@@ -184,8 +186,9 @@ void append_totals(std::vector<BudgetRow<T>>& rows) {
 
 /// The memo's Table 5 for an instrument package: the coefficient rows and
 /// the three totals, propagated by `propagator` (see Rk4Propagator).
-template <typename T, typename Propagator, typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
-std::vector<BudgetRow<T>> budget(const Mission<T>& mission, const InstrumentErrors<T>& errors,
+template <typename Trajectory, typename T, typename Propagator,
+          typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
+std::vector<BudgetRow<T>> budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                  const Propagator& propagator) {
   const std::vector<Source<T>> src = sources(errors);
   const Propagation<T> p = propagator(mission, src);
@@ -197,8 +200,8 @@ std::vector<BudgetRow<T>> budget(const Mission<T>& mission, const InstrumentErro
 }
 
 /// The budget with RK4 at step_s.
-template <typename T>
-std::vector<BudgetRow<T>> budget(const Mission<T>& mission, const InstrumentErrors<T>& errors,
+template <typename Trajectory, typename T>
+std::vector<BudgetRow<T>> budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                  T step_s = T(default_step_s)) {
   return budget(mission, errors, Rk4Propagator<T>{step_s});
 }
@@ -216,16 +219,17 @@ InstrumentErrors<T> unit_errors(const InstrumentErrors<T>& errors) {
 
 /// The memo's Table 3: each coefficient at one unit where the package
 /// applies it, no totals.
-template <typename T, typename Propagator, typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
-std::vector<BudgetRow<T>> sensitivity(const Mission<T>& mission, const InstrumentErrors<T>& errors,
+template <typename Trajectory, typename T, typename Propagator,
+          typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
+std::vector<BudgetRow<T>> sensitivity(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                       const Propagator& propagator) {
   std::vector<BudgetRow<T>> rows = budget(mission, unit_errors(errors), propagator);
   rows.resize(coefficient_count);
   return rows;
 }
 
-template <typename T>
-std::vector<BudgetRow<T>> sensitivity(const Mission<T>& mission, const InstrumentErrors<T>& errors,
+template <typename Trajectory, typename T>
+std::vector<BudgetRow<T>> sensitivity(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                       T step_s = T(default_step_s)) {
   return sensitivity(mission, errors, Rk4Propagator<T>{step_s});
 }
@@ -240,14 +244,15 @@ std::vector<Source<T>> unit_sources() {
 }
 
 /// Signed injection errors of every (coefficient, axis) at one unit.
-template <typename T, typename Propagator, typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
-std::vector<SourceImpact<T>> per_source(const Mission<T>& mission, const Propagator& propagator) {
+template <typename Trajectory, typename Propagator, typename T = typename Trajectory::Scalar,
+          typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
+std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Propagator& propagator) {
   const std::vector<Source<T>> src = unit_sources<T>();
   return source_impacts(propagator(mission, src), src, mission.constants.mu_m3_s2);
 }
 
-template <typename T>
-std::vector<SourceImpact<T>> per_source(const Mission<T>& mission, T step_s = T(default_step_s)) {
+template <typename Trajectory, typename T = typename Trajectory::Scalar>
+std::vector<SourceImpact<T>> per_source(const Trajectory& mission, typename Trajectory::Scalar step_s = T(default_step_s)) {
   return per_source(mission, Rk4Propagator<T>{step_s});
 }
 

@@ -30,19 +30,20 @@ struct CvodePropagator {
   double atol = 1e-12;
   long max_steps_per_interval = 5'000'000;
 
-  Propagation<double> operator()(const Missiond& mission, const std::vector<Sourced>& sources) const {
+  template <typename Trajectory>
+  Propagation<double> operator()(const Trajectory& mission, const std::vector<Sourced>& sources) const {
     struct Context {
       SUNContext ctx = nullptr;
       ~Context() { if (ctx) SUNContext_Free(&ctx); }
     } context;
     if (SUNContext_Create(nullptr, &context.ctx) != 0) throw NumericalError("CVODE: cannot create a SUNDIALS context");
 
-    ErrorMatrixSystem<double> sys(mission, sources);
+    ErrorMatrixSystem<Trajectory> sys(mission, sources);
     const sunindextype n = sunindextype(layout::size(sys.lanes()));
     std::unique_ptr<_generic_N_Vector, void (*)(N_Vector)> y(N_VNew_Serial(n, context.ctx), N_VDestroy);
     if (!y) throw NumericalError("CVODE: cannot allocate the state vector");
     double* y_data = N_VGetArrayPointer(y.get());
-    const Eigen::VectorXd x0 = launch_packed(mission, sources, sys.lanes());
+    const Eigen::VectorXd x0 = initial_packed(mission, sources, sys.lanes());
     std::copy(x0.data(), x0.data() + n, y_data);
 
     const auto free_mem = [](void* m) { CVodeFree(&m); };
@@ -51,16 +52,14 @@ struct CvodePropagator {
         SUNNonlinSol_FixedPoint(y.get(), 0, context.ctx), SUNNonlinSolFree);
     if (!mem || !nls) throw NumericalError("CVODE: cannot create the integrator");
 
-    check(CVodeInit(mem.get(), &rhs, 0.0, y.get()), "CVodeInit");
+    const std::vector<Interval<double>> intervals = event_intervals(mission);
+    check(CVodeInit(mem.get(), &rhs<Trajectory>, intervals.front().begin_s, y.get()), "CVodeInit");
     check(CVodeSStolerances(mem.get(), rtol, atol), "CVodeSStolerances");
     check(CVodeSetUserData(mem.get(), &sys), "CVodeSetUserData");
     check(CVodeSetNonlinearSolver(mem.get(), nls.get()), "CVodeSetNonlinearSolver");
     check(CVodeSetMaxNumSteps(mem.get(), max_steps_per_interval), "CVodeSetMaxNumSteps");
 
-    const std::vector<Interval<double>> intervals = event_intervals(mission);
-    const double r_min = mission.constants.earth_radius_m * (1 - 1e-12);
-    Propagation<double> out;
-    out.integrator = "cvode";
+    std::int64_t steps_taken = 0;
     for (std::size_t i = 0; i < intervals.size(); ++i) {
       const Interval<double>& iv = intervals[i];
       sys.set_interval(iv);
@@ -76,25 +75,25 @@ struct CvodePropagator {
       }
       long steps = 0;
       CVodeGetNumSteps(mem.get(), &steps);  // counters restart with CVodeReInit
-      out.steps += steps;
-      const double r = Eigen::Map<const Vector3d>(y_data + 9).norm();
-      if (!std::isfinite(r)) throw NumericalError("the state is not finite at an event");
-      if (r < r_min) {
-        std::ostringstream msg;
-        msg << "the nominal trajectory is below the Earth's surface at t = " << iv.end_s << " s";
-        throw NumericalError(msg.str());
-      }
+      steps_taken += steps;
+      check_flight(static_cast<const double*>(y_data), iv.end_s, surface_radius(mission));
     }
-    out.time_s = intervals.back().end_s;
-    out.nominal = layout::nav_state(static_cast<const double*>(y_data));
-    for (std::size_t k = 0; k < sources.size(); ++k)
-      out.errors.push_back(layout::error_state(static_cast<const double*>(y_data), sys.lanes(), k));
-    return out;
+    // A given trajectory's nominal is its own at injection; the nominal
+    // block CVODE carried is only the integral of its derivative.
+    if constexpr (!Trajectory::integrated) {
+      sys.set_interval(intervals.back());
+      layout::store(mission.state(mission.segment(intervals.back()), intervals.back().end_s).nav, y_data);
+    }
+    check_finite(Eigen::Map<const Eigen::VectorXd>(y_data, n));
+    const Propagation<double> p = propagation_from(static_cast<const double*>(y_data), sys.lanes(), sources.size(),
+                                                   intervals.back().end_s, steps_taken, "cvode");
+    return p;
   }
 
  private:
+  template <typename Trajectory>
   static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
-    auto& sys = *static_cast<ErrorMatrixSystem<double>*>(user);
+    auto& sys = *static_cast<ErrorMatrixSystem<Trajectory>*>(user);
     const sunindextype n = N_VGetLength_Serial(y);
     const Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), n);
     Eigen::Map<Eigen::VectorXd> dx(N_VGetArrayPointer(ydot), n);

@@ -43,7 +43,7 @@ using ErrorStated = ErrorState<double>;
 template <typename T>
 struct NominalPoint {
   Matrix3<T> C_ib;
-  Matrix3<T> G_i;  ///< gravity gradient dg/dR (see point_mass_gravity), 1/s^2
+  Matrix3<T> G_i;  ///< gravity gradient dg/dR (gravity.hpp), 1/s^2
   Vector3<T> w_b;  ///< true body rates, rad/s
   Vector3<T> f_b;  ///< true specific force, m/s^2
 };
@@ -110,14 +110,17 @@ constexpr std::size_t lane_width = 8;
 constexpr std::size_t block_size = error_components * lane_width;
 
 /// The sources' inputs inside one interval, by block. Lane j of a block
-/// adds q(a) = c0 + c1 a + c2 a^2 (a the thrust-axis specific force, see
-/// basis_in_thrust) to axis i of its instrument triad where axis_i is 1 (0
-/// on the other two). Blocks [0, attitude_blocks) hold gyro and alignment
-/// errors, the rest accelerometer errors (their theta stays 0).
+/// adds q = one + rate w_in + force f_in + force2 f_in^2 to axis i of its
+/// instrument triad where out_i is 1 (0 on the other two), with
+/// w_in = in . w_b and f_in = in . f_b the true rate and specific force
+/// along the lane's input axis `in` (a unit vector; see BasisWeights).
+/// Blocks [0, attitude_blocks) hold gyro and alignment errors, the rest
+/// accelerometer errors (their theta stays 0).
 template <typename T>
 struct SourceInputs {
-  /// Per block: c0, c1, c2, axis_x, axis_y, axis_z, lane_width each.
-  static constexpr std::size_t stride = 6 * lane_width;
+  /// Rows of a block, lane_width numbers each.
+  enum Row : std::size_t { one = 0, rate, force, force2, in_x, in_y, in_z, out_x, out_y, out_z, rows };
+  static constexpr std::size_t stride = rows * lane_width;
   std::size_t blocks = 0;
   std::size_t attitude_blocks = 0;
   std::vector<T> data;
@@ -127,13 +130,17 @@ struct SourceInputs {
 };
 
 namespace detail {
-/// Lane j's input on its triad at thrust-axis specific force a; `in` is one
-/// block of SourceInputs.
+/// Lane j's input on its triad at the nominal point p; `in` is one block of
+/// SourceInputs.
 template <typename T>
-inline void lane_input(const T* STRAPDOWN_RESTRICT in, std::size_t j, T a, T (&u)[3]) {
+STRAPDOWN_INLINE void lane_input(const T* STRAPDOWN_RESTRICT in, std::size_t j, const NominalPoint<T>& p, T (&u)[3]) {
   constexpr std::size_t W = lane_width;
-  const T q = Quadratic<T>{in[j], in[W + j], in[2 * W + j]}(a);
-  for (std::size_t i = 0; i < 3; ++i) u[i] = in[(3 + i) * W + j] * q;
+  using R = typename SourceInputs<T>::Row;
+  const T ix = in[R::in_x * W + j], iy = in[R::in_y * W + j], iz = in[R::in_z * W + j];
+  const T w = ix * p.w_b(0) + iy * p.w_b(1) + iz * p.w_b(2);
+  const T f = ix * p.f_b(0) + iy * p.f_b(1) + iz * p.f_b(2);
+  const T q = in[R::one * W + j] + in[R::rate * W + j] * w + in[R::force * W + j] * f + in[R::force2 * W + j] * (f * f);
+  for (std::size_t i = 0; i < 3; ++i) u[i] = in[(R::out_x + i) * W + j] * q;
 }
 }  // namespace detail
 
@@ -146,7 +153,7 @@ void error_derivative_block(const NominalPoint<T>& p, const T* STRAPDOWN_RESTRIC
   STRAPDOWN_IVDEP
   for (std::size_t j = 0; j < W; ++j) {
     T u[3], e[m], de[m];
-    detail::lane_input(in, j, p.f_b(0), u);
+    detail::lane_input(in, j, p, u);
     for (std::size_t c = 0; c < m; ++c) e[c] = x[c * W + j];
     error_rates<Attitude>(p, u, e, de);
     if constexpr (!Attitude)
@@ -182,25 +189,25 @@ void error_rk4_block(const Rk4Stages<T>& p, const T* STRAPDOWN_RESTRICT in, T* S
   for (std::size_t j = 0; j < W; ++j) {
     T x0[m], y[m], d[m], sum[m], u[3];
     for (std::size_t c = 0; c < m; ++c) x0[c] = y[c] = c < first ? T(0) : x[c * W + j];
-    detail::lane_input(in, j, p[0].f_b(0), u);
+    detail::lane_input(in, j, p[0], u);
     error_rates<Attitude>(p[0], u, x0, d);  // k1
     for (std::size_t c = first; c < m; ++c) {
       sum[c] = d[c];
       y[c] = x0[c] + h2 * d[c];
     }
-    detail::lane_input(in, j, p[1].f_b(0), u);
+    detail::lane_input(in, j, p[1], u);
     error_rates<Attitude>(p[1], u, y, d);  // k2
     for (std::size_t c = first; c < m; ++c) {
       sum[c] += T(2) * d[c];
       y[c] = x0[c] + h2 * d[c];
     }
-    detail::lane_input(in, j, p[2].f_b(0), u);
+    detail::lane_input(in, j, p[2], u);
     error_rates<Attitude>(p[2], u, y, d);  // k3
     for (std::size_t c = first; c < m; ++c) {
       sum[c] += T(2) * d[c];
       y[c] = x0[c] + h * d[c];
     }
-    detail::lane_input(in, j, p[3].f_b(0), u);
+    detail::lane_input(in, j, p[3], u);
     error_rates<Attitude>(p[3], u, y, d);  // k4
     for (std::size_t c = first; c < m; ++c) x[c * W + j] = x0[c] + h6 * (sum[c] + d[c]);
   }

@@ -106,92 +106,87 @@ struct OutputErrors {
 };
 
 /// What multiplies a coefficient in eqs. 2-7: every term is
-/// (value in SI) x (one of these functions of the true w_b, f_b), added to
-/// one output channel.
+/// (value in SI) x (a function of one component of the true w_b or f_b),
+/// added to one output channel.
 enum class Basis {
-  one,      ///< e0:      1
-  load_g,   ///< e1:      a_x / g0
-  load_g2,  ///< e2:      (a_x / g0)^2
-  rate,     ///< kg:      w_i
-  gravity,  ///< bias:    g0 (the bias is in g)
-  force,    ///< eP, eS:  a_i
-  initial,  ///< misalignment: no output error, an initial attitude error
+  one,     ///< e0, bias: 1
+  rate,    ///< kg:       w_j
+  force,   ///< e1, eP, eS of the accelerometers: f_j
+  force2,  ///< e2:       f_j^2
+  initial, ///< misalignment: no output error, an initial attitude error
 };
-constexpr std::size_t basis_count = 7;
 
-/// Where a source enters: output channel 0-2 are the gyro rates about x, y,
-/// z; 3-5 the specific forces along x, y, z.
+/// Where a term enters: output channel 0-2 are the gyro rates about x, y,
+/// z; 3-5 the specific forces along x, y, z. `input_axis` j is the body axis
+/// of w_b or f_b that the basis reads; `scale` takes the coefficient from
+/// config units to the SI factor of the basis.
+template <typename T>
 struct SourceInput {
   int channel;
+  int input_axis;
   Basis basis;
+  T scale;
 };
 
 /// Eqs. 2-7, generalised to every axis:
-///   dw_i = e0_i + e1_i (a_x/g0) + e2_i (a_x/g0)^2 + kg_i w_i
-///   da_i = bias_i g0 + (pulse_i + ka_i) a_i
-inline SourceInput source_input(Coefficient c, int axis) {
+///   dw_i = e0_i + e1_i (f_x/g0) + e2_i (f_x/g0)^2 + kg_i w_i
+///   df_i = bias_i g0 + (pulse_i + ka_i) f_i
+/// with f_x the specific force along body x, the thrust axis of the memo's
+/// vehicle (its g-sensitive drifts are those of the load along x).
+template <typename T>
+SourceInput<T> source_input(Coefficient c, int axis, T g0) {
+  const T si = T(info(c).si_per_unit);
   switch (c) {
-    case Coefficient::drift: return {axis, Basis::one};
-    case Coefficient::g_drift: return {axis, Basis::load_g};
-    case Coefficient::g2_drift: return {axis, Basis::load_g2};
-    case Coefficient::gyro_scale_factor: return {axis, Basis::rate};
-    case Coefficient::bias: return {3 + axis, Basis::gravity};
+    case Coefficient::drift: return {axis, axis, Basis::one, si};
+    case Coefficient::g_drift: return {axis, 0, Basis::force, si * (T(1) / g0)};
+    case Coefficient::g2_drift: return {axis, 0, Basis::force2, si * (T(1) / (g0 * g0))};
+    case Coefficient::gyro_scale_factor: return {axis, axis, Basis::rate, si};
+    case Coefficient::bias: return {3 + axis, axis, Basis::one, si * g0};
     case Coefficient::pulse_rebalance:
-    case Coefficient::accel_scale_factor: return {3 + axis, Basis::force};
-    case Coefficient::misalignment: return {axis, Basis::initial};
+    case Coefficient::accel_scale_factor: return {3 + axis, axis, Basis::force, si};
+    case Coefficient::misalignment: return {axis, axis, Basis::initial, si};
   }
-  return {axis, Basis::one};
+  return {axis, axis, Basis::one, si};
 }
 
-/// The value of a basis function at the true rates and specific force;
-/// `axis` is the source's body axis.
+/// True for a gyro-channel (or alignment) term: it drives the attitude error.
 template <typename T>
-T basis_value(Basis b, int axis, const Vector3<T>& w_b, const Vector3<T>& f_b, T g0) {
-  const T load_g = f_b(0) / g0;  // thrust-axis load in g
+bool drives_attitude(const SourceInput<T>& in) { return in.channel < 3; }
+
+/// The value of a basis function at the true rates and specific force.
+template <typename T>
+T basis_value(Basis b, int input_axis, const Vector3<T>& w_b, const Vector3<T>& f_b) {
   switch (b) {
     case Basis::one: return T(1);
-    case Basis::load_g: return load_g;
-    case Basis::load_g2: return load_g * load_g;
-    case Basis::rate: return w_b(axis);
-    case Basis::gravity: return g0;
-    case Basis::force: return f_b(axis);
+    case Basis::rate: return w_b(input_axis);
+    case Basis::force: return f_b(input_axis);
+    case Basis::force2: return f_b(input_axis) * f_b(input_axis);
     case Basis::initial: return T(0);
   }
   return T(0);
 }
 
-/// c0 + c1 a + c2 a^2.
+/// A term's SI factors on the four basis functions (1, w_j, f_j, f_j^2): the
+/// form in which the propagation carries a source's input.
 template <typename T>
-struct Quadratic {
-  T c0 = T(0), c1 = T(0), c2 = T(0);
-  T operator()(T a) const { return c0 + a * (c1 + a * c2); }
-  Quadratic operator*(T s) const { return {s * c0, s * c1, s * c2}; }
-  Quadratic& operator+=(const Quadratic& q) {
-    c0 += q.c0;
-    c1 += q.c1;
-    c2 += q.c2;
-    return *this;
-  }
+struct BasisWeights {
+  T one = T(0), rate = T(0), force = T(0), force2 = T(0);
+  bool zero() const { return one == T(0) && rate == T(0) && force == T(0) && force2 == T(0); }
 };
 
-/// A basis function along the flight, as a quadratic in the thrust-axis
-/// specific force a: the thrust is along body x (f_b = (a, 0, 0), see
-/// true_outputs in propagate.hpp) and the rates w_b are constant between
-/// events, so basis_value(b, axis, w_b, (a, 0, 0), g0) == basis_in_thrust(b,
-/// axis, w_b, g0)(a) for every a. The propagation uses this form: inside an
-/// interval a source's input is three numbers.
+/// The weights of a term of `value` config units.
 template <typename T>
-Quadratic<T> basis_in_thrust(Basis b, int axis, const Vector3<T>& w_b, T g0) {
-  switch (b) {
-    case Basis::one: return {T(1), T(0), T(0)};
-    case Basis::load_g: return {T(0), T(1) / g0, T(0)};
-    case Basis::load_g2: return {T(0), T(0), T(1) / (g0 * g0)};
-    case Basis::rate: return {w_b(axis), T(0), T(0)};
-    case Basis::gravity: return {g0, T(0), T(0)};
-    case Basis::force: return {T(0), axis == 0 ? T(1) : T(0), T(0)};
-    case Basis::initial: return {};
+BasisWeights<T> basis_weights(const SourceInput<T>& in, T value) {
+  BasisWeights<T> k;
+  const T v = value * in.scale;
+  switch (in.basis) {
+    case Basis::one: k.one = v; break;
+    case Basis::rate: k.rate = v; break;
+    case Basis::force: k.force = v; break;
+    case Basis::force2: k.force2 = v; break;
+    case Basis::initial: break;
   }
-  return {};
+  return k;
 }
 
 /// Adds one source's term of eqs. 2-7 to `out`. `value` is in config
@@ -199,8 +194,8 @@ Quadratic<T> basis_in_thrust(Basis b, int axis, const Vector3<T>& w_b, T g0) {
 template <typename T>
 void add_output_error(Coefficient c, int axis, T value, const Vector3<T>& w_b,
                       const Vector3<T>& f_b, T g0, OutputErrors<T>& out) {
-  const SourceInput in = source_input(c, axis);
-  const T term = value * T(info(c).si_per_unit) * basis_value(in.basis, axis, w_b, f_b, g0);
+  const SourceInput<T> in = source_input(c, axis, g0);
+  const T term = value * in.scale * basis_value(in.basis, in.input_axis, w_b, f_b);
   if (in.channel < 3) out.dw_b(in.channel) += term;
   else out.df_b(in.channel - 3) += term;
 }
@@ -213,6 +208,34 @@ OutputErrors<T> output_errors(const Source<T>& s, const Vector3<T>& w_b, const V
   add_output_error(s.coefficient, s.axis, s.value, w_b, f_b, g0, out);
   return out;
 }
+
+/// A package's output errors as one linear map of the basis functions, per
+/// output channel (dw_b x, y, z, then df_b x, y, z):
+///   out_c = one_c + rate_c . w_b + force_c . f_b + force2_c . (f_b o f_b)
+/// (o: element by element). The nonlinear flight evaluates a whole package
+/// with it at the cost of one source.
+template <typename T>
+struct ChannelMap {
+  Eigen::Matrix<T, 6, 1> one = Eigen::Matrix<T, 6, 1>::Zero();
+  Eigen::Matrix<T, 6, 3> rate = Eigen::Matrix<T, 6, 3>::Zero();
+  Eigen::Matrix<T, 6, 3> force = Eigen::Matrix<T, 6, 3>::Zero();
+  Eigen::Matrix<T, 6, 3> force2 = Eigen::Matrix<T, 6, 3>::Zero();
+
+  void add(const SourceInput<T>& in, const BasisWeights<T>& k) {
+    one(in.channel) += k.one;
+    rate(in.channel, in.input_axis) += k.rate;
+    force(in.channel, in.input_axis) += k.force;
+    force2(in.channel, in.input_axis) += k.force2;
+  }
+
+  OutputErrors<T> operator()(const Vector3<T>& w_b, const Vector3<T>& f_b) const {
+    const Eigen::Matrix<T, 6, 1> o = one + rate * w_b + force * f_b + force2 * f_b.cwiseAbs2();
+    OutputErrors<T> out;
+    out.dw_b = o.template head<3>();
+    out.df_b = o.template tail<3>();
+    return out;
+  }
+};
 
 /// Initial attitude error of a package: the alignment angles in rad, so
 /// that dC(0) = C0 [phi] (or C'(0) = C0 exp([phi]) in the nonlinear flight).

@@ -1,8 +1,9 @@
 #pragma once
 /// @file nominal.hpp
 /// The strapdown navigation equations: attitude (eq. 14, the memo's NDIRIX)
-/// and translation under point-mass gravity (eqs. 9-10, NGRAV).
+/// and translation (eqs. 9-10); gravity is in gravity.hpp.
 
+#include "strapdown/gravity.hpp"
 #include "strapdown/types.hpp"
 
 namespace strapdown {
@@ -37,27 +38,6 @@ NavState<T> launch_state(T elevation_rad, T earth_radius_m) {
   x.r_i << T(0), T(0), earth_radius_m;
   x.v_i.setZero();
   return x;
-}
-
-/// Point-mass gravity at R: the acceleration -mu R/|R|^3 (the last term of
-/// eq. 9) and its gradient, which eq. 11 applies to the position error.
-template <typename T>
-struct Gravity {
-  Vector3<T> g_i;       ///< -mu R/|R|^3, m/s^2
-  Matrix3<T> gradient;  ///< dg/dR = mu/|R|^3 (3 u u^T - I), u = R/|R|; 1/s^2
-};
-
-template <typename T>
-STRAPDOWN_INLINE Gravity<T> point_mass_gravity(const Vector3<T>& r_i, T mu) {
-  using std::sqrt;
-  const T inv_r = T(1) / sqrt(r_i.squaredNorm());
-  const T mu_r3 = (mu * inv_r) * (inv_r * inv_r);  // two multiplications deep, not three
-  const Vector3<T> u = inv_r * r_i;
-  Gravity<T> g;
-  g.g_i = -mu_r3 * r_i;
-  g.gradient = (T(3) * mu_r3) * (u * u.transpose());
-  g.gradient.diagonal().array() -= mu_r3;
-  return g;
 }
 
 /// x + h dxdt, member by member: a stage of an explicit integrator.

@@ -89,9 +89,9 @@ inline Requirements requirements(const InstrumentErrorsd& errors, const std::vec
   return out;
 }
 
-/// The same from a mission, an instrument package and a propagator.
-template <typename Propagator>
-Requirements requirements(const Missiond& mission, const InstrumentErrorsd& errors,
+/// The same from a trajectory, an instrument package and a propagator.
+template <typename Trajectory, typename Propagator>
+Requirements requirements(const Trajectory& mission, const InstrumentErrorsd& errors,
                           const std::vector<Tolerance>& tolerances, const Propagator& propagator) {
   return requirements(errors, budget(mission, errors, propagator), tolerances);
 }

@@ -37,12 +37,13 @@ Matrix3<typename Derived::Scalar> skew(const Eigen::MatrixBase<Derived>& w) {
   return s;
 }
 
-/// Physical constants of the point-mass Earth (SPEC section 7, `constants`).
+/// Physical constants of the Earth (config section `constants`, docs/model.md).
 template <typename T>
 struct Constants {
   T mu_m3_s2 = T(3.986004418e14);   ///< gravitational parameter
-  T earth_radius_m = T(6378137.0);  ///< launch-site radius R_e
+  T earth_radius_m = T(6378137.0);  ///< launch-site radius R_e, also J2's reference radius
   T g0_m_s2 = T(9.80665);           ///< standard gravity, also the unit "g"
+  T j2 = T(1.08262668e-3);          ///< the J2 zonal coefficient (used with GravityModel::j2)
 };
 using Constantsd = Constants<double>;
 

@@ -6,6 +6,7 @@
 /// and all sources at once with random coefficients (Monte Carlo).
 
 #include "strapdown/budget.hpp"
+#include "strapdown/nonlinear_flight.hpp"
 #include "strapdown/parallel.hpp"
 #include "strapdown/propagate.hpp"
 
@@ -30,7 +31,8 @@ struct ValidationRow {
 };
 
 /// Indicated minus true at injection, for an instrument package.
-inline Eigen::Matrix<double, 6, 1> nonlinear_error(const Missiond& mission, const InstrumentErrorsd& errors,
+template <typename Trajectory>
+Eigen::Matrix<double, 6, 1> nonlinear_error(const Trajectory& mission, const InstrumentErrorsd& errors,
                                                    double step_s) {
   const IndicatedFlight<double> f = fly_indicated(mission, errors, step_s);
   Eigen::Matrix<double, 6, 1> e;
@@ -41,8 +43,8 @@ inline Eigen::Matrix<double, 6, 1> nonlinear_error(const Missiond& mission, cons
 /// Every source with a non-zero value at each scale: the linear prediction
 /// (scale times the error-matrix result, exact by linearity) against the
 /// nonlinear equations flown with RK4 at step_s. Rows are source-major.
-template <typename Propagator>
-std::vector<ValidationRow> validation(const Missiond& mission, const InstrumentErrorsd& errors,
+template <typename Trajectory, typename Propagator>
+std::vector<ValidationRow> validation(const Trajectory& mission, const InstrumentErrorsd& errors,
                                       const Propagator& linear, double step_s,
                                       const std::vector<double>& scales = {1, 10, 100, 1000},
                                       unsigned threads = 0, const Progress& progress = {}) {
@@ -96,7 +98,8 @@ inline InstrumentErrorsd draw_errors(const InstrumentErrorsd& sigma, std::uint64
 }
 
 /// Flies one sample of the nonlinear equations with every coefficient drawn.
-inline MonteCarloSample monte_carlo_sample(const Missiond& mission, const InstrumentErrorsd& sigma,
+template <typename Trajectory>
+MonteCarloSample monte_carlo_sample(const Trajectory& mission, const InstrumentErrorsd& sigma,
                                            std::uint64_t seed, std::uint64_t index, double step_s) {
   const IndicatedFlight<double> f = fly_indicated(mission, draw_errors(sigma, seed, index), step_s);
   const Vector3d& r = f.truth.r_i;
@@ -129,7 +132,8 @@ struct MonteCarlo {
   BudgetRowd rms;
 };
 
-inline MonteCarlo monte_carlo(const Missiond& mission, const InstrumentErrorsd& sigma, std::size_t n,
+template <typename Trajectory>
+MonteCarlo monte_carlo(const Trajectory& mission, const InstrumentErrorsd& sigma, std::size_t n,
                               std::uint64_t seed, double step_s, unsigned threads = 0,
                               const Progress& progress = {}) {
   MonteCarlo mc;

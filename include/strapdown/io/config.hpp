@@ -5,9 +5,13 @@
 /// This is the only header that depends on yaml-cpp.
 
 #include "strapdown/budget.hpp"
+#include "strapdown/io/error.hpp"
 #include "strapdown/io/format.hpp"
+#include "strapdown/io/trajectory_csv.hpp"
 #include "strapdown/instrument_errors.hpp"
+#include "strapdown/mission.hpp"
 #include "strapdown/propagate.hpp"
+#include "strapdown/sampled.hpp"
 #include "strapdown/requirements.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -17,35 +21,13 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace strapdown::io {
-
-/// A configuration problem at a position in a file (1-based line and
-/// column; 0 when the problem has no position, such as a missing file).
-struct ConfigError : std::runtime_error {
-  ConfigError(std::string file_, int line_, int column_, const std::string& message_)
-      : std::runtime_error(format(file_, line_, column_, message_)),
-        file(std::move(file_)), line(line_), column(column_), message(message_) {}
-
-  std::string file;
-  int line;
-  int column;
-  std::string message;
-
-  /// `FILE:LINE:COL: message`, or `FILE: message` without a position.
-  static std::string format(const std::string& file, int line, int column,
-                            const std::string& message) {
-    std::ostringstream s;
-    s << file;
-    if (line > 0) s << ':' << line << ':' << column;
-    s << ": " << message;
-    return s.str();
-  }
-};
 
 /// A warning with the same position format as ConfigError.
 struct ConfigWarning {
@@ -76,6 +58,18 @@ struct Config {
   std::vector<Tolerance> requirements;  ///< `requirements:`, SI; empty when absent
   std::vector<EventKey> event_keys;
   std::vector<ConfigWarning> warnings;
+
+  /// `trajectory:` an imported nominal, flown instead of `mission`.
+  std::optional<SampledTrajectoryd> trajectory;
+  std::string trajectory_path;     ///< as resolved (relative to the config's folder)
+  bool trajectory_derived = false; ///< f and w were derived from the samples
+  int trajectory_line = 0, trajectory_column = 0;
+
+  /// The time of injection of whichever nominal the config flies.
+  double injection_time_s() const {
+    return trajectory ? trajectory->end_s() : mission.vehicle.injection_time_s();
+  }
+  double start_time_s() const { return trajectory ? trajectory->samples().front().t_s : 0.0; }
 };
 
 /// Most RK4 steps a config may ask for (about a minute of budget time).
@@ -249,22 +243,32 @@ inline void check_step(const Config& config, double step_s) {
     throw ConfigError(config.path, 0, 0,
                       "the integration step must be a positive number of seconds, not " +
                           format_number(step_s));
-  const double steps = config.mission.vehicle.injection_time_s() / step_s;
+  const double span = config.injection_time_s() - config.start_time_s();
+  const double steps = span / step_s;
   if (steps > max_rk4_steps) {
-    const EventKey& last = config.event_keys.back();
-    throw ConfigError(config.path, last.line, last.column,
-                      "the flight (" + format_number(config.mission.vehicle.injection_time_s()) +
-                          " s) would take " + format_number(std::round(steps)) + " RK4 steps of " +
-                          format_number(step_s) + " s; the limit is " + format_number(max_rk4_steps) +
-                          " (use a longer step, or cvode)");
+    const int line = config.trajectory ? config.trajectory_line : config.event_keys.back().line;
+    const int column = config.trajectory ? config.trajectory_column : config.event_keys.back().column;
+    throw ConfigError(config.path, line, column,
+                      "the flight (" + format_number(span) + " s) would take " + format_number(std::round(steps)) +
+                          " RK4 steps of " + format_number(step_s) + " s; the limit is " +
+                          format_number(max_rk4_steps) + " (use a longer step, or cvode)");
   }
-  for (const EventKey& e : config.event_keys) {
-    try {
-      whole_steps(e.time_s, step_s, "'" + e.key + "'");
-    } catch (const TimelineError& err) {
-      throw ConfigError(config.path, e.line, e.column,
-                        std::string(err.what()) + " (choose a step that divides every event time)");
-    }
+}
+
+/// Checks that no two event times of the built-in vehicle are closer than
+/// min_event_separation_s without being the same event; throws ConfigError
+/// at the later key otherwise. (Events need not fall on the step grid: a
+/// step that would cross one is shortened to end on it.)
+inline void check_events(const Config& config) {
+  std::vector<EventKey> keys = config.event_keys;
+  std::stable_sort(keys.begin(), keys.end(), [](const EventKey& a, const EventKey& b) { return a.time_s < b.time_s; });
+  for (std::size_t k = 1; k < keys.size(); ++k) {
+    const double a = keys[k - 1].time_s, b = keys[k].time_s;
+    if (!same_event(a, b) && b - a < min_event_separation_s)
+      throw ConfigError(config.path, keys[k].line, keys[k].column,
+                        "'" + keys[k].key + "' at t = " + format_number(b) + " s and '" + keys[k - 1].key +
+                            "' at t = " + format_number(a) + " s are closer than " +
+                            format_number(min_event_separation_s) + " s but not the same event");
   }
 }
 
@@ -300,6 +304,41 @@ inline std::pair<int, int> too_deep(const std::string& text, int limit) {
 }
 }  // namespace detail
 
+namespace detail {
+inline GravityModel gravity_model(const Reader& rd, const YAML::Node& n, const std::string& key) {
+  const std::string g = rd.text(n, key);
+  if (g == "point_mass") return GravityModel::point_mass;
+  if (g == "j2") return GravityModel::j2;
+  rd.fail(n, "unknown " + key + " '" + g + "' (valid: point_mass, j2)");
+}
+
+/// `trajectory: {file, gravity, end_s}`: the samples, read relative to the
+/// config's folder, f and w derived when the file leaves them out.
+inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg) {
+  rd.expect_map(tr, "trajectory");
+  rd.only_keys(tr, "trajectory", {"file", "gravity", "end_s"});
+  cfg.trajectory_line = line_of(tr);
+  cfg.trajectory_column = column_of(tr);
+  const YAML::Node file = rd.require(tr, "file", "trajectory");
+  const std::string rel = rd.text(file, "trajectory.file");
+  const std::filesystem::path base = std::filesystem::path(cfg.path).parent_path();
+  cfg.trajectory_path = std::filesystem::path(rel).is_absolute() || base.empty() ? rel : (base / rel).string();
+  const GravityModel model = tr["gravity"] ? gravity_model(rd, tr["gravity"], "trajectory.gravity") : GravityModel::point_mass;
+  double end_s = std::numeric_limits<double>::quiet_NaN();
+  if (tr["end_s"]) end_s = rd.number(tr["end_s"], "trajectory.end_s");
+  TrajectoryFile f = read_trajectory_csv(cfg.trajectory_path);
+  cfg.trajectory_derived = !f.has_outputs;
+  try {
+    if (f.has_outputs) cfg.trajectory.emplace(std::move(f.samples), cfg.mission.constants, model, end_s);
+    else cfg.trajectory.emplace(SampledTrajectoryd::derived(std::move(f.samples), cfg.mission.constants, model, end_s));
+  } catch (const TrajectoryError& e) {
+    throw ConfigError(cfg.trajectory_path, e.sample < f.lines.size() ? f.lines[e.sample] : 0, 1, e.text);
+  } catch (const std::invalid_argument& e) {
+    rd.fail(tr["end_s"] ? tr["end_s"] : tr, std::string("'trajectory.end_s': ") + e.what());
+  }
+}
+}  // namespace detail
+
 /// Parses a configuration from YAML text; `name` is used in messages.
 inline Config parse_config(const std::string& yaml_text, const std::string& name) {
   detail::Reader rd(name);
@@ -321,30 +360,19 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
   if (!root.IsMap()) rd.fail(root, "the document must be a map of sections (title, launch, stages, ...)");
   rd.only_keys(root, "top level",
                {"title", "constants", "launch", "integration", "stages", "attitude_program",
-                "instruments", "requirements"});
+                "instruments", "requirements", "trajectory"});
 
   if (root["title"]) cfg.title = rd.text(root["title"], "title");
 
   Constantsd& k = cfg.mission.constants;
   if (const YAML::Node c = root["constants"]) {
     rd.expect_map(c, "constants");
-    rd.only_keys(c, "constants", {"mu_m3_s2", "earth_radius_m", "g0_m_s2"});
+    rd.only_keys(c, "constants", {"mu_m3_s2", "earth_radius_m", "g0_m_s2", "j2"});
+    if (c["j2"]) k.j2 = rd.magnitude(c["j2"], "constants.j2", 1.0, "");
     if (c["mu_m3_s2"]) k.mu_m3_s2 = rd.positive(c["mu_m3_s2"], "constants.mu_m3_s2", 1e22, "m^3/s^2");
     if (c["earth_radius_m"])
       k.earth_radius_m = rd.positive(c["earth_radius_m"], "constants.earth_radius_m", 1e9, "m");
     if (c["g0_m_s2"]) k.g0_m_s2 = rd.positive(c["g0_m_s2"], "constants.g0_m_s2", 1e3, "m/s^2");
-  }
-
-  const YAML::Node launch = rd.require(root, "launch", "top level");
-  rd.expect_map(launch, "launch");
-  rd.only_keys(launch, "launch", {"elevation_deg"});
-  {
-    const YAML::Node el = rd.require(launch, "elevation_deg", "launch");
-    const double deg = rd.number(el, "launch.elevation_deg");
-    if (!(deg > 0 && deg < 180))
-      rd.fail(el, "'launch.elevation_deg' must lie in (0, 180) degrees above the launch horizontal, not " +
-                      format_number(deg));
-    cfg.mission.elevation_rad = deg * units::rad_per_deg;
   }
 
   if (const YAML::Node in = root["integration"]) {
@@ -362,99 +390,121 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
     if (in["atol"]) cfg.atol = rd.positive(in["atol"], "integration.atol", 1.0);
   }
 
-  const YAML::Node stages = rd.require(root, "stages", "top level");
-  rd.expect_list(stages, "stages");
-  if (stages.size() == 0) rd.fail(stages, "'stages' must list at least one stage");
-  double t = 0;
-  for (std::size_t i = 0; i < stages.size(); ++i) {
-    const YAML::Node s = stages[i];
-    const std::string where = "stages[" + std::to_string(i) + "]";
-    rd.expect_map(s, where);
-    rd.only_keys(s, where, {"name", "total_mass_t", "burnout_mass_t", "thrust_tf", "isp_s", "burn_s", "coast_s"});
-    Staged st;
-    st.name = s["name"] ? rd.text(s["name"], where + ".name") : std::to_string(i + 1);
-    st.total_mass_t = rd.positive(rd.require(s, "total_mass_t", where), where + ".total_mass_t", 1e4, "t");
-    const YAML::Node bo = rd.require(s, "burnout_mass_t", where);
-    st.burnout_mass_t = rd.positive(bo, where + ".burnout_mass_t", 1e4, "t");
-    if (st.burnout_mass_t >= st.total_mass_t)
-      rd.fail(bo, "'" + where + ".burnout_mass_t' (" + format_number(st.burnout_mass_t) +
-                      " t) must be less than total_mass_t (" + format_number(st.total_mass_t) + " t)");
-    const YAML::Node thrust = rd.require(s, "thrust_tf", where);
-    st.thrust_tf = rd.positive(thrust, where + ".thrust_tf", 1e5, "tf");
-    const YAML::Node isp = rd.require(s, "isp_s", where);
-    st.isp_s = rd.positive(isp, where + ".isp_s", 1e5, "s");
-    const YAML::Node burn = rd.require(s, "burn_s", where);
-    st.burn_s = rd.positive(burn, where + ".burn_s", 1e6, "s");
-    if (s["coast_s"]) st.coast_s = rd.non_negative(s["coast_s"], where + ".coast_s", 1e6, "s");
-
-    if (i == 0 && st.thrust_tf <= st.total_mass_t)
-      rd.fail(thrust, "'" + where + ".thrust_tf' (" + format_number(st.thrust_tf) +
-                          " tf) cannot lift the stage's " + format_number(st.total_mass_t) +
-                          " t at launch (thrust-to-weight must exceed 1)");
-    const double propellant = st.total_mass_t - st.burnout_mass_t;
-    const double from_isp = st.propellant_from_isp_t();
-    const double mismatch = std::abs(from_isp - propellant) / propellant;
-    if (mismatch > 0.02) {
-      std::ostringstream w;
-      w.precision(4);
-      w << rd.position(isp) << "warning: '" << where << ".isp_s': thrust x burn / isp gives "
-        << from_isp << " t of propellant, the masses give " << propellant << " t ("
-        << 100 * mismatch << " % apart); the masses are used";
-      cfg.warnings.push_back({w.str()});
+  if (const YAML::Node tr = root["trajectory"]) {
+    for (const char* vehicle_key : {"launch", "stages", "attitude_program"})
+      if (root[vehicle_key])
+        rd.fail(root[vehicle_key], std::string("'") + vehicle_key +
+                                       "' describes the built-in vehicle; a config with 'trajectory' flies the "
+                                       "imported nominal and must not have it");
+    detail::read_trajectory(rd, tr, cfg);
+  } else {
+    const YAML::Node launch = rd.require(root, "launch", "top level");
+    rd.expect_map(launch, "launch");
+    rd.only_keys(launch, "launch", {"elevation_deg", "gravity"});
+    if (launch["gravity"]) cfg.mission.gravity = detail::gravity_model(rd, launch["gravity"], "launch.gravity");
+    {
+      const YAML::Node el = rd.require(launch, "elevation_deg", "launch");
+      const double deg = rd.number(el, "launch.elevation_deg");
+      if (!(deg > 0 && deg < 180))
+        rd.fail(el, "'launch.elevation_deg' must lie in (0, 180) degrees above the launch horizontal, not " +
+                        format_number(deg));
+      cfg.mission.elevation_rad = deg * units::rad_per_deg;
     }
-    cfg.event_keys.push_back({t + st.burn_s, detail::line_of(burn), detail::column_of(burn), where + ".burn_s"});
-    t += st.burn_s;
-    if (st.coast_s > 0) {
-      const YAML::Node c = s["coast_s"];
-      cfg.event_keys.push_back({t + st.coast_s, detail::line_of(c), detail::column_of(c), where + ".coast_s"});
-    }
-    t += st.coast_s;
-    cfg.mission.vehicle.stages.push_back(st);
-  }
-  const double end_s = cfg.mission.vehicle.injection_time_s();
 
-  if (const YAML::Node prog = root["attitude_program"]) {
-    rd.expect_list(prog, "attitude_program");
-    std::vector<std::pair<RateSegment<double>, YAML::Node>> segs;
-    for (std::size_t i = 0; i < prog.size(); ++i) {
-      const YAML::Node s = prog[i];
-      const std::string where = "attitude_program[" + std::to_string(i) + "]";
+    const YAML::Node stages = rd.require(root, "stages", "top level");
+    rd.expect_list(stages, "stages");
+    if (stages.size() == 0) rd.fail(stages, "'stages' must list at least one stage");
+    double t = 0;
+    for (std::size_t i = 0; i < stages.size(); ++i) {
+      const YAML::Node s = stages[i];
+      const std::string where = "stages[" + std::to_string(i) + "]";
       rd.expect_map(s, where);
-      rd.only_keys(s, where, {"from_s", "to_s", "roll_deg_s", "pitch_deg_s", "yaw_deg_s"});
-      RateSegment<double> seg;
-      const YAML::Node from = rd.require(s, "from_s", where);
-      const YAML::Node to = rd.require(s, "to_s", where);
-      seg.from_s = rd.non_negative(from, where + ".from_s", 1e7, "s");
-      seg.to_s = rd.number(to, where + ".to_s");
-      if (!(seg.to_s > seg.from_s))
-        rd.fail(to, "'" + where + ".to_s' (" + format_number(seg.to_s) +
-                        " s) must be later than from_s (" + format_number(seg.from_s) + " s)");
-      if (seg.to_s > end_s * (1 + 1e-12))
-        rd.fail(to, "'" + where + ".to_s' (" + format_number(seg.to_s) +
-                        " s) extends past injection at " + format_number(end_s) + " s");
-      const char* names[3] = {"roll_deg_s", "pitch_deg_s", "yaw_deg_s"};
-      for (int a = 0; a < 3; ++a)
-        if (s[names[a]])
-          seg.w_b(a) = rd.magnitude(s[names[a]], where + "." + names[a], 360.0, "deg/s") * units::rad_per_deg;
-      cfg.event_keys.push_back({seg.from_s, detail::line_of(from), detail::column_of(from), where + ".from_s"});
-      cfg.event_keys.push_back({seg.to_s, detail::line_of(to), detail::column_of(to), where + ".to_s"});
-      segs.push_back({seg, s});
+      rd.only_keys(s, where, {"name", "total_mass_t", "burnout_mass_t", "thrust_tf", "isp_s", "burn_s", "coast_s"});
+      Staged st;
+      st.name = s["name"] ? rd.text(s["name"], where + ".name") : std::to_string(i + 1);
+      st.total_mass_t = rd.positive(rd.require(s, "total_mass_t", where), where + ".total_mass_t", 1e4, "t");
+      const YAML::Node bo = rd.require(s, "burnout_mass_t", where);
+      st.burnout_mass_t = rd.positive(bo, where + ".burnout_mass_t", 1e4, "t");
+      if (st.burnout_mass_t >= st.total_mass_t)
+        rd.fail(bo, "'" + where + ".burnout_mass_t' (" + format_number(st.burnout_mass_t) +
+                        " t) must be less than total_mass_t (" + format_number(st.total_mass_t) + " t)");
+      const YAML::Node thrust = rd.require(s, "thrust_tf", where);
+      st.thrust_tf = rd.positive(thrust, where + ".thrust_tf", 1e5, "tf");
+      const YAML::Node isp = rd.require(s, "isp_s", where);
+      st.isp_s = rd.positive(isp, where + ".isp_s", 1e5, "s");
+      const YAML::Node burn = rd.require(s, "burn_s", where);
+      st.burn_s = rd.positive(burn, where + ".burn_s", 1e6, "s");
+      if (s["coast_s"]) st.coast_s = rd.non_negative(s["coast_s"], where + ".coast_s", 1e6, "s");
+
+      if (i == 0 && st.thrust_tf <= st.total_mass_t)
+        rd.fail(thrust, "'" + where + ".thrust_tf' (" + format_number(st.thrust_tf) +
+                            " tf) cannot lift the stage's " + format_number(st.total_mass_t) +
+                            " t at launch (thrust-to-weight must exceed 1)");
+      const double propellant = st.total_mass_t - st.burnout_mass_t;
+      const double from_isp = st.propellant_from_isp_t();
+      const double mismatch = std::abs(from_isp - propellant) / propellant;
+      if (mismatch > 0.02) {
+        std::ostringstream w;
+        w.precision(4);
+        w << rd.position(isp) << "warning: '" << where << ".isp_s': thrust x burn / isp gives "
+          << from_isp << " t of propellant, the masses give " << propellant << " t ("
+          << 100 * mismatch << " % apart); the masses are used";
+        cfg.warnings.push_back({w.str()});
+      }
+      cfg.event_keys.push_back({t + st.burn_s, detail::line_of(burn), detail::column_of(burn), where + ".burn_s"});
+      t += st.burn_s;
+      if (st.coast_s > 0) {
+        const YAML::Node c = s["coast_s"];
+        cfg.event_keys.push_back({t + st.coast_s, detail::line_of(c), detail::column_of(c), where + ".coast_s"});
+      }
+      t += st.coast_s;
+      cfg.mission.vehicle.stages.push_back(st);
     }
-    std::vector<std::size_t> order(segs.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return segs[a].first.from_s < segs[b].first.from_s;
-    });
-    for (std::size_t j = 1; j < order.size(); ++j) {
-      const auto& prev = segs[order[j - 1]];
-      const auto& cur = segs[order[j]];
-      if (cur.first.from_s < prev.first.to_s)
-        rd.fail(cur.second, "attitude_program[" + std::to_string(order[j]) + "] [" +
-                                format_number(cur.first.from_s) + ", " + format_number(cur.first.to_s) +
-                                ") s overlaps attitude_program[" + std::to_string(order[j - 1]) + "] [" +
-                                format_number(prev.first.from_s) + ", " + format_number(prev.first.to_s) + ") s");
+    const double end_s = cfg.mission.vehicle.injection_time_s();
+
+    if (const YAML::Node prog = root["attitude_program"]) {
+      rd.expect_list(prog, "attitude_program");
+      std::vector<std::pair<RateSegment<double>, YAML::Node>> segs;
+      for (std::size_t i = 0; i < prog.size(); ++i) {
+        const YAML::Node s = prog[i];
+        const std::string where = "attitude_program[" + std::to_string(i) + "]";
+        rd.expect_map(s, where);
+        rd.only_keys(s, where, {"from_s", "to_s", "roll_deg_s", "pitch_deg_s", "yaw_deg_s"});
+        RateSegment<double> seg;
+        const YAML::Node from = rd.require(s, "from_s", where);
+        const YAML::Node to = rd.require(s, "to_s", where);
+        seg.from_s = rd.non_negative(from, where + ".from_s", 1e7, "s");
+        seg.to_s = rd.number(to, where + ".to_s");
+        if (!(seg.to_s > seg.from_s))
+          rd.fail(to, "'" + where + ".to_s' (" + format_number(seg.to_s) +
+                          " s) must be later than from_s (" + format_number(seg.from_s) + " s)");
+        if (seg.to_s > end_s * (1 + 1e-12))
+          rd.fail(to, "'" + where + ".to_s' (" + format_number(seg.to_s) +
+                          " s) extends past injection at " + format_number(end_s) + " s");
+        const char* names[3] = {"roll_deg_s", "pitch_deg_s", "yaw_deg_s"};
+        for (int a = 0; a < 3; ++a)
+          if (s[names[a]])
+            seg.w_b(a) = rd.magnitude(s[names[a]], where + "." + names[a], 360.0, "deg/s") * units::rad_per_deg;
+        cfg.event_keys.push_back({seg.from_s, detail::line_of(from), detail::column_of(from), where + ".from_s"});
+        cfg.event_keys.push_back({seg.to_s, detail::line_of(to), detail::column_of(to), where + ".to_s"});
+        segs.push_back({seg, s});
+      }
+      std::vector<std::size_t> order(segs.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return segs[a].first.from_s < segs[b].first.from_s;
+      });
+      for (std::size_t j = 1; j < order.size(); ++j) {
+        const auto& prev = segs[order[j - 1]];
+        const auto& cur = segs[order[j]];
+        if (cur.first.from_s < prev.first.to_s)
+          rd.fail(cur.second, "attitude_program[" + std::to_string(order[j]) + "] [" +
+                                  format_number(cur.first.from_s) + ", " + format_number(cur.first.to_s) +
+                                  ") s overlaps attitude_program[" + std::to_string(order[j - 1]) + "] [" +
+                                  format_number(prev.first.from_s) + ", " + format_number(prev.first.to_s) + ") s");
+      }
+      for (std::size_t j : order) cfg.mission.program.segments.push_back(segs[j].first);
     }
-    for (std::size_t j : order) cfg.mission.program.segments.push_back(segs[j].first);
   }
 
   if (const YAML::Node ins = root["instruments"]) {
@@ -493,6 +543,7 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
     if (cfg.requirements.empty()) rd.fail(req, "'requirements' must give at least one tolerance");
   }
 
+  check_events(cfg);
   if (cfg.method == "rk4") check_step(cfg, cfg.step_s);
   return cfg;
 }

@@ -11,6 +11,7 @@
 #include "strapdown/requirements.hpp"
 #include "strapdown/validation.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -167,8 +168,9 @@ inline std::string monte_carlo_samples_csv(const std::vector<MonteCarloSample>& 
   return out;
 }
 
-/// `--table injection`: the nominal injection conditions.
-inline std::string injection_csv(const InjectionSummary<double>& s, double final_mass_t,
+/// `--table injection`: the nominal injection conditions (the range is
+/// measured from the first sample's position for an imported trajectory).
+inline std::string injection_csv(const InjectionSummary<double>& s, std::optional<double> final_mass_t,
                                  long long steps, const std::string& integrator) {
   struct Q {
     const char* name;
@@ -186,10 +188,11 @@ inline std::string injection_csv(const InjectionSummary<double>& s, double final
       {"semi_major_axis_km", s.semi_major_axis_m / 1e3, "km"},
       {"range_angle_deg", s.range_angle_rad * units::deg_per_rad, "deg"},
       {"range_km", s.range_m / 1e3, "km"},
-      {"final_mass_t", final_mass_t, "t"},
   };
   std::string out = std::string(injection_header) + "\n";
   for (const Q& q : rows) out += std::string(q.name) + "," + format_number(q.value) + "," + q.unit + "\n";
+  // The built-in vehicle's mass; an imported trajectory has none.
+  if (final_mass_t) out += "final_mass_t," + format_number(*final_mass_t) + ",t\n";
   // The integrator's own step count: RK4's grid, or CVODE's adaptive steps.
   out += integrator + "_steps," + format_number(static_cast<double>(steps)) + ",-\n";
   return out;

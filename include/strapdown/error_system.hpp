@@ -1,0 +1,152 @@
+#pragma once
+/// @file error_system.hpp
+/// The ODE system of the error-matrix method (the memo's MAIN loop body):
+/// the nominal (integrated, eqs. 9 and 14, or read from a given
+/// trajectory) and every source's error state (eqs. 11, 12, 15) in one
+/// packed state, with one evaluation of the nominal per RK4 stage shared
+/// by all sources.
+
+#include "strapdown/error_matrix.hpp"
+#include "strapdown/gravity.hpp"
+#include "strapdown/instrument_errors.hpp"
+#include "strapdown/layout.hpp"
+#include "strapdown/nominal.hpp"
+#include "strapdown/trajectory.hpp"
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace strapdown {
+
+/// Each source's output error (eqs. 2-7) is its value times one basis
+/// function of one component of w_b or f_b, on one channel; the other
+/// channels stay zero. Nothing is allocated per evaluation.
+template <typename Trajectory>
+class ErrorMatrixSystem {
+ public:
+  using T = typename Trajectory::Scalar;
+  using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+
+  ErrorMatrixSystem(const Trajectory& traj, const std::vector<Source<T>>& sources)
+      : traj_(traj), sources_(sources), lanes_(source_lanes(traj, sources)) {
+    using R = typename SourceInputs<T>::Row;
+    inputs_.blocks = lanes_.total / lane_width;
+    inputs_.attitude_blocks = lanes_.attitude / lane_width;
+    inputs_.data.assign(inputs_.blocks * SourceInputs<T>::stride, T(0));
+    for (std::size_t k = 0; k < sources.size(); ++k)
+      if (const std::size_t l = lanes_.of[k]; l != layout::Lanes::none) {
+        const SourceInput<T> in = input_of(sources[k], traj.constants);
+        input(l, R::in_x + std::size_t(in.input_axis)) = T(1);
+        input(l, R::out_x + std::size_t(in.channel % 3)) = T(1);
+      }
+  }
+
+  /// Enters an interval: a source outside its window has no input there.
+  void set_interval(const Interval<T>& iv) {
+    using R = typename SourceInputs<T>::Row;
+    segment_ = traj_.segment(iv);
+    for (std::size_t k = 0; k < sources_.size(); ++k) {
+      const std::size_t l = lanes_.of[k];
+      if (l == layout::Lanes::none) continue;
+      const BasisWeights<T> w = source_weights_in(sources_[k], traj_.constants, iv);
+      input(l, R::one) = w.one;
+      input(l, R::rate) = w.rate;
+      input(l, R::force) = w.force;
+      input(l, R::force2) = w.force2;
+    }
+  }
+
+  /// The nominal at stage state y (NavState or layout::NavMap) and time t:
+  /// writes y' to dydt (eqs. 9, 14) and returns the nominal point that the
+  /// sources' equations need. A given trajectory's point is its own, and
+  /// y' its derivative there.
+  template <typename Nav, typename NavOut>
+  STRAPDOWN_INLINE NominalPoint<T> nominal_rates(const Nav& y, T t, NavOut&& dydt) const {
+    if constexpr (Trajectory::integrated) {
+      const TrueOutputs<T> in = traj_.outputs(segment_, t);
+      const Gravity<T> g = gravity(traj_.gravity, traj_.constants, Vector3<T>(y.r_i));
+      nominal_derivative(y, skew(in.w_b), in.f_b, g.g_i, dydt);
+      return {Matrix3<T>(y.C_ib), g.gradient, in.w_b, in.f_b};
+    } else {
+      return given_point(traj_.state(segment_, t), dydt);
+    }
+  }
+
+  /// The whole right-hand side. x and dxdt: any contiguous vectors of
+  /// layout::size(lanes()) numbers.
+  template <typename In, typename Out>
+  void operator()(const In& x, Out& dxdt, T t) const {
+    const NominalPoint<T> p = nominal_rates(layout::NavMap<const T>(x.data()), t, layout::NavMap<T>(dxdt.data()));
+    std::fill(dxdt.data() + layout::nav_block, dxdt.data() + layout::error_offset, T(0));  // the padding
+    error_derivative(p, inputs_, x.data() + layout::error_offset, dxdt.data() + layout::error_offset);
+  }
+
+  /// Classical RK4 from t to t + h in place, fused: the method of Rk4 on
+  /// operator() (a test holds the two to 1e-12) in two passes where Rk4
+  /// sweeps the whole packed state eight times. The nominal takes its four
+  /// stages first, fixed size on the stack, leaving the nominal point of
+  /// each (a given trajectory is read there instead); then every source
+  /// takes its four stages at once (error_rk4_step).
+  void rk4_step(State& x, T t, T h) const {
+    const T h2 = h / T(2);
+    Rk4Stages<T> p;
+    NavState<T> k1, k2, k3, k4;
+    if constexpr (Trajectory::integrated) {
+      const NavState<T> x0 = layout::nav_state(x.data());
+      p[0] = nominal_rates(x0, t, k1);
+      p[1] = nominal_rates(advanced(x0, h2, k1), t + h2, k2);
+      p[2] = nominal_rates(advanced(x0, h2, k2), t + h2, k3);
+      p[3] = nominal_rates(advanced(x0, h, k3), t + h, k4);
+      const T h6 = h / T(6);
+      layout::store(NavState<T>{x0.C_ib + h6 * (k1.C_ib + T(2) * (k2.C_ib + k3.C_ib) + k4.C_ib),
+                                x0.r_i + h6 * (k1.r_i + T(2) * (k2.r_i + k3.r_i) + k4.r_i),
+                                x0.v_i + h6 * (k1.v_i + T(2) * (k2.v_i + k3.v_i) + k4.v_i)},
+                    x.data());
+    } else {
+      p[0] = given_point(traj_.state(segment_, t), k1);
+      p[1] = given_point(traj_.state(segment_, t + h2), k2);
+      p[2] = p[1];
+      const TrajectoryPoint<T> end = traj_.state(segment_, t + h);
+      p[3] = given_point(end, k4);
+      layout::store(end.nav, x.data());
+    }
+    error_rk4_step(p, inputs_, x.data() + layout::error_offset, h);
+  }
+
+  /// Where each source sits in the packed state.
+  const layout::Lanes& lanes() const { return lanes_; }
+  /// The sources' inputs in the current interval, by lane.
+  const SourceInputs<T>& inputs() const { return inputs_; }
+  const Trajectory& trajectory() const { return traj_; }
+
+ private:
+  template <typename NavOut>
+  STRAPDOWN_INLINE NominalPoint<T> given_point(const TrajectoryPoint<T>& s, NavOut&& dydt) const {
+    const Gravity<T> g = gravity(traj_.gravity, traj_.constants, s.nav.r_i);
+    nominal_derivative(s.nav, skew(s.outputs.w_b), s.outputs.f_b, g.g_i, dydt);
+    return {s.nav.C_ib, g.gradient, s.outputs.w_b, s.outputs.f_b};
+  }
+
+  /// Row r (see SourceInputs::Row) of lane l's inputs.
+  T& input(std::size_t l, std::size_t r) { return inputs_.block(l / lane_width)[r * lane_width + l % lane_width]; }
+
+  const Trajectory& traj_;
+  const std::vector<Source<T>>& sources_;
+  layout::Lanes lanes_;
+  SourceInputs<T> inputs_;
+  typename Trajectory::Segment segment_{};
+};
+
+/// A stepper for systems that step themselves (ErrorMatrixSystem::rk4_step):
+/// it knows nothing of the system but that call.
+struct FusedRk4 {
+  template <typename System, typename State, typename T>
+  void do_step(System& sys, State& x, T t, T h) {
+    sys.rk4_step(x, t, h);
+  }
+};
+
+}  // namespace strapdown

@@ -1,0 +1,67 @@
+#pragma once
+/// @file export.hpp
+/// Any nominal as samples (`--table trajectory`): one every `every_s`
+/// seconds of the step grid, and a repeated pair at every event (the values
+/// just before, then just after), so that the samples fly back as a
+/// SampledTrajectory with the same events.
+
+#include "strapdown/error_system.hpp"
+#include "strapdown/propagate.hpp"
+#include "strapdown/sampled.hpp"
+#include "strapdown/timeline.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace strapdown {
+
+/// The nominal of `traj` flown with RK4 at step_s (the built-in vehicle's
+/// C, R, V integrated as for a budget), sampled every every_s (a whole
+/// number of steps) and at every event.
+template <typename Trajectory>
+std::vector<TrajectorySample<typename Trajectory::Scalar>> sample_trajectory(const Trajectory& traj,
+                                                                              typename Trajectory::Scalar step_s,
+                                                                              typename Trajectory::Scalar every_s) {
+  using T = typename Trajectory::Scalar;
+  const std::int64_t stride = whole_steps(every_s, step_s, std::string("the sampling interval"));
+  if (stride <= 0) throw TimelineError("the sampling interval must be at least one step");
+  const Timeline<T> grid = make_timeline(traj, step_s);
+  const std::vector<Source<T>> none;
+  ErrorMatrixSystem<Trajectory> sys(traj, none);
+  Eigen::Matrix<T, Eigen::Dynamic, 1> x = initial_packed(traj, none, sys.lanes());
+  std::vector<TrajectorySample<T>> out;
+  typename Trajectory::Segment seg{};
+  const auto record = [&](const Eigen::Matrix<T, Eigen::Dynamic, 1>& packed, T t) {
+    const NavState<T> nav = layout::nav_state(packed.data());
+    TrajectorySample<T> s;
+    s.t_s = t;
+    s.r_i = nav.r_i;
+    s.v_i = nav.v_i;
+    s.q_ib = Eigen::Quaternion<T>(nav.C_ib).normalized();
+    const TrueOutputs<T> o = traj.outputs(seg, t);
+    s.f_b = o.f_b;
+    s.w_b = o.w_b;
+    out.push_back(s);
+  };
+  FusedRk4 stepper;
+  for (const Interval<T>& iv : grid.intervals) {
+    sys.set_interval(iv);
+    seg = traj.segment(iv);
+    record(x, iv.begin_s);  // the first sample, or the values just after an event
+    integrate_interval(grid, iv, stepper, sys, surface_radius(traj), x, [&](const auto& packed, T t) {
+      const std::int64_t n = std::llround(t / step_s);
+      const bool on_grid = std::abs(t - T(n) * step_s) <= T(grid_tolerance) * step_s;
+      const bool inside = t < iv.end_s - T(grid_tolerance) * step_s;
+      if (on_grid && inside && n % stride == 0) record(packed, t);
+    });
+    record(x, iv.end_s);  // the values just before the event, or injection
+  }
+  check_finite(x);
+  return out;
+}
+
+}  // namespace strapdown

@@ -1,0 +1,179 @@
+#pragma once
+/// @file io/trajectory_csv.hpp
+/// The trajectory CSV format (docs/trajectory.md): one header row, then one
+/// sample per row, SI units, an Earth-centred inertial frame:
+///   t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,qw,qx,qy,qz,fx_m_s2,fy_m_s2,fz_m_s2,wx_rad_s,wy_rad_s,wz_rad_s
+/// q (scalar first) takes body vectors to inertial ones; f and w are in body
+/// axes and may be left out together (then derived). A time repeated on two
+/// consecutive rows is an event.
+
+#include "strapdown/io/error.hpp"
+#include "strapdown/io/format.hpp"
+#include "strapdown/sampled.hpp"
+
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace strapdown::io {
+
+constexpr const char* trajectory_header =
+    "t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,qw,qx,qy,qz,fx_m_s2,fy_m_s2,fz_m_s2,wx_rad_s,wy_rad_s,wz_rad_s";
+/// Columns of the full format, and of the format without f and w.
+constexpr std::size_t trajectory_columns = 17;
+constexpr std::size_t trajectory_state_columns = 11;
+
+/// Largest trajectory file accepted, bytes: 0.01 s samples of a two-hour
+/// flight take about 200 MB, so 256 MiB holds any sensible ascent.
+constexpr std::size_t max_trajectory_bytes = std::size_t(256) << 20;
+
+/// Samples read from a trajectory CSV, and the line of each (for messages).
+struct TrajectoryFile {
+  std::vector<TrajectorySampled> samples;
+  std::vector<int> lines;
+  bool has_outputs = true;  ///< false: f and w were left out
+};
+
+namespace detail {
+inline std::vector<std::string> split_header() {
+  std::vector<std::string> names;
+  std::string h = trajectory_header, cell;
+  for (char ch : h + ",") {
+    if (ch == ',') names.push_back(cell), cell.clear();
+    else cell += ch;
+  }
+  return names;
+}
+}  // namespace detail
+
+/// Parses trajectory CSV text; `name` is used in messages.
+inline TrajectoryFile parse_trajectory_csv(const std::string& text, const std::string& name) {
+  static const std::vector<std::string> names = detail::split_header();
+  TrajectoryFile out;
+  std::size_t pos = 0;
+  int line = 0;
+  std::size_t columns = 0;
+  std::vector<int> qw_columns;  // where each row's qw cell starts
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string row = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line;
+    if (!row.empty() && row.back() == '\r') row.pop_back();
+    // Cells and the column (1-based character) each starts at.
+    std::vector<std::string> cells;
+    std::vector<int> at;
+    {
+      std::size_t b = 0;
+      for (;;) {
+        const std::size_t c = row.find(',', b);
+        cells.push_back(row.substr(b, c == std::string::npos ? std::string::npos : c - b));
+        at.push_back(int(b) + 1);
+        if (c == std::string::npos) break;
+        b = c + 1;
+      }
+    }
+    if (line == 1) {
+      for (std::size_t k = 0; k < cells.size() || k < trajectory_state_columns; ++k) {
+        if (k >= names.size())
+          throw ConfigError(name, 1, at[k], "the header has more than the " + std::to_string(trajectory_columns) +
+                                                " columns of the format (" + trajectory_header + ")");
+        if (k >= cells.size())
+          throw ConfigError(name, 1, int(row.size()) + 1,
+                            "the header ends after column " + std::to_string(cells.size()) + "; column " +
+                                std::to_string(k + 1) + " must be '" + names[k] + "' (" + trajectory_header + ")");
+        if (cells[k] != names[k])
+          throw ConfigError(name, 1, at[k], "header column " + std::to_string(k + 1) + " is '" + cells[k] +
+                                                "', expected '" + names[k] + "' (" + trajectory_header + ")");
+      }
+      if (cells.size() != trajectory_columns && cells.size() != trajectory_state_columns)
+        throw ConfigError(name, 1, at.back(), "the header has " + std::to_string(cells.size()) +
+                                                  " columns: the f and w columns go together (all 17, or the first 11)");
+      columns = cells.size();
+      out.has_outputs = columns == trajectory_columns;
+      continue;
+    }
+    if (row.empty() && pos >= text.size()) break;  // the final newline
+    if (cells.size() != columns)
+      throw ConfigError(name, line, 1, "the row has " + std::to_string(cells.size()) + " cells, the header " +
+                                           std::to_string(columns));
+    std::array<double, trajectory_columns> v{};
+    for (std::size_t k = 0; k < columns; ++k) {
+      const std::string& c = cells[k];
+      char* stop = nullptr;
+      errno = 0;
+      const double x = c.empty() ? 0.0 : std::strtod(c.c_str(), &stop);
+      if (c.empty() || *stop != '\0' || std::isspace(static_cast<unsigned char>(c[0])))
+        throw ConfigError(name, line, at[k], "'" + names[k] + "' must be a number, not '" + c + "'");
+      if (!std::isfinite(x) || errno == ERANGE)
+        throw ConfigError(name, line, at[k], "'" + names[k] + "' must be a finite number, not '" + c + "'");
+      v[k] = x;
+    }
+    TrajectorySampled s;
+    s.t_s = v[0];
+    s.r_i << v[1], v[2], v[3];
+    s.v_i << v[4], v[5], v[6];
+    s.q_ib = Eigen::Quaterniond(v[7], v[8], v[9], v[10]);
+    if (out.has_outputs) {
+      s.f_b << v[11], v[12], v[13];
+      s.w_b << v[14], v[15], v[16];
+    }
+    out.samples.push_back(s);
+    out.lines.push_back(line);
+    qw_columns.push_back(at[7]);
+  }
+  if (line == 0) throw ConfigError(name, 0, 0, "the file is empty; expected the header " + std::string(trajectory_header));
+  try {
+    check_samples(out.samples, out.has_outputs);
+  } catch (const TrajectoryError& e) {
+    const int l = e.sample < out.lines.size() ? out.lines[e.sample] : line;
+    // The cell at fault: qw for a quaternion's norm, t_s otherwise.
+    const bool quaternion = e.text.find("quaternion") != std::string::npos;
+    const int col = quaternion && e.sample < qw_columns.size() ? qw_columns[e.sample] : 1;
+    throw ConfigError(name, l, col, e.text);
+  }
+  return out;
+}
+
+/// Reads a trajectory CSV file.
+inline TrajectoryFile read_trajectory_csv(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw ConfigError(path, 0, 0, "no such file");
+  if (fs::is_directory(path, ec)) throw ConfigError(path, 0, 0, "is a directory, not a trajectory file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, 0, 0, "cannot open for reading");
+  std::string text;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_trajectory_bytes)
+      throw ConfigError(path, 0, 0, "larger than " + std::to_string(max_trajectory_bytes) + " bytes, the limit for a trajectory file");
+  }
+  if (text.find('\0') != std::string::npos) throw ConfigError(path, 0, 0, "contains NUL bytes; not a CSV text file");
+  return parse_trajectory_csv(text, path);
+}
+
+/// Samples as trajectory CSV (all 17 columns), numbers that round-trip.
+inline std::string trajectory_csv(const std::vector<TrajectorySampled>& samples) {
+  std::string out = std::string(trajectory_header) + "\n";
+  for (const TrajectorySampled& s : samples) {
+    const double v[trajectory_columns] = {s.t_s,      s.r_i(0),   s.r_i(1),   s.r_i(2),  s.v_i(0),  s.v_i(1),
+                                          s.v_i(2),   s.q_ib.w(), s.q_ib.x(), s.q_ib.y(), s.q_ib.z(), s.f_b(0),
+                                          s.f_b(1),   s.f_b(2),   s.w_b(0),   s.w_b(1),  s.w_b(2)};
+    for (std::size_t k = 0; k < trajectory_columns; ++k) {
+      if (k) out += ',';
+      out += format_number(v[k]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace strapdown::io

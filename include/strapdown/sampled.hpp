@@ -1,0 +1,462 @@
+#pragma once
+/// @file sampled.hpp
+/// A nominal trajectory that the user brings, as samples in time (from a
+/// file or from arrays): position and velocity in an Earth-centred inertial
+/// frame, the body-to-inertial attitude quaternion, and the specific force
+/// and body rate the instruments sense (given, or derived from the other
+/// samples). Events are times repeated on two consecutive samples.
+///
+/// Interpolation between samples k and k+1 (h apart, s = (t - t_k)/h):
+///   R: cubic Hermite on R with V at both ends (fourth order);
+///   V: cubic Hermite on V with A = C f + g(R) at both ends (fourth order);
+///   C: C_k Exp(theta(s)), theta a cubic Hermite on the rotation vector with
+///      theta(0) = 0, theta(1) = Log(C_k^T C_k+1), theta' = h w_k at s = 0 and
+///      h Jr^-1(theta) w_k+1 at s = 1 (Jr the right Jacobian of SO(3)): exact
+///      for a constant-rate rotation, fourth order otherwise;
+///   f, w: the cubic through the four nearest samples between the same two
+///      events (fewer where the run has fewer), fourth order.
+
+#include "strapdown/gravity.hpp"
+#include "strapdown/nominal.hpp"
+#include "strapdown/trajectory.hpp"
+#include "strapdown/types.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace strapdown {
+
+/// One sample of a trajectory.
+template <typename T>
+struct TrajectorySample {
+  T t_s = T(0);
+  Vector3<T> r_i = Vector3<T>::Zero();         ///< position, Earth-centred inertial, m
+  Vector3<T> v_i = Vector3<T>::Zero();         ///< velocity, m/s
+  Eigen::Quaternion<T> q_ib = Eigen::Quaternion<T>::Identity();  ///< body to inertial: v_i = q v_b q*
+  Vector3<T> f_b = Vector3<T>::Zero();         ///< specific force, body axes, m/s^2
+  Vector3<T> w_b = Vector3<T>::Zero();         ///< body rate, body axes, rad/s
+};
+using TrajectorySampled = TrajectorySample<double>;
+
+/// A sample that cannot be flown: `sample` is its 0-based index.
+struct TrajectoryError : std::invalid_argument {
+  TrajectoryError(std::size_t sample_, const std::string& message)
+      : std::invalid_argument("sample " + std::to_string(sample_) + ": " + message), sample(sample_), text(message) {}
+  std::size_t sample;
+  std::string text;  ///< the message without the sample number
+};
+
+/// Largest |q| - 1 accepted in a sample's quaternion.
+constexpr double quaternion_norm_tolerance = 1e-6;
+
+namespace so3 {
+/// Exp([theta]): the rotation by |theta| about theta (Rodrigues).
+template <typename T>
+STRAPDOWN_INLINE Matrix3<T> exp(const Vector3<T>& theta) {
+  const T a2 = theta.squaredNorm();
+  T s, c;  // sin(a)/a, (1 - cos(a))/a^2
+  if (a2 < T(1e-8)) {
+    s = T(1) - a2 / T(6);
+    c = T(0.5) - a2 / T(24);
+  } else {
+    const T a = std::sqrt(a2);
+    s = std::sin(a) / a;
+    c = (T(1) - std::cos(a)) / a2;
+  }
+  const Matrix3<T> K = skew(theta);
+  Matrix3<T> R = Matrix3<T>::Identity() + s * K;
+  R.noalias() += c * (K * K);
+  return R;
+}
+
+/// Log of a unit quaternion as a rotation vector (the shorter way round).
+template <typename T>
+Vector3<T> log(Eigen::Quaternion<T> q) {
+  if (q.w() < T(0)) q.coeffs() = -q.coeffs();
+  const Vector3<T> v = q.vec();
+  const T n = v.norm();
+  if (n < T(1e-12)) return T(2) * v / q.w();
+  return (T(2) * std::atan2(n, q.w()) / n) * v;
+}
+
+/// Jr^-1(theta) w: the rate of the rotation vector theta whose rotation
+/// C0 Exp(theta) turns at body rate w.
+template <typename T>
+Vector3<T> inverse_right_jacobian_times(const Vector3<T>& theta, const Vector3<T>& w) {
+  const T a2 = theta.squaredNorm();
+  T k;
+  if (a2 < T(1e-6)) {
+    k = T(1) / T(12) + a2 / T(720);
+  } else {
+    const T a = std::sqrt(a2);
+    k = T(1) / a2 - (T(1) + std::cos(a)) / (T(2) * a * std::sin(a));
+  }
+  const Vector3<T> tw = theta.cross(w);
+  return w + T(0.5) * tw + k * theta.cross(tw);
+}
+}  // namespace so3
+
+namespace detail {
+/// Power coefficients (in x) of the Lagrange polynomial through (x_j, y_j).
+template <typename T, typename Y>
+std::array<Y, 4> lagrange_coefficients(const std::vector<T>& x, const std::vector<Y>& y) {
+  std::array<Y, 4> c;
+  for (Y& v : c) v = Y::Zero();
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    std::array<T, 4> p{T(1), T(0), T(0), T(0)};  // prod (x - x_m)/(x_j - x_m)
+    for (std::size_t m = 0; m < x.size(); ++m) {
+      if (m == j) continue;
+      const T d = x[j] - x[m];
+      for (std::size_t e = 3; e > 0; --e) p[e] = (p[e - 1] - x[m] * p[e]) / d;
+      p[0] = -x[m] * p[0] / d;
+    }
+    for (std::size_t e = 0; e < 4; ++e) c[e] += p[e] * y[j];
+  }
+  return c;
+}
+
+/// Derivative at x[at] of the Lagrange polynomial through (x_j, y_j).
+template <typename T, typename Y>
+Y lagrange_derivative(const std::vector<T>& x, const std::vector<Y>& y, std::size_t at) {
+  Y out = Y::Zero();
+  const T xa = x[at];
+  for (std::size_t m = 0; m < x.size(); ++m) {
+    T dm = T(0);  // L_m'(xa)
+    for (std::size_t l = 0; l < x.size(); ++l) {
+      if (l == m) continue;
+      T prod = T(1) / (x[m] - x[l]);
+      for (std::size_t k = 0; k < x.size(); ++k)
+        if (k != m && k != l) prod *= (xa - x[k]) / (x[m] - x[k]);
+      dm += prod;
+    }
+    out += dm * y[m];
+  }
+  return out;
+}
+
+/// Horner on power coefficients.
+template <typename Y, typename T>
+STRAPDOWN_INLINE Y horner(const std::array<Y, 4>& c, T s) {
+  return c[0] + s * (c[1] + s * (c[2] + s * c[3]));
+}
+
+/// Cubic Hermite on [0, 1]: values p0, p1 and derivatives (in s) m0, m1.
+template <typename Y>
+std::array<Y, 4> hermite(const Y& p0, const Y& m0, const Y& p1, const Y& m1) {
+  using S = typename Y::Scalar;
+  return {p0, m0, Y(S(-3) * p0 - S(2) * m0 + S(3) * p1 - m1), Y(S(2) * p0 + m0 - S(2) * p1 + m1)};
+}
+
+/// Runs of samples between events: [begin, end) index ranges.
+template <typename T>
+std::vector<std::pair<std::size_t, std::size_t>> runs(const std::vector<TrajectorySample<T>>& s) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  std::size_t begin = 0;
+  for (std::size_t i = 1; i < s.size(); ++i)
+    if (s[i].t_s == s[i - 1].t_s) {
+      out.push_back({begin, i});
+      begin = i;
+    }
+  out.push_back({begin, s.size()});
+  return out;
+}
+
+/// Up to n nodes around [a, b] inside [lo, hi), as a window start.
+inline std::size_t window(std::size_t a, std::size_t n, std::size_t lo, std::size_t hi) {
+  const std::size_t count = std::min(n, hi - lo);
+  std::size_t first = a >= lo + (n - 1) / 2 ? a - (n - 1) / 2 : lo;
+  if (first + count > hi) first = hi - count;
+  return std::max(first, lo);
+}
+}  // namespace detail
+
+/// Checks samples for a SampledTrajectory; throws TrajectoryError at the first
+/// bad one. `outputs` says whether f_b and w_b are given (and so checked).
+template <typename T>
+void check_samples(const std::vector<TrajectorySample<T>>& s, bool outputs = true) {
+  if (s.size() < 2) throw TrajectoryError(s.empty() ? 0 : s.size() - 1, "a trajectory needs at least two samples, not " + std::to_string(s.size()));
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const TrajectorySample<T>& x = s[i];
+    const bool finite = std::isfinite(x.t_s) && x.r_i.allFinite() && x.v_i.allFinite() && x.q_ib.coeffs().allFinite() &&
+                        (!outputs || (x.f_b.allFinite() && x.w_b.allFinite()));
+    if (!finite) throw TrajectoryError(i, "a value is not finite");
+    const T norm = x.q_ib.norm();
+    if (std::abs(norm - T(1)) > T(quaternion_norm_tolerance)) {
+      std::ostringstream m;
+      m.precision(10);
+      m << "the quaternion's norm is " << norm << ", not 1 (to " << quaternion_norm_tolerance << ")";
+      throw TrajectoryError(i, m.str());
+    }
+    if (i == 0) continue;
+    const T dt = x.t_s - s[i - 1].t_s;
+    if (dt < T(0)) {
+      std::ostringstream m;
+      m.precision(15);
+      m << "time goes backwards: " << x.t_s << " s after " << s[i - 1].t_s << " s";
+      throw TrajectoryError(i, m.str());
+    }
+    if (dt == T(0)) {
+      if (i == 1) throw TrajectoryError(i, "an event (a repeated time) at the first sample");
+      if (i == s.size() - 1) throw TrajectoryError(i, "an event (a repeated time) at the last sample");
+      if (s[i - 2].t_s == x.t_s) throw TrajectoryError(i, "a time appears on more than two consecutive samples");
+      if (!((x.r_i - s[i - 1].r_i).norm() <= T(1e-6) * std::max(T(1), x.r_i.norm())))
+        throw TrajectoryError(i, "the position jumps at an event (a repeated time)");
+    } else if (dt < T(min_event_separation_s)) {
+      std::ostringstream m;
+      m.precision(15);
+      m << "samples " << dt << " s apart (at least " << min_event_separation_s << " s, or a repeated time for an event)";
+      throw TrajectoryError(i, m.str());
+    }
+  }
+}
+
+/// Derives f_b and w_b of every sample from the others: w from the attitude
+/// (the derivative at t_k of the polynomial through the rotation vectors
+/// Log(C_k^T C_j) of up to five samples j around k between the same events)
+/// and f = C^T (dV/dt - g(R)) with dV/dt likewise from the velocities:
+/// fourth order in the sample spacing where five samples are at hand.
+template <typename T>
+void derive_outputs(std::vector<TrajectorySample<T>>& s, const Constants<T>& k, GravityModel model) {
+  check_samples(s, false);
+  for (const auto& [lo, hi] : detail::runs(s)) {
+    if (hi - lo < 2) throw TrajectoryError(lo, "f and w cannot be derived from a single sample between two events");
+    for (std::size_t j = lo; j < hi; ++j) {
+      const std::size_t first = detail::window(j, 5, lo, hi), n = std::min<std::size_t>(5, hi - lo);
+      std::vector<T> t;
+      std::vector<Vector3<T>> theta, v;
+      const Eigen::Quaternion<T> qj = s[j].q_ib.normalized();
+      for (std::size_t m = first; m < first + n; ++m) {
+        t.push_back(s[m].t_s);
+        theta.push_back(so3::log(Eigen::Quaternion<T>(qj.conjugate() * s[m].q_ib.normalized())));
+        v.push_back(s[m].v_i);
+      }
+      s[j].w_b = detail::lagrange_derivative(t, theta, j - first);
+      const Vector3<T> a = detail::lagrange_derivative(t, v, j - first);
+      s[j].f_b = qj.toRotationMatrix().transpose() * (a - gravity(model, k, s[j].r_i).g_i);
+    }
+  }
+}
+
+/// How well a trajectory's specific force and gravity model agree with its
+/// own velocities: the largest |dV/dt - (C f + g(R))| over the samples, with
+/// dV/dt differentiated from the samples as derive_outputs does.
+template <typename T>
+struct AccelerationCheck {
+  T largest_m_s2 = T(0);
+  T at_s = T(0);
+};
+
+/// A trajectory given by samples (see the file comment for interpolation).
+template <typename T>
+class SampledTrajectory {
+ public:
+  using Scalar = T;
+  static constexpr bool integrated = false;
+
+  Constants<T> constants;
+  GravityModel gravity = GravityModel::point_mass;
+
+  /// Throws TrajectoryError for samples that cannot be flown (check_samples),
+  /// and std::invalid_argument for an end_s outside (first, last sample].
+  /// end_s: injection; NaN means the last sample.
+  SampledTrajectory(std::vector<TrajectorySample<T>> samples, const Constants<T>& k = {},
+                    GravityModel model = GravityModel::point_mass,
+                    T end_s = std::numeric_limits<T>::quiet_NaN())
+      : constants(k), gravity(model), samples_(std::move(samples)) {
+    check_samples(samples_);
+    for (TrajectorySample<T>& x : samples_) x.q_ib.normalize();
+    end_s_ = std::isnan(end_s) ? samples_.back().t_s : end_s;
+    if (!(end_s_ > samples_.front().t_s && end_s_ <= samples_.back().t_s)) {
+      std::ostringstream m;
+      m.precision(15);
+      m << "the injection time " << end_s_ << " s is outside the samples' span (" << samples_.front().t_s << ", "
+        << samples_.back().t_s << "] s";
+      throw std::invalid_argument(m.str());
+    }
+    build();
+  }
+
+  /// The same from samples without f_b and w_b: they are derived (derive_outputs).
+  static SampledTrajectory derived(std::vector<TrajectorySample<T>> samples, const Constants<T>& k = {},
+                                   GravityModel model = GravityModel::point_mass,
+                                   T end_s = std::numeric_limits<T>::quiet_NaN()) {
+    derive_outputs(samples, k, model);
+    return SampledTrajectory(std::move(samples), k, model, end_s);
+  }
+
+  const std::vector<TrajectorySample<T>>& samples() const { return samples_; }
+  T end_s() const { return end_s_; }
+
+  NavState<T> initial_state() const { return nav_of(samples_.front()); }
+
+  /// The first sample, every event (a repeated time) before injection, and injection.
+  std::vector<Event<T>> events() const {
+    std::vector<Event<T>> out{{samples_.front().t_s, "the first sample"}};
+    for (std::size_t i = 1; i < samples_.size(); ++i)
+      if (samples_[i].t_s == samples_[i - 1].t_s && samples_[i].t_s < end_s_)
+        out.push_back({samples_[i].t_s, "the event at sample " + std::to_string(i)});
+    out.push_back({end_s_, "injection"});
+    return out;
+  }
+
+  /// The pieces [first, last) between two events.
+  struct Segment {
+    std::size_t first = 0, last = 0;
+  };
+
+  Segment segment(const Interval<T>& iv) const {
+    const auto lower = [&](T t) {
+      return std::size_t(std::lower_bound(piece_t0_.begin(), piece_t0_.end(), t) - piece_t0_.begin());
+    };
+    Segment s;
+    s.first = lower(iv.begin_s);
+    s.last = lower(iv.end_s);  // pieces starting before the end
+    if (s.last <= s.first) s.last = s.first + 1;
+    return s;
+  }
+
+  STRAPDOWN_INLINE TrueOutputs<T> outputs(const Segment& seg, T t) const {
+    const Piece& p = piece(seg, t);
+    const T s = (t - p.t0) * p.inv_h;
+    return {detail::horner(p.w, s), detail::horner(p.f, s)};
+  }
+
+  STRAPDOWN_INLINE TrajectoryPoint<T> state(const Segment& seg, T t) const {
+    const Piece& p = piece(seg, t);
+    const T s = (t - p.t0) * p.inv_h;
+    TrajectoryPoint<T> x;
+    x.nav.r_i = detail::horner(p.r, s);
+    x.nav.v_i = detail::horner(p.v, s);
+    x.nav.C_ib.noalias() = p.C0 * so3::exp(Vector3<T>(detail::horner(p.theta, s)));
+    x.outputs = {detail::horner(p.w, s), detail::horner(p.f, s)};
+    return x;
+  }
+
+  /// Bounds of |w_b| and |f_b| per axis: the largest over the samples
+  /// that the segment's interpolants pass through.
+  TrueOutputs<T> peak_outputs(const Segment& seg) const {
+    TrueOutputs<T> m{Vector3<T>::Zero(), Vector3<T>::Zero()};
+    for (std::size_t k = seg.first; k < seg.last && k < pieces_.size(); ++k)
+      for (std::size_t j : pieces_[k].nodes) {
+        m.w_b = m.w_b.cwiseMax(samples_[j].w_b.cwiseAbs());
+        m.f_b = m.f_b.cwiseMax(samples_[j].f_b.cwiseAbs());
+      }
+    return m;
+  }
+
+  /// The intervals between events, named by their times in seconds.
+  std::vector<FlightPhase<T>> phases() const {
+    std::vector<FlightPhase<T>> out;
+    for (const Interval<T>& iv : intervals_between(events())) {
+      std::ostringstream name;
+      name.precision(12);
+      name << iv.begin_s << "-" << iv.end_s << " s";
+      out.push_back({name.str(), iv.begin_s, iv.end_s});
+    }
+    return out;
+  }
+
+ private:
+  /// Interpolants of one sample interval, as power coefficients in s.
+  struct Piece {
+    T t0 = T(0), inv_h = T(0);
+    Matrix3<T> C0;
+    std::array<Vector3<T>, 4> r, v, theta, f, w;
+    std::vector<std::size_t> nodes;  ///< the samples f and w pass through
+  };
+
+  static NavState<T> nav_of(const TrajectorySample<T>& x) { return {x.q_ib.toRotationMatrix(), x.r_i, x.v_i}; }
+
+  STRAPDOWN_INLINE const Piece& piece(const Segment& seg, T t) const {
+    // Samples are mostly evenly spaced: guess, then search if the guess misses.
+    const std::size_t n = seg.last - seg.first;
+    const T t_first = pieces_[seg.first].t0, t_last = pieces_[seg.last - 1].t0;
+    std::size_t k = seg.first;
+    if (n > 1 && t_last > t_first) {
+      const T g = (t - t_first) / (t_last - t_first) * T(n - 1);
+      k = seg.first + std::size_t(std::min(std::max(g, T(0)), T(n - 1)));
+    }
+    if (t < pieces_[k].t0 || (k + 1 < seg.last && t >= pieces_[k + 1].t0)) {
+      const auto it = std::upper_bound(piece_t0_.begin() + std::ptrdiff_t(seg.first),
+                                       piece_t0_.begin() + std::ptrdiff_t(seg.last), t);
+      k = it == piece_t0_.begin() + std::ptrdiff_t(seg.first) ? seg.first : std::size_t(it - piece_t0_.begin()) - 1;
+    }
+    return pieces_[k];
+  }
+
+  void build() {
+    std::vector<Vector3<T>> accel(samples_.size());
+    for (std::size_t i = 0; i < samples_.size(); ++i) {
+      const NavState<T> x = nav_of(samples_[i]);
+      accel[i] = x.C_ib * samples_[i].f_b + strapdown::gravity(gravity, constants, x.r_i).g_i;
+    }
+    for (const auto& [lo, hi] : detail::runs(samples_)) {
+      for (std::size_t a = lo; a + 1 < hi; ++a) {
+        const std::size_t b = a + 1;
+        const TrajectorySample<T>& sa = samples_[a];
+        const TrajectorySample<T>& sb = samples_[b];
+        const T h = sb.t_s - sa.t_s;
+        Piece p;
+        p.t0 = sa.t_s;
+        p.inv_h = T(1) / h;
+        p.C0 = sa.q_ib.toRotationMatrix();
+        p.r = detail::hermite<Vector3<T>>(sa.r_i, h * sa.v_i, sb.r_i, h * sb.v_i);
+        p.v = detail::hermite<Vector3<T>>(sa.v_i, h * accel[a], sb.v_i, h * accel[b]);
+        const Vector3<T> phi = so3::log(Eigen::Quaternion<T>(sa.q_ib.conjugate() * sb.q_ib));
+        p.theta = detail::hermite<Vector3<T>>(Vector3<T>::Zero(), h * sa.w_b, phi,
+                                              h * so3::inverse_right_jacobian_times(phi, sb.w_b));
+        const std::size_t first = detail::window(a, 4, lo, hi), n = std::min<std::size_t>(4, hi - lo);
+        std::vector<T> s;
+        std::vector<Vector3<T>> f, w;
+        for (std::size_t j = first; j < first + n; ++j) {
+          s.push_back((samples_[j].t_s - sa.t_s) / h);
+          f.push_back(samples_[j].f_b);
+          w.push_back(samples_[j].w_b);
+          p.nodes.push_back(j);
+        }
+        p.f = detail::lagrange_coefficients(s, f);
+        p.w = detail::lagrange_coefficients(s, w);
+        pieces_.push_back(p);
+        piece_t0_.push_back(p.t0);
+      }
+    }
+  }
+
+  std::vector<TrajectorySample<T>> samples_;
+  T end_s_ = T(0);
+  std::vector<Piece> pieces_;
+  std::vector<T> piece_t0_;
+};
+using SampledTrajectoryd = SampledTrajectory<double>;
+
+template <typename T>
+AccelerationCheck<T> acceleration_check(const SampledTrajectory<T>& traj) {
+  const std::vector<TrajectorySample<T>>& s = traj.samples();
+  AccelerationCheck<T> out;
+  for (const auto& [lo, hi] : detail::runs(s))
+    for (std::size_t j = lo; j < hi; ++j) {
+      const std::size_t first = detail::window(j, 5, lo, hi), n = std::min<std::size_t>(5, hi - lo);
+      std::vector<T> t;
+      std::vector<Vector3<T>> v;
+      for (std::size_t m = first; m < first + n; ++m) {
+        t.push_back(s[m].t_s);
+        v.push_back(s[m].v_i);
+      }
+      const Vector3<T> a = detail::lagrange_derivative(t, v, j - first);
+      const Vector3<T> model = s[j].q_ib.toRotationMatrix() * s[j].f_b + gravity(traj.gravity, traj.constants, s[j].r_i).g_i;
+      const T d = (a - model).norm();
+      if (d > out.largest_m_s2) out = {d, s[j].t_s};
+    }
+  return out;
+}
+
+}  // namespace strapdown
