@@ -36,6 +36,11 @@ add_test(NAME package_configure_example
 add_test(NAME package_build_example
   COMMAND ${CMAKE_COMMAND} --build ${consumer_dir}/build)
 add_test(NAME package_run_example COMMAND ${consumer_dir}/build/memo_budget)
+# A nominal handed over as arrays (examples/own_trajectory.cpp): a coast in
+# LVLH against the Clohessy-Wiltshire closed form.
+add_test(NAME package_run_own_trajectory COMMAND ${consumer_dir}/build/own_trajectory)
+set_tests_properties(package_run_own_trajectory PROPERTIES
+  FIXTURES_REQUIRED built PASS_REGULAR_EXPRESSION "Clohessy-Wiltshire .*: match")
 set_tests_properties(package_install PROPERTIES FIXTURES_SETUP installed)
 set_tests_properties(package_configure_example PROPERTIES
   FIXTURES_REQUIRED installed FIXTURES_SETUP configured)

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -355,5 +356,99 @@ TEST_CASE("a text cell with a comma or a quote is quoted as RFC 4180 says", "[cl
       else if (ch == ',' && !quoted) ++cells;
     }
     CHECK(cells == 18);
+  }
+}
+
+TEST_CASE("a trajectory exported with --table trajectory flies back to the same budget", "[cli]") {
+  // Issue 11's round trip through files: samples every 1 s, flown back,
+  // give the built-in budget to 1e-4 per entry (cells near zero against
+  // their column's largest, as in test_sampled).
+  const fs::path csv = scratch() / "memo_1s.csv";
+  REQUIRE(run("--table trajectory --every 1 -o '" + csv.string() + "' '" + nominal + "'").status == 0);
+  const fs::path cfg = write_config("imported.yaml",
+                                    "trajectory: {file: memo_1s.csv}\n"
+                                    "instruments:\n  gyro: {drift_deg_h: [0.1, 0.1, 0.1]}\n"
+                                    "  accelerometer: {bias_g: [1e-4, 1e-4, 1e-4], scale_factor: [5e-4, 5e-4, 5e-4]}\n");
+  const Run check = run("--check '" + cfg.string() + "'");
+  CHECK(check.status == 0);
+  CHECK(check.out.find("822 samples, 0 to 810 s, 13 events, point_mass gravity, 9 sources") != std::string::npos);
+  CHECK(check.out.find("largest |dV/dt - (C f + g)| ") != std::string::npos);
+  const Run imported = run("'" + cfg.string() + "'");
+  REQUIRE(imported.status == 0);
+  const Run builtin = run("'" + nominal + "'");
+  const std::vector<std::string> a = lines(imported.out), b = lines(builtin.out);
+  REQUIRE(a.size() == b.size());
+  CHECK(a[0] == b[0]);
+  // The rows of the coefficients both configure: e0, bias, accelerometer scale factor.
+  for (std::size_t i : {1, 5, 7}) {
+    const std::vector<std::string> x = cells(a[i]), y = cells(b[i]);
+    CHECK(x[1] == y[1]);
+    double scale = 0;
+    for (std::size_t k = 6; k < 12; ++k) scale = std::max(scale, std::abs(std::stod(y[k])));
+    for (std::size_t k = 6; k < 12; ++k) {
+      INFO(a[i] << " / " << b[i] << " cell " << k);
+      CHECK(std::abs(std::stod(x[k]) - std::stod(y[k])) <= 1e-4 * std::max(std::abs(std::stod(y[k])), 1e-6 * scale));
+    }
+  }
+  // The injection table of an imported trajectory has no mass row.
+  const Run inj = run("--table injection '" + cfg.string() + "'");
+  CHECK(inj.status == 0);
+  CHECK(inj.out.find("final_mass_t") == std::string::npos);
+  CHECK(inj.out.find("altitude_km,") != std::string::npos);
+}
+
+TEST_CASE("every class of bad trajectory input: exit 3, FILE:LINE:COL, no output, -o untouched", "[cli]") {
+  const std::string header = strapdown::io::trajectory_header;
+  const std::string row0 = "0,0,0,6378137,0,0,0,1,0,0,0,0,0,9.8,0,0,0";
+  const std::string row1 = "1,0,0,6378137,0,0,0,1,0,0,0,0,0,9.8,0,0,0";
+  struct Case {
+    const char* name;
+    std::string csv;
+    int line;
+    int column;
+    const char* needle;
+  };
+  const std::vector<Case> cases = {
+      {"header.csv", "t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,qw,qx,qy,qz,fx,fy_m_s2,fz_m_s2,wx_rad_s,wy_rad_s,wz_rad_s\n" + row0 + "\n" + row1 + "\n",
+       1, 50, "header column 12 is 'fx', expected 'fx_m_s2'"},
+      {"short_header.csv", "t_s,x_m,y_m\n", 1, 12, "the header ends after column 3"},
+      {"cell.csv", header + "\n" + row0 + "\n1,0,0,6378137,zero,0,0,1,0,0,0,0,0,9.8,0,0,0\n", 3, 15, "'vx_m_s' must be a number, not 'zero'"},
+      {"norm.csv", header + "\n" + row0 + "\n1,0,0,6378137,0,0,0,1.001,0,0,0,0,0,9.8,0,0,0\n", 3, 21, "quaternion's norm"},
+      {"backwards.csv", header + "\n" + row1 + "\n" + row0 + "\n", 3, 1, "time goes backwards"},
+      {"one_sample.csv", header + "\n" + row0 + "\n", 2, 1, "at least two samples"},
+      {"nonfinite.csv", header + "\n" + row0 + "\n1,0,0,inf,0,0,0,1,0,0,0,0,0,9.8,0,0,0\n", 3, 7, "'z_m' must be a finite number"},
+      {"cells.csv", header + "\n" + row0 + "\n1,0,0\n", 3, 1, "the row has 3 cells"},
+  };
+  const fs::path out = scratch() / "keep_traj.csv";
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const fs::path csv = write_config(c.name, c.csv);
+    const fs::path cfg = write_config(std::string(c.name) + ".yaml", "trajectory: {file: " + std::string(c.name) + "}\n");
+    std::ofstream(out, std::ios::binary) << "precious\n";
+    const Run r = run("-o '" + out.string() + "' '" + cfg.string() + "'");
+    INFO("stderr: " << r.err);
+    CHECK(r.status == 3);
+    CHECK(r.out.empty());
+    CHECK(r.err.rfind("strapdown_budget: " + csv.string() + ":" + std::to_string(c.line) + ":" + std::to_string(c.column) + ": ", 0) == 0);
+    CHECK(r.err.find(c.needle) != std::string::npos);
+    CHECK(slurp(out) == "precious\n");
+  }
+  // The vehicle's sections beside a trajectory; an unknown gravity model;
+  // an injection time outside the samples; a missing file.
+  const fs::path good = write_config("good_traj.csv", header + "\n" + row0 + "\n" + row1 + "\n");
+  (void)good;
+  for (const auto& [yaml, line, needle] : std::vector<std::tuple<std::string, int, std::string>>{
+           {"trajectory: {file: good_traj.csv}\nlaunch: {elevation_deg: 80}\n", 2, "must not have it"},
+           {"trajectory: {file: good_traj.csv, gravity: j4}\n", 1, "unknown trajectory.gravity 'j4'"},
+           {"trajectory: {file: good_traj.csv, end_s: 5}\n", 1, "outside the samples' span"},
+           {"trajectory: {file: absent.csv}\n", 0, "no such file"}}) {
+    INFO(yaml);
+    const fs::path cfg = write_config("traj_cfg.yaml", yaml);
+    const Run r = run("'" + cfg.string() + "'");
+    INFO("stderr: " << r.err);
+    CHECK(r.status == 3);
+    CHECK(r.out.empty());
+    CHECK(r.err.find(needle) != std::string::npos);
+    if (line > 0) CHECK(r.err.rfind("strapdown_budget: " + cfg.string() + ":" + std::to_string(line) + ":", 0) == 0);
   }
 }
