@@ -3,6 +3,7 @@
 
 #include "strapdown/io/config.hpp"
 #include "strapdown/strapdown.hpp"
+#include "strapdown/export.hpp"
 
 #ifdef STRAPDOWN_HAVE_CVODE
 #include "strapdown/cvode.hpp"
@@ -78,6 +79,17 @@ static void budget_rk4(benchmark::State& state) {
   set_counters(state, 81000, sources(cfg.instruments));
 }
 BENCHMARK(budget_rk4)->Unit(benchmark::kMillisecond);
+
+static void budget_imported(benchmark::State& state) {
+  // The same budget flown on the memo's nominal imported as samples every
+  // 0.1 s (--table trajectory --every 0.1): interpolation in place of the
+  // integrated nominal. Issue 11's goal: within 1.5x of budget_rk4.
+  const io::Config& cfg = nominal();
+  static const SampledTrajectoryd imported(sample_trajectory(cfg.mission, default_step_s, 0.1), cfg.mission.constants);
+  for (auto _ : state) benchmark::DoNotOptimize(budget(imported, cfg.instruments, default_step_s));
+  set_counters(state, 81000, sources(cfg.instruments));
+}
+BENCHMARK(budget_imported)->Unit(benchmark::kMillisecond);
 
 #ifdef STRAPDOWN_HAVE_CVODE
 static void budget_cvode(benchmark::State& state) {

@@ -30,10 +30,14 @@ STRAPDOWN_INLINE Gravity<T> point_mass_gravity(const Vector3<T>& r_i, T mu) {
   const T inv_r = T(1) / sqrt(r_i.squaredNorm());
   const T mu_r3 = (mu * inv_r) * (inv_r * inv_r);  // two multiplications deep, not three
   const Vector3<T> u = inv_r * r_i;
+  const T k3 = T(3) * mu_r3;
   Gravity<T> g;
   g.g_i = -mu_r3 * r_i;
-  g.gradient = (T(3) * mu_r3) * (u * u.transpose());
-  g.gradient.diagonal().array() -= mu_r3;
+  // Element by element: as an Eigen expression GCC stops inlining it once
+  // the gravity models share this function, at 40 % of the nominal's time.
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) g.gradient(i, j) = k3 * (u(i) * u(j));
+  for (int i = 0; i < 3; ++i) g.gradient(i, i) -= mu_r3;
   return g;
 }
 
@@ -68,12 +72,11 @@ Gravity<T> j2_term(const Vector3<T>& r_i, T mu, T j2, T earth_radius_m) {
 /// The field of `model` at R.
 template <typename T>
 STRAPDOWN_INLINE Gravity<T> gravity(GravityModel model, const Constants<T>& k, const Vector3<T>& r_i) {
+  if (model == GravityModel::point_mass) return point_mass_gravity(r_i, k.mu_m3_s2);  // the memo's, on the hot path
   Gravity<T> g = point_mass_gravity(r_i, k.mu_m3_s2);
-  if (model == GravityModel::j2) {
-    const Gravity<T> j = j2_term(r_i, k.mu_m3_s2, k.j2, k.earth_radius_m);
-    g.g_i += j.g_i;
-    g.gradient += j.gradient;
-  }
+  const Gravity<T> j = j2_term(r_i, k.mu_m3_s2, k.j2, k.earth_radius_m);
+  g.g_i += j.g_i;
+  g.gradient += j.gradient;
   return g;
 }
 

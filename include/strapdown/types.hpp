@@ -28,7 +28,7 @@ using Matrix3d = Matrix3<double>;
 
 /// The skew (cross-product) matrix [w] of eq. 16: skew(w) * v == w.cross(v).
 template <typename Derived>
-Matrix3<typename Derived::Scalar> skew(const Eigen::MatrixBase<Derived>& w) {
+STRAPDOWN_INLINE Matrix3<typename Derived::Scalar> skew(const Eigen::MatrixBase<Derived>& w) {
   using T = typename Derived::Scalar;
   Matrix3<T> s;
   s << T(0), -w(2), w(1),
