@@ -435,8 +435,7 @@ TEST_CASE("every class of bad trajectory input: exit 3, FILE:LINE:COL, no output
   }
   // The vehicle's sections beside a trajectory; an unknown gravity model;
   // an injection time outside the samples; a missing file.
-  const fs::path good = write_config("good_traj.csv", header + "\n" + row0 + "\n" + row1 + "\n");
-  (void)good;
+  write_config("good_traj.csv", header + "\n" + row0 + "\n" + row1 + "\n");
   for (const auto& [yaml, line, needle] : std::vector<std::tuple<std::string, int, std::string>>{
            {"trajectory: {file: good_traj.csv}\nlaunch: {elevation_deg: 80}\n", 2, "must not have it"},
            {"trajectory: {file: good_traj.csv, gravity: j4}\n", 1, "unknown trajectory.gravity 'j4'"},

@@ -126,9 +126,8 @@ std::vector<HistoryRow> history(const Trajectory& mission, const InstrumentError
   record(initial_packed(mission, src, lanes), event_intervals(mission).front().begin_s);
   propagate(mission, src, step_s, [&](const Eigen::VectorXd& x, double t) {
     // Steps end on the grid except where shortened to an event.
-    const std::int64_t n = std::llround(t / step_s);
-    const bool on_grid = std::abs(t - double(n) * step_s) <= grid_tolerance * step_s;
-    if ((on_grid && n % stride == 0) || std::abs(t - end_s) <= grid_tolerance * step_s) record(x, t);
+    const std::int64_t n = grid_index(t, step_s);
+    if ((n >= 0 && n % stride == 0) || std::abs(t - end_s) <= grid_tolerance * step_s) record(x, t);
   });
   return rows;
 }

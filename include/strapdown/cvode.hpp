@@ -81,13 +81,11 @@ struct CvodePropagator {
     // A given trajectory's nominal is its own at injection; the nominal
     // block CVODE carried is only the integral of its derivative.
     if constexpr (!Trajectory::integrated) {
-      sys.set_interval(intervals.back());
       layout::store(mission.state(mission.segment(intervals.back()), intervals.back().end_s).nav, y_data);
     }
     check_finite(Eigen::Map<const Eigen::VectorXd>(y_data, n));
-    const Propagation<double> p = propagation_from(static_cast<const double*>(y_data), sys.lanes(), sources.size(),
-                                                   intervals.back().end_s, steps_taken, "cvode");
-    return p;
+    return propagation_from(static_cast<const double*>(y_data), sys.lanes(), sources.size(), intervals.back().end_s,
+                            steps_taken, "cvode");
   }
 
  private:

@@ -48,6 +48,7 @@ class ErrorMatrixSystem {
   void set_interval(const Interval<T>& iv) {
     using R = typename SourceInputs<T>::Row;
     segment_ = traj_.segment(iv);
+    have_last_ = false;  // at an event the values jump: the last step's end is the other side
     for (std::size_t k = 0; k < sources_.size(); ++k) {
       const std::size_t l = lanes_.of[k];
       if (l == layout::Lanes::none) continue;
@@ -106,12 +107,19 @@ class ErrorMatrixSystem {
                                 x0.v_i + h6 * (k1.v_i + T(2) * (k2.v_i + k3.v_i) + k4.v_i)},
                     x.data());
     } else {
-      p[0] = given_point(traj_.state(segment_, t), k1);
+      // A step starts where the last one ended (at the same time in 4 steps
+      // of 5; t0 + j h and (t0 + (j-1) h) + h can differ in the last bit):
+      // reuse that evaluation of the interpolant when the time is the same.
+      const T end_s = t + h;
+      const bool reuse = have_last_ && last_s_ == t;
+      p[0] = given_point(reuse ? last_ : traj_.state(segment_, t), k1);
       p[1] = given_point(traj_.state(segment_, t + h2), k2);
       p[2] = p[1];
-      const TrajectoryPoint<T> end = traj_.state(segment_, t + h);
-      p[3] = given_point(end, k4);
-      layout::store(end.nav, x.data());
+      last_ = traj_.state(segment_, end_s);
+      last_s_ = end_s;
+      have_last_ = true;
+      p[3] = given_point(last_, k4);
+      layout::store(last_.nav, x.data());
     }
     error_rk4_step(p, inputs_, x.data() + layout::error_offset, h);
   }
@@ -138,6 +146,10 @@ class ErrorMatrixSystem {
   layout::Lanes lanes_;
   SourceInputs<T> inputs_;
   typename Trajectory::Segment segment_{};
+  // A given trajectory's point at the end of the last step (rk4_step).
+  mutable TrajectoryPoint<T> last_{};
+  mutable T last_s_ = T(0);
+  mutable bool have_last_ = false;
 };
 
 /// A stepper for systems that step themselves (ErrorMatrixSystem::rk4_step):

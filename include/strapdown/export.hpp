@@ -53,10 +53,9 @@ std::vector<TrajectorySample<typename Trajectory::Scalar>> sample_trajectory(con
     seg = traj.segment(iv);
     record(x, iv.begin_s);  // the first sample, or the values just after an event
     integrate_interval(grid, iv, stepper, sys, surface_radius(traj), x, [&](const auto& packed, T t) {
-      const std::int64_t n = std::llround(t / step_s);
-      const bool on_grid = std::abs(t - T(n) * step_s) <= T(grid_tolerance) * step_s;
-      const bool inside = t < iv.end_s - T(grid_tolerance) * step_s;
-      if (on_grid && inside && n % stride == 0) record(packed, t);
+      const std::int64_t n = grid_index(t, step_s);
+      const bool inside = t < iv.end_s - T(grid_tolerance) * step_s;  // the end is recorded below
+      if (n >= 0 && inside && n % stride == 0) record(packed, t);
     });
     record(x, iv.end_s);  // the values just before the event, or injection
   }

@@ -177,6 +177,21 @@ inline std::size_t window(std::size_t a, std::size_t n, std::size_t lo, std::siz
   if (first + count > hi) first = hi - count;
   return std::max(first, lo);
 }
+/// The derivative at t_j of the polynomial through value(m) at the (up to)
+/// five samples m nearest j in the run [lo, hi) between two events: fourth
+/// order in the spacing where five are at hand.
+template <typename T, typename Value>
+Vector3<T> sample_derivative(const std::vector<TrajectorySample<T>>& s, std::size_t j, std::size_t lo, std::size_t hi,
+                             Value&& value) {
+  const std::size_t first = window(j, 5, lo, hi), n = std::min<std::size_t>(5, hi - lo);
+  std::vector<T> t;
+  std::vector<Vector3<T>> y;
+  for (std::size_t m = first; m < first + n; ++m) {
+    t.push_back(s[m].t_s);
+    y.push_back(value(m));
+  }
+  return lagrange_derivative(t, y, j - first);
+}
 }  // namespace detail
 
 /// Checks samples for a SampledTrajectory; throws TrajectoryError at the first
@@ -226,24 +241,16 @@ void check_samples(const std::vector<TrajectorySample<T>>& s, bool outputs = tru
 /// fourth order in the sample spacing where five samples are at hand.
 template <typename T>
 void derive_outputs(std::vector<TrajectorySample<T>>& s, const Constants<T>& k, GravityModel model) {
-  check_samples(s, false);
-  for (const auto& [lo, hi] : detail::runs(s)) {
-    if (hi - lo < 2) throw TrajectoryError(lo, "f and w cannot be derived from a single sample between two events");
+  check_samples(s, false);  // every run between events then has two samples or more
+  for (const auto& [lo, hi] : detail::runs(s))
     for (std::size_t j = lo; j < hi; ++j) {
-      const std::size_t first = detail::window(j, 5, lo, hi), n = std::min<std::size_t>(5, hi - lo);
-      std::vector<T> t;
-      std::vector<Vector3<T>> theta, v;
       const Eigen::Quaternion<T> qj = s[j].q_ib.normalized();
-      for (std::size_t m = first; m < first + n; ++m) {
-        t.push_back(s[m].t_s);
-        theta.push_back(so3::log(Eigen::Quaternion<T>(qj.conjugate() * s[m].q_ib.normalized())));
-        v.push_back(s[m].v_i);
-      }
-      s[j].w_b = detail::lagrange_derivative(t, theta, j - first);
-      const Vector3<T> a = detail::lagrange_derivative(t, v, j - first);
+      s[j].w_b = detail::sample_derivative(s, j, lo, hi, [&](std::size_t m) {
+        return so3::log(Eigen::Quaternion<T>(qj.conjugate() * s[m].q_ib.normalized()));
+      });
+      const Vector3<T> a = detail::sample_derivative(s, j, lo, hi, [&](std::size_t m) { return s[m].v_i; });
       s[j].f_b = qj.toRotationMatrix().transpose() * (a - gravity(model, k, s[j].r_i).g_i);
     }
-  }
 }
 
 /// How well a trajectory's specific force and gravity model agree with its
@@ -346,7 +353,7 @@ class SampledTrajectory {
   TrueOutputs<T> peak_outputs(const Segment& seg) const {
     TrueOutputs<T> m{Vector3<T>::Zero(), Vector3<T>::Zero()};
     for (std::size_t k = seg.first; k < seg.last && k < pieces_.size(); ++k)
-      for (std::size_t j : pieces_[k].nodes) {
+      for (std::size_t j = pieces_[k].first_node; j < pieces_[k].first_node + pieces_[k].nodes; ++j) {
         m.w_b = m.w_b.cwiseMax(samples_[j].w_b.cwiseAbs());
         m.f_b = m.f_b.cwiseMax(samples_[j].f_b.cwiseAbs());
       }
@@ -371,7 +378,7 @@ class SampledTrajectory {
     T t0 = T(0), inv_h = T(0);
     Matrix3<T> C0;
     std::array<Vector3<T>, 4> r, v, theta, f, w;
-    std::vector<std::size_t> nodes;  ///< the samples f and w pass through
+    std::size_t first_node = 0, nodes = 0;  ///< the samples f and w pass through
   };
 
   static NavState<T> nav_of(const TrajectorySample<T>& x) { return {x.q_ib.toRotationMatrix(), x.r_i, x.v_i}; }
@@ -417,11 +424,12 @@ class SampledTrajectory {
         const std::size_t first = detail::window(a, 4, lo, hi), n = std::min<std::size_t>(4, hi - lo);
         std::vector<T> s;
         std::vector<Vector3<T>> f, w;
+        p.first_node = first;
+        p.nodes = n;
         for (std::size_t j = first; j < first + n; ++j) {
           s.push_back((samples_[j].t_s - sa.t_s) / h);
           f.push_back(samples_[j].f_b);
           w.push_back(samples_[j].w_b);
-          p.nodes.push_back(j);
         }
         p.f = detail::lagrange_coefficients(s, f);
         p.w = detail::lagrange_coefficients(s, w);
@@ -444,14 +452,7 @@ AccelerationCheck<T> acceleration_check(const SampledTrajectory<T>& traj) {
   AccelerationCheck<T> out;
   for (const auto& [lo, hi] : detail::runs(s))
     for (std::size_t j = lo; j < hi; ++j) {
-      const std::size_t first = detail::window(j, 5, lo, hi), n = std::min<std::size_t>(5, hi - lo);
-      std::vector<T> t;
-      std::vector<Vector3<T>> v;
-      for (std::size_t m = first; m < first + n; ++m) {
-        t.push_back(s[m].t_s);
-        v.push_back(s[m].v_i);
-      }
-      const Vector3<T> a = detail::lagrange_derivative(t, v, j - first);
+      const Vector3<T> a = detail::sample_derivative(s, j, lo, hi, [&](std::size_t m) { return s[m].v_i; });
       const Vector3<T> model = s[j].q_ib.toRotationMatrix() * s[j].f_b + gravity(traj.gravity, traj.constants, s[j].r_i).g_i;
       const T d = (a - model).norm();
       if (d > out.largest_m_s2) out = {d, s[j].t_s};

@@ -52,6 +52,14 @@ std::int64_t whole_steps(T t, T step_s, const std::string& what) {
   return static_cast<std::int64_t>(n);
 }
 
+/// The step index of time t when t is on the grid (to grid_tolerance of a
+/// step), else -1: the ends of shortened steps at events are not.
+template <typename T>
+std::int64_t grid_index(T t, T step_s) {
+  const std::int64_t n = std::llround(t / step_s);
+  return std::abs(t - T(n) * step_s) <= T(grid_tolerance) * step_s ? n : -1;
+}
+
 /// Lays the grid of step_s over the intervals.
 template <typename T>
 Timeline<T> make_timeline(std::vector<Interval<T>> intervals, T step_s) {

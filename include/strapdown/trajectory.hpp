@@ -55,7 +55,6 @@ template <typename T>
 struct Interval {
   T begin_s = T(0);
   T end_s = T(0);
-  std::size_t index = 0;  ///< position among the trajectory's intervals
   // On a Timeline: full steps [first_step, first_step + steps) of the grid,
   // preceded (lead) and followed (tail) by a shortened step when an end of
   // the interval is off the grid.
@@ -123,7 +122,6 @@ std::vector<Interval<T>> intervals_between(const std::vector<Event<T>>& ev) {
     Interval<T> iv;
     iv.begin_s = a;
     iv.end_s = b;
-    iv.index = out.size();
     out.push_back(iv);
   }
   if (out.empty()) throw TimelineError("the flight has zero length");

@@ -7,6 +7,7 @@
 #include "strapdown/budget.hpp"
 #include "strapdown/io/error.hpp"
 #include "strapdown/io/format.hpp"
+#include "strapdown/io/text_file.hpp"
 #include "strapdown/io/trajectory_csv.hpp"
 #include "strapdown/instrument_errors.hpp"
 #include "strapdown/mission.hpp"
@@ -19,7 +20,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -550,23 +550,7 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
 
 /// Reads and parses a configuration file.
 inline Config load_config(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw ConfigError(path, 0, 0, "no such file");
-  if (fs::is_directory(path, ec)) throw ConfigError(path, 0, 0, "is a directory, not a config file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, 0, "cannot open for reading");
-  std::string text;
-  char buf[65536];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    text.append(buf, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > max_config_bytes)
-      throw ConfigError(path, 0, 0, "larger than " + std::to_string(max_config_bytes) +
-                                        " bytes; a config is a few kB");
-  }
-  if (text.find('\0') != std::string::npos)
-    throw ConfigError(path, 0, 0, "contains NUL bytes; not a YAML text file");
-  return parse_config(text, path);
+  return parse_config(read_text_file(path, max_config_bytes, {"config file", "; a config is a few kB", "YAML"}), path);
 }
 
 }  // namespace strapdown::io

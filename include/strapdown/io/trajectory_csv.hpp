@@ -9,14 +9,13 @@
 
 #include "strapdown/io/error.hpp"
 #include "strapdown/io/format.hpp"
+#include "strapdown/io/text_file.hpp"
 #include "strapdown/sampled.hpp"
 
 #include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -143,20 +142,8 @@ inline TrajectoryFile parse_trajectory_csv(const std::string& text, const std::s
 
 /// Reads a trajectory CSV file.
 inline TrajectoryFile read_trajectory_csv(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw ConfigError(path, 0, 0, "no such file");
-  if (fs::is_directory(path, ec)) throw ConfigError(path, 0, 0, "is a directory, not a trajectory file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, 0, "cannot open for reading");
-  std::string text;
-  char buf[65536];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    text.append(buf, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > max_trajectory_bytes)
-      throw ConfigError(path, 0, 0, "larger than " + std::to_string(max_trajectory_bytes) + " bytes, the limit for a trajectory file");
-  }
-  if (text.find('\0') != std::string::npos) throw ConfigError(path, 0, 0, "contains NUL bytes; not a CSV text file");
+  const std::string text =
+      read_text_file(path, max_trajectory_bytes, {"trajectory file", ", the limit for a trajectory file", "CSV"});
   return parse_trajectory_csv(text, path);
 }
 

@@ -1,0 +1,43 @@
+#pragma once
+/// @file io/text_file.hpp
+/// Reading a whole input file with the checks every reader makes: it
+/// exists, is not a folder, is not over a size limit, holds no NUL bytes.
+
+#include "strapdown/io/error.hpp"
+
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace strapdown::io {
+
+/// What a kind of file is called in the messages of read_text_file.
+struct TextFileKind {
+  const char* name;       ///< "config file": "is a directory, not a <name>"
+  const char* too_large;  ///< after "larger than N bytes"
+  const char* format;     ///< "contains NUL bytes; not a <format> text file"
+};
+
+/// The whole of `path`; ConfigError (no position) when it is missing, a
+/// folder, unreadable, larger than max_bytes or holds a NUL byte.
+inline std::string read_text_file(const std::string& path, std::size_t max_bytes, const TextFileKind& kind) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw ConfigError(path, 0, 0, "no such file");
+  if (fs::is_directory(path, ec)) throw ConfigError(path, 0, 0, std::string("is a directory, not a ") + kind.name);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, 0, 0, "cannot open for reading");
+  std::string text;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_bytes)
+      throw ConfigError(path, 0, 0, "larger than " + std::to_string(max_bytes) + " bytes" + kind.too_large);
+  }
+  if (text.find('\0') != std::string::npos)
+    throw ConfigError(path, 0, 0, std::string("contains NUL bytes; not a ") + kind.format + " text file");
+  return text;
+}
+
+}  // namespace strapdown::io
