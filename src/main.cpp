@@ -266,7 +266,8 @@ std::string summary(const Options& o, const strapdown::io::Config& cfg) {
   std::ostringstream s;
   if (cfg.trajectory) {
     const SampledTrajectoryd& tr = *cfg.trajectory;
-    s << cfg.path << ": ok: trajectory " << cfg.trajectory_path << ", " << tr.samples().size() << " samples, "
+    s << cfg.path << ": ok: trajectory " << cfg.trajectory_path
+      << (cfg.attitude_path.empty() ? "" : " with " + cfg.attitude_path) << ", " << tr.samples().size() << " samples, "
       << io::format_number(tr.samples().front().t_s) << " to " << io::format_number(tr.samples().back().t_s)
       << " s, " << event_intervals(tr).size() + 1 << " events, " << (cfg.trajectory_derived ? "f and w derived, " : "")
       << name(tr.gravity) << " gravity, " << sources(cfg.instruments).size() << " sources, " << method;

@@ -17,7 +17,7 @@ function(strapdown_test name)
   catch_discover_tests(test_${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(name paper rk4 vehicle propagate nominal instrument_errors error_matrix injection budget requirements breakdown validation config cli sampled gravity)
+foreach(name paper rk4 vehicle propagate nominal instrument_errors error_matrix injection budget requirements breakdown validation config cli sampled gravity ccsds)
   strapdown_test(${name})
 endforeach()
 if(TARGET strapdown_cvode)

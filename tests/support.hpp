@@ -5,7 +5,10 @@
 #include "strapdown/io/config.hpp"
 #include "strapdown/strapdown.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 namespace test {
 
@@ -43,6 +46,24 @@ inline strapdown::Missiond one_stage(double elevation_deg, double total_t, doubl
   m.elevation_rad = elevation_deg * strapdown::units::rad_per_deg;
   m.vehicle.stages.push_back({"1", total_t, burnout_t, thrust_tf, 300.0, burn_s, 0.0});
   return m;
+}
+
+/// Largest relative difference of two budgets over every numeric entry.
+/// An entry whose reference is below 1e-9 of its column's largest (a zero
+/// of the model that rounding leaves at 1e-18) is compared against that
+/// column's largest instead.
+inline double budget_difference(const std::vector<strapdown::BudgetRowd>& a, const std::vector<strapdown::BudgetRowd>& b) {
+  double worst = 0;
+  for (std::size_t c = 0; c < strapdown::column_count; ++c) {
+    double scale = 0;
+    for (const strapdown::BudgetRowd& r : b) scale = std::max(scale, std::abs(strapdown::column_value(r, c)));
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const double x = strapdown::column_value(a[i], c), y = strapdown::column_value(b[i], c);
+      const double ref = std::abs(y) > 1e-9 * scale ? std::abs(y) : scale;
+      if (ref > 0) worst = std::max(worst, std::abs(x - y) / ref);
+    }
+  }
+  return worst;
 }
 
 inline double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }

@@ -2,6 +2,8 @@
 // partial output on failure (SPEC section 8).
 
 #include "support.hpp"
+#include "strapdown/export.hpp"
+#include "strapdown/io/ccsds.hpp"
 #include "strapdown/io/csv.hpp"
 
 #include <catch2/catch.hpp>
@@ -449,5 +451,107 @@ TEST_CASE("every class of bad trajectory input: exit 3, FILE:LINE:COL, no output
     CHECK(r.out.empty());
     CHECK(r.err.find(needle) != std::string::npos);
     if (line > 0) CHECK(r.err.rfind("strapdown_budget: " + cfg.string() + ":" + std::to_string(line) + ":", 0) == 0);
+  }
+}
+
+TEST_CASE("a trajectory from a CCSDS OEM and AEM runs, and their bad input is refused with FILE:LINE:COL", "[cli]") {
+  // The memo's nominal every 1 s written as an OEM and an AEM by the
+  // library's writers, flown back: all,total within 1e-3 of the built-in
+  // (f and w derived, issue 11's bar for derived outputs).
+  namespace io = strapdown::io;
+  const io::Config& nom = test::nominal_config();
+  const std::vector<strapdown::TrajectorySampled> s = strapdown::sample_trajectory(nom.mission, nom.step_s, 1.0);
+  const io::Epoch t0 = *io::parse_epoch("2026-12-14T09:30:00");
+  const std::string oem = io::ccsds_oem(s, t0), aem = io::ccsds_aem(s, t0);
+  write_config("memo.oem", oem);
+  write_config("memo.aem", aem);
+  const fs::path cfg = write_config("ccsds.yaml", "trajectory: {oem: memo.oem, aem: memo.aem}\n"
+                                                  "instruments: {accelerometer: {bias_g: [1e-4, 1e-4, 1e-4]}}\n");
+  const Run check = run("--check '" + cfg.string() + "'");
+  INFO(check.err);
+  CHECK(check.status == 0);
+  CHECK(check.out.find("memo.oem with " + (scratch() / "memo.aem").string() + ", 822 samples, 0 to 810 s, 13 events, "
+                       "f and w derived") != std::string::npos);
+  const Run a = run("--table budget '" + cfg.string() + "'");
+  REQUIRE(a.status == 0);
+  const fs::path builtin_cfg = write_config("builtin_bias.yaml", slurp(nominal).substr(0, slurp(nominal).find("instruments:")) +
+                                                                     "instruments: {accelerometer: {bias_g: [1e-4, 1e-4, 1e-4]}}\n");
+  const Run b = run("--table budget '" + builtin_cfg.string() + "'");
+  REQUIRE(b.status == 0);
+  const std::vector<std::string> x = cells(lines(a.out).back()), y = cells(lines(b.out).back());
+  REQUIRE(x[0] == "all");
+  for (std::size_t k = 6; k < 12; ++k) {
+    INFO(lines(a.out).back() << " / " << lines(b.out).back() << " cell " << k);
+    CHECK(std::abs(std::stod(x[k]) - std::stod(y[k])) <= 1e-3 * std::abs(std::stod(y[k])));
+  }
+
+  // Each class of bad OEM/AEM input: exit 3, the file, line and column,
+  // nothing written, -o untouched.
+  auto edit = [](std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    return text.replace(at, from.size(), to);
+  };
+  auto line_of = [](const std::string& text, const std::string& what) {
+    return int(std::count(text.begin(), text.begin() + long(text.find(what)), '\n')) + 1;
+  };
+  struct Case {
+    const char* what;
+    std::string oem, aem;
+    std::string file;  // "oem" or "aem": where the error is
+    int line, column;
+    const char* needle;
+  };
+  const std::string third = "2026-12-14T09:30:02.000000";
+  const std::vector<Case> cases = {
+      {"missing key", edit(oem, "CENTER_NAME = EARTH\n", ""), aem, "oem", line_of(oem, "META_START"), 1,
+       "the metadata has no 'CENTER_NAME' (required)"},
+      {"unsupported centre", edit(oem, "CENTER_NAME = EARTH", "CENTER_NAME = MARS"), aem, "oem",
+       line_of(oem, "CENTER_NAME"), 15, "unsupported CENTER_NAME 'MARS' (supported: EARTH)"},
+      {"unsupported frame", edit(oem, "REF_FRAME = EME2000", "REF_FRAME = ITRF"), aem, "oem", line_of(oem, "REF_FRAME"),
+       13, "unsupported REF_FRAME 'ITRF' (supported: EME2000, ICRF, GCRF)"},
+      {"unknown key", edit(oem, "META_STOP", "SPIN = 1\nMETA_STOP"), aem, "oem", line_of(oem, "META_STOP"), 1,
+       "unsupported metadata key 'SPIN'"},
+      {"attitude type", oem, edit(aem, "ATTITUDE_TYPE = QUATERNION", "ATTITUDE_TYPE = EULER_ANGLE"), "aem", line_of(aem, "ATTITUDE_TYPE"), 17, "unsupported ATTITUDE_TYPE 'EULER_ANGLE'"},
+      {"not a number", edit(oem, third + " ", third + " x"), aem, "oem", line_of(oem, third), 28,
+       "X must be a number"},
+      {"quaternion norm", oem, edit(aem, aem.substr(aem.find(third), aem.find('\n', aem.find(third)) - aem.find(third)),
+                                    third + " 1.1 0 0 0"), "aem", line_of(aem, third), 28,
+       "quaternion's norm"},
+      {"time backwards", edit(oem, third, "2026-12-14T09:30:00.500000"), aem, "oem", line_of(oem, third), 1,
+       "time goes backwards"},
+      {"spans differ", oem, aem.substr(0, aem.rfind("2026-12-14T09:43:30")) + "DATA_STOP\n",
+       "aem", 0, 0, "must cover the same span"},
+  };
+  const fs::path out = scratch() / "keep_ccsds.csv";
+  for (const Case& c : cases) {
+    INFO(c.what);
+    write_config("bad.oem", c.oem);
+    write_config("bad.aem", c.aem);
+    const fs::path bad = write_config("bad_ccsds.yaml", "trajectory: {oem: bad.oem, aem: bad.aem}\n");
+    std::ofstream(out, std::ios::binary) << "precious\n";
+    const Run r = run("-o '" + out.string() + "' '" + bad.string() + "'");
+    INFO("stderr: " << r.err);
+    CHECK(r.status == 3);
+    CHECK(r.out.empty());
+    const std::string where = (scratch() / ("bad." + c.file)).string() + ":";
+    if (c.line > 0)
+      CHECK(r.err.rfind("strapdown_budget: " + where + std::to_string(c.line) + ":" + std::to_string(c.column) + ": ", 0) == 0);
+    else
+      CHECK(r.err.rfind("strapdown_budget: " + where, 0) == 0);
+    CHECK(r.err.find(c.needle) != std::string::npos);
+    CHECK(slurp(out) == "precious\n");
+  }
+  // The config's side: a CSV and ephemerides together, one without the other.
+  for (const auto& [yaml, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"trajectory: {file: memo.csv, oem: memo.oem, aem: memo.aem}\n", "either 'file'"},
+           {"trajectory: {oem: memo.oem}\n", "'trajectory.oem' needs 'trajectory.aem'"},
+           {"trajectory: {gravity: j2}\n", "needs 'file' (a trajectory CSV) or 'oem' and 'aem'"}}) {
+    INFO(yaml);
+    const fs::path bad = write_config("bad_ccsds.yaml", yaml);
+    const Run r = run("'" + bad.string() + "'");
+    CHECK(r.status == 3);
+    CHECK(r.err.rfind("strapdown_budget: " + bad.string() + ":1:", 0) == 0);
+    CHECK(r.err.find(needle) != std::string::npos);
   }
 }

@@ -15,24 +15,6 @@ using namespace strapdown;
 
 namespace {
 
-/// Largest relative difference of two budgets over every numeric entry.
-/// An entry whose reference is below 1e-9 of its column's largest (a zero
-/// of the model that rounding leaves at 1e-18) is compared against that
-/// column's largest instead.
-double budget_difference(const std::vector<BudgetRowd>& a, const std::vector<BudgetRowd>& b) {
-  double worst = 0;
-  for (std::size_t c = 0; c < column_count; ++c) {
-    double scale = 0;
-    for (const BudgetRowd& r : b) scale = std::max(scale, std::abs(column_value(r, c)));
-    for (std::size_t i = 0; i < b.size(); ++i) {
-      const double x = column_value(a[i], c), y = column_value(b[i], c);
-      const double ref = std::abs(y) > 1e-9 * scale ? std::abs(y) : scale;
-      if (ref > 0) worst = std::max(worst, std::abs(x - y) / ref);
-    }
-  }
-  return worst;
-}
-
 std::vector<TrajectorySampled> without_outputs(std::vector<TrajectorySampled> s) {
   for (TrajectorySampled& x : s) x.f_b = x.w_b = Vector3d::Constant(std::nan(""));
   return s;
@@ -50,12 +32,12 @@ TEST_CASE("the built-in nominal flown back from its own samples gives its budget
     for (const auto& [every, bar] : {std::pair{0.1, 1e-6}, std::pair{1.0, 1e-4}}) {
       const std::vector<TrajectorySampled> s = sample_trajectory(cfg.mission, cfg.step_s, every);
       const SampledTrajectoryd imported(s, cfg.mission.constants);
-      const double d = budget_difference(budget(imported, cfg.instruments, cfg.step_s), builtin);
+      const double d = test::budget_difference(budget(imported, cfg.instruments, cfg.step_s), builtin);
       INFO("every " << every << " s: " << d);
       CHECK(d < bar);
       if (every == 0.1) {
         const SampledTrajectoryd derived = SampledTrajectoryd::derived(without_outputs(s), cfg.mission.constants);
-        const double dd = budget_difference(budget(derived, cfg.instruments, cfg.step_s), builtin);
+        const double dd = test::budget_difference(budget(derived, cfg.instruments, cfg.step_s), builtin);
         INFO("derived: " << dd);
         CHECK(dd < 1e-3);
       }
@@ -209,7 +191,7 @@ TEST_CASE("an event off the step grid: the step to it is shortened", "[physics]"
   m.vehicle.stages[0].coast_s = 20.0;
   m.program.segments.push_back({10.0, 20.0, Vector3d(0, 3.2 * units::rad_per_deg, 0)});
   const io::Config& cfg = test::nominal_config();
-  const double d = budget_difference(budget(m, cfg.instruments, 0.01), budget(m, cfg.instruments, 0.001));
+  const double d = test::budget_difference(budget(m, cfg.instruments, 0.01), budget(m, cfg.instruments, 0.001));
   INFO(d);
   CHECK(d < 1e-6);
   const Timeline<double> grid = make_timeline(m, 0.01);

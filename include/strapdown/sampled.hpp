@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -239,8 +240,11 @@ void check_samples(const std::vector<TrajectorySample<T>>& s, bool outputs = tru
 /// Log(C_k^T C_j) of up to five samples j around k between the same events)
 /// and f = C^T (dV/dt - g(R)) with dV/dt likewise from the velocities:
 /// fourth order in the sample spacing where five samples are at hand.
+/// Where `dvdt` holds a sample's acceleration (an OEM may give it), that is
+/// used instead of the derivative.
 template <typename T>
-void derive_outputs(std::vector<TrajectorySample<T>>& s, const Constants<T>& k, GravityModel model) {
+void derive_outputs(std::vector<TrajectorySample<T>>& s, const Constants<T>& k, GravityModel model,
+                    const std::vector<std::optional<Vector3<T>>>& dvdt = {}) {
   check_samples(s, false);  // every run between events then has two samples or more
   for (const auto& [lo, hi] : detail::runs(s))
     for (std::size_t j = lo; j < hi; ++j) {
@@ -248,7 +252,9 @@ void derive_outputs(std::vector<TrajectorySample<T>>& s, const Constants<T>& k, 
       s[j].w_b = detail::sample_derivative(s, j, lo, hi, [&](std::size_t m) {
         return so3::log(Eigen::Quaternion<T>(qj.conjugate() * s[m].q_ib.normalized()));
       });
-      const Vector3<T> a = detail::sample_derivative(s, j, lo, hi, [&](std::size_t m) { return s[m].v_i; });
+      const Vector3<T> a = j < dvdt.size() && dvdt[j]
+                               ? *dvdt[j]
+                               : detail::sample_derivative(s, j, lo, hi, [&](std::size_t m) { return s[m].v_i; });
       s[j].f_b = qj.toRotationMatrix().transpose() * (a - gravity(model, k, s[j].r_i).g_i);
     }
 }
@@ -295,8 +301,9 @@ class SampledTrajectory {
   /// The same from samples without f_b and w_b: they are derived (derive_outputs).
   static SampledTrajectory derived(std::vector<TrajectorySample<T>> samples, const Constants<T>& k = {},
                                    GravityModel model = GravityModel::point_mass,
-                                   T end_s = std::numeric_limits<T>::quiet_NaN()) {
-    derive_outputs(samples, k, model);
+                                   T end_s = std::numeric_limits<T>::quiet_NaN(),
+                                   const std::vector<std::optional<Vector3<T>>>& dvdt = {}) {
+    derive_outputs(samples, k, model, dvdt);
     return SampledTrajectory(std::move(samples), k, model, end_s);
   }
 

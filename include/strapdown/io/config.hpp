@@ -8,6 +8,7 @@
 #include "strapdown/io/error.hpp"
 #include "strapdown/io/format.hpp"
 #include "strapdown/io/text_file.hpp"
+#include "strapdown/io/ccsds.hpp"
 #include "strapdown/io/trajectory_csv.hpp"
 #include "strapdown/instrument_errors.hpp"
 #include "strapdown/mission.hpp"
@@ -61,7 +62,8 @@ struct Config {
 
   /// `trajectory:` an imported nominal, flown instead of `mission`.
   std::optional<SampledTrajectoryd> trajectory;
-  std::string trajectory_path;     ///< as resolved (relative to the config's folder)
+  std::string trajectory_path;     ///< the CSV or OEM, as resolved (relative to the config's folder)
+  std::string attitude_path;       ///< the AEM, when the trajectory came as OEM and AEM
   bool trajectory_derived = false; ///< f and w were derived from the samples
   int trajectory_line = 0, trajectory_column = 0;
 
@@ -312,25 +314,46 @@ inline GravityModel gravity_model(const Reader& rd, const YAML::Node& n, const s
   rd.fail(n, "unknown " + key + " '" + g + "' (valid: point_mass, j2)");
 }
 
-/// `trajectory: {file, gravity, end_s}`: the samples, read relative to the
-/// config's folder, f and w derived when the file leaves them out.
+/// `trajectory: {file | oem and aem, gravity, end_s}`: the samples, read
+/// relative to the config's folder, f and w derived when the files leave
+/// them out (an 11-column CSV, or always for OEM and AEM).
 inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg) {
   rd.expect_map(tr, "trajectory");
-  rd.only_keys(tr, "trajectory", {"file", "gravity", "end_s"});
+  rd.only_keys(tr, "trajectory", {"file", "oem", "aem", "gravity", "end_s"});
   cfg.trajectory_line = line_of(tr);
   cfg.trajectory_column = column_of(tr);
-  const YAML::Node file = rd.require(tr, "file", "trajectory");
-  const std::string rel = rd.text(file, "trajectory.file");
   const std::filesystem::path base = std::filesystem::path(cfg.path).parent_path();
-  cfg.trajectory_path = std::filesystem::path(rel).is_absolute() || base.empty() ? rel : (base / rel).string();
+  auto resolve = [&](const char* key) {
+    const std::string rel = rd.text(tr[key], std::string("trajectory.") + key);
+    return std::filesystem::path(rel).is_absolute() || base.empty() ? rel : (base / rel).string();
+  };
+  if (tr["file"] && (tr["oem"] || tr["aem"]))
+    rd.fail(tr[tr["oem"] ? "oem" : "aem"], "'trajectory' takes either 'file' (a trajectory CSV) or 'oem' and 'aem' "
+                                           "(CCSDS ephemerides), not both");
+  if (!tr["file"] && !tr["oem"] && !tr["aem"])
+    rd.fail(tr, "'trajectory' needs 'file' (a trajectory CSV) or 'oem' and 'aem' (CCSDS ephemerides)");
+  if (!tr["file"] && !(tr["oem"] && tr["aem"]))
+    rd.fail(tr[tr["oem"] ? "oem" : "aem"], tr["oem"] ? "'trajectory.oem' needs 'trajectory.aem' for the attitude"
+                                                     : "'trajectory.aem' needs 'trajectory.oem' for the orbit");
   const GravityModel model = tr["gravity"] ? gravity_model(rd, tr["gravity"], "trajectory.gravity") : GravityModel::point_mass;
   double end_s = std::numeric_limits<double>::quiet_NaN();
   if (tr["end_s"]) end_s = rd.number(tr["end_s"], "trajectory.end_s");
-  TrajectoryFile f = read_trajectory_csv(cfg.trajectory_path);
+  TrajectoryFile f;
+  std::vector<std::optional<Eigen::Vector3d>> dvdt;
+  if (tr["file"]) {
+    cfg.trajectory_path = resolve("file");
+    f = read_trajectory_csv(cfg.trajectory_path);
+  } else {
+    cfg.trajectory_path = resolve("oem");
+    cfg.attitude_path = resolve("aem");
+    MergedEphemeris m = read_ephemerides(cfg.trajectory_path, cfg.attitude_path);
+    f = std::move(m.file);
+    dvdt = std::move(m.dvdt);
+  }
   cfg.trajectory_derived = !f.has_outputs;
   try {
     if (f.has_outputs) cfg.trajectory.emplace(std::move(f.samples), cfg.mission.constants, model, end_s);
-    else cfg.trajectory.emplace(SampledTrajectoryd::derived(std::move(f.samples), cfg.mission.constants, model, end_s));
+    else cfg.trajectory.emplace(SampledTrajectoryd::derived(std::move(f.samples), cfg.mission.constants, model, end_s, dvdt));
   } catch (const TrajectoryError& e) {
     throw ConfigError(cfg.trajectory_path, e.sample < f.lines.size() ? f.lines[e.sample] : 0, 1, e.text);
   } catch (const std::invalid_argument& e) {
