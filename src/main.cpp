@@ -60,8 +60,14 @@ Linear error budget of a strapdown inertial package at orbit injection
   --integrator I    rk4    fixed-step RK4 (default unless the config says cvode)
                     cvode  SUNDIALS CVODE, Adams, integration.rtol/atol of the
                            config (default 1e-10, 1e-12)
-  --step S          RK4 step in seconds (default: the config's, else 0.01);
-                    every event time must be a whole number of steps
+  --step S          RK4 step in seconds (default: the config's, else 0.01); a
+                    step that would cross an event is shortened to end on it
+  --frame F         local     error components vertical, horizontal, cross-track
+                              at the nominal injection state, and the orbit
+                              columns dH, E, da, de, dplane (default)
+                    inertial  components on the inertial axes (dVx..dRz), no
+                              orbit columns; for budget, sensitivity, per-source,
+                              phases, history and monte-carlo (and its samples)
   --samples N       monte-carlo: number of samples (default 1000)
   --seed S          monte-carlo: seed of the random streams (default 1); the
                     result is the same for a seed whatever the thread count
@@ -93,6 +99,7 @@ struct Options {
   std::uint64_t seed = 1;
   unsigned threads = 0;
   std::optional<double> every_s;
+  std::optional<strapdown::Frame> frame;
   std::string output;
   std::string samples_out;
   std::string config;
@@ -181,6 +188,10 @@ Options parse_args(int argc, char** argv) {
       o.step_s = positive_seconds(arg, value());
     } else if (arg == "--every") {
       o.every_s = positive_seconds(arg, value());
+    } else if (arg == "--frame") {
+      const std::string v = value();
+      if (v != "local" && v != "inertial") usage_failure("unknown frame '" + v + "' (local, inertial)");
+      o.frame = v == "local" ? strapdown::Frame::local : strapdown::Frame::inertial;
     } else if (arg == "--samples") {
       o.samples = std::size_t(whole_number(arg, value(), 1));
     } else if (arg == "--seed") {
@@ -202,6 +213,9 @@ Options parse_args(int argc, char** argv) {
   }
   if (o.config.empty()) usage_failure("no config file given");
   if (!o.samples_out.empty() && o.table != "monte-carlo") usage_failure("--samples-out needs --table monte-carlo");
+  if (o.frame && (o.table == "injection" || o.table == "validation" || o.table == "requirements" || o.table == "trajectory"))
+    usage_failure("--frame applies to budget, sensitivity, per-source, phases, history and monte-carlo, not to --table " +
+                  o.table);
   return o;
 }
 
@@ -215,16 +229,18 @@ template <typename Trajectory, typename Propagator>
 std::string make_table(const Options& o, const strapdown::io::Config& cfg, const Trajectory& m,
                        const Propagator& prop, double step_s) {
   using namespace strapdown;
-  if (o.table == "sensitivity") return io::budget_csv(sensitivity(m, cfg.instruments, prop));
-  if (o.table == "per-source") return io::per_source_csv(per_source(m, prop));
+  const Frame frame = o.frame.value_or(Frame::local);
+  if (o.table == "sensitivity") return io::budget_csv(sensitivity(m, cfg.instruments, prop, frame), frame);
+  if (o.table == "per-source") return io::per_source_csv(per_source(m, prop, frame), frame);
   if (o.table == "validation")
     return io::validation_csv(validation(m, cfg.instruments, prop, step_s, {1, 10, 100, 1000}, o.threads,
                                          progress_reporter("validation flights")));
   if (o.table == "monte-carlo") {
+    const BudgetRowd linear = budget(m, cfg.instruments, prop, frame).back();  // a bad frame fails before the flights
     const MonteCarlo mc = monte_carlo(m, cfg.instruments, o.samples, o.seed, step_s, o.threads,
-                                      progress_reporter("monte-carlo samples"));
-    if (!o.samples_out.empty()) samples_text = io::monte_carlo_samples_csv(mc.samples);
-    return io::monte_carlo_csv(mc.rms, budget(m, cfg.instruments, prop).back());
+                                      progress_reporter("monte-carlo samples"), frame);
+    if (!o.samples_out.empty()) samples_text = io::monte_carlo_samples_csv(mc.samples, frame);
+    return io::monte_carlo_csv(mc.rms, linear, frame);
   }
   if (o.table == "requirements") {
     if (cfg.requirements.empty())
@@ -233,10 +249,10 @@ std::string make_table(const Options& o, const strapdown::io::Config& cfg, const
                             "e.g. requirements: {dVv_m_s: 5.0, dH_km: 5.0}");
     return io::requirements_csv(requirements(m, cfg.instruments, cfg.requirements, prop));
   }
-  if (o.table == "phases") return io::phases_csv(phase_breakdown(m, cfg.instruments, prop).rows);
+  if (o.table == "phases") return io::phases_csv(phase_breakdown(m, cfg.instruments, prop, frame).rows, frame);
   if (o.table == "history") {
     try {
-      return io::history_csv(history(m, cfg.instruments, step_s, o.every_s.value_or(10.0)));
+      return io::history_csv(history(m, cfg.instruments, step_s, o.every_s.value_or(10.0), frame), frame);
     } catch (const TimelineError& e) {
       usage_failure(std::string("--every: ") + e.what());
     }
@@ -256,7 +272,7 @@ std::string make_table(const Options& o, const strapdown::io::Config& cfg, const
     if constexpr (std::is_same_v<Trajectory, Missiond>) mass = m.vehicle.final_mass_t();
     return io::injection_csv(s, mass, p.steps, p.integrator);
   }
-  return io::budget_csv(budget(m, cfg.instruments, prop));
+  return io::budget_csv(budget(m, cfg.instruments, prop, frame), frame);
 }
 
 /// `--check`: what the config defines, without integrating.
@@ -359,6 +375,8 @@ int main(int argc, char** argv) {
   } catch (const strapdown::io::ConfigError& e) {
     die(config_error, e.what());
   } catch (const strapdown::TimelineError& e) {
+    die(config_error, o.config + ": " + e.what());
+  } catch (const strapdown::FrameError& e) {
     die(config_error, o.config + ": " + e.what());
   } catch (const strapdown::NumericalError& e) {
     die(numerical_error, o.config + ": " + e.what());

@@ -39,8 +39,8 @@ TEST_CASE("phases: names, and no thrust-proportional error while coasting", "[ph
     if (r.coefficient != Coefficient::accel_scale_factor) continue;
     INFO(r.phase);
     // eS da = eS a is zero without thrust.
-    if (r.phase.find("coast") != std::string::npos) CHECK((r.dr_local_m.norm() == 0 && r.dv_local_m_s.norm() == 0));
-    else CHECK(r.dr_local_m.norm() > 0);
+    if (r.phase.find("coast") != std::string::npos) CHECK((r.dr_m.norm() == 0 && r.dv_m_s.norm() == 0));
+    else CHECK(r.dr_m.norm() > 0);
   }
 }
 

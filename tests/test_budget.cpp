@@ -60,8 +60,8 @@ TEST_CASE("rows are the RSS over axes of the signed per-source errors", "[physic
       for (const SourceImpactd& s : each) {
         if (static_cast<std::size_t>(s.source.coefficient) != c) continue;
         const double v = cfg.instruments.values[c](s.source.axis);
-        dv2 += (v * s.dv_local_m_s).cwiseAbs2();
-        dr2 += (v * s.dr_local_m).cwiseAbs2();
+        dv2 += (v * s.dv_m_s).cwiseAbs2();
+        dr2 += (v * s.dr_m).cwiseAbs2();
       }
       INFO(file << " " << rows[c].group << "," << rows[c].coefficient);
       CHECK((rows[c].dv_m_s - dv2.cwiseSqrt()).norm() <= 1e-9 * (1 + rows[c].dv_m_s.norm()));
@@ -108,4 +108,52 @@ TEST_CASE("a coefficient that is not configured has a zero row", "[physics]") {
     else CHECK((rows[i].dv_m_s.norm() == 0 && rows[i].dr_m.norm() == 0 && rows[i].dH_m == 0));
   }
   CHECK(rows[8].dH_m == 0);  // gyro total
+}
+
+TEST_CASE("the inertial frame holds the same errors on other axes", "[physics]") {
+  // The local frame L is orthonormal (rows u_v, u_h, u_c), so each source's
+  // inertial components are L^T times its local ones, and every budget
+  // row's sum of squared components (over sources and axes) is the same in
+  // both frames. Rounding only: 1e-12 relative.
+  const io::Config& cfg = test::nominal_config();
+  const std::vector<SourceImpactd> local = per_source(cfg.mission, cfg.step_s);
+  const std::vector<SourceImpactd> inertial = per_source(cfg.mission, cfg.step_s, Frame::inertial);
+  const Propagationd p = Rk4Propagator<double>{cfg.step_s}(cfg.mission, std::vector<Sourced>{});
+  const Matrix3d L = local_frame(p.nominal.r_i, p.nominal.v_i);
+  REQUIRE(local.size() == inertial.size());
+  for (std::size_t k = 0; k < local.size(); ++k) {
+    INFO(info(local[k].source.coefficient).name << " axis " << local[k].source.axis);
+    CHECK((L.transpose() * local[k].dv_m_s - inertial[k].dv_m_s).norm() <= 1e-12 * (1 + local[k].dv_m_s.norm()));
+    CHECK((L.transpose() * local[k].dr_m - inertial[k].dr_m).norm() <= 1e-12 * (1 + local[k].dr_m.norm()));
+    CHECK(inertial[k].dH_m == 0);  // the orbit columns belong to the local frame
+    CHECK(inertial[k].da_m == 0);
+  }
+  const std::vector<BudgetRowd> a = budget(cfg.mission, cfg.instruments, cfg.step_s);
+  const std::vector<BudgetRowd> b = budget(cfg.mission, cfg.instruments, cfg.step_s, Frame::inertial);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    INFO(a[i].group << "," << a[i].coefficient);
+    CHECK(std::abs(a[i].dv_m_s.norm() - b[i].dv_m_s.norm()) <= 1e-12 * a[i].dv_m_s.norm());
+    CHECK(std::abs(a[i].dr_m.norm() - b[i].dr_m.norm()) <= 1e-12 * a[i].dr_m.norm());
+  }
+}
+
+TEST_CASE("a final velocity along R has no local frame: the error names the inertial frame", "[physics]") {
+  // A vertical flight: standing still, then the budget at rest (V = 0).
+  std::vector<TrajectorySampled> s(2);
+  for (int i = 0; i < 2; ++i) {
+    s[i].t_s = 10.0 * i;
+    s[i].r_i = Vector3d(0, 0, 6378137.0);
+    s[i].f_b = Vector3d(0, 0, 9.79828);  // holds the point-mass gravity at R_e
+  }
+  const SampledTrajectoryd still(s);
+  InstrumentErrorsd e;
+  e[Coefficient::bias] << 1e-4, 0, 0;
+  CHECK_THROWS_WITH(budget(still, e, 0.1), Catch::Contains("--frame inertial"));
+  const std::vector<BudgetRowd> rows = budget(still, e, 0.1, Frame::inertial);
+  // A 1e-4 g bias on body x (inertial x) for 10 s: dV = b t, dR = b t^2 / 2
+  // to first order (gravity gradient over 10 s: relative 1e-5).
+  const double b = 1e-4 * Constants<double>{}.g0_m_s2;
+  CHECK(rows.back().dv_m_s(0) == Approx(b * 10).epsilon(1e-4));
+  CHECK(rows.back().dr_m(0) == Approx(b * 50).epsilon(1e-4));
 }

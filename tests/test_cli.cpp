@@ -1,5 +1,5 @@
 // The strapdown_budget executable: tables, headers, exit statuses, and no
-// partial output on failure (SPEC section 8).
+// partial output on failure (docs/csv.md).
 
 #include "support.hpp"
 #include "strapdown/export.hpp"
@@ -84,26 +84,30 @@ const std::string nominal = test::source_path("configs/nominal.yaml");
 TEST_CASE("every table has its exact header and row count", "[cli]") {
   struct Case {
     const char* table;
-    const char* header;
+    std::string header;
     std::size_t rows;
   };
   const Case cases[] = {
-      {"budget", strapdown::io::budget_header, 12},
-      {"sensitivity", strapdown::io::budget_header, 8},
-      {"per-source", strapdown::io::per_source_header, 24},
+      {"budget", strapdown::io::budget_header(), 12},
+      {"sensitivity", strapdown::io::budget_header(), 8},
+      {"per-source", strapdown::io::per_source_header(), 24},
       {"injection", strapdown::io::injection_header, 12},
       {"validation", strapdown::io::validation_header, 17 * 4},
-      {"monte-carlo --samples 4 --step 0.02", strapdown::io::budget_header, 3},
-      {"phases", strapdown::io::phases_header, 7 * 7},
-      {"history --every 90", strapdown::io::history_header, 7 * 10},
+      {"monte-carlo --samples 4 --step 0.02", strapdown::io::budget_header(), 3},
+      {"phases", strapdown::io::phases_header(), 7 * 7},
+      {"history --every 90", strapdown::io::history_header(), 7 * 10},
   };
-  // The headers as SPEC section 8 spells them.
-  CHECK(std::string(strapdown::io::budget_header) ==
+  // The headers as docs/csv.md spells them.
+  CHECK(std::string(strapdown::io::budget_header()) ==
         "group,coefficient,value_x,value_y,value_z,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,dH_km,E,da_km,de,dplane_deg");
   CHECK(std::string(strapdown::io::validation_header) ==
         "group,coefficient,axis,value,scale,linear_dR_m,linear_dV_m_s,nonlinear_dR_m,nonlinear_dV_m_s,rel_diff");
-  CHECK(std::string(strapdown::io::per_source_header) ==
+  CHECK(std::string(strapdown::io::per_source_header()) ==
         "group,coefficient,axis,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,da_km,de,dplane_deg");
+  CHECK(strapdown::io::history_header() == "t_s,group,coefficient,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km");
+  CHECK(strapdown::io::phases_header() ==
+        "group,coefficient,phase,value_x,value_y,value_z,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,dH_km,E,"
+        "da_km,de,dplane_deg");
   for (const Case& c : cases) {
     INFO("--table " << c.table);
     const Run r = run(std::string("--table ") + c.table + " '" + nominal + "'");
@@ -554,4 +558,61 @@ TEST_CASE("a trajectory from a CCSDS OEM and AEM runs, and their bad input is re
     CHECK(r.err.rfind("strapdown_budget: " + bad.string() + ":1:", 0) == 0);
     CHECK(r.err.find(needle) != std::string::npos);
   }
+}
+
+TEST_CASE("the inertial frame (--frame inertial): inertial components instead of the local ones, no orbit columns", "[cli]") {
+  const std::string comps = "dVx_m_s,dVy_m_s,dVz_m_s,dRx_km,dRy_km,dRz_km";
+  struct Case {
+    std::string table, header;
+  };
+  const std::vector<Case> cases = {
+      {"budget", "group,coefficient,value_x,value_y,value_z,unit," + comps},
+      {"sensitivity", "group,coefficient,value_x,value_y,value_z,unit," + comps},
+      {"per-source", "group,coefficient,axis,unit," + comps},
+      {"phases", "group,coefficient,phase,value_x,value_y,value_z,unit," + comps},
+      {"history --every 90", "t_s,group,coefficient," + comps},
+      {"monte-carlo --samples 2 --step 0.02", "group,coefficient,value_x,value_y,value_z,unit," + comps},
+  };
+  for (const Case& c : cases) {
+    INFO("--table " << c.table);
+    const Run r = run("--frame inertial --table " + c.table + " '" + nominal + "'");
+    REQUIRE(r.status == 0);
+    const std::vector<std::string> ls = lines(r.out);
+    CHECK(ls[0] == c.header);
+    for (const std::string& row : ls) CHECK(std::count(row.begin(), row.end(), ',') == std::count(ls[0].begin(), ls[0].end(), ','));
+    // --frame local is the default.
+    CHECK(run("--frame local --table " + c.table + " '" + nominal + "'").out == run("--table " + c.table + " '" + nominal + "'").out);
+  }
+  // The samples too; the all-instruments row has the local row's magnitudes.
+  const fs::path samples = scratch() / "samples_inertial.csv";
+  REQUIRE(run("--frame inertial --table monte-carlo --samples 2 --step 0.02 --samples-out '" + samples.string() + "' '" +
+              nominal + "'").status == 0);
+  CHECK(lines(slurp(samples))[0] == "sample," + comps);
+  const std::vector<std::string> a = cells(lines(run("--frame inertial '" + nominal + "'").out).back());
+  const std::vector<std::string> b = cells(lines(run("'" + nominal + "'").out).back());
+  auto norm = [](const std::vector<std::string>& x, std::size_t from) {
+    return std::hypot(std::stod(x[from]), std::stod(x[from + 1]), std::stod(x[from + 2]));
+  };
+  CHECK(norm(a, 6) == Approx(norm(b, 6)).epsilon(1e-12));
+  CHECK(norm(a, 9) == Approx(norm(b, 9)).epsilon(1e-12));
+  // Not for tables without error columns; an unknown frame.
+  for (const char* args : {"--frame inertial --table injection", "--frame inertial --table requirements", "--frame ecef"}) {
+    INFO(args);
+    const Run r = run(std::string(args) + " '" + nominal + "'");
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+  }
+  // A final velocity along R: the local frame is undefined, and the error
+  // says to use the inertial one (exit 3, nothing written).
+  const std::string header = strapdown::io::trajectory_header;
+  write_config("still.csv", header + "\n0,0,0,6378137,0,0,0,1,0,0,0,0,0,9.8,0,0,0\n10,0,0,6378137,0,0,0,1,0,0,0,0,0,9.8,0,0,0\n");
+  const fs::path still = write_config("still.yaml", "trajectory: {file: still.csv}\n"
+                                                    "instruments: {accelerometer: {bias_g: [1e-4, 0, 0]}}\n");
+  const Run bad = run("'" + still.string() + "'");
+  CHECK(bad.status == 3);
+  CHECK(bad.out.empty());
+  CHECK(bad.err.find("use --frame inertial") != std::string::npos);
+  const Run good = run("--frame inertial '" + still.string() + "'");
+  CHECK(good.status == 0);
+  CHECK(lines(good.out)[0] == "group,coefficient,value_x,value_y,value_z,unit," + comps);
 }

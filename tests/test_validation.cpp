@@ -45,7 +45,7 @@ TEST_CASE("Monte Carlo: 400 samples match the linear RSS within 15 %", "[physics
   const io::Config& cfg = test::nominal_config();
   const MonteCarlo mc = monte_carlo(cfg.mission, cfg.instruments, n, 20261213, cfg.step_s);
   const BudgetRowd linear = budget(cfg.mission, cfg.instruments, cfg.step_s).back();
-  BudgetRowd ratio = column_ratio(mc.rms, linear);
+  ErrorColumns<double> ratio = column_ratio(mc.rms, linear);
   int checked = 0;
   for_each_column(ratio, linear, [&](double& r, double lin) {
     if (lin == 0) return;
@@ -61,8 +61,8 @@ TEST_CASE("Monte Carlo is bit-identical for a seed whatever the thread count", "
   const MonteCarlo one = monte_carlo(cfg.mission, cfg.instruments, 6, 42, 0.02, 1);
   const MonteCarlo two = monte_carlo(cfg.mission, cfg.instruments, 6, 42, 0.02, 2);
   for (std::size_t i = 0; i < 6; ++i) {
-    CHECK(one.samples[i].dr_local_m == two.samples[i].dr_local_m);
-    CHECK(one.samples[i].dv_local_m_s == two.samples[i].dv_local_m_s);
+    CHECK(one.samples[i].dr_m == two.samples[i].dr_m);
+    CHECK(one.samples[i].dv_m_s == two.samples[i].dv_m_s);
   }
   CHECK(one.rms.dH_m == two.rms.dH_m);
   const MonteCarlo other = monte_carlo(cfg.mission, cfg.instruments, 6, 43, 0.02, 2);

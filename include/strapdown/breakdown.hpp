@@ -17,15 +17,13 @@ namespace strapdown {
 
 /// One coefficient during one phase: its axes at their configured values
 /// (signed, summed over axes, so that the phases of a coefficient add up),
-/// in the local frame at the nominal injection state.
-struct PhaseRow {
+/// in the chosen frame at the nominal injection state. In the local frame
+/// dH and E are the memo's orbit error of the signed components, da is
+/// signed (adds up), de and dplane are of the summed errors.
+struct PhaseRow : ErrorColumns<double> {
   Coefficient coefficient;
   std::string phase;
-  Vector3d value;           ///< configured per axis (config units)
-  Vector3d dv_local_m_s;    ///< signed (dVv, dVh, dVc)
-  Vector3d dr_local_m;      ///< signed (dRv, dRh, dRc)
-  double dH_m, E;           ///< the memo's orbit error of these signed components
-  OrbitError<double> orbit; ///< da signed (adds up); |de| and |dplane| of the summed errors
+  Vector3d value;  ///< configured per axis (config units)
 };
 
 /// The phase breakdown and the windowed sources behind it.
@@ -38,7 +36,7 @@ struct PhaseBreakdown {
 
 template <typename Trajectory, typename Propagator>
 PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrorsd& errors,
-                               const Propagator& propagator) {
+                               const Propagator& propagator, Frame frame = Frame::local) {
   PhaseBreakdown out;
   out.phases = mission.phases();
   for (const Sourced& s : sources(errors))
@@ -52,7 +50,6 @@ PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrors
   out.errors = prop.errors;
   const Vector3d& r = prop.nominal.r_i;
   const Vector3d& v = prop.nominal.v_i;
-  const Matrix3d L = local_frame(r, v);
   for (Coefficient c : all_coefficients()) {
     if (errors[c].isZero(0)) continue;
     for (std::size_t p = 0; p < out.phases.size(); ++p) {
@@ -62,10 +59,11 @@ PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrors
           dr += prop.errors[k].dr_i;
           dv += prop.errors[k].dv_i;
         }
-      PhaseRow row{c, out.phases[p].name, errors[c], L * dv, L * dr, 0, 0,
-                   orbit_error(r, v, dr, dv, mission.constants.mu_m3_s2)};
-      row.E = memo_orbit_error_ratio(row.dv_local_m_s, row.dr_local_m, v.norm(), r.norm());
-      row.dH_m = r.norm() * row.E;
+      PhaseRow row;
+      static_cast<ErrorColumns<double>&>(row) = error_columns(r, v, dr, dv, mission.constants.mu_m3_s2, frame);
+      row.coefficient = c;
+      row.phase = out.phases[p].name;
+      row.value = errors[c];
       out.rows.push_back(row);
     }
   }
@@ -73,12 +71,11 @@ PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrors
 }
 
 /// A coefficient's errors at time t: RSS over its axes of the components in
-/// the local frame of the nominal state at t.
-struct HistoryRow {
+/// the local frame of the nominal state at t, or in the inertial axes (only
+/// the components are set).
+struct HistoryRow : ErrorColumns<double> {
   double t_s;
   Coefficient coefficient;
-  Vector3d dv_m_s;  ///< RSS of (dVv, dVh, dVc)
-  Vector3d dr_m;    ///< RSS of (dRv, dRh, dRc)
 };
 
 /// The local frame at any time of the flight. At launch V = 0, so the
@@ -99,7 +96,7 @@ inline Matrix3d local_frame_in_flight(const Vector3d& r, const Vector3d& v) {
 /// whole number of steps). The last time is injection and matches the budget.
 template <typename Trajectory>
 std::vector<HistoryRow> history(const Trajectory& mission, const InstrumentErrorsd& errors,
-                                       double step_s, double every_s) {
+                                double step_s, double every_s, Frame frame = Frame::local) {
   const std::int64_t stride = whole_steps(every_s, step_s, std::string("the history interval"));
   if (stride <= 0) throw TimelineError("the history interval must be at least one step");
   const std::vector<Sourced> src = sources(errors);
@@ -108,10 +105,12 @@ std::vector<HistoryRow> history(const Trajectory& mission, const InstrumentError
   std::vector<HistoryRow> rows;
   const auto record = [&](const Eigen::VectorXd& x, double t) {
     const NavStated nav = layout::nav_state(x.data());
-    const Matrix3d L = local_frame_in_flight(nav.r_i, nav.v_i);
+    const Matrix3d L = frame == Frame::local ? local_frame_in_flight(nav.r_i, nav.v_i) : Matrix3d::Identity();
     for (Coefficient c : all_coefficients()) {
       if (errors[c].isZero(0)) continue;
-      HistoryRow row{t, c, Vector3d::Zero(), Vector3d::Zero()};
+      HistoryRow row;
+      row.t_s = t;
+      row.coefficient = c;
       for (std::size_t k = 0; k < src.size(); ++k) {
         if (src[k].coefficient != c) continue;
         const ErrorStated e = layout::error_state(x.data(), lanes, k);

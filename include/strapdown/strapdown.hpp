@@ -1,7 +1,8 @@
 #pragma once
 /// @file strapdown.hpp
 /// Umbrella header: the model of NAL TM-225 (Eigen only). YAML reading lives
-/// in strapdown/io/config.hpp, CSV writing in strapdown/io/csv.hpp, CVODE in
+/// in strapdown/io/config.hpp (trajectory files in io/trajectory_csv.hpp and
+/// io/ccsds.hpp), CSV writing in strapdown/io/csv.hpp, CVODE in
 /// strapdown/cvode.hpp.
 
 #include "strapdown/types.hpp"
@@ -21,4 +22,5 @@
 #include "strapdown/propagate.hpp"
 #include "strapdown/nonlinear_flight.hpp"
 #include "strapdown/injection.hpp"
+#include "strapdown/columns.hpp"
 #include "strapdown/budget.hpp"

@@ -74,12 +74,8 @@ std::vector<ValidationRow> validation(const Trajectory& mission, const Instrumen
 
 /// One Monte Carlo sample's injection errors (indicated minus true) in the
 /// local frame at the true injection state, with the memo's orbit error and
-/// the exact element differences.
-struct MonteCarloSample {
-  Vector3d dv_local_m_s;
-  Vector3d dr_local_m;
-  double dH_m, E, da_m, de, dplane_rad;
-};
+/// the exact element differences; or in the inertial axes (components only).
+using MonteCarloSample = ErrorColumns<double>;
 
 /// The coefficients of sample `index`: every configured (coefficient, axis)
 /// drawn from N(0, value^2), from a random stream of its own seeded by
@@ -99,17 +95,22 @@ inline InstrumentErrorsd draw_errors(const InstrumentErrorsd& sigma, std::uint64
 
 /// Flies one sample of the nonlinear equations with every coefficient drawn.
 template <typename Trajectory>
-MonteCarloSample monte_carlo_sample(const Trajectory& mission, const InstrumentErrorsd& sigma,
-                                           std::uint64_t seed, std::uint64_t index, double step_s) {
+MonteCarloSample monte_carlo_sample(const Trajectory& mission, const InstrumentErrorsd& sigma, std::uint64_t seed,
+                                    std::uint64_t index, double step_s, Frame frame = Frame::local) {
   const IndicatedFlight<double> f = fly_indicated(mission, draw_errors(sigma, seed, index), step_s);
   const Vector3d& r = f.truth.r_i;
   const Vector3d& v = f.truth.v_i;
-  const Matrix3d L = local_frame(r, v);
   MonteCarloSample s;
-  s.dv_local_m_s = L * (f.indicated.v_i - v);
-  s.dr_local_m = L * (f.indicated.r_i - r);
+  if (frame == Frame::inertial) {
+    s.dv_m_s = f.indicated.v_i - v;
+    s.dr_m = f.indicated.r_i - r;
+    return s;
+  }
+  const Matrix3d L = injection_frame(r, v);
+  s.dv_m_s = L * (f.indicated.v_i - v);
+  s.dr_m = L * (f.indicated.r_i - r);
   // The memo's orbit error with the sample's signed components.
-  s.E = memo_orbit_error_ratio(s.dv_local_m_s, s.dr_local_m, v.norm(), r.norm());
+  s.E = memo_orbit_error_ratio(s.dv_m_s, s.dr_m, v.norm(), r.norm());
   s.dH_m = r.norm() * s.E;
   const double mu = mission.constants.mu_m3_s2;
   const Orbit<double> o = orbit(r, v, mu), oi = orbit(f.indicated.r_i, f.indicated.v_i, mu);
@@ -120,8 +121,8 @@ MonteCarloSample monte_carlo_sample(const Trajectory& mission, const InstrumentE
 }
 
 /// Column by column a / b (0 where b is 0): the `ratio` row.
-inline BudgetRowd column_ratio(const BudgetRowd& a, const BudgetRowd& b) {
-  BudgetRowd r = a;
+inline ErrorColumns<double> column_ratio(const ErrorColumns<double>& a, const ErrorColumns<double>& b) {
+  ErrorColumns<double> r = a;
   for_each_column(r, b, [](double& x, double y) { x = y != 0 ? x / y : 0.0; });
   return r;
 }
@@ -133,29 +134,19 @@ struct MonteCarlo {
 };
 
 template <typename Trajectory>
-MonteCarlo monte_carlo(const Trajectory& mission, const InstrumentErrorsd& sigma, std::size_t n,
-                              std::uint64_t seed, double step_s, unsigned threads = 0,
-                              const Progress& progress = {}) {
+MonteCarlo monte_carlo(const Trajectory& mission, const InstrumentErrorsd& sigma, std::size_t n, std::uint64_t seed,
+                       double step_s, unsigned threads = 0, const Progress& progress = {}, Frame frame = Frame::local) {
   MonteCarlo mc;
   mc.samples.resize(n);
   parallel_for(n, threads, [&](std::size_t i) {
-    mc.samples[i] = monte_carlo_sample(mission, sigma, seed, i, step_s);
+    mc.samples[i] = monte_carlo_sample(mission, sigma, seed, i, step_s, frame);
   }, progress);
   BudgetRowd& acc = mc.rms;
   acc.group = "all";
   acc.coefficient = "rms";
   acc.total = true;
-  for (const MonteCarloSample& s : mc.samples) {  // in sample order: bit-identical sums
-    BudgetRowd one;
-    one.dv_m_s = s.dv_local_m_s;
-    one.dr_m = s.dr_local_m;
-    one.dH_m = s.dH_m;
-    one.E = s.E;
-    one.da_m = s.da_m;
-    one.de = s.de;
-    one.dplane_rad = s.dplane_rad;
-    detail::accumulate_squares(acc, one);
-  }
+  for (const MonteCarloSample& s : mc.samples)  // in sample order: bit-identical sums
+    detail::accumulate_squares(acc, s);
   const double inv_n = n > 0 ? 1.0 / double(n) : 0.0;
   for_each_column(acc, acc, [&](double& a, double) { a = std::sqrt(a * inv_n); });
   return mc;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file io/csv.hpp
-/// The CSV tables of SPEC section 8. Each writer returns the whole table as
+/// The CSV tables (docs/csv.md). Each writer returns the whole table as
 /// one string, so a caller can write it only once everything has succeeded.
 /// Cells are SI-derived display units (m/s, km, deg); numbers round-trip.
 
@@ -17,25 +17,24 @@
 
 namespace strapdown::io {
 
-constexpr const char* budget_header =
-    "group,coefficient,value_x,value_y,value_z,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,"
-    "dH_km,E,da_km,de,dplane_deg";
-
-constexpr const char* per_source_header =
-    "group,coefficient,axis,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,da_km,de,dplane_deg";
+/// Headers of the tables with error columns (columns.hpp describes each).
+inline std::string budget_header(Frame frame = Frame::local) {
+  return "group,coefficient,value_x,value_y,value_z,unit," + columns_header(frame);
+}
+inline std::string per_source_header(Frame frame = Frame::local) {
+  return "group,coefficient,axis,unit," + columns_header(frame, ColumnSet::no_memo);
+}
+inline std::string phases_header(Frame frame = Frame::local) {
+  return "group,coefficient,phase,value_x,value_y,value_z,unit," + columns_header(frame);
+}
+inline std::string history_header(Frame frame = Frame::local) {
+  return "t_s,group,coefficient," + columns_header(frame, ColumnSet::components);
+}
+inline std::string samples_header(Frame frame = Frame::local) { return "sample," + columns_header(frame); }
 
 constexpr const char* injection_header = "quantity,value,unit";
 
 constexpr const char* requirements_header = "group,coefficient,unit,configured,alone_max,balanced,binding";
-
-constexpr const char* phases_header =
-    "group,coefficient,phase,value_x,value_y,value_z,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,"
-    "dH_km,E,da_km,de,dplane_deg";
-
-constexpr const char* history_header = "t_s,group,coefficient,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km";
-
-constexpr const char* samples_header =
-    "sample,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,dH_km,E,da_km,de,dplane_deg";
 
 constexpr const char* validation_header =
     "group,coefficient,axis,value,scale,linear_dR_m,linear_dV_m_s,nonlinear_dR_m,nonlinear_dV_m_s,rel_diff";
@@ -47,15 +46,22 @@ inline void cells(std::string& out, std::initializer_list<double> xs) {
     out += format_number(x);
   }
 }
-inline void local_cells(std::string& out, const Vector3d& dv_m_s, const Vector3d& dr_m) {
-  cells(out, {dv_m_s(0), dv_m_s(1), dv_m_s(2), dr_m(0) / 1e3, dr_m(1) / 1e3, dr_m(2) / 1e3});
+/// A row's error columns of `set` in `frame`, each in its unit (or as the
+/// SI ratio, for a dimensionless row).
+inline void error_cells(std::string& out, const ErrorColumns<double>& r, Frame frame, ColumnSet set = ColumnSet::all,
+                        bool in_units = true) {
+  for (std::size_t c = 0; c < column_count; ++c)
+    if (has_column(c, frame, set)) {
+      out += ',';
+      out += format_number(in_units ? column_value(r, c) / columns()[c].si_per_unit : column_value(r, c));
+    }
 }
 }  // namespace detail
 
 /// `--table budget` and `--table sensitivity`: one row per coefficient, then
 /// the totals if present. Value and unit cells are empty on total rows.
-inline std::string budget_csv(const std::vector<BudgetRowd>& rows) {
-  std::string out = std::string(budget_header) + "\n";
+inline std::string budget_csv(const std::vector<BudgetRowd>& rows, Frame frame = Frame::local) {
+  std::string out = budget_header(frame) + "\n";
   for (const BudgetRowd& r : rows) {
     out += r.group + "," + r.coefficient;
     if (r.total) {
@@ -64,8 +70,7 @@ inline std::string budget_csv(const std::vector<BudgetRowd>& rows) {
       detail::cells(out, {r.value(0), r.value(1), r.value(2)});
       out += "," + r.unit;
     }
-    detail::local_cells(out, r.dv_m_s, r.dr_m);
-    detail::cells(out, {r.dH_m / 1e3, r.E, r.da_m / 1e3, r.de, r.dplane_rad * units::deg_per_rad});
+    detail::error_cells(out, r, frame);
     out += '\n';
   }
   return out;
@@ -74,13 +79,12 @@ inline std::string budget_csv(const std::vector<BudgetRowd>& rows) {
 constexpr const char* axis_names[3] = {"x", "y", "z"};
 
 /// `--table per-source`: signed errors per unit coefficient, every axis.
-inline std::string per_source_csv(const std::vector<SourceImpactd>& impacts) {
-  std::string out = std::string(per_source_header) + "\n";
+inline std::string per_source_csv(const std::vector<SourceImpactd>& impacts, Frame frame = Frame::local) {
+  std::string out = per_source_header(frame) + "\n";
   for (const SourceImpactd& s : impacts) {
     const CoefficientInfo& c = info(s.source.coefficient);
     out += std::string(c.group_name) + "," + c.name + "," + axis_names[s.source.axis] + "," + c.unit;
-    detail::local_cells(out, s.dv_local_m_s, s.dr_local_m);
-    detail::cells(out, {s.orbit.da_m / 1e3, s.orbit.de, s.orbit.dplane_rad * units::deg_per_rad});
+    detail::error_cells(out, s, frame, ColumnSet::no_memo);
     out += '\n';
   }
   return out;
@@ -102,14 +106,12 @@ inline std::string validation_csv(const std::vector<ValidationRow>& rows) {
 /// `--table monte-carlo`: in the budget's columns, the sample RMS (`rms`),
 /// the linear budget's all-instruments RSS (`linear`), and `ratio`, rms over
 /// linear column by column (dimensionless, so not converted to km or deg).
-inline std::string monte_carlo_csv(const BudgetRowd& rms, const BudgetRowd& linear_total) {
+inline std::string monte_carlo_csv(const BudgetRowd& rms, const BudgetRowd& linear_total, Frame frame = Frame::local) {
   BudgetRowd lin = linear_total;
   lin.coefficient = "linear";
-  const BudgetRowd ratio = column_ratio(rms, lin);
-  std::string out = budget_csv({rms, lin});
+  std::string out = budget_csv({rms, lin}, frame);
   out += "all,ratio,,,,";
-  detail::cells(out, {ratio.dv_m_s(0), ratio.dv_m_s(1), ratio.dv_m_s(2), ratio.dr_m(0), ratio.dr_m(1),
-                      ratio.dr_m(2), ratio.dH_m, ratio.E, ratio.da_m, ratio.de, ratio.dplane_rad});
+  detail::error_cells(out, column_ratio(rms, lin), frame, ColumnSet::all, false);
   out += '\n';
   return out;
 }
@@ -129,40 +131,37 @@ inline std::string requirements_csv(const Requirements& req) {
 }
 
 /// `--table phases`: signed contributions per coefficient and phase.
-inline std::string phases_csv(const std::vector<PhaseRow>& rows) {
-  std::string out = std::string(phases_header) + "\n";
+inline std::string phases_csv(const std::vector<PhaseRow>& rows, Frame frame = Frame::local) {
+  std::string out = phases_header(frame) + "\n";
   for (const PhaseRow& r : rows) {
     const CoefficientInfo& c = info(r.coefficient);
     out += std::string(c.group_name) + "," + c.name + "," + csv_text(r.phase);
     detail::cells(out, {r.value(0), r.value(1), r.value(2)});
     out += std::string(",") + c.unit;
-    detail::local_cells(out, r.dv_local_m_s, r.dr_local_m);
-    detail::cells(out, {r.dH_m / 1e3, r.E, r.orbit.da_m / 1e3, r.orbit.de, r.orbit.dplane_rad * units::deg_per_rad});
+    detail::error_cells(out, r, frame);
     out += '\n';
   }
   return out;
 }
 
-/// `--table history`: RSS rows over time in the local frame at each time.
-inline std::string history_csv(const std::vector<HistoryRow>& rows) {
-  std::string out = std::string(history_header) + "\n";
+/// `--table history`: RSS rows over time, local frame at each time or inertial.
+inline std::string history_csv(const std::vector<HistoryRow>& rows, Frame frame = Frame::local) {
+  std::string out = history_header(frame) + "\n";
   for (const HistoryRow& r : rows) {
     const CoefficientInfo& c = info(r.coefficient);
     out += format_number(r.t_s) + "," + c.group_name + "," + c.name;
-    detail::local_cells(out, r.dv_m_s, r.dr_m);
+    detail::error_cells(out, r, frame, ColumnSet::components);
     out += '\n';
   }
   return out;
 }
 
 /// `--samples-out`: every Monte Carlo sample's injection errors, signed.
-inline std::string monte_carlo_samples_csv(const std::vector<MonteCarloSample>& samples) {
-  std::string out = std::string(samples_header) + "\n";
+inline std::string monte_carlo_samples_csv(const std::vector<MonteCarloSample>& samples, Frame frame = Frame::local) {
+  std::string out = samples_header(frame) + "\n";
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const MonteCarloSample& s = samples[i];
     out += std::to_string(i);
-    detail::local_cells(out, s.dv_local_m_s, s.dr_local_m);
-    detail::cells(out, {s.dH_m / 1e3, s.E, s.da_m / 1e3, s.de, s.dplane_rad * units::deg_per_rad});
+    detail::error_cells(out, samples[i], frame);
     out += '\n';
   }
   return out;

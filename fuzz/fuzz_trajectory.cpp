@@ -1,0 +1,54 @@
+// libFuzzer target for the trajectory readers: the trajectory CSV, the CCSDS
+// OEM and AEM, and their merge. Any bytes must give samples or a
+// ConfigError, never a crash, a hang or a sanitizer report. The first byte
+// picks the reader (0 CSV, 1 OEM, 2 AEM, 3 an OEM and an AEM split at a
+// line "===="); what reads is then built into a SampledTrajectory (f and w
+// derived where absent) and its step timeline, as a run would.
+
+#include "strapdown/io/ccsds.hpp"
+#include "strapdown/io/trajectory_csv.hpp"
+#include "strapdown/timeline.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace {
+void fly(strapdown::io::TrajectoryFile f, const std::vector<std::optional<strapdown::Vector3d>>& dvdt = {}) {
+  using namespace strapdown;
+  try {
+    const SampledTrajectoryd tr = f.has_outputs
+                                      ? SampledTrajectoryd(std::move(f.samples))
+                                      : SampledTrajectoryd::derived(std::move(f.samples), {}, GravityModel::j2,
+                                                                    std::numeric_limits<double>::quiet_NaN(), dvdt);
+    (void)tr.outputs(tr.segment(event_intervals(tr).front()), tr.samples().front().t_s);
+    (void)make_timeline(tr, 1.0).total_steps();
+  } catch (const TrajectoryError&) {
+  } catch (const TimelineError&) {
+  } catch (const std::invalid_argument&) {  // the injection time outside the samples
+  }
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
+  namespace io = strapdown::io;
+  try {
+    switch (data[0] % 4) {
+      case 0: fly(io::parse_trajectory_csv(text, "fuzz.csv")); break;
+      case 1: (void)io::parse_oem(text, "fuzz.oem"); break;
+      case 2: (void)io::parse_aem(text, "fuzz.aem"); break;
+      default: {
+        const std::size_t cut = text.find("\n====\n");
+        if (cut == std::string::npos) return 0;
+        const io::OrbitEphemeris oem = io::parse_oem(text.substr(0, cut), "fuzz.oem");
+        const io::AttitudeEphemeris aem = io::parse_aem(text.substr(cut + 6), "fuzz.aem");
+        io::MergedEphemeris m = io::merge_ephemerides(oem, "fuzz.oem", aem, "fuzz.aem");
+        fly(std::move(m.file), m.dvdt);
+      }
+    }
+  } catch (const io::ConfigError&) {
+  }
+  return 0;
+}
