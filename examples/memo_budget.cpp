@@ -8,7 +8,7 @@ int main() {
   using namespace strapdown;
   const double deg = units::rad_per_deg;
 
-  Missiond mission;  // default constants: mu, R_e, g0 of SPEC section 7
+  Missiond mission;  // default constants: mu, R_e, g0 of docs/config.md
   mission.elevation_rad = 80.0 * deg;
   //                         name total  burnout thrust Isp   burn coast
   mission.vehicle.stages = {{"1", 51.53, 21.13, 146.0, 260.0, 54.0, 1.0},

@@ -47,7 +47,7 @@ set_tests_properties(package_configure_example PROPERTIES
 set_tests_properties(package_build_example PROPERTIES
   FIXTURES_REQUIRED configured FIXTURES_SETUP built)
 # The example prints the all-instruments row; it must be the memo's 11.15 km
-# dH to the model's accuracy (SPEC section 9: 2 %).
+# dH to the model's accuracy (docs/reproduction.md: 2 %).
 set_tests_properties(package_run_example PROPERTIES
   FIXTURES_REQUIRED built PASS_REGULAR_EXPRESSION "all instruments: .* dH = 1[01]\\.[0-9]+ km")
 

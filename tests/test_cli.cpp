@@ -616,3 +616,15 @@ TEST_CASE("the inertial frame (--frame inertial): inertial components instead of
   CHECK(good.status == 0);
   CHECK(lines(good.out)[0] == "group,coefficient,value_x,value_y,value_z,unit," + comps);
 }
+
+TEST_CASE("docs/csv.md lists every error column as columns.hpp describes it", "[cli]") {
+  // The one description of the columns (columns.hpp) and the document a
+  // reader of the repository sees must agree, row for row.
+  const std::string doc = slurp(test::source_path("docs/csv.md"));
+  for (const strapdown::ColumnInfo& c : strapdown::columns()) {
+    const std::string row = std::string("| ") + c.name + " | " + (c.inertial_name ? c.inertial_name : "-") + " | " +
+                            c.unit + " | " + c.meaning + " |";
+    INFO(row);
+    CHECK(doc.find(row) != std::string::npos);
+  }
+}

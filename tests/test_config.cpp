@@ -51,7 +51,7 @@ void expect_error(const std::string& text, int line, const std::string& needle) 
 
 }  // namespace
 
-TEST_CASE("the memo's config loads as SPEC section 7 says", "[config]") {
+TEST_CASE("the memo's config loads as docs/config.md says", "[config]") {
   const io::Config& cfg = test::nominal_config();
   CHECK(cfg.title == "TM-225 nominal case");
   CHECK(cfg.step_s == 0.01);

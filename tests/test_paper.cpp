@@ -1,6 +1,6 @@
 // The memo's published results (NAL TM-225 section 4.2 and Tables 3 and 5, as
-// transcribed in SPEC section 9) computed from configs/nominal.yaml.
-// Tolerances are SPEC section 9's reproduction bar.
+// transcribed in docs/reproduction.md) computed from configs/nominal.yaml.
+// Tolerances are the reproduction bar of docs/reproduction.md.
 
 #include "support.hpp"
 
@@ -60,16 +60,16 @@ TEST_CASE("injection conditions of the nominal trajectory (memo section 4.2)", "
   const InjectionSummary<double> s =
       summarize_injection(m.launch(), p.nominal, p.time_s, m.constants.mu_m3_s2, m.constants.earth_radius_m);
   CHECK(p.time_s == Approx(810.0));
-  // Memo: altitude 1000 km (SPEC bar: within 5 km).
+  // Memo: altitude 1000 km (bar: within 5 km).
   CHECK(std::abs(s.altitude_m / 1e3 - 1000.0) < 5.0);
-  // Memo: local horizontal velocity 7348.8 m/s (SPEC bar: within 0.3 %).
+  // Memo: local horizontal velocity 7348.8 m/s (bar: within 0.3 %).
   CHECK(test::relative(s.horizontal_velocity_m_s, 7348.8) < 0.003);
-  // Memo: range angle 28.1 deg (SPEC bar: within 0.2 deg).
+  // Memo: range angle 28.1 deg (bar: within 0.2 deg).
   CHECK(std::abs(s.range_angle_rad * units::deg_per_rad - 28.1) < 0.2);
   // Memo: horizontal range 3122.1 km; R_e times the range angle, so it
   // follows the range-angle bar: 0.2 deg is 22 km at R_e.
   CHECK(std::abs(s.range_m / 1e3 - 3122.1) < 22.0);
-  // Memo: eccentricity 0.0020. SPEC sets no bar; the model's orbit is
+  // Memo: eccentricity 0.0020. docs/reproduction.md sets no bar; the model's orbit is
   // near-circular, e well below 0.01.
   CHECK(s.eccentricity < 0.01);
 }
@@ -97,7 +97,7 @@ TEST_CASE("Table 3: injection-error gradients per unit coefficient", "[paper]") 
 TEST_CASE("Table 5: the budget of the GG87 gyro and GG116 accelerometer", "[paper]") {
   // Memo Table 5 (dH in km, E in 10^-3). e1's dRc is 1.921, not the printed
   // 2.881: Table 3 (1.921 per unit at e1 = 1) and the gyro total (2.253,
-  // which needs 1.921) show the printed value is a misprint (SPEC section 9).
+  // which needs 1.921) show the printed value is a misprint (docs/reproduction.md).
   const std::array<MemoRow, 10> table5{{
       {"gyro", "e0", {1.325, 0.304, 1.193, 0.167, 0.191, 0.221}, 1.541, 0.209},
       {"gyro", "e1", {0, 0, 10.148, 0, 0, 1.921}, 0.014, 0.002},
@@ -121,7 +121,7 @@ TEST_CASE("Table 5: the budget of the GG87 gyro and GG116 accelerometer", "[pape
     const bool cross_track_only = memo.local[0] == 0 && memo.local[1] == 0 && memo.local[3] == 0;
     if (cross_track_only) {
       // The memo's 0.014 / 0.004 km are second-order effects; the linear
-      // orbit error of SPEC section 6 has no cross-track term, so it is 0.
+      // orbit error of docs/model.md section 6 has no cross-track term, so it is 0.
       CHECK(r.dH_m < 1e-9 * r.dr_m(2));
       CHECK(r.E < 1e-12);
     } else {

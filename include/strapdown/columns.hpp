@@ -59,7 +59,7 @@ inline const std::array<ColumnInfo, column_count>& columns() {
       {"dRh_km", "dRy_km", "km", 1e3, "position error, horizontal downrange (y inertial)"},
       {"dRc_km", "dRz_km", "km", 1e3, "position error, cross-track (z inertial)"},
       {"dH_km", nullptr, "km", 1e3, "the memo's orbit error r E (eq. 31)"},
-      {"E", nullptr, "-", 1.0, "the memo's orbit-error ratio sqrt((dVv/V)^2 + (2 dVh/V + dRv/r)^2)"},
+      {"E", nullptr, "-", 1.0, "the memo's orbit-error ratio"},
       {"da_km", nullptr, "km", 1e3, "semi-major-axis change"},
       {"de", nullptr, "-", 1.0, "magnitude of the eccentricity-vector change"},
       {"dplane_deg", nullptr, "deg", units::rad_per_deg, "rotation of the orbit normal"},

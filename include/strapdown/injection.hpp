@@ -75,7 +75,7 @@ OrbitError<T> orbit_error(const Vector3<T>& r_i, const Vector3<T>& v_i, const Ve
   return {da, de.norm(), dn.norm()};
 }
 
-/// The nominal injection conditions (SPEC section 8, `--table injection`).
+/// The nominal injection conditions (docs/csv.md, `--table injection`).
 template <typename T>
 struct InjectionSummary {
   T time_s;

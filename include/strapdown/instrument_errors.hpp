@@ -1,7 +1,7 @@
 #pragma once
 /// @file instrument_errors.hpp
 /// The gyro and accelerometer error model of eqs. 2-7, generalised to every
-/// axis (SPEC section 4), and the sources of the error budget (the memo's
+/// axis (docs/model.md section 4), and the sources of the error budget (the memo's
 /// EACCEL subprogram).
 
 #include "strapdown/types.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 /// @file io/ccsds.hpp
 /// CCSDS Orbit and Attitude Ephemeris Messages (OEM 2.0, AEM 1.0/2.0), KVN
-/// form, as a second way to bring a nominal trajectory (docs/trajectory.md):
+/// form, as a second way to bring a nominal trajectory (README, "Your own trajectory"):
 /// the OEM gives position (km) and velocity (km/s), optionally acceleration
 /// (km/s^2), about CENTER_NAME EARTH in REF_FRAME EME2000, ICRF or GCRF; the
 /// AEM gives the attitude as QUATERNION between that frame and the body.

@@ -1,6 +1,6 @@
 #pragma once
 /// @file io/config.hpp
-/// Reads the YAML configuration of SPEC section 7 into a Mission and an
+/// Reads the YAML configuration of docs/config.md into a Mission and an
 /// instrument package, with errors that name the file, line, column and key.
 /// This is the only header that depends on yaml-cpp.
 

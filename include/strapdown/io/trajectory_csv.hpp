@@ -1,6 +1,6 @@
 #pragma once
 /// @file io/trajectory_csv.hpp
-/// The trajectory CSV format (docs/trajectory.md): one header row, then one
+/// The trajectory CSV format (README, "Your own trajectory"): one header row, then one
 /// sample per row, SI units, an Earth-centred inertial frame:
 ///   t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,qw,qx,qy,qz,fx_m_s2,fy_m_s2,fz_m_s2,wx_rad_s,wy_rad_s,wz_rad_s
 /// q (scalar first) takes body vectors to inertial ones; f and w are in body
