@@ -17,13 +17,35 @@ function(strapdown_test name)
   catch_discover_tests(test_${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(name paper rk4 vehicle propagate nominal instrument_errors error_matrix injection budget requirements breakdown validation config cli sampled gravity ccsds)
-  strapdown_test(${name})
-endforeach()
+set(strapdown_test_names paper rk4 vehicle propagate nominal instrument_errors error_matrix injection budget
+    requirements breakdown validation config cli sampled gravity ccsds)
 if(TARGET strapdown_cvode)
-  strapdown_test(cvode)
+  list(APPEND strapdown_test_names cvode)
 endif()
-add_dependencies(test_cli strapdown_budget)
+
+# STRAPDOWN_TEST_UNITY (the sanitizer pass of .ci/run): every test file in
+# one executable, compiled as a unity build in batches, so that each heavy
+# template (the propagation for each trajectory type) is instantiated once
+# per batch instead of once per file. Same tests, fewer compilations.
+option(STRAPDOWN_TEST_UNITY "Build the tests as one unity-built executable" OFF)
+if(STRAPDOWN_TEST_UNITY)
+  list(TRANSFORM strapdown_test_names PREPEND test_ OUTPUT_VARIABLE strapdown_test_files)
+  list(TRANSFORM strapdown_test_files APPEND .cpp)
+  add_executable(test_all ${strapdown_test_files})
+  set_target_properties(test_all PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
+  target_link_libraries(test_all PRIVATE strapdown::io strapdown_catch_main $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
+  target_compile_options(test_all PRIVATE ${strapdown_flags})
+  target_compile_definitions(test_all PRIVATE
+    STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STRAPDOWN_BUDGET_EXE="$<TARGET_FILE:strapdown_budget>")
+  catch_discover_tests(test_all TEST_PREFIX "all: ")
+  add_dependencies(test_all strapdown_budget)
+else()
+  foreach(name ${strapdown_test_names})
+    strapdown_test(${name})
+  endforeach()
+  add_dependencies(test_cli strapdown_budget)
+endif()
 
 # The installed package works for a consumer: install to a scratch prefix,
 # build examples/ against it with find_package(strapdown), run the example.

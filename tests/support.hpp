@@ -27,6 +27,11 @@ constexpr bool sanitized = false;
 constexpr bool sanitized = false;
 #endif
 
+/// The RK4 step of a test's nonlinear flights: the config's, or 0.05 s in a
+/// sanitizer build (ten times slower), where the assertions still hold:
+/// they compare the linear and the nonlinear results at the same step.
+inline double flight_step(double step_s) { return sanitized ? std::max(step_s, 0.05) : step_s; }
+
 inline std::string source_path(const std::string& rel) {
   return std::string(STRAPDOWN_SOURCE_DIR) + "/" + rel;
 }

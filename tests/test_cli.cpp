@@ -92,7 +92,7 @@ TEST_CASE("every table has its exact header and row count", "[cli]") {
       {"sensitivity", strapdown::io::budget_header(), 8},
       {"per-source", strapdown::io::per_source_header(), 24},
       {"injection", strapdown::io::injection_header, 12},
-      {"validation", strapdown::io::validation_header, 17 * 4},
+      {"validation --step 0.05", strapdown::io::validation_header, 17 * 4},
       {"monte-carlo --samples 4 --step 0.02", strapdown::io::budget_header(), 3},
       {"phases", strapdown::io::phases_header(), 7 * 7},
       {"history --every 90", strapdown::io::history_header(), 7 * 10},
@@ -571,7 +571,7 @@ TEST_CASE("the inertial frame (--frame inertial): inertial components instead of
       {"per-source", "group,coefficient,axis,unit," + comps},
       {"phases", "group,coefficient,phase,value_x,value_y,value_z,unit," + comps},
       {"history --every 90", "t_s,group,coefficient," + comps},
-      {"monte-carlo --samples 2 --step 0.02", "group,coefficient,value_x,value_y,value_z,unit," + comps},
+      {"monte-carlo --samples 2 --step 0.05", "group,coefficient,value_x,value_y,value_z,unit," + comps},
   };
   for (const Case& c : cases) {
     INFO("--table " << c.table);
@@ -585,7 +585,7 @@ TEST_CASE("the inertial frame (--frame inertial): inertial components instead of
   }
   // The samples too; the all-instruments row has the local row's magnitudes.
   const fs::path samples = scratch() / "samples_inertial.csv";
-  REQUIRE(run("--frame inertial --table monte-carlo --samples 2 --step 0.02 --samples-out '" + samples.string() + "' '" +
+  REQUIRE(run("--frame inertial --table monte-carlo --samples 2 --step 0.05 --samples-out '" + samples.string() + "' '" +
               nominal + "'").status == 0);
   CHECK(lines(slurp(samples))[0] == "sample," + comps);
   const std::vector<std::string> a = cells(lines(run("--frame inertial '" + nominal + "'").out).back());

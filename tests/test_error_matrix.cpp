@@ -102,11 +102,12 @@ TEST_CASE("the error matrix predicts the nonlinear navigation error", "[physics]
   for (const char* file : files) {
     const io::Config cfg = io::load_config(test::source_path(file));
     const std::vector<Sourced> src = sources(cfg.instruments);
-    const Propagationd lin = propagate(cfg.mission, src, cfg.step_s);
+    const double step_s = test::flight_step(cfg.step_s);
+    const Propagationd lin = propagate(cfg.mission, src, step_s);
     for (std::size_t k = 0; k < src.size(); ++k) {
       InstrumentErrorsd one;
       one[src[k].coefficient](src[k].axis) = src[k].value;
-      const IndicatedFlight<double> fl = fly_indicated(cfg.mission, one, cfg.step_s);
+      const IndicatedFlight<double> fl = fly_indicated(cfg.mission, one, step_s);
       Eigen::Matrix<double, 6, 1> nonlinear, linear;
       nonlinear << fl.indicated.r_i - fl.truth.r_i, fl.indicated.v_i - fl.truth.v_i;
       linear << lin.errors[k].dr_i, lin.errors[k].dv_i;

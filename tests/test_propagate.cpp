@@ -149,3 +149,47 @@ TEST_CASE("the right-hand side writes every number of the packed derivative", "[
   CHECK(dx.allFinite());
   CHECK(dx(layout::nav_block) == 0.0);
 }
+
+namespace {
+/// The memo's mission in another scalar type, every number converted.
+template <typename T>
+Mission<T> mission_as(const Missiond& m) {
+  Mission<T> out;
+  out.constants.mu_m3_s2 = T(m.constants.mu_m3_s2);
+  out.constants.earth_radius_m = T(m.constants.earth_radius_m);
+  out.constants.g0_m_s2 = T(m.constants.g0_m_s2);
+  out.constants.j2 = T(m.constants.j2);
+  out.gravity = m.gravity;
+  out.elevation_rad = T(m.elevation_rad);
+  for (const Staged& s : m.vehicle.stages)
+    out.vehicle.stages.push_back(
+        {s.name, T(s.total_mass_t), T(s.burnout_mass_t), T(s.thrust_tf), T(s.isp_s), T(s.burn_s), T(s.coast_s)});
+  for (const auto& r : m.program.segments) out.program.segments.push_back({T(r.from_s), T(r.to_s), r.w_b.template cast<T>()});
+  return out;
+}
+}  // namespace
+
+TEST_CASE("the budget in long double agrees with double: rounding does not reach the results", "[physics]") {
+  // The library's second scalar type. The same RK4 on the same grid in
+  // 64-bit-mantissa arithmetic: any difference is double rounding
+  // accumulated over 81,000 steps. Measured: the nominal's position 2.5e-14
+  // relative, the error components up to 7.7e-13 (e0, dVv), and 2.5e-12 on
+  // de of e1 and e2, a small difference of nearly equal eccentricity
+  // vectors. Bar 1e-11 per entry (entries zero in the model against their
+  // column's largest).
+  const io::Config& cfg = test::nominal_config();
+  const Mission<long double> m = mission_as<long double>(cfg.mission);
+  InstrumentErrors<long double> e;
+  for (Coefficient c : all_coefficients()) e[c] = cfg.instruments[c].cast<long double>();
+  const double step_s = test::flight_step(cfg.step_s);
+  const std::vector<BudgetRow<long double>> wide = budget(m, e, static_cast<long double>(step_s));
+  std::vector<BudgetRowd> narrowed(wide.size());
+  for (std::size_t i = 0; i < wide.size(); ++i)
+    for_each_column(narrowed[i], ErrorColumns<double>{}, [&, c = std::size_t(0)](double& x, double) mutable {
+      x = double(column_value(wide[i], c++));
+    });
+  const double d = test::budget_difference(narrowed, budget(cfg.mission, cfg.instruments, step_s));
+  INFO("long double against double: " << d);
+  CHECK(d < 1e-11);
+  CHECK(d > 0);  // the two really were computed apart
+}

@@ -10,8 +10,8 @@ using namespace strapdown;
 
 TEST_CASE("validation: linear within 1e-3 at the configured values, worse as they grow", "[physics]") {
   const io::Config& cfg = test::nominal_config();
-  const std::vector<ValidationRow> rows =
-      validation(cfg.mission, cfg.instruments, Rk4Propagatord{cfg.step_s}, cfg.step_s);
+  const double step_s = test::flight_step(cfg.step_s);
+  const std::vector<ValidationRow> rows = validation(cfg.mission, cfg.instruments, Rk4Propagatord{step_s}, step_s);
   REQUIRE(rows.size() == 17 * 4);  // 17 sources x scales 1, 10, 100, 1000
   for (std::size_t i = 0; i < rows.size(); i += 4) {
     const ValidationRow& one = rows[i];
@@ -38,13 +38,15 @@ TEST_CASE("Monte Carlo: 400 samples match the linear RSS within 15 %", "[physics
   // 3.5 %; 15 % is the issue's bar. dH and E come out near 0.92: the memo's
   // formula adds the row magnitudes of 2 dVh/V and dRv/r, which overstates
   // the error when the two have opposite signs (README, Monte Carlo).
-  // Under the sanitizers (a 10x slower build) 50 samples: spread 10 %, bar
-  // 40 %, which still catches a wrong sign, axis or unit in the sampling.
+  // Under the sanitizers (a 10x slower build) 50 samples at 0.05 s: spread
+  // 10 %, bar 40 %, which still catches a wrong sign, axis or unit in the
+  // sampling.
   const std::size_t n = test::sanitized ? 50 : 400;
   const double bar = test::sanitized ? 0.40 : 0.15;
   const io::Config& cfg = test::nominal_config();
-  const MonteCarlo mc = monte_carlo(cfg.mission, cfg.instruments, n, 20261213, cfg.step_s);
-  const BudgetRowd linear = budget(cfg.mission, cfg.instruments, cfg.step_s).back();
+  const double step_s = test::flight_step(cfg.step_s);
+  const MonteCarlo mc = monte_carlo(cfg.mission, cfg.instruments, n, 20261213, step_s);
+  const BudgetRowd linear = budget(cfg.mission, cfg.instruments, step_s).back();
   ErrorColumns<double> ratio = column_ratio(mc.rms, linear);
   int checked = 0;
   for_each_column(ratio, linear, [&](double& r, double lin) {
