@@ -440,9 +440,13 @@ TEST_CASE("every class of bad trajectory input: exit 3, FILE:LINE:COL, no output
     CHECK(slurp(out) == "precious\n");
   }
   // The vehicle's sections beside a trajectory; an unknown gravity model;
-  // an injection time outside the samples; a missing file.
+  // an injection time outside the samples; a missing file; one over the size limit.
   write_config("good_traj.csv", header + "\n" + row0 + "\n" + row1 + "\n");
+  // A file one byte over the stated limit (sparse: no disk is written).
+  const fs::path huge = write_config("huge.csv", header + "\n");
+  fs::resize_file(huge, strapdown::io::max_trajectory_bytes + 1);
   for (const auto& [yaml, line, needle] : std::vector<std::tuple<std::string, int, std::string>>{
+           {"trajectory: {file: huge.csv}\n", 0, "larger than 268435456 bytes, the limit for a trajectory file"},
            {"trajectory: {file: good_traj.csv}\nlaunch: {elevation_deg: 80}\n", 2, "must not have it"},
            {"trajectory: {file: good_traj.csv, gravity: j4}\n", 1, "unknown trajectory.gravity 'j4'"},
            {"trajectory: {file: good_traj.csv, end_s: 5}\n", 1, "outside the samples' span"},
