@@ -94,8 +94,8 @@ class ErrorMatrixSystem {
   void rk4_step(State& x, T t, T h) const {
     const T h2 = h / T(2);
     Rk4Stages<T> p;
-    NavState<T> k1, k2, k3, k4;
     if constexpr (Trajectory::integrated) {
+      NavState<T> k1, k2, k3, k4;
       const NavState<T> x0 = layout::nav_state(x.data());
       p[0] = nominal_rates(x0, t, k1);
       p[1] = nominal_rates(advanced(x0, h2, k1), t + h2, k2);
@@ -112,13 +112,14 @@ class ErrorMatrixSystem {
       // reuse that evaluation of the interpolant when the time is the same.
       const T end_s = t + h;
       const bool reuse = have_last_ && last_s_ == t;
-      p[0] = given_point(reuse ? last_ : traj_.state(segment_, t), k1);
-      p[1] = given_point(traj_.state(segment_, t + h2), k2);
+      // The state is stored from the interpolant, so no derivative is formed.
+      p[0] = given_point(reuse ? last_ : traj_.state(segment_, t));
+      p[1] = given_point(traj_.state(segment_, t + h2));
       p[2] = p[1];
       last_ = traj_.state(segment_, end_s);
       last_s_ = end_s;
       have_last_ = true;
-      p[3] = given_point(last_, k4);
+      p[3] = given_point(last_);
       layout::store(last_.nav, x.data());
     }
     error_rk4_step(p, inputs_, x.data() + layout::error_offset, h);
@@ -131,6 +132,11 @@ class ErrorMatrixSystem {
   const Trajectory& trajectory() const { return traj_; }
 
  private:
+  /// A given trajectory's nominal point at s; with `dydt`, also the
+  /// derivative of its navigation state there (eqs. 9, 14).
+  STRAPDOWN_INLINE NominalPoint<T> given_point(const TrajectoryPoint<T>& s) const {
+    return {s.nav.C_ib, gravity(traj_.gravity, traj_.constants, s.nav.r_i).gradient, s.outputs.w_b, s.outputs.f_b};
+  }
   template <typename NavOut>
   STRAPDOWN_INLINE NominalPoint<T> given_point(const TrajectoryPoint<T>& s, NavOut&& dydt) const {
     const Gravity<T> g = gravity(traj_.gravity, traj_.constants, s.nav.r_i);

@@ -73,9 +73,10 @@ STRAPDOWN_INLINE Matrix3<T> exp(const Vector3<T>& theta) {
     s = std::sin(a) / a;
     c = (T(1) - std::cos(a)) / a2;
   }
-  const Matrix3<T> K = skew(theta);
-  Matrix3<T> R = Matrix3<T>::Identity() + s * K;
-  R.noalias() += c * (K * K);
+  // [theta]^2 = theta theta^T - |theta|^2 I: no matrix product.
+  Matrix3<T> R = s * skew(theta);
+  R.noalias() += c * (theta * theta.transpose());
+  R.diagonal().array() += T(1) - c * a2;
   return R;
 }
 
