@@ -291,7 +291,8 @@ TEST_CASE("every class of bad config: exit 3, FILE:LINE:COL, no output, -o untou
   // Files that are not there, not files, or too large to be a config.
   const fs::path big = write_config("big.yaml", base + "# " + std::string(2u << 20, 'x') + "\n");
   for (const auto& [path, needle] : std::vector<std::pair<fs::path, std::string>>{
-           {scratch() / "absent.yaml", "no such file"}, {scratch(), "is a directory"}, {big, "larger than"}}) {
+           {scratch() / "absent.yaml", "no such file"}, {scratch(), "is a directory"}, {big, "larger than"},
+           {fs::path("/dev/null"), "is not a regular file"}}) {
     INFO(path);
     const Run r = run("-o '" + out.string() + "' '" + path.string() + "'");
     CHECK(r.status == 3);
@@ -631,4 +632,29 @@ TEST_CASE("docs/csv.md lists every error column as columns.hpp describes it", "[
     INFO(row);
     CHECK(doc.find(row) != std::string::npos);
   }
+}
+
+TEST_CASE("instruments in a file of their own: read relative to the config, errors name that file", "[cli]") {
+  write_config("imu_package.yaml", "gyro: {drift_deg_h: [0.1, 0.1, 0.1]}\naccelerometer: {bias_g: [1e-4, 1e-4, 1e-4]}\n");
+  const std::string vehicle = slurp(nominal).substr(0, slurp(nominal).find("instruments:"));
+  const fs::path cfg = write_config("with_imu.yaml", vehicle + "instruments: imu_package.yaml\n");
+  const fs::path inline_cfg = write_config("inline_imu.yaml", vehicle +
+                                                                  "instruments:\n  gyro: {drift_deg_h: [0.1, 0.1, 0.1]}\n"
+                                                                  "  accelerometer: {bias_g: [1e-4, 1e-4, 1e-4]}\n");
+  const Run a = run("'" + cfg.string() + "'"), b = run("'" + inline_cfg.string() + "'");
+  INFO(a.err);
+  REQUIRE(a.status == 0);
+  CHECK(a.out == b.out);
+  // A bad key inside the instruments file: that file, its line and column.
+  const fs::path bad_imu = write_config("bad_imu.yaml", "gyro: {drift_deg_h: [0.1, 0.1, 0.1]}\naccelerometer: {bias_kg: [1, 1, 1]}\n");
+  const fs::path bad = write_config("with_bad_imu.yaml", vehicle + "instruments: bad_imu.yaml\n");
+  const Run r = run("'" + bad.string() + "'");
+  CHECK(r.status == 3);
+  CHECK(r.out.empty());
+  CHECK(r.err.rfind("strapdown_budget: " + bad_imu.string() + ":2:", 0) == 0);
+  CHECK(r.err.find("bias_kg") != std::string::npos);
+  const fs::path missing = write_config("with_missing_imu.yaml", vehicle + "instruments: nowhere.yaml\n");
+  const Run m = run("'" + missing.string() + "'");
+  CHECK(m.status == 3);
+  CHECK(m.err.find("nowhere.yaml: no such file") != std::string::npos);
 }

@@ -158,3 +158,27 @@ TEST_CASE("missing files and directories", "[config]") {
   CHECK_THROWS_WITH(io::load_config("/nonexistent/x.yaml"), Catch::Contains("no such file"));
   CHECK_THROWS_WITH(io::load_config(test::source_path("configs")), Catch::Contains("is a directory"));
 }
+
+TEST_CASE("datasheet units: ppm, mg and ug give the base unit's values; two units of one term are an error", "[config]") {
+  // 1 ppm = 1e-6, 1 mg = 1e-3 g, 1 ug = 1e-6 g (issue 12's unit variants).
+  const std::string base = with_line(8, "  gyro: {scale_factor: [5e-6, 5e-6, 5e-6]}\n"
+                                        "  accelerometer: {bias_g: [2.5e-5, 1e-3, 0], scale_factor: [1e-4, 0, 0]}");
+  const io::Config a = io::parse_config(base, "a.yaml");
+  for (const std::string& variant : {std::string("  gyro: {scale_factor_ppm: [5, 5, 5]}\n"
+                                                 "  accelerometer: {bias_ug: [25, 1000, 0], scale_factor_ppm: [100, 0, 0]}"),
+                                     std::string("  gyro: {scale_factor_ppm: [5, 5, 5]}\n"
+                                                 "  accelerometer: {bias_mg: [0.025, 1, 0], scale_factor_ppm: [100, 0, 0]}")}) {
+    INFO(variant);
+    const io::Config b = io::parse_config(with_line(8, variant), "b.yaml");
+    for (Coefficient c : all_coefficients())
+      CHECK((b.instruments[c] - a.instruments[c]).norm() <= 1e-15 * a.instruments[c].norm());
+    CHECK(test::budget_difference(budget(b.mission, b.instruments, 0.1), budget(a.mission, a.instruments, 0.1)) < 1e-12);
+  }
+  expect_error(with_line(8, "  accelerometer: {bias_g: [1e-4, 0, 0], bias_ug: [100, 0, 0]}"), 8,
+               "'instruments.accelerometer.bias_ug' and 'instruments.accelerometer.bias_g' give the same term "
+               "(accelerometer bias) in two units");
+  expect_error(with_line(8, "  gyro: {scale_factor: [1e-4, 0, 0], scale_factor_ppm: [100, 0, 0]}"), 8,
+               "'instruments.gyro.scale_factor_ppm' and 'instruments.gyro.scale_factor' give the same term");
+  // The limits hold in every unit: 1 g of bias is 1e6 ug.
+  expect_error(with_line(8, "  accelerometer: {bias_ug: [2e6, 0, 0]}"), 8, "bias_ug[0]");
+}

@@ -362,23 +362,100 @@ inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg)
 }
 }  // namespace detail
 
-/// Parses a configuration from YAML text; `name` is used in messages.
-inline Config parse_config(const std::string& yaml_text, const std::string& name) {
-  detail::Reader rd(name);
-  Config cfg;
-  cfg.path = name;
-  if (const auto deep = detail::too_deep(yaml_text, max_nesting); deep.first > 0)
+namespace detail {
+/// YAML text as a document, refused when nested too deep or not YAML.
+inline YAML::Node load_yaml(const std::string& yaml_text, const std::string& name) {
+  if (const auto deep = too_deep(yaml_text, max_nesting); deep.first > 0)
     throw ConfigError(name, deep.first, deep.second,
                       "nested deeper than " + std::to_string(max_nesting) + " levels; a config needs 3");
-
-  YAML::Node root;
   try {
-    root = YAML::Load(yaml_text);
+    return YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError(name, e.mark.line + 1, e.mark.column + 1, "not valid YAML: " + e.msg);
   } catch (const YAML::Exception& e) {
     throw ConfigError(name, 0, 0, std::string("not valid YAML: ") + e.what());
   }
+}
+
+/// Other units a coefficient may be given in, beside its base key: the
+/// key, its unit and the factor to the base unit.
+struct UnitVariant {
+  Coefficient coefficient;
+  const char* key;
+  const char* unit;
+  double base_per_unit;
+};
+inline const std::vector<UnitVariant>& unit_variants() {
+  static const std::vector<UnitVariant> table = {
+      {Coefficient::gyro_scale_factor, "scale_factor_ppm", "ppm", 1e-6},
+      {Coefficient::bias, "bias_mg", "mg", 1e-3},
+      {Coefficient::bias, "bias_ug", "ug", 1e-6},
+      {Coefficient::accel_scale_factor, "scale_factor_ppm", "ppm", 1e-6},
+  };
+  return table;
+}
+
+/// `instruments`: a map, or the path (relative to the config) of a YAML
+/// file that holds the map; each coefficient in its base unit or one of
+/// unit_variants(), not in two.
+inline void read_instruments(const Reader& config_reader, const YAML::Node& node, Config& cfg) {
+  YAML::Node ins = node;
+  std::optional<Reader> file_reader;
+  if (node.IsScalar()) {
+    const std::string rel = config_reader.text(node, "instruments");
+    const std::filesystem::path base = std::filesystem::path(cfg.path).parent_path();
+    const std::string path = std::filesystem::path(rel).is_absolute() || base.empty() ? rel : (base / rel).string();
+    ins = load_yaml(read_text_file(path, max_config_bytes, {"instruments file", "; an instruments file is a few kB", "YAML"}),
+                    path);
+    if (!ins || ins.IsNull()) throw ConfigError(path, 0, 0, "the file is empty; expected the instruments map (gyro, accelerometer)");
+    file_reader.emplace(path);
+  }
+  const Reader& rd = file_reader ? *file_reader : config_reader;
+  rd.expect_map(ins, "instruments");
+  rd.only_keys(ins, "instruments", {"gyro", "accelerometer", info(Coefficient::misalignment).key});
+  if (const YAML::Node v = ins[info(Coefficient::misalignment).key])
+    cfg.instruments[Coefficient::misalignment] =
+        rd.axes(v, std::string("instruments.") + info(Coefficient::misalignment).key,
+                coefficient_limit(Coefficient::misalignment), info(Coefficient::misalignment).unit);
+  for (const char* group : {"gyro", "accelerometer"}) {
+    const YAML::Node g = ins[group];
+    if (!g) continue;
+    const std::string where = std::string("instruments.") + group;
+    rd.expect_map(g, where);
+    std::vector<std::string> keys;
+    for (Coefficient c : all_coefficients())
+      if (std::string(info(c).group_name) == group) {
+        keys.push_back(info(c).key);
+        for (const UnitVariant& u : unit_variants())
+          if (u.coefficient == c) keys.push_back(u.key);
+      }
+    rd.only_keys(g, where, keys);
+    for (Coefficient c : all_coefficients()) {
+      if (std::string(info(c).group_name) != group) continue;
+      // The base key and every variant given for this coefficient.
+      std::vector<UnitVariant> given;
+      if (g[info(c).key]) given.push_back({c, info(c).key, info(c).unit, 1.0});
+      for (const UnitVariant& u : unit_variants())
+        if (u.coefficient == c && g[u.key]) given.push_back(u);
+      if (given.empty()) continue;
+      if (given.size() > 1)
+        rd.fail(g[given[1].key], "'" + where + "." + given[1].key + "' and '" + where + "." + given[0].key +
+                                     "' give the same term (" + group + " " + info(c).name +
+                                     ") in two units: keep one");
+      const UnitVariant& u = given.front();
+      cfg.instruments[c] =
+          u.base_per_unit * rd.axes(g[u.key], where + "." + u.key, coefficient_limit(c) / u.base_per_unit, u.unit);
+    }
+  }
+}
+}  // namespace detail
+
+/// Parses a configuration from YAML text; `name` is used in messages.
+inline Config parse_config(const std::string& yaml_text, const std::string& name) {
+  detail::Reader rd(name);
+  Config cfg;
+  cfg.path = name;
+  const YAML::Node root = detail::load_yaml(yaml_text, name);
   if (!root || root.IsNull()) throw ConfigError(name, 0, 0, "the file is empty; expected a YAML map (see configs/nominal.yaml)");
   if (!root.IsMap()) rd.fail(root, "the document must be a map of sections (title, launch, stages, ...)");
   rd.only_keys(root, "top level",
@@ -530,29 +607,7 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
     }
   }
 
-  if (const YAML::Node ins = root["instruments"]) {
-    rd.expect_map(ins, "instruments");
-    rd.only_keys(ins, "instruments", {"gyro", "accelerometer", info(Coefficient::misalignment).key});
-    if (const YAML::Node v = ins[info(Coefficient::misalignment).key])
-      cfg.instruments[Coefficient::misalignment] =
-          rd.axes(v, std::string("instruments.") + info(Coefficient::misalignment).key,
-                  detail::coefficient_limit(Coefficient::misalignment), info(Coefficient::misalignment).unit);
-    for (const char* group : {"gyro", "accelerometer"}) {
-      const YAML::Node g = ins[group];
-      if (!g) continue;
-      const std::string where = std::string("instruments.") + group;
-      rd.expect_map(g, where);
-      std::vector<std::string> keys;
-      for (Coefficient c : all_coefficients())
-        if (std::string(info(c).group_name) == group) keys.push_back(info(c).key);
-      rd.only_keys(g, where, keys);
-      for (Coefficient c : all_coefficients()) {
-        if (std::string(info(c).group_name) != group) continue;
-        if (const YAML::Node v = g[info(c).key])
-          cfg.instruments[c] = rd.axes(v, where + "." + info(c).key, detail::coefficient_limit(c), info(c).unit);
-      }
-    }
-  }
+  if (const YAML::Node ins = root["instruments"]) detail::read_instruments(rd, ins, cfg);
 
   if (const YAML::Node req = root["requirements"]) {
     rd.expect_map(req, "requirements");

@@ -1,7 +1,8 @@
 #pragma once
 /// @file io/text_file.hpp
 /// Reading a whole input file with the checks every reader makes: it
-/// exists, is not a folder, is not over a size limit, holds no NUL bytes.
+/// exists, is a regular file (not a folder, a device or a pipe), is not
+/// over a size limit, holds no NUL bytes.
 
 #include "strapdown/io/error.hpp"
 
@@ -20,12 +21,15 @@ struct TextFileKind {
 };
 
 /// The whole of `path`; ConfigError (no position) when it is missing, a
-/// folder, unreadable, larger than max_bytes or holds a NUL byte.
+/// folder or not a regular file, unreadable, larger than max_bytes or holds
+/// a NUL byte.
 inline std::string read_text_file(const std::string& path, std::size_t max_bytes, const TextFileKind& kind) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw ConfigError(path, 0, 0, "no such file");
   if (fs::is_directory(path, ec)) throw ConfigError(path, 0, 0, std::string("is a directory, not a ") + kind.name);
+  // A device or a pipe could block or never end.
+  if (!fs::is_regular_file(path, ec)) throw ConfigError(path, 0, 0, std::string("is not a regular file, not a ") + kind.name);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, 0, "cannot open for reading");
   std::string text;
