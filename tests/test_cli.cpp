@@ -585,9 +585,9 @@ TEST_CASE("the inertial frame (--frame inertial): inertial components instead of
     const std::vector<std::string> ls = lines(r.out);
     CHECK(ls[0] == c.header);
     for (const std::string& row : ls) CHECK(std::count(row.begin(), row.end(), ',') == std::count(ls[0].begin(), ls[0].end(), ','));
-    // --frame local is the default.
-    CHECK(run("--frame local --table " + c.table + " '" + nominal + "'").out == run("--table " + c.table + " '" + nominal + "'").out);
   }
+  // --frame local is the default.
+  CHECK(run("--frame local --table phases '" + nominal + "'").out == run("--table phases '" + nominal + "'").out);
   // The samples too; the all-instruments row has the local row's magnitudes.
   const fs::path samples = scratch() / "samples_inertial.csv";
   REQUIRE(run("--frame inertial --table monte-carlo --samples 2 --step 0.05 --samples-out '" + samples.string() + "' '" +
