@@ -171,23 +171,15 @@ inline std::vector<std::pair<std::string, int>> data_cells(const KvnLine& l) {
 class KvnReader {
  public:
   KvnReader(const std::string& text, std::string name) : name_(std::move(name)) {
-    std::size_t pos = 0;
-    int n = 0;
-    while (pos < text.size()) {
-      std::size_t end = text.find('\n', pos);
-      if (end == std::string::npos) end = text.size();
-      std::string row = text.substr(pos, end - pos);
-      pos = end + 1;
-      ++n;
-      if (!row.empty() && row.back() == '\r') row.pop_back();
-      std::size_t b = row.find_first_not_of(" \t");
-      if (b == std::string::npos) continue;
+    for_each_line(text, [&](const std::string& row, int n, bool) {
+      last_line_ = n;
+      const std::size_t b = row.find_first_not_of(" \t");
+      if (b == std::string::npos) return;
       const std::size_t e = row.find_last_not_of(" \t");
       std::string t = row.substr(b, e - b + 1);
-      if (t.rfind("COMMENT", 0) == 0 && (t.size() == 7 || t[7] == ' ' || t[7] == '\t')) continue;
+      if (t.rfind("COMMENT", 0) == 0 && (t.size() == 7 || t[7] == ' ' || t[7] == '\t')) return;
       lines_.push_back({n, std::move(t), int(b) + 1});
-    }
-    last_line_ = n;
+    });
   }
 
   const std::string& name() const { return name_; }
@@ -480,16 +472,6 @@ inline std::pair<std::size_t, std::size_t> run_of(const std::vector<std::pair<st
   return runs.back();
 }
 
-/// Repeated-time runs of a time list.
-inline std::vector<std::pair<std::size_t, std::size_t>> time_runs(const std::vector<double>& t) {
-  std::vector<std::pair<std::size_t, std::size_t>> out;
-  std::size_t begin = 0;
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (t[i] == t[i - 1]) out.push_back({begin, i}), begin = i;
-  out.push_back({begin, t.size()});
-  return out;
-}
-
 /// Checks one file's samples (times, norms, events) and reports at its line.
 template <typename Column>
 void check_file(const std::vector<TrajectorySampled>& s, const std::string& name, const std::vector<int>& lines,
@@ -523,20 +505,15 @@ inline MergedEphemeris merge_ephemerides(const OrbitEphemeris& oem, const std::s
   if (oem.epochs.empty()) throw ConfigError(oem_name, 0, 0, "the file has no data lines");
   if (aem.epochs.empty()) throw ConfigError(aem_name, 0, 0, "the file has no data lines");
   const Epoch origin = oem.epochs.front();
-  {
-    std::vector<TrajectorySampled> s(oem.epochs.size());
-    for (std::size_t i = 0; i < s.size(); ++i)
-      s[i].t_s = seconds_between(origin, oem.epochs[i]), s[i].r_i = oem.r_m[i], s[i].v_i = oem.v_m_s[i], to.push_back(s[i].t_s);
-    detail::check_file(s, oem_name, oem.lines, [](std::size_t, const std::string&) { return 1; });
-  }
-  {
-    std::vector<TrajectorySampled> s(aem.epochs.size());
-    for (std::size_t i = 0; i < s.size(); ++i)
-      s[i].t_s = seconds_between(origin, aem.epochs[i]), s[i].q_ib = aem.q_ib[i], ta.push_back(s[i].t_s);
-    detail::check_file(s, aem_name, aem.lines, [&](std::size_t i, const std::string& text) {
-      return text.find("quaternion") != std::string::npos ? aem.columns[i] : 1;
-    });
-  }
+  std::vector<TrajectorySampled> so(oem.epochs.size()), sa(aem.epochs.size());
+  for (std::size_t i = 0; i < so.size(); ++i)
+    so[i].t_s = seconds_between(origin, oem.epochs[i]), so[i].r_i = oem.r_m[i], so[i].v_i = oem.v_m_s[i], to.push_back(so[i].t_s);
+  detail::check_file(so, oem_name, oem.lines, [](std::size_t, const std::string&) { return 1; });
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    sa[i].t_s = seconds_between(origin, aem.epochs[i]), sa[i].q_ib = aem.q_ib[i], ta.push_back(sa[i].t_s);
+  detail::check_file(sa, aem_name, aem.lines, [&](std::size_t i, const std::string& text) {
+    return text.find("quaternion") != std::string::npos ? aem.columns[i] : 1;
+  });
   if (oem.frame != aem.frame)
     throw ConfigError(aem_name, aem.frame_line, 1, "the attitude is given against " + aem.frame + " and the orbit (" +
                                                        oem_name + ") in " + oem.frame + "; both must use the same frame");
@@ -566,12 +543,17 @@ inline MergedEphemeris merge_ephemerides(const OrbitEphemeris& oem, const std::s
   };
   add(to);
   add(ta);
-  const auto oem_runs = detail::time_runs(to), aem_runs = detail::time_runs(ta);
+  // Each file's runs between its events (the ends' 1 us adjustment above
+  // makes or breaks no repeated time: an event is never at an end).
+  const auto oem_runs = strapdown::detail::runs(so), aem_runs = strapdown::detail::runs(sa);
   MergedEphemeris out;
   out.file.has_outputs = false;
+  // The sample of the run at x (to 1 us), if there is one: the nearest by
+  // binary search, the times being sorted.
   auto exact = [&](const std::vector<double>& t, std::pair<std::size_t, std::size_t> run, double x) -> std::optional<std::size_t> {
-    for (std::size_t m = run.first; m < run.second; ++m)
-      if (std::abs(t[m] - x) <= same_time_s) return m;
+    const auto first = t.begin() + std::ptrdiff_t(run.first), last = t.begin() + std::ptrdiff_t(run.second);
+    const auto at = std::lower_bound(first, last, x - same_time_s);
+    if (at != last && std::abs(*at - x) <= same_time_s) return std::size_t(at - t.begin());
     return std::nullopt;
   };
   for (const auto& [t, rows] : count)

@@ -44,4 +44,22 @@ inline std::string read_text_file(const std::string& path, std::size_t max_bytes
   return text;
 }
 
+/// Calls f(row, number, last) for every line of `text`: the row without
+/// its line break (a CR before the LF dropped too), numbers from 1, and
+/// whether it is the last. A final line break ends the last line; it does
+/// not start an empty one.
+template <typename F>
+void for_each_line(const std::string& text, F&& f) {
+  std::size_t pos = 0;
+  int number = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string row = text.substr(pos, end - pos);
+    pos = end + 1;
+    if (!row.empty() && row.back() == '\r') row.pop_back();
+    f(row, ++number, pos >= text.size());
+  }
+}
+
 }  // namespace strapdown::io

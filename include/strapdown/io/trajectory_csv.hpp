@@ -54,17 +54,11 @@ inline std::vector<std::string> split_header() {
 inline TrajectoryFile parse_trajectory_csv(const std::string& text, const std::string& name) {
   static const std::vector<std::string> names = detail::split_header();
   TrajectoryFile out;
-  std::size_t pos = 0;
   int line = 0;
   std::size_t columns = 0;
   std::vector<int> qw_columns;  // where each row's qw cell starts
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string row = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line;
-    if (!row.empty() && row.back() == '\r') row.pop_back();
+  for_each_line(text, [&](const std::string& row, int number, bool last) {
+    line = number;
     // Cells and the column (1-based character) each starts at.
     std::vector<std::string> cells;
     std::vector<int> at;
@@ -96,9 +90,9 @@ inline TrajectoryFile parse_trajectory_csv(const std::string& text, const std::s
                                                   " columns: the f and w columns go together (all 17, or the first 11)");
       columns = cells.size();
       out.has_outputs = columns == trajectory_columns;
-      continue;
+      return;
     }
-    if (row.empty() && pos >= text.size()) break;  // the final newline
+    if (row.empty() && last) return;  // an empty line at the end
     if (cells.size() != columns)
       throw ConfigError(name, line, 1, "the row has " + std::to_string(cells.size()) + " cells, the header " +
                                            std::to_string(columns));
@@ -126,7 +120,7 @@ inline TrajectoryFile parse_trajectory_csv(const std::string& text, const std::s
     out.samples.push_back(s);
     out.lines.push_back(line);
     qw_columns.push_back(at[7]);
-  }
+  });
   if (line == 0) throw ConfigError(name, 0, 0, "the file is empty; expected the header " + std::string(trajectory_header));
   try {
     check_samples(out.samples, out.has_outputs);
