@@ -4,18 +4,13 @@ include(Catch)
 add_library(strapdown_catch_main STATIC catch_main.cpp)
 target_link_libraries(strapdown_catch_main PUBLIC Catch2::Catch2)
 
-# One executable per test file; ctest names carry the file's family as a
-# prefix, so `ctest -R paper` or `ctest -R cli` runs one family.
-function(strapdown_test name)
-  add_executable(test_${name} test_${name}.cpp)
-  target_link_libraries(test_${name} PRIVATE strapdown::io strapdown_catch_main
-                        $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
-  target_compile_options(test_${name} PRIVATE ${strapdown_flags})
-  target_compile_definitions(test_${name} PRIVATE
-    STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    STRAPDOWN_BUDGET_EXE="$<TARGET_FILE:strapdown_budget>")
-  catch_discover_tests(test_${name} TEST_PREFIX "${name}: ")
-endfunction()
+# The config reader compiled once for every test file (support.hpp): it was
+# 22 of the 29 s a test file took to compile at -O3.
+add_library(strapdown_test_support STATIC support.cpp)
+target_link_libraries(strapdown_test_support PUBLIC strapdown::io Catch2::Catch2
+                      $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
+target_compile_options(strapdown_test_support PRIVATE ${strapdown_flags})
+target_compile_definitions(strapdown_test_support PUBLIC STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(strapdown_test_names paper rk4 vehicle propagate nominal instrument_errors error_matrix injection budget
     requirements breakdown validation config cli sampled gravity ccsds covariance datasheet launch_site)
@@ -23,28 +18,41 @@ if(TARGET strapdown_cvode)
   list(APPEND strapdown_test_names cvode)
 endif()
 
-# STRAPDOWN_TEST_UNITY (the sanitizer pass of .ci/run): every test file in
-# one executable, compiled as a unity build in batches, so that each heavy
-# template (the propagation for each trajectory type) is instantiated once
-# per batch instead of once per file. Same tests, fewer compilations.
-option(STRAPDOWN_TEST_UNITY "Build the tests as one unity-built executable" OFF)
+# The test files are built as one executable, test_all, compiled as a unity
+# build in two batches (one per core of the CI machine): each heavy template
+# (the propagation, the budget, the covariance, the nonlinear flight, for
+# each trajectory type) is then instantiated once per batch instead of once
+# per file. Measured on two cores at -O3: the test objects in 74 s against
+# 333 s for one executable per file. Every ctest name still carries its
+# file's family as a prefix ("paper: ..."): each file's tests are discovered
+# by Catch's file-name tag (-# gives [#test_paper]), so `ctest -R paper` runs
+# one family. -DSTRAPDOWN_TEST_UNITY=OFF builds one executable per file
+# (test_<name>) instead, the quicker rebuild while editing one file.
+option(STRAPDOWN_TEST_UNITY "Build the tests as one unity-built executable, test_all" ON)
+function(strapdown_test_target target)
+  target_link_libraries(${target} PRIVATE strapdown_test_support strapdown_catch_main)
+  target_compile_options(${target} PRIVATE ${strapdown_flags})
+  target_compile_definitions(${target} PRIVATE STRAPDOWN_BUDGET_EXE="$<TARGET_FILE:strapdown_budget>")
+  add_dependencies(${target} strapdown_budget)  # the CLI tests run it
+endfunction()
 if(STRAPDOWN_TEST_UNITY)
   list(TRANSFORM strapdown_test_names PREPEND test_ OUTPUT_VARIABLE strapdown_test_files)
   list(TRANSFORM strapdown_test_files APPEND .cpp)
+  list(LENGTH strapdown_test_files strapdown_test_count)
+  math(EXPR strapdown_batch "(${strapdown_test_count} + 1) / 2")
   add_executable(test_all ${strapdown_test_files})
-  set_target_properties(test_all PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 11)
-  target_link_libraries(test_all PRIVATE strapdown::io strapdown_catch_main $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
-  target_compile_options(test_all PRIVATE ${strapdown_flags})
-  target_compile_definitions(test_all PRIVATE
-    STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    STRAPDOWN_BUDGET_EXE="$<TARGET_FILE:strapdown_budget>")
-  catch_discover_tests(test_all TEST_PREFIX "all: ")
-  add_dependencies(test_all strapdown_budget)
+  set_target_properties(test_all PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${strapdown_batch})
+  strapdown_test_target(test_all)
+  foreach(name ${strapdown_test_names})
+    catch_discover_tests(test_all TEST_SPEC "-#" "[#test_${name}]" TEST_PREFIX "${name}: "
+                         TEST_LIST strapdown_${name}_tests)
+  endforeach()
 else()
   foreach(name ${strapdown_test_names})
-    strapdown_test(${name})
+    add_executable(test_${name} test_${name}.cpp)
+    strapdown_test_target(test_${name})
+    catch_discover_tests(test_${name} TEST_PREFIX "${name}: ")
   endforeach()
-  add_dependencies(test_cli strapdown_budget)
 endif()
 
 # The installed package works for a consumer: install to a scratch prefix,

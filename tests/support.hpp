@@ -1,6 +1,12 @@
 #pragma once
 // Shared test fixtures: the memo's case loaded from configs/nominal.yaml, and
 // small hand-built missions for closed-form checks.
+//
+// The config reader is compiled once, in support.cpp: the test files call
+// test::load_config and test::parse_config (io::load_config and
+// io::parse_config, unchanged) instead of instantiating the reader each.
+// It was most of a test file's compile time: 22 of 29 s at -O3 for a file
+// that only loads configs/nominal.yaml.
 
 #include "strapdown/io/config.hpp"
 #include "strapdown/strapdown.hpp"
@@ -36,11 +42,14 @@ inline std::string source_path(const std::string& rel) {
   return std::string(STRAPDOWN_SOURCE_DIR) + "/" + rel;
 }
 
-/// The memo's case, exactly as the CLI reads it.
-inline const strapdown::io::Config& nominal_config() {
-  static const strapdown::io::Config cfg = strapdown::io::load_config(source_path("configs/nominal.yaml"));
-  return cfg;
-}
+/// io::load_config(path), compiled once (support.cpp).
+strapdown::io::Config load_config(const std::string& path);
+
+/// io::parse_config(yaml_text, name), compiled once (support.cpp).
+strapdown::io::Config parse_config(const std::string& yaml_text, const std::string& name);
+
+/// The memo's case, exactly as the CLI reads it (loaded once).
+const strapdown::io::Config& nominal_config();
 
 /// One stage, no rotation, optionally no gravity: the closed-form test bed.
 /// Burns `burn_s` seconds from total to burnout mass at thrust `thrust_tf`.
@@ -55,12 +64,7 @@ inline strapdown::Missiond one_stage(double elevation_deg, double total_t, doubl
 
 /// The memo's vehicle (configs/nominal.yaml) with another `instruments:`
 /// section, given as YAML text.
-inline strapdown::io::Config memo_with(const std::string& instruments_yaml) {
-  std::string text = strapdown::io::read_text_file(source_path("configs/nominal.yaml"), strapdown::io::max_config_bytes,
-                                                   {"config file", "", "YAML"});
-  text = text.substr(0, text.find("instruments:")) + instruments_yaml;
-  return strapdown::io::parse_config(text, source_path("configs/memo_test.yaml"));
-}
+strapdown::io::Config memo_with(const std::string& instruments_yaml);
 
 /// A vehicle standing still on the surface of the non-rotating Earth for
 /// `span_s`: R = (0, 0, Re), V = 0, body axes = inertial (x east, y north,

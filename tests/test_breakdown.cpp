@@ -9,7 +9,7 @@ using namespace strapdown;
 
 TEST_CASE("phase contributions of every source add up to its full-run error", "[physics]") {
   for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"}) {
-    const io::Config cfg = io::load_config(test::source_path(file));
+    const io::Config cfg = test::load_config(test::source_path(file));
     const PhaseBreakdown pb = phase_breakdown(cfg.mission, cfg.instruments, Rk4Propagatord{cfg.step_s});
     const std::vector<Sourced> src = sources(cfg.instruments);
     const Propagationd full = propagate(cfg.mission, src, cfg.step_s);

@@ -26,7 +26,7 @@ TEST_CASE("doubling a coefficient doubles its row", "[physics]") {
   // The propagation is re-run at twice every value; linearity of eqs. 11-15
   // makes every row exactly twice as large, up to rounding (1e-12).
   for (const char* file : config_files) {
-    const io::Config cfg = io::load_config(test::source_path(file));
+    const io::Config cfg = test::load_config(test::source_path(file));
     InstrumentErrorsd twice = cfg.instruments;
     for (Vector3d& v : twice.values) v *= 2.0;
     const std::vector<BudgetRowd> one = budget(cfg.mission, cfg.instruments, cfg.step_s);
@@ -51,7 +51,7 @@ TEST_CASE("Table 5 is Table 3 times the coefficient (eqs. 30-35)", "[physics]") 
 
 TEST_CASE("rows are the RSS over axes of the signed per-source errors", "[physics]") {
   for (const char* file : config_files) {
-    const io::Config cfg = io::load_config(test::source_path(file));
+    const io::Config cfg = test::load_config(test::source_path(file));
     const std::vector<SourceImpactd> each = per_source(cfg.mission, cfg.step_s);
     REQUIRE(each.size() == 24);
     const std::vector<BudgetRowd> rows = budget(cfg.mission, cfg.instruments, cfg.step_s);
@@ -71,7 +71,7 @@ TEST_CASE("rows are the RSS over axes of the signed per-source errors", "[physic
 }
 
 TEST_CASE("totals: each group RSS its rows, all RSS the groups", "[physics]") {
-  const io::Config cfg = io::load_config(test::source_path("configs/three_stage_roll_yaw.yaml"));
+  const io::Config cfg = test::load_config(test::source_path("configs/three_stage_roll_yaw.yaml"));
   InstrumentErrorsd errors = cfg.instruments;
   errors[Coefficient::misalignment] << 0.01, 0.02, 0.0;  // so that every group has a row
   const std::vector<BudgetRowd> rows = budget(cfg.mission, errors, cfg.step_s);

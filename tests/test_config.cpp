@@ -38,7 +38,7 @@ std::string with_line(int line, const std::string& text) {
 /// Parses `text`; expects a ConfigError at `line` whose message contains `needle`.
 void expect_error(const std::string& text, int line, const std::string& needle) {
   try {
-    io::parse_config(text, "bad.yaml");
+    test::parse_config(text, "bad.yaml");
     FAIL("no error for:\n" << text);
   } catch (const io::ConfigError& e) {
     INFO(e.what());
@@ -67,7 +67,7 @@ TEST_CASE("the memo's config loads as docs/config.md says", "[config]") {
 }
 
 TEST_CASE("the minimal config is valid", "[config]") {
-  const io::Config cfg = io::parse_config(good, "good.yaml");
+  const io::Config cfg = test::parse_config(good, "good.yaml");
   CHECK(cfg.mission.vehicle.stages.size() == 1);
   CHECK(cfg.instruments[Coefficient::drift](2) == 0.1);
   CHECK(cfg.instruments[Coefficient::bias].isZero(0));  // omitted keys are zero
@@ -127,12 +127,12 @@ TEST_CASE("bad configs name the line and the key", "[config]") {
   SECTION("not a map, not YAML, empty") {
     expect_error("- 1\n- 2\n", 1, "must be a map");
     expect_error("launch: {elevation_deg: [1, 2\n", 2, "not valid YAML");
-    CHECK_THROWS_AS(io::parse_config("", "bad.yaml"), io::ConfigError);
+    CHECK_THROWS_AS(test::parse_config("", "bad.yaml"), io::ConfigError);
   }
 }
 
 TEST_CASE("an event off the step grid is accepted: the step to it is shortened", "[config]") {
-  const io::Config cfg = io::parse_config(with_line(6, "  - {from_s: 10.005, to_s: 20, pitch_deg_s: 1.0}"), "off.yaml");
+  const io::Config cfg = test::parse_config(with_line(6, "  - {from_s: 10.005, to_s: 20, pitch_deg_s: 1.0}"), "off.yaml");
   CHECK_NOTHROW(io::check_step(cfg, 0.01));
   const Timeline<double> grid = make_timeline(cfg.mission, 0.01);
   // [0, 10.005): 1000 full steps and a 0.005 s tail; [10.005, 20): a 0.005 s lead, then 999.
@@ -146,7 +146,7 @@ TEST_CASE("an event off the step grid is accepted: the step to it is shortened",
 
 TEST_CASE("Isp that disagrees with the masses gives a warning, not an error", "[config]") {
   // 30 tf x 60 s / 200 s = 9 t against 6 t of propellant: 50 % apart.
-  const io::Config cfg = io::parse_config(
+  const io::Config cfg = test::parse_config(
       with_line(4, "  - {total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 200.0, burn_s: 60.0}"),
       "warn.yaml");
   REQUIRE(cfg.warnings.size() == 1);
@@ -155,21 +155,21 @@ TEST_CASE("Isp that disagrees with the masses gives a warning, not an error", "[
 }
 
 TEST_CASE("missing files and directories", "[config]") {
-  CHECK_THROWS_WITH(io::load_config("/nonexistent/x.yaml"), Catch::Contains("no such file"));
-  CHECK_THROWS_WITH(io::load_config(test::source_path("configs")), Catch::Contains("is a directory"));
+  CHECK_THROWS_WITH(test::load_config("/nonexistent/x.yaml"), Catch::Contains("no such file"));
+  CHECK_THROWS_WITH(test::load_config(test::source_path("configs")), Catch::Contains("is a directory"));
 }
 
 TEST_CASE("datasheet units: ppm, mg and ug give the base unit's values; two units of one term are an error", "[config]") {
   // 1 ppm = 1e-6, 1 mg = 1e-3 g, 1 ug = 1e-6 g (issue 12's unit variants).
   const std::string base = with_line(8, "  gyro: {scale_factor: [5e-6, 5e-6, 5e-6]}\n"
                                         "  accelerometer: {bias_g: [2.5e-5, 1e-3, 0], scale_factor: [1e-4, 0, 0]}");
-  const io::Config a = io::parse_config(base, "a.yaml");
+  const io::Config a = test::parse_config(base, "a.yaml");
   for (const std::string& variant : {std::string("  gyro: {scale_factor_ppm: [5, 5, 5]}\n"
                                                  "  accelerometer: {bias_ug: [25, 1000, 0], scale_factor_ppm: [100, 0, 0]}"),
                                      std::string("  gyro: {scale_factor_ppm: [5, 5, 5]}\n"
                                                  "  accelerometer: {bias_mg: [0.025, 1, 0], scale_factor_ppm: [100, 0, 0]}")}) {
     INFO(variant);
-    const io::Config b = io::parse_config(with_line(8, variant), "b.yaml");
+    const io::Config b = test::parse_config(with_line(8, variant), "b.yaml");
     for (Coefficient c : all_coefficients())
       CHECK((b.instruments[c] - a.instruments[c]).norm() <= 1e-15 * a.instruments[c].norm());
     CHECK(test::budget_difference(budget(b.mission, b.instruments, 0.1), budget(a.mission, a.instruments, 0.1)) < 1e-12);
@@ -190,7 +190,7 @@ TEST_CASE("a datasheet's terms in every unit give the same budget to 1e-12", "[c
   const std::string base = with_line(8,
       "  gyro: {misalignment_rad: [[0, 1e-3, 0], [2e-3, 0, 0], [0, 0, 0]], arw_deg_rt_h: [0.1, 0, 0]}\n"
       "  accelerometer: {misalignment_rad: [[0, 0, 1e-3], [0, 0, 0], [0, 5e-4, 0]], vrw_m_s_rt_h: [0.0588399, 0, 0]}");
-  const io::Config a = io::parse_config(base, "a.yaml");
+  const io::Config a = test::parse_config(base, "a.yaml");
   const auto m = [](double f) {
     return "[[0, " + io::format_number(1e-3 / f) + ", 0], [" + io::format_number(2e-3 / f) + ", 0, 0], [0, 0, 0]]";
   };
@@ -203,7 +203,7 @@ TEST_CASE("a datasheet's terms in every unit give the same budget to 1e-12", "[c
                                 "  accelerometer: {misalignment_" + suffix + ": " + am(factor) +
                                 ", vrw_ug_rt_hz: [100, 0, 0]}";
     INFO(variant);
-    const io::Config b = io::parse_config(with_line(8, variant), "b.yaml");
+    const io::Config b = test::parse_config(with_line(8, variant), "b.yaml");
     CHECK((b.instruments.matrix(Coefficient::gyro_misalignment) - a.instruments.matrix(Coefficient::gyro_misalignment))
               .norm() <= 1e-15);
     CHECK(test::budget_difference(budget(b.mission, b.instruments, 0.1), budget(a.mission, a.instruments, 0.1)) < 1e-12);

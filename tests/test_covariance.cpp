@@ -269,7 +269,7 @@ TEST_CASE("Monte Carlo with noise sequences matches the linear covariance (tacti
   // axis or PSD convention (a factor 2 in the PSD is 41 % in the RMS).
   const std::size_t n = test::sanitized ? 60 : 1000;
   const double bar = test::sanitized ? 0.40 : 0.10, step_s = test::sanitized ? 0.1 : 0.05;
-  const io::Config preset = io::load_config(test::source_path("configs/memo_hg1700.yaml"));
+  const io::Config preset = test::load_config(test::source_path("configs/memo_hg1700.yaml"));
   REQUIRE(preset.instruments.configured(Coefficient::arw));
   REQUIRE(preset.instruments.configured(Coefficient::vrw));
   for (const bool with_arw : {true, false})

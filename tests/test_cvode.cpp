@@ -14,7 +14,7 @@ bool close(double a, double b) { return std::abs(a - b) <= std::max(1e-6 * std::
 
 TEST_CASE("CVODE at rtol 1e-10 reproduces the RK4 budget to 1e-6", "[physics]") {
   for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"}) {
-    const io::Config cfg = io::load_config(test::source_path(file));
+    const io::Config cfg = test::load_config(test::source_path(file));
     const std::vector<BudgetRowd> rk4 = budget(cfg.mission, cfg.instruments, 0.01);
     const std::vector<BudgetRowd> cv = budget(cfg.mission, cfg.instruments, CvodePropagator{1e-10, 1e-12});
     REQUIRE(cv.size() == rk4.size());

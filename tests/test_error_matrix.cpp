@@ -100,7 +100,7 @@ TEST_CASE("the error matrix predicts the nonlinear navigation error", "[physics]
   // the bound 1e-3 leaves room for the quadratic terms.
   const char* files[] = {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"};
   for (const char* file : files) {
-    const io::Config cfg = io::load_config(test::source_path(file));
+    const io::Config cfg = test::load_config(test::source_path(file));
     const std::vector<Sourced> src = sources(cfg.instruments);
     const double step_s = test::flight_step(cfg.step_s);
     const Propagationd lin = propagate(cfg.mission, src, step_s);
@@ -131,12 +131,16 @@ TEST_CASE("the optimised propagation equals the memo's equations as printed", "[
   // relative. dC itself is C [theta] in one and integrated directly in the
   // other, so the two RK4 discretisations of the rotation differ by their
   // truncation error: 1.5e-12 relative measured at 0.01 s, bounded by 1e-11.
+  // Under the sanitizers (ten times slower) at 0.02 s, where the same bars
+  // hold: dR 7.4e-14, dV 6.9e-13, dC 1.3e-12 measured (at 0.05 s dR
+  // reaches 1.7e-12 and would not).
   const char* files[] = {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"};
   for (const char* file : files) {
-    const io::Config cfg = io::load_config(test::source_path(file));
+    const io::Config cfg = test::load_config(test::source_path(file));
     const std::vector<Sourced> src = sources(cfg.instruments);
-    const Propagationd fast = propagate(cfg.mission, src, cfg.step_s);
-    const reference::Result ref = reference::propagate(cfg.mission, src, cfg.step_s);
+    const double step_s = test::sanitized ? 0.02 : cfg.step_s;
+    const Propagationd fast = propagate(cfg.mission, src, step_s);
+    const reference::Result ref = reference::propagate(cfg.mission, src, step_s);
     CHECK((fast.nominal.r_i - ref.nominal.r_i).norm() <= 1e-12 * ref.nominal.r_i.norm());
     for (std::size_t k = 0; k < src.size(); ++k) {
       INFO(file << ": source " << k << " (" << info(src[k].coefficient).name << ", axis " << src[k].axis << ")");

@@ -131,7 +131,7 @@ TEST_CASE("perigee and apogee altitudes, and the argument of latitude, from the 
 
 TEST_CASE("launch site keys: read, and refused out of range at their key", "[config]") {
   const std::string vehicle = "stages:\n  - {total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 60.0}\n";
-  const io::Config cfg = io::parse_config(
+  const io::Config cfg = test::parse_config(
       "launch: {elevation_deg: 80.0, latitude_deg: 28.5, longitude_deg: -80.6, azimuth_deg: 90, earth_rotation: true}\n"
       "constants: {earth_rate_rad_s: 7.2921159e-5}\n" + vehicle, "site.yaml");
   REQUIRE(cfg.mission.site);
@@ -139,10 +139,10 @@ TEST_CASE("launch site keys: read, and refused out of range at their key", "[con
   CHECK(cfg.mission.site->longitude_rad == Approx(-80.6 * units::rad_per_deg));
   CHECK(cfg.mission.site->earth_rotation);
   CHECK(cfg.mission.constants.earth_rate_rad_s == 7.2921159e-5);
-  CHECK_FALSE(io::parse_config("launch: {elevation_deg: 80.0}\n" + vehicle, "memo.yaml").mission.site);
+  CHECK_FALSE(test::parse_config("launch: {elevation_deg: 80.0}\n" + vehicle, "memo.yaml").mission.site);
   const auto refused = [&](const std::string& launch, const std::string& needle) {
     try {
-      io::parse_config(launch + vehicle, "bad.yaml");
+      test::parse_config(launch + vehicle, "bad.yaml");
       FAIL("accepted: " << launch);
     } catch (const io::ConfigError& e) {
       INFO(e.what());

@@ -107,7 +107,7 @@ TEST_CASE("the fused RK4 step is RK4 on the system's right-hand side", "[physics
   // over the memo's 81,000 steps every number of the packed state must
   // agree to 1e-12 relative to its component's scale.
   for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"}) {
-    const io::Config cfg = io::load_config(test::source_path(file));
+    const io::Config cfg = test::load_config(test::source_path(file));
     const std::vector<Sourced> src = sources(cfg.instruments);
     const Timeline<double> grid = make_timeline(cfg.mission, cfg.step_s);
     ErrorMatrixSystem<Missiond> sys(cfg.mission, src);

@@ -27,7 +27,7 @@ TEST_CASE("the built-in nominal flown back from its own samples gives its budget
   // relative, every 1 s to 1e-4; with f and w dropped (derived), 1e-3.
   for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"}) {
     INFO(file);
-    const io::Config cfg = io::load_config(test::source_path(file));
+    const io::Config cfg = test::load_config(test::source_path(file));
     const std::vector<BudgetRowd> builtin = budget(cfg.mission, cfg.instruments, cfg.step_s);
     for (const auto& [every, bar] : {std::pair{0.1, 1e-6}, std::pair{1.0, 1e-4}}) {
       const std::vector<TrajectorySampled> s = sample_trajectory(cfg.mission, cfg.step_s, every);

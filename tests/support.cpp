@@ -1,0 +1,25 @@
+// The config reader's one compilation for the whole test suite (support.hpp).
+
+#include "support.hpp"
+
+namespace test {
+
+strapdown::io::Config load_config(const std::string& path) { return strapdown::io::load_config(path); }
+
+strapdown::io::Config parse_config(const std::string& yaml_text, const std::string& name) {
+  return strapdown::io::parse_config(yaml_text, name);
+}
+
+const strapdown::io::Config& nominal_config() {
+  static const strapdown::io::Config cfg = load_config(source_path("configs/nominal.yaml"));
+  return cfg;
+}
+
+strapdown::io::Config memo_with(const std::string& instruments_yaml) {
+  std::string text = strapdown::io::read_text_file(source_path("configs/nominal.yaml"), strapdown::io::max_config_bytes,
+                                                   {"config file", "", "YAML"});
+  text = text.substr(0, text.find("instruments:")) + instruments_yaml;
+  return parse_config(text, source_path("configs/memo_test.yaml"));
+}
+
+}  // namespace test
