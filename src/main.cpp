@@ -48,6 +48,13 @@ Linear error budget of a strapdown inertial package at orbit injection
                     covariance   the 6x6 injection covariance of (dR, dV), SI,
                                  every term (deterministic ones as 1 sigma)
                     injection    the nominal injection state
+                    orbit        the budget's rows as orbit-element changes at
+                                 injection: da, dex, dey, di, draan, du,
+                                 dperigee, dapogee (inertial elements)
+                    targeting    the config's `targeting` solved: each free
+                                 parameter and each orbit condition, before
+                                 and after (every table flies the solved
+                                 nominal)
                     validation   linear prediction against the nonlinear navigation
                                  equations, each source at 1, 10, 100, 1000 x its value
                     monte-carlo  every coefficient drawn from N(0, value^2), nonlinear
@@ -179,9 +186,9 @@ Options parse_args(int argc, char** argv) {
       if (o.table != "budget" && o.table != "sensitivity" && o.table != "per-source" &&
           o.table != "injection" && o.table != "validation" && o.table != "monte-carlo" &&
           o.table != "requirements" && o.table != "phases" && o.table != "history" && o.table != "trajectory" &&
-          o.table != "covariance")
+          o.table != "covariance" && o.table != "orbit" && o.table != "targeting")
         usage_failure("unknown table '" + o.table +
-                      "' (budget, sensitivity, per-source, covariance, injection, validation, monte-carlo, "
+                      "' (budget, sensitivity, per-source, covariance, injection, orbit, targeting, validation, monte-carlo, "
                       "requirements, phases, history, trajectory)");
     } else if (arg == "--integrator") {
       const std::string v = value();
@@ -218,7 +225,8 @@ Options parse_args(int argc, char** argv) {
   }
   if (o.config.empty()) usage_failure("no config file given");
   if (!o.samples_out.empty() && o.table != "monte-carlo") usage_failure("--samples-out needs --table monte-carlo");
-  if (o.frame && (o.table == "injection" || o.table == "validation" || o.table == "requirements" || o.table == "trajectory"))
+  if (o.frame && (o.table == "injection" || o.table == "validation" || o.table == "requirements" ||
+                  o.table == "trajectory" || o.table == "orbit" || o.table == "targeting"))
     usage_failure("--frame applies to budget, sensitivity, per-source, covariance, phases, history and monte-carlo, not to --table " +
                   o.table);
   return o;
@@ -226,6 +234,24 @@ Options parse_args(int argc, char** argv) {
 
 /// Extra output beside the table (--samples-out), written only on success.
 std::string samples_text;
+
+/// `--table orbit`: dperigee and dapogee are linear in d|e| = (ex dex + ey
+/// dey)/e, which means nothing once e is not well above the errors' de. Says
+/// so on stderr with what does hold for a near-circular orbit.
+template <typename Trajectory, typename Propagator>
+void warn_near_circular(const Trajectory& m, const Propagator& prop, const strapdown::OrbitRowd& total) {
+  using namespace strapdown;
+  const Propagationd p = prop(m, std::vector<Sourced>{});
+  const Elements<double> el =
+      orbit_elements(p.nominal.r_i, p.nominal.v_i, m.constants.mu_m3_s2, m.constants.earth_radius_m);
+  const double e = std::hypot(el(1), el(2)), de = std::hypot(total.change(1), total.change(2));
+  if (e >= 10 * de) return;
+  std::cerr << program << ": warning: the injection orbit is near-circular (e = " << io::format_number(e)
+            << ", not well above the errors' de = " << io::format_number(de)
+            << "): dperigee and dapogee, linear in d|e|, are not meaningful; for a circular orbit their RMS is "
+               "sqrt(da^2 + (a de)^2) = "
+            << io::format_number(std::hypot(total.change(0), el(0) * de) / 1e3) << " km (docs/csv.md)\n";
+}
 
 /// `step_s` is the RK4 step, already checked against the events, for the
 /// tables that fly RK4 whatever the integrator (validation, monte-carlo,
@@ -237,6 +263,11 @@ std::string make_table(const Options& o, const strapdown::io::Config& cfg, const
   const Frame frame = o.frame.value_or(Frame::local);
   if (o.table == "sensitivity") return io::budget_csv(sensitivity(m, cfg.instruments, prop, frame), frame);
   if (o.table == "per-source") return io::per_source_csv(per_source(m, cfg.instruments, prop, frame), frame);
+  if (o.table == "orbit") {
+    const std::vector<OrbitRowd> rows = orbit_budget(m, cfg.instruments, prop);
+    warn_near_circular(m, prop, rows.back());
+    return io::orbit_csv(rows);
+  }
   if (o.table == "covariance") return io::covariance_csv(injection_covariance(m, cfg.instruments, prop, frame), frame);
   if (o.table == "validation")
     return io::validation_csv(validation(m, cfg.instruments, prop, step_s, {1, 10, 100, 1000}, o.threads,
@@ -314,11 +345,27 @@ std::string summary(const Options& o, const strapdown::io::Config& cfg) {
       << io::format_number(a.at_s) << " s";
   }
   if (!cfg.requirements.empty()) s << ", " << cfg.requirements.size() << " tolerances";
+  if (cfg.targeting)
+    s << ", targeting " << cfg.targeting->orbit.condition_count() << " orbit conditions with "
+      << cfg.targeting->free.size() << " free parameters (not solved by --check)";
   return s.str() + "\n";
 }
 
-/// The integrator the flags and the config ask for.
-std::string run(const Options& o, const strapdown::io::Config& cfg) {
+/// The integrator the flags and the config ask for, about the targeted
+/// nominal when the config has `targeting` (solved with RK4 at the step).
+std::string run(const Options& o, const strapdown::io::Config& loaded) {
+  strapdown::io::Config cfg = loaded;
+  if (cfg.targeting) {
+    const double step_s = o.step_s.value_or(cfg.step_s);
+    strapdown::io::check_step(cfg, step_s);
+    const strapdown::TargetingResult t = strapdown::target(cfg.mission, *cfg.targeting, step_s);
+    if (o.table == "targeting") return strapdown::io::targeting_csv(t.rows);
+    cfg.mission = t.mission;
+  } else if (o.table == "targeting") {
+    throw strapdown::io::ConfigError(cfg.path, 0, 0,
+                                     "--table targeting needs a 'targeting' section, e.g. targeting: {orbit: "
+                                     "{circular_altitude_km: 1000}, free: [stages[3].burn_s, ...]}");
+  }
   const std::string method = o.integrator.value_or(cfg.method);
 #ifndef STRAPDOWN_HAVE_CVODE
   if (method == "cvode")

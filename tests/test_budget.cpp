@@ -157,3 +157,67 @@ TEST_CASE("a final velocity along R has no local frame: the error names the iner
   CHECK(rows.back().dv_m_s(0) == Approx(b * 10).epsilon(1e-4));
   CHECK(rows.back().dr_m(0) == Approx(b * 50).epsilon(1e-4));
 }
+
+TEST_CASE("orbit table: the budget's rows, and its da is the budget's", "[physics]") {
+  // orbit_budget takes the element Jacobian's da row, the budget the
+  // differential of a (injection.hpp, orbit_differential): two codings of
+  // one quantity, the same to rounding (1e-12). Rows in the budget's order;
+  // the HG1700 preset adds random terms, whose da is 1 sigma both ways.
+  for (const char* file : {"configs/memo_cape.yaml", "configs/memo_hg1700.yaml"}) {
+    const io::Config cfg = test::load_config(test::source_path(file));
+    const double step_s = test::flight_step(cfg.step_s);
+    const std::vector<BudgetRowd> b = budget(cfg.mission, cfg.instruments, step_s);
+    const std::vector<OrbitRowd> o = orbit_budget(cfg.mission, cfg.instruments, step_s);
+    REQUIRE(o.size() == b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      INFO(file << ": " << b[i].group << "," << b[i].coefficient);
+      CHECK(o[i].group == b[i].group);
+      CHECK(o[i].coefficient == b[i].coefficient);
+      CHECK(o[i].total == b[i].total);
+      CHECK(std::abs(o[i].change(0) - b[i].da_m) <= 1e-12 * b.back().da_m);
+      CHECK(o[i].change.allFinite());  // neither orbit is equatorial
+    }
+  }
+}
+
+TEST_CASE("orbit-element errors against the nonlinear equations", "[physics]") {
+  // Each source of the Cape Canaveral case (28.5 deg N due east, rotation,
+  // J2) flown by the navigation equations (fly_indicated): the elements of
+  // the indicated state minus those of the true one, against the linear
+  // J (dR, dV). Same step both ways, so the difference is the higher-order
+  // terms: below 1e-3 of the largest linear change of that element over
+  // the sources. At 1 % of the configured values: at the values
+  // themselves an element whose first-order change is suppressed by the
+  // geometry shows its quadratic term (gyro e1, 1 deg/h/g: da -22.6 m
+  // linear, -38.3 m flown, the |dV|^2 a^2/mu term being some 14 m; docs/csv.md).
+  const io::Config cfg = test::load_config(test::source_path("configs/memo_cape.yaml"));
+  const double step_s = test::flight_step(cfg.step_s);
+  const double mu = cfg.mission.constants.mu_m3_s2, re = cfg.mission.constants.earth_radius_m;
+  const std::vector<Sourced> src = sources(cfg.instruments);
+  const Propagationd lin = propagate(cfg.mission, src, step_s);
+  const Eigen::Matrix<double, element_count, 6> J = element_jacobian(lin.nominal.r_i, lin.nominal.v_i, mu);
+  std::vector<Elements<double>> linear, nonlinear;
+  for (std::size_t k = 0; k < src.size(); ++k) {
+    const double fraction = 0.01;
+    Vector6<double> y;
+    y << lin.errors[k].dr_i, lin.errors[k].dv_i;
+    linear.push_back(fraction * J * y);
+    InstrumentErrorsd one;
+    one[src[k].coefficient](src[k].axis) = fraction * src[k].value;
+    const IndicatedFlight<double> fl = fly_indicated(cfg.mission, one, step_s);
+    Elements<double> d = orbit_elements(fl.indicated.r_i, fl.indicated.v_i, mu, re) -
+                         orbit_elements(fl.truth.r_i, fl.truth.v_i, mu, re);
+    for (int i = 3; i <= 5; ++i) d(i) = std::remainder(d(i), 2 * units::pi);
+    nonlinear.push_back(d);
+  }
+  for (int i = 0; i < element_count; ++i) {
+    double scale = 0;
+    for (const Elements<double>& l : linear) scale = std::max(scale, std::abs(l(i)));
+    REQUIRE(scale > 0);
+    for (std::size_t k = 0; k < src.size(); ++k) {
+      INFO("element " << i << ", " << info(src[k].coefficient).group_name << "," << info(src[k].coefficient).name
+                      << " axis " << src[k].axis << ": linear " << linear[k](i) << " nonlinear " << nonlinear[k](i));
+      CHECK(std::abs(nonlinear[k](i) - linear[k](i)) <= 1e-3 * scale);
+    }
+  }
+}

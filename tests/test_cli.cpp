@@ -97,10 +97,13 @@ TEST_CASE("every table has its exact header and row count", "[cli]") {
       {"phases", strapdown::io::phases_header(), 7 * 7},
       {"history --every 90", strapdown::io::history_header(), 7 * 10},
       {"covariance", strapdown::io::covariance_header(), 6},
+      {"orbit", strapdown::io::orbit_header, 12},  // the budget's rows
   };
   // The headers as docs/csv.md spells them.
   CHECK(std::string(strapdown::io::budget_header()) ==
         "group,coefficient,value_x,value_y,value_z,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,dH_km,E,da_km,de,dplane_deg");
+  CHECK(std::string(strapdown::io::orbit_header) ==
+        "group,coefficient,da_km,dex,dey,di_deg,draan_deg,du_deg,dperigee_km,dapogee_km");
   CHECK(std::string(strapdown::io::validation_header) ==
         "group,coefficient,axis,value,scale,linear_dR_m,linear_dV_m_s,nonlinear_dR_m,nonlinear_dV_m_s,rel_diff");
   CHECK(std::string(strapdown::io::per_source_header()) ==
@@ -623,7 +626,8 @@ TEST_CASE("the inertial frame (--frame inertial): inertial components instead of
   CHECK(norm(a, 6) == Approx(norm(b, 6)).epsilon(1e-12));
   CHECK(norm(a, 9) == Approx(norm(b, 9)).epsilon(1e-12));
   // Not for tables without error columns; an unknown frame.
-  for (const char* args : {"--frame inertial --table injection", "--frame inertial --table requirements", "--frame ecef"}) {
+  for (const char* args : {"--frame inertial --table injection", "--frame inertial --table requirements",
+                           "--frame inertial --table orbit", "--frame ecef"}) {
     INFO(args);
     const Run r = run(std::string(args) + " '" + nominal + "'");
     CHECK(r.status == 2);
@@ -739,4 +743,46 @@ TEST_CASE("a launch site: the injection table gives the orbit's orientation, no 
   const std::vector<std::string> xt = cells(x.back()), yt = cells(y.back());
   for (std::size_t c = 6; c < xt.size(); ++c)
     CHECK(std::stod(xt[c]) == Approx(std::stod(yt[c])).epsilon(1e-9));
+}
+
+TEST_CASE("targeting: the solved table, every table about the solved nominal, exit 4 when it fails", "[cli]") {
+  // Under the sanitizers at 0.05 s: the solver meets its tolerances at any
+  // step; what is checked here is the CLI's contract, not the step.
+  const std::string step = test::sanitized ? " --step 0.05" : "";
+  const std::string circular = test::source_path("configs/memo_circular.yaml");
+  const Run t = run("--table targeting" + step + " '" + circular + "'");
+  REQUIRE(t.status == 0);
+  const std::vector<std::string> ls = lines(t.out);
+  REQUIRE(ls.size() == 7);  // header, three parameters, three conditions
+  CHECK(ls[0] == strapdown::io::targeting_header);
+  CHECK(std::string(strapdown::io::targeting_header) == "item,initial,solved,unit");
+  CHECK(ls[1].rfind("stages[3].burn_s,34,", 0) == 0);
+  CHECK(ls[2].rfind("attitude_program[7].pitch_deg_s,0.1006,", 0) == 0);
+  CHECK(ls[3].rfind("stages[2].coast_s,524,", 0) == 0);
+  CHECK(ls[4].rfind("circular_altitude_km,", 0) == 0);
+  CHECK(std::stod(cells(ls[4])[2]) == Approx(1000.0).margin(0.01));
+  // The injection table flies the solved nominal: e below 1e-5.
+  const Run inj = run("--table injection" + step + " '" + circular + "'");
+  REQUIRE(inj.status == 0);
+  const std::size_t at = inj.out.find("\neccentricity,");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::stod(inj.out.substr(at + 14)) < 1e-5);
+  // No targeting section: exit 3, nothing written.
+  const Run none = run("--table targeting '" + nominal + "'");
+  CHECK(none.status == 3);
+  CHECK(none.out.empty());
+  CHECK(none.err.find("needs a 'targeting' section") != std::string::npos);
+  // An orbit out of reach: exit 4, the residual and iterations in the
+  // message, nothing written, for the budget as for the targeting table.
+  std::string text = slurp(circular);
+  text.replace(text.find("circular_altitude_km: 1000.0}"), 29, "circular_altitude_km: 20000.0}\n  max_iterations: 4");
+  const fs::path far = write_config("far.yaml", text);
+  for (const std::string table : {"budget", "targeting"}) {
+    const Run r = run("--table " + table + step + " '" + far.string() + "'");
+    INFO(table << ": " << r.err);
+    CHECK(r.status == 4);
+    CHECK(r.out.empty());
+    CHECK(r.err.find("targeting did not converge after") != std::string::npos);
+    CHECK(r.err.find("residual") != std::string::npos);
+  }
 }

@@ -36,6 +36,50 @@ TEST_CASE("orbit_error is the differential of the elements", "[physics]") {
   CHECK(test::relative(lin.dplane_rad, dn) < 1e-6);
 }
 
+TEST_CASE("every partial of the orbit elements is a central difference of the elements", "[physics]") {
+  // element_jacobian (analytic) against (el(x + h e_k) - el(x - h e_k)) / 2h
+  // of orbit_elements, for each of the six components: h = 1 m in R, 1 mm/s
+  // in V, truncation O(h^2). Three orbits: r0/v0 (inclined), a near-circular
+  // one at 51.6 deg and an equatorial one, whose node and inclination have
+  // no partials (NaN) while the others do; there h = 1 cm and 10 um/s, so
+  // that the tilt stays below the equatorial threshold (1e-6 deg).
+  const double re = 6.378137e6;
+  struct Case {
+    const char* name;
+    Vector3d r, v;
+    bool equatorial;
+    double h_r, h_v;
+  };
+  const double c = std::cos(51.6 * units::rad_per_deg), s = std::sin(51.6 * units::rad_per_deg);
+  const Case cases[] = {
+      {"r0 v0", r0, v0, false, 1.0, 1e-3},
+      {"near-circular at 51.6 deg", Vector3d(6.9e6, 0, 0), Vector3d(30.0, 7.65e3 * c, 7.65e3 * s), false, 1.0, 1e-3},
+      {"equatorial", Vector3d(5.0e6, 4.6e6, 0), Vector3d(-5.9e3, 5.2e3, 0), true, 1e-2, 1e-5}};
+  for (const Case& k : cases) {
+    const Eigen::Matrix<double, element_count, 6> J = element_jacobian(k.r, k.v, mu);
+    Eigen::Matrix<double, element_count, 6> D;
+    for (int j = 0; j < 6; ++j) {
+      const double h = j < 3 ? k.h_r : k.h_v;
+      Vector3d dr = Vector3d::Zero(), dv = Vector3d::Zero();
+      (j < 3 ? dr : dv)(j % 3) = h;
+      const Elements<double> hi = orbit_elements(Vector3d(k.r + dr), Vector3d(k.v + dv), mu, re);
+      const Elements<double> lo = orbit_elements(Vector3d(k.r - dr), Vector3d(k.v - dv), mu, re);
+      for (int i = 0; i < element_count; ++i)  // angles across 0 / 2 pi
+        D(i, j) = (i >= 3 && i <= 5 ? std::remainder(hi(i) - lo(i), 2 * units::pi) : hi(i) - lo(i)) / (2 * h);
+    }
+    for (int i = 0; i < element_count; ++i) {
+      INFO(k.name << ": element " << i << "\nanalytic " << J.row(i) << "\ncentral  " << D.row(i));
+      if (k.equatorial && (i == 3 || i == 4)) {
+        CHECK(J.row(i).array().isNaN().all());
+        continue;
+      }
+      const double scale = D.row(i).cwiseAbs().maxCoeff();
+      REQUIRE(scale > 0);
+      CHECK((J.row(i) - D.row(i)).cwiseAbs().maxCoeff() <= 1e-6 * scale);
+    }
+  }
+}
+
 TEST_CASE("a circular state has e = 0 and a = r", "[physics]") {
   const double r = 7.378e6;
   const Vector3d R(0, 0, r), V(std::sqrt(mu / r), 0, 0);

@@ -61,6 +61,20 @@ struct BudgetRow : ErrorColumns<T> {
 };
 using BudgetRowd = BudgetRow<double>;
 
+/// A row of `--table orbit`: one coefficient or a total, as budget rows
+/// are, with each orbit element's change (orbit_elements' order, SI): RSS
+/// over the coefficient's sources of the signed changes, 1 sigma for a
+/// random term. NaN where an element is undefined (the node of an
+/// equatorial orbit).
+template <typename T>
+struct OrbitRow {
+  std::string group;
+  std::string coefficient;
+  bool total = false;
+  Elements<T> change = Elements<T>::Zero();
+};
+using OrbitRowd = OrbitRow<double>;
+
 namespace detail {
 /// Adds the squares of `x` into the accumulator row `acc` (every RSS column).
 template <typename T>
@@ -72,13 +86,29 @@ void take_roots(ErrorColumns<T>& acc) {
   for_each_column(acc, acc, [](T& a, T) { a = std::sqrt(a); });
 }
 template <typename T>
-BudgetRow<T> rss_total(const std::vector<BudgetRow<T>>& rows, const std::string& group,
-                       const std::string& of_group) {
-  BudgetRow<T> t;
+void accumulate_squares(OrbitRow<T>& acc, const OrbitRow<T>& x) {
+  acc.change += x.change.cwiseAbs2();
+}
+/// Element by element: GCC 12's AVX-512 square root of eight doubles
+/// (_mm512_rsqrt14_pd, for Eigen's cwiseSqrt) warns of an uninitialised
+/// operand where there is none.
+template <typename T>
+Elements<T> element_roots(const Elements<T>& x) {
+  Elements<T> out;
+  for (int k = 0; k < element_count; ++k) out(k) = std::sqrt(x(k));
+  return out;
+}
+template <typename T>
+void take_roots(OrbitRow<T>& acc) {
+  acc.change = element_roots(acc.change);
+}
+template <typename Row>
+Row rss_total(const std::vector<Row>& rows, const std::string& group, const std::string& of_group) {
+  Row t;
   t.group = group;
   t.coefficient = "total";
   t.total = true;
-  for (const BudgetRow<T>& r : rows)
+  for (const Row& r : rows)
     if (of_group.empty() || r.group == of_group) accumulate_squares(t, r);
   take_roots(t);
   return t;
@@ -133,9 +163,9 @@ std::vector<BudgetRow<T>> coefficient_rows(const InstrumentErrors<T>& values,
 /// `all,total` (RSS of the rows, E and dH included, as the memo's Table 5
 /// totals; the memo has no alignment errors, so its all-instruments row is
 /// the RSS of the first two).
-template <typename T>
-void append_totals(std::vector<BudgetRow<T>>& rows) {
-  std::vector<BudgetRow<T>> totals;
+template <typename Row>
+void append_totals(std::vector<Row>& rows) {
+  std::vector<Row> totals;
   for (const char* group : {"gyro", "accelerometer", "alignment"})
     totals.push_back(detail::rss_total(rows, group, group));
   rows.insert(rows.end(), totals.begin(), totals.end());
@@ -215,6 +245,55 @@ template <typename Trajectory, typename T>
 std::vector<BudgetRow<T>> budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                  T step_s = T(default_step_s), Frame frame = Frame::local) {
   return budget(mission, errors, Rk4Propagator<T>{step_s}, frame);
+}
+
+/// `--table orbit`: the budget's rows (the same coefficients and totals)
+/// as changes of the orbit elements at injection (orbit_elements, inertial
+/// by definition): each source's signed (dR, dV) through the element
+/// Jacobian, RSS over the coefficient's sources; a random term's 1 sigma
+/// from J P J'. FrameError when R x V vanishes at injection (no orbit
+/// plane).
+template <typename Trajectory, typename T, typename Propagator>
+std::vector<OrbitRow<T>> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
+                                      const Propagator& propagator) {
+  const BudgetParts<T> b = budget_parts(mission, errors, propagator, Frame::inertial);
+  const NavState<T>& x = b.propagation.nominal;
+  if (!(x.r_i.cross(x.v_i).norm() > T(1e-12) * x.r_i.norm() * x.v_i.norm()))
+    throw FrameError("the final velocity is zero or parallel to R: the orbit plane, and so the orbit elements "
+                     "of --table orbit, are undefined");
+  const Eigen::Matrix<T, element_count, 6> J = element_jacobian(x.r_i, x.v_i, mission.constants.mu_m3_s2);
+  Elements<T> undefined = Elements<T>::Zero();  // NaN where an element is undefined (J's row is NaN), else 0
+  for (int i = 0; i < element_count; ++i)
+    if (std::isnan(J(i, 0))) undefined(i) = J(i, 0);
+  std::vector<OrbitRow<T>> rows;
+  for (Coefficient c : all_coefficients()) {
+    if (!has_row(c, errors)) continue;
+    OrbitRow<T> row;
+    row.group = info(c).group_name;
+    row.coefficient = info(c).name;
+    Elements<T> variance = undefined;
+    if (is_random(c)) {
+      variance += (J * b.random.sum(c) * J.transpose()).diagonal().cwiseMax(T(0));
+    } else {
+      for (std::size_t k = 0; k < b.sources.size(); ++k) {
+        if (b.sources[k].coefficient != c) continue;
+        const ErrorState<T>& e = b.propagation.errors[k];
+        Vector6<T> y;
+        y << e.dr_i, e.dv_i;
+        variance += (J * y).cwiseAbs2();
+      }
+    }
+    row.change = detail::element_roots(variance);
+    rows.push_back(row);
+  }
+  append_totals(rows);
+  return rows;
+}
+
+template <typename Trajectory, typename T>
+std::vector<OrbitRow<T>> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
+                                      T step_s = T(default_step_s)) {
+  return orbit_budget(mission, errors, Rk4Propagator<T>{step_s});
 }
 
 /// The total injection covariance of (dR, dV), SI, in `frame` (local:

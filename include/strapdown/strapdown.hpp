@@ -25,3 +25,4 @@
 #include "strapdown/columns.hpp"
 #include "strapdown/covariance.hpp"
 #include "strapdown/budget.hpp"
+#include "strapdown/targeting.hpp"

@@ -15,6 +15,7 @@
 #include "strapdown/propagate.hpp"
 #include "strapdown/sampled.hpp"
 #include "strapdown/requirements.hpp"
+#include "strapdown/targeting.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -57,6 +58,8 @@ struct Config {
   double rtol = 1e-10;            ///< CVODE relative tolerance
   double atol = 1e-12;            ///< CVODE absolute tolerance
   std::vector<Tolerance> requirements;  ///< `requirements:`, SI; empty when absent
+  /// `targeting:`, solved before any table (the CLI) and not by the reader.
+  std::optional<Targeting> targeting;
   std::vector<EventKey> event_keys;
   std::vector<ConfigWarning> warnings;
 
@@ -408,6 +411,118 @@ inline YAML::Node load_yaml(const std::string& yaml_text, const std::string& nam
   }
 }
 
+/// One `targeting.free` entry: `stages[K].burn_s` or `.coast_s`,
+/// `attitude_program[K].roll_deg_s` (pitch, yaw), `launch.azimuth_deg` or
+/// `launch.elevation_deg`; K counts from 0 in file order. `program_at`
+/// maps a segment's file index to its place in Mission::program.
+inline FreeParameter free_parameter(const Reader& rd, const YAML::Node& n, const std::string& key, const Config& cfg,
+                                    const std::vector<std::size_t>& program_at) {
+  const std::string name = rd.text(n, key);
+  FreeParameter p;
+  p.name = name;
+  const std::string valid = " (valid: stages[K].burn_s, stages[K].coast_s, attitude_program[K].roll_deg_s, "
+                            "pitch_deg_s or yaw_deg_s, launch.azimuth_deg, launch.elevation_deg)";
+  if (name == "launch.elevation_deg") {
+    p.kind = FreeKind::elevation;
+    return p;
+  }
+  if (name == "launch.azimuth_deg") {
+    if (!cfg.mission.site)
+      rd.fail(n, "'" + key + "' frees launch.azimuth_deg, but the launch has no site: give launch.latitude_deg, "
+                 "longitude_deg and azimuth_deg");
+    p.kind = FreeKind::azimuth;
+    return p;
+  }
+  const std::size_t open = name.find('['), close = name.find("].");
+  if (open == std::string::npos || close == std::string::npos || close <= open + 1)
+    rd.fail(n, "'" + key + "' = '" + name + "' is not a parameter" + valid);
+  const std::string list = name.substr(0, open), index = name.substr(open + 1, close - open - 1),
+                    field = name.substr(close + 2);
+  if (index.find_first_not_of("0123456789") != std::string::npos || index.size() > 6)
+    rd.fail(n, "'" + key + "' = '" + name + "': the index must be a whole number from 0");
+  const std::size_t k = std::stoul(index);
+  if (list == "stages") {
+    const std::size_t count = cfg.mission.vehicle.stages.size();
+    if (k >= count)
+      rd.fail(n, "'" + key + "' = '" + name + "': the config has " + std::to_string(count) + " stages (0 to " +
+                     std::to_string(count - 1) + ")");
+    if (field != "burn_s" && field != "coast_s") rd.fail(n, "'" + key + "' = '" + name + "' is not a parameter" + valid);
+    p.kind = field == "burn_s" ? FreeKind::burn_s : FreeKind::coast_s;
+    p.index = k;
+    return p;
+  }
+  if (list == "attitude_program") {
+    if (k >= program_at.size())
+      rd.fail(n, "'" + key + "' = '" + name + "': the config has " + std::to_string(program_at.size()) +
+                     " attitude_program segments" +
+                     (program_at.empty() ? "" : " (0 to " + std::to_string(program_at.size() - 1) + ")"));
+    if (field == "roll_deg_s") p.kind = FreeKind::roll_rate;
+    else if (field == "pitch_deg_s") p.kind = FreeKind::pitch_rate;
+    else if (field == "yaw_deg_s") p.kind = FreeKind::yaw_rate;
+    else rd.fail(n, "'" + key + "' = '" + name + "' is not a parameter" + valid);
+    p.index = program_at[k];
+    return p;
+  }
+  rd.fail(n, "'" + key + "' = '" + name + "' is not a parameter" + valid);
+}
+
+/// `targeting: {orbit: {...}, free: [...], tolerance_m, tolerance_deg,
+/// max_iterations}` (docs/config.md).
+inline Targeting read_targeting(const Reader& rd, const YAML::Node& tg, const Config& cfg,
+                                const std::vector<std::size_t>& program_at) {
+  rd.expect_map(tg, "targeting");
+  rd.only_keys(tg, "targeting", {"orbit", "free", "tolerance_m", "tolerance_deg", "max_iterations"});
+  Targeting t;
+  const YAML::Node orbit = rd.require(tg, "orbit", "targeting");
+  rd.expect_map(orbit, "targeting.orbit");
+  rd.only_keys(orbit, "targeting.orbit",
+               {"circular_altitude_km", "perigee_altitude_km", "apogee_altitude_km", "inclination_deg"});
+  const double max_km = 1e6;
+  if (const YAML::Node c = orbit["circular_altitude_km"]) {
+    for (const char* other : {"perigee_altitude_km", "apogee_altitude_km"})
+      if (orbit[other])
+        rd.fail(orbit[other], std::string("'targeting.orbit' gives circular_altitude_km and ") + other +
+                                  ": give either circular_altitude_km or perigee_altitude_km and apogee_altitude_km");
+    t.orbit.circular_altitude_m = rd.positive(c, "targeting.orbit.circular_altitude_km", max_km, "km") * 1e3;
+  } else {
+    if (!orbit["perigee_altitude_km"] && !orbit["apogee_altitude_km"])
+      rd.fail(orbit, "'targeting.orbit' must give circular_altitude_km, or perigee_altitude_km and apogee_altitude_km");
+    const YAML::Node pe = rd.require(orbit, "perigee_altitude_km", "targeting.orbit");
+    const YAML::Node ap = rd.require(orbit, "apogee_altitude_km", "targeting.orbit");
+    t.orbit.perigee_altitude_m = rd.positive(pe, "targeting.orbit.perigee_altitude_km", max_km, "km") * 1e3;
+    t.orbit.apogee_altitude_m = rd.positive(ap, "targeting.orbit.apogee_altitude_km", max_km, "km") * 1e3;
+    if (*t.orbit.apogee_altitude_m < *t.orbit.perigee_altitude_m)
+      rd.fail(ap, "'targeting.orbit.apogee_altitude_km' (" + format_number(*t.orbit.apogee_altitude_m / 1e3) +
+                      ") is below perigee_altitude_km (" + format_number(*t.orbit.perigee_altitude_m / 1e3) + ")");
+  }
+  if (const YAML::Node i = orbit["inclination_deg"]) {
+    const double deg = rd.number(i, "targeting.orbit.inclination_deg");
+    if (deg < 0 || deg > 180) rd.fail(i, "'targeting.orbit.inclination_deg' must lie in [0, 180], not " + format_number(deg));
+    t.orbit.inclination_rad = deg * units::rad_per_deg;
+  }
+  const YAML::Node free = rd.require(tg, "free", "targeting");
+  rd.expect_list(free, "targeting.free");
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    const std::string key = "targeting.free[" + std::to_string(i) + "]";
+    const FreeParameter p = free_parameter(rd, free[i], key, cfg, program_at);
+    for (const FreeParameter& q : t.free)
+      if (q.name == p.name) rd.fail(free[i], "'" + key + "': " + p.name + " is listed twice");
+    t.free.push_back(p);
+  }
+  if (t.free.size() < t.orbit.condition_count())
+    rd.fail(free, "'targeting.free' lists " + std::to_string(t.free.size()) + " parameters; the orbit is " +
+                      std::to_string(t.orbit.condition_count()) + " conditions (a circular orbit: a, ex, ey; or "
+                      "perigee and apogee; and the inclination) and needs at least as many");
+  if (tg["tolerance_m"]) t.tolerance_m = rd.positive(tg["tolerance_m"], "targeting.tolerance_m", 1e5, "m");
+  if (tg["tolerance_deg"]) t.tolerance_deg = rd.positive(tg["tolerance_deg"], "targeting.tolerance_deg", 1.0, "deg");
+  if (const YAML::Node mi = tg["max_iterations"]) {
+    const double x = rd.positive(mi, "targeting.max_iterations", 1000.0);
+    if (x != std::floor(x)) rd.fail(mi, "'targeting.max_iterations' must be a whole number, not " + format_number(x));
+    t.max_iterations = int(x);
+  }
+  return t;
+}
+
 /// Other units a coefficient may be given in, beside its base key: the
 /// key, its unit and the factor to the base unit.
 struct UnitVariant {
@@ -530,7 +645,7 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
   if (!root.IsMap()) rd.fail(root, "the document must be a map of sections (title, launch, stages, ...)");
   rd.only_keys(root, "top level",
                {"title", "constants", "launch", "integration", "stages", "attitude_program",
-                "instruments", "requirements", "trajectory"});
+                "instruments", "requirements", "trajectory", "targeting"});
 
   if (root["title"]) cfg.title = rd.text(root["title"], "title");
 
@@ -561,8 +676,9 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
     if (in["atol"]) cfg.atol = rd.positive(in["atol"], "integration.atol", 1.0);
   }
 
+  std::vector<std::size_t> program_at;  // attitude_program's file index -> Mission::program's
   if (const YAML::Node tr = root["trajectory"]) {
-    for (const char* vehicle_key : {"launch", "stages", "attitude_program"})
+    for (const char* vehicle_key : {"launch", "stages", "attitude_program", "targeting"})
       if (root[vehicle_key])
         rd.fail(root[vehicle_key], std::string("'") + vehicle_key +
                                        "' describes the built-in vehicle; a config with 'trajectory' flies the "
@@ -697,7 +813,10 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
                                   format_number(prev.first.from_s) + ", " + format_number(prev.first.to_s) + ") s");
       }
       for (std::size_t j : order) cfg.mission.program.segments.push_back(segs[j].first);
+      program_at.resize(order.size());
+      for (std::size_t j = 0; j < order.size(); ++j) program_at[order[j]] = j;
     }
+    if (const YAML::Node tg = root["targeting"]) cfg.targeting = detail::read_targeting(rd, tg, cfg, program_at);
   }
 
   if (const YAML::Node ins = root["instruments"]) detail::read_instruments(rd, ins, cfg);

@@ -9,6 +9,7 @@
 #include "strapdown/io/format.hpp"
 #include "strapdown/breakdown.hpp"
 #include "strapdown/requirements.hpp"
+#include "strapdown/targeting.hpp"
 #include "strapdown/validation.hpp"
 
 #include <cmath>
@@ -42,6 +43,12 @@ inline std::string covariance_header(Frame frame = Frame::local) {
   return frame == Frame::local ? "component,dRv_m,dRh_m,dRc_m,dVv_m_s,dVh_m_s,dVc_m_s"
                                : "component,dRx_m,dRy_m,dRz_m,dVx_m_s,dVy_m_s,dVz_m_s";
 }
+
+/// `--table orbit`: the elements' changes (orbit_elements' order): km, -,
+/// -, deg, deg, deg, km, km.
+constexpr const char* orbit_header = "group,coefficient,da_km,dex,dey,di_deg,draan_deg,du_deg,dperigee_km,dapogee_km";
+
+constexpr const char* targeting_header = "item,initial,solved,unit";
 
 constexpr const char* validation_header =
     "group,coefficient,axis,value,scale,linear_dR_m,linear_dV_m_s,nonlinear_dR_m,nonlinear_dV_m_s,rel_diff";
@@ -80,6 +87,32 @@ inline std::string budget_csv(const std::vector<BudgetRowd>& rows, Frame frame =
     detail::error_cells(out, r, frame);
     out += '\n';
   }
+  return out;
+}
+
+/// `--table orbit`: one row per budget row; an undefined change (the node
+/// of an equatorial orbit) is an empty cell.
+inline std::string orbit_csv(const std::vector<OrbitRowd>& rows) {
+  constexpr double si_per_unit[element_count] = {1e3, 1, 1, units::rad_per_deg, units::rad_per_deg,
+                                                 units::rad_per_deg, 1e3, 1e3};
+  std::string out = std::string(orbit_header) + "\n";
+  for (const OrbitRowd& r : rows) {
+    out += r.group + "," + r.coefficient;
+    for (int k = 0; k < element_count; ++k) {
+      out += ',';
+      if (!std::isnan(r.change(k))) out += format_number(r.change(k) / si_per_unit[k]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+/// `--table targeting`: each free parameter, then each condition (its
+/// achieved value before and after solving).
+inline std::string targeting_csv(const std::vector<TargetingRow>& rows) {
+  std::string out = std::string(targeting_header) + "\n";
+  for (const TargetingRow& r : rows)
+    out += r.item + "," + format_number(r.initial) + "," + format_number(r.solved) + "," + r.unit + "\n";
   return out;
 }
 

@@ -1,0 +1,327 @@
+#pragma once
+/// @file targeting.hpp
+/// Targeting the built-in vehicle's nominal to an orbit: Newton's method on
+/// chosen parameters of the flight (burn and coast times, program rates,
+/// launch azimuth and elevation), with a central-difference Jacobian and,
+/// when more parameters are free than there are conditions, the
+/// least-squares step of least (scaled) length.
+
+#include "strapdown/injection.hpp"
+#include "strapdown/mission.hpp"
+#include "strapdown/propagate.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace strapdown {
+
+/// The orbit to reach, SI: a circular one at an altitude (three
+/// conditions: a, ex, ey), or a perigee and an apogee altitude (two);
+/// optionally an inclination (one more).
+struct TargetOrbit {
+  std::optional<double> circular_altitude_m;
+  std::optional<double> perigee_altitude_m;
+  std::optional<double> apogee_altitude_m;
+  std::optional<double> inclination_rad;
+
+  std::size_t condition_count() const {
+    return (circular_altitude_m ? 3 : 2) + (inclination_rad ? 1 : 0);
+  }
+};
+
+/// At most this many conditions (a circular orbit and an inclination).
+constexpr int max_conditions = 4;
+using ConditionVector = Eigen::Matrix<double, max_conditions, 1>;
+
+/// What a free parameter changes.
+enum class FreeKind { burn_s, coast_s, roll_rate, pitch_rate, yaw_rate, azimuth, elevation };
+
+/// One free parameter, named as the config and `--table targeting` name it
+/// (`stages[3].burn_s`, `attitude_program[7].pitch_deg_s`,
+/// `launch.azimuth_deg`).
+struct FreeParameter {
+  std::string name;
+  FreeKind kind = FreeKind::burn_s;
+  std::size_t index = 0;  ///< the stage, or the program segment (Mission::program's order)
+};
+
+/// The parameter's value in its output unit (s, deg/s or deg).
+inline double free_value(const Missiond& m, const FreeParameter& p) {
+  switch (p.kind) {
+    case FreeKind::burn_s: return m.vehicle.stages.at(p.index).burn_s;
+    case FreeKind::coast_s: return m.vehicle.stages.at(p.index).coast_s;
+    case FreeKind::roll_rate: return m.program.segments.at(p.index).w_b(0) * units::deg_per_rad;
+    case FreeKind::pitch_rate: return m.program.segments.at(p.index).w_b(1) * units::deg_per_rad;
+    case FreeKind::yaw_rate: return m.program.segments.at(p.index).w_b(2) * units::deg_per_rad;
+    case FreeKind::azimuth: return m.site.value().azimuth_rad * units::deg_per_rad;
+    default: return m.elevation_rad * units::deg_per_rad;
+  }
+}
+
+inline const char* free_unit(FreeKind k) {
+  switch (k) {
+    case FreeKind::burn_s:
+    case FreeKind::coast_s: return "s";
+    case FreeKind::roll_rate:
+    case FreeKind::pitch_rate:
+    case FreeKind::yaw_rate: return "deg/s";
+    default: return "deg";
+  }
+}
+
+inline void set_free_value(Missiond& m, const FreeParameter& p, double x) {
+  switch (p.kind) {
+    case FreeKind::burn_s: m.vehicle.stages.at(p.index).burn_s = x; break;
+    case FreeKind::coast_s: m.vehicle.stages.at(p.index).coast_s = x; break;
+    case FreeKind::roll_rate: m.program.segments.at(p.index).w_b(0) = x * units::rad_per_deg; break;
+    case FreeKind::pitch_rate: m.program.segments.at(p.index).w_b(1) = x * units::rad_per_deg; break;
+    case FreeKind::yaw_rate: m.program.segments.at(p.index).w_b(2) = x * units::rad_per_deg; break;
+    case FreeKind::azimuth: m.site.value().azimuth_rad = x * units::rad_per_deg; break;
+    default: m.elevation_rad = x * units::rad_per_deg; break;
+  }
+}
+
+/// The settings of a `targeting:` section. The tolerances are on each
+/// condition: tolerance_m on a, a ex and a ey (circular) or on the perigee
+/// and apogee altitudes, tolerance_deg on the inclination.
+struct Targeting {
+  TargetOrbit orbit;
+  std::vector<FreeParameter> free;
+  double tolerance_m = 1.0;
+  double tolerance_deg = 1e-7;
+  int max_iterations = 30;
+};
+
+/// Newton did not reach the orbit: the message gives the iteration count
+/// and the residual.
+struct TargetingError : NumericalError {
+  using NumericalError::NumericalError;
+};
+
+/// A row of `--table targeting`: a free parameter, or a condition (its
+/// achieved value before and after solving).
+struct TargetingRow {
+  std::string item;
+  double initial = 0;
+  double solved = 0;
+  std::string unit;
+};
+
+struct TargetingResult {
+  Missiond mission;                ///< the targeted nominal
+  std::vector<TargetingRow> rows;  ///< free parameters, then conditions
+  int iterations = 0;
+};
+
+/// The mission with the parameters x (output units) set: the stage times
+/// move the later events, the program's segments keep their absolute times
+/// and one reaching past the new injection is cut there (dropped when it
+/// starts after it).
+inline Missiond with_free_values(const Missiond& base, const std::vector<FreeParameter>& free,
+                                 const Eigen::VectorXd& x) {
+  Missiond m = base;
+  for (std::size_t j = 0; j < free.size(); ++j) set_free_value(m, free[j], x(Eigen::Index(j)));
+  const double end = m.vehicle.injection_time_s();
+  std::vector<RateSegment<double>> kept;
+  for (RateSegment<double> s : m.program.segments) {
+    if (s.from_s >= end) continue;
+    s.to_s = std::min(s.to_s, end);
+    kept.push_back(s);
+  }
+  m.program.segments = kept;
+  return m;
+}
+
+namespace detail {
+
+/// The conditions' names and units, and their values at an injection
+/// state (output units: km, -, deg).
+inline std::vector<TargetingRow> condition_rows(const TargetOrbit& o) {
+  std::vector<TargetingRow> rows;
+  if (o.circular_altitude_m) {
+    rows.push_back({"circular_altitude_km", 0, 0, "km"});  // a - R_e
+    rows.push_back({"ex", 0, 0, "-"});
+    rows.push_back({"ey", 0, 0, "-"});
+  } else {
+    rows.push_back({"perigee_altitude_km", 0, 0, "km"});
+    rows.push_back({"apogee_altitude_km", 0, 0, "km"});
+  }
+  if (o.inclination_rad) rows.push_back({"inclination_deg", 0, 0, "deg"});
+  return rows;
+}
+
+inline Eigen::VectorXd condition_values(const TargetOrbit& o, const Elements<double>& el, double earth_radius_m) {
+  Eigen::VectorXd v(Eigen::Index(o.condition_count()));
+  Eigen::Index k = 0;
+  if (o.circular_altitude_m) {
+    v(k++) = (el(0) - earth_radius_m) / 1e3;
+    v(k++) = el(1);
+    v(k++) = el(2);
+  } else {
+    v(k++) = el(6) / 1e3;
+    v(k++) = el(7) / 1e3;
+  }
+  if (o.inclination_rad) v(k++) = el(3) * units::deg_per_rad;
+  return v;
+}
+
+/// The residual in metres (an inclination as a times its error in rad;
+/// entries past the conditions zero), and whether every condition is
+/// within its tolerance.
+struct Residual {
+  ConditionVector metres = ConditionVector::Zero();
+  bool within = false;
+  Eigen::VectorXd values;  ///< condition_values
+};
+
+inline Residual residual(const Targeting& t, const Missiond& m, double step_s) {
+  const NavStated x = propagate_nominal(m, step_s);
+  const double re = m.constants.earth_radius_m;
+  const Elements<double> el = orbit_elements(x.r_i, x.v_i, m.constants.mu_m3_s2, re);
+  const TargetOrbit& o = t.orbit;
+  Residual r;
+  r.values = condition_values(o, el, re);
+  Eigen::Index k = 0;
+  r.within = true;
+  const auto add = [&](double metres, bool ok) {
+    r.metres(k++) = metres;
+    r.within = r.within && ok;
+  };
+  if (o.circular_altitude_m) {
+    add(el(0) - re - *o.circular_altitude_m, std::abs(el(0) - re - *o.circular_altitude_m) <= t.tolerance_m);
+    add(el(0) * el(1), std::abs(el(0) * el(1)) <= t.tolerance_m);
+    add(el(0) * el(2), std::abs(el(0) * el(2)) <= t.tolerance_m);
+  } else {
+    add(el(6) - *o.perigee_altitude_m, std::abs(el(6) - *o.perigee_altitude_m) <= t.tolerance_m);
+    add(el(7) - *o.apogee_altitude_m, std::abs(el(7) - *o.apogee_altitude_m) <= t.tolerance_m);
+  }
+  if (o.inclination_rad) {
+    const double di = el(3) - *o.inclination_rad;
+    add(el(0) * di, std::abs(di) * units::deg_per_rad <= t.tolerance_deg);
+  }
+  if (!r.metres.allFinite()) r.within = false;
+  return r;
+}
+
+/// The scale of a parameter in the least-squares step, and its
+/// central-difference step (output units).
+inline double free_scale(FreeKind k) {
+  switch (k) {
+    case FreeKind::burn_s:
+    case FreeKind::coast_s: return 1.0;
+    case FreeKind::roll_rate:
+    case FreeKind::pitch_rate:
+    case FreeKind::yaw_rate: return 0.01;
+    default: return 1.0;
+  }
+}
+
+/// A trial point is admissible when its times are (burns positive, coasts
+/// not negative) and the flight stays above the surface and finite.
+inline bool admissible(const Missiond& m) {
+  for (const Staged& s : m.vehicle.stages)
+    if (!(s.burn_s > 0) || !(s.coast_s >= 0)) return false;
+  return m.elevation_rad > 0 && m.elevation_rad < units::pi;
+}
+
+}  // namespace detail
+
+/// Solves for the free parameters so that the nominal (RK4 at step_s)
+/// injects into the target orbit. Newton with a central-difference
+/// Jacobian (steps 1e-4 of each parameter's scale); the step is the
+/// least-squares solution of least scaled length, halved (up to 30 times)
+/// until the residual's norm falls. TargetingError after max_iterations
+/// or when no shorter step helps.
+inline TargetingResult target(const Missiond& base, const Targeting& t, double step_s) {
+  const Eigen::Index n = Eigen::Index(t.free.size());
+  const Eigen::Index c = Eigen::Index(t.orbit.condition_count());
+  Eigen::VectorXd x(n), scale(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    x(j) = free_value(base, t.free[std::size_t(j)]);
+    scale(j) = detail::free_scale(t.free[std::size_t(j)].kind);
+  }
+  const Eigen::VectorXd x0 = x;
+  const auto residual_at = [&](const Eigen::VectorXd& at) {
+    return detail::residual(t, with_free_values(base, t.free, at), step_s);
+  };
+  detail::Residual r = residual_at(x);
+  const Eigen::VectorXd initial_values = r.values;
+  const auto failure = [&](int iterations, const std::string& why) {
+    std::ostringstream s;
+    s.precision(6);
+    s << "targeting did not converge after " << iterations << " iterations (" << why << "): residual "
+      << r.metres.norm() << " m (tolerances " << t.tolerance_m << " m, " << t.tolerance_deg << " deg)";
+    return TargetingError(s.str());
+  };
+  if (!r.metres.allFinite()) throw failure(0, "the initial nominal gives no orbit");
+  int it = 0;
+  for (; !r.within; ++it) {
+    if (it >= t.max_iterations) throw failure(it, "max_iterations reached");
+    // The Newton step of least scaled length: with Js = J diag(scale), the
+    // solution of Js q = -r closest to 0, q = Js' (Js Js')^-1 (-r), and
+    // dx = diag(scale) q. The c x c system is solved in a fixed 4 x 4 one
+    // (identity past the conditions), so no dynamic-size product appears.
+    std::vector<ConditionVector> Js(static_cast<std::size_t>(n));
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double h = 1e-4 * scale(j);
+      Eigen::VectorXd hi = x, lo = x;
+      hi(j) += h;
+      lo(j) -= h;
+      if (!detail::admissible(with_free_values(base, t.free, hi)) ||
+          !detail::admissible(with_free_values(base, t.free, lo)))
+        throw failure(it, t.free[std::size_t(j)].name + " at the edge of its range");
+      try {
+        Js[std::size_t(j)] = scale(j) * (residual_at(hi).metres - residual_at(lo).metres) / (2 * h);
+      } catch (const NumericalError& e) {
+        throw failure(it, std::string("a flight of the Jacobian failed: ") + e.what());
+      }
+    }
+    Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+    for (const ConditionVector& col : Js) A += col * col.transpose();
+    for (Eigen::Index k = c; k < max_conditions; ++k) A(k, k) = 1;
+    const ConditionVector y = A.ldlt().solve(ConditionVector(-r.metres));
+    Eigen::VectorXd dx(n);
+    for (Eigen::Index j = 0; j < n; ++j) dx(j) = scale(j) * Js[std::size_t(j)].dot(y);
+    if (!dx.allFinite()) throw failure(it, "the Jacobian is not finite or not of full rank");
+    double lambda = 1.0;
+    bool improved = false;
+    for (int halving = 0; halving < 30 && !improved; ++halving, lambda /= 2) {
+      const Eigen::VectorXd trial = x + lambda * dx;
+      if (!detail::admissible(with_free_values(base, t.free, trial))) continue;
+      detail::Residual rt;
+      try {
+        rt = residual_at(trial);
+      } catch (const NumericalError&) {
+        continue;  // the trial flight fell below the surface: a shorter step
+      }
+      if (rt.metres.allFinite() && rt.metres.norm() < r.metres.norm()) {
+        x = trial;
+        r = rt;
+        improved = true;
+      }
+    }
+    if (!improved) throw failure(it + 1, "no step along the Newton direction lowers the residual");
+  }
+  TargetingResult out;
+  out.mission = with_free_values(base, t.free, x);
+  out.iterations = it;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const FreeParameter& p = t.free[std::size_t(j)];
+    out.rows.push_back({p.name, x0(j), x(j), free_unit(p.kind)});
+  }
+  std::vector<TargetingRow> cond = detail::condition_rows(t.orbit);
+  for (std::size_t k = 0; k < cond.size(); ++k) {
+    cond[k].initial = initial_values(Eigen::Index(k));
+    cond[k].solved = r.values(Eigen::Index(k));
+    out.rows.push_back(cond[k]);
+  }
+  return out;
+}
+
+}  // namespace strapdown
