@@ -58,6 +58,20 @@ TEST_CASE("the memo vehicle targeted to a circular 1000 km orbit", "[physics]") 
   CHECK(t.mission.elevation_rad == cfg.mission.elevation_rad);
 }
 
+TEST_CASE("the example from a real site reaches its circular orbit", "[physics]") {
+  // configs/cape_circular.yaml: 28.5 deg N due east, rotation and J2, the
+  // same three free parameters; the bars (e < 1e-5, 0.01 km).
+  const io::Config cfg = test::load_config(test::source_path("configs/cape_circular.yaml"));
+  REQUIRE(cfg.targeting);
+  const double step_s = test::flight_step(cfg.step_s);
+  const TargetingResult t = target(cfg.mission, *cfg.targeting, step_s);
+  const Elements<double> el = injected_elements(t.mission, step_s);
+  INFO("iterations " << t.iterations);
+  CHECK(std::hypot(el(1), el(2)) < 1e-5);
+  CHECK(std::abs(el(0) - cfg.mission.constants.earth_radius_m - 1000e3) < 10.0);
+  CHECK(el(3) * units::deg_per_rad == Approx(28.5).margin(0.05));  // due east from 28.5 deg N
+}
+
 TEST_CASE("perigee, apogee and inclination from a launch site, and more parameters than conditions", "[physics]") {
   // From 28.5 deg N with rotation and J2: a 400 x 1500 km orbit at 40 deg,
   // the azimuth free for the inclination. Then a circular 800 km orbit
