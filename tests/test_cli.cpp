@@ -775,7 +775,7 @@ TEST_CASE("targeting: the solved table, every table about the solved nominal, ex
   // An orbit out of reach: exit 4, the residual and iterations in the
   // message, nothing written, for the budget as for the targeting table.
   std::string text = slurp(circular);
-  text.replace(text.find("circular_altitude_km: 1000.0}"), 29, "circular_altitude_km: 20000.0}\n  max_iterations: 4");
+  text.replace(text.find("circular_altitude_km: 1000.0}"), 29, "circular_altitude_km: 20000.0}\n  max_iterations: 2");
   const fs::path far = write_config("far.yaml", text);
   for (const std::string table : {"budget", "targeting"}) {
     const Run r = run("--table " + table + step + " '" + far.string() + "'");

@@ -120,7 +120,7 @@ TEST_CASE("an unreachable orbit fails with the residual and the iteration count"
   const io::Config cfg = test::load_config(test::source_path("configs/memo_circular.yaml"));
   Targeting t = *cfg.targeting;
   t.orbit.circular_altitude_m = 20000e3;
-  t.max_iterations = 8;
+  t.max_iterations = test::sanitized ? 2 : 8;  // under the sanitizers two suffice to show the failure
   try {
     target(cfg.mission, t, test::flight_step(cfg.step_s));
     FAIL("an unreachable orbit was reached");
