@@ -140,8 +140,8 @@ inline Missiond with_free_values(const Missiond& base, const std::vector<FreePar
 
 namespace detail {
 
-/// The conditions' names and units, and their values at an injection
-/// state (output units: km, -, deg).
+/// The conditions' rows of `--table targeting` (names and units), and
+/// (condition_values) their values at an injection state in those units.
 inline std::vector<TargetingRow> condition_rows(const TargetOrbit& o) {
   std::vector<TargetingRow> rows;
   if (o.circular_altitude_m) {
@@ -209,8 +209,8 @@ inline Residual residual(const Targeting& t, const Missiond& m, double step_s) {
   return r;
 }
 
-/// The scale of a parameter in the least-squares step, and its
-/// central-difference step (output units).
+/// The scale of a parameter in the least-length step (output units); its
+/// central-difference step is 1e-4 of it.
 inline double free_scale(FreeKind k) {
   switch (k) {
     case FreeKind::burn_s:
@@ -222,8 +222,9 @@ inline double free_scale(FreeKind k) {
   }
 }
 
-/// A trial point is admissible when its times are (burns positive, coasts
-/// not negative) and the flight stays above the surface and finite.
+/// A trial point is admissible when its burns are positive, its coasts not
+/// negative and its elevation inside (0, 180) deg; a flight that then falls
+/// below the surface throws NumericalError (propagate).
 inline bool admissible(const Missiond& m) {
   for (const Staged& s : m.vehicle.stages)
     if (!(s.burn_s > 0) || !(s.coast_s >= 0)) return false;
