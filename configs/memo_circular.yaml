@@ -23,7 +23,7 @@ instruments:               # per axis [x, y, z]
   accelerometer: {bias_g: [1.0e-4, 1.0e-4, 1.0e-4], pulse_rebalance: [1.0e-4, 1.0e-4, 1.0e-4], scale_factor: [5.0e-4, 5.0e-4, 5.0e-4]}
 targeting:                 # solved before any table; --table targeting shows the solution
   orbit: {circular_altitude_km: 1000.0}          # a, ex, ey: three conditions
-  free:                    # in a block list: YAML's [ ] lists cannot hold the brackets
+  free:                    # a block list (a [ ] list needs each name quoted: 'stages[3].burn_s')
     - stages[3].burn_s
     - attitude_program[7].pitch_deg_s
     - stages[2].coast_s

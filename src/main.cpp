@@ -238,19 +238,16 @@ std::string samples_text;
 /// `--table orbit`: dperigee and dapogee are linear in d|e| = (ex dex + ey
 /// dey)/e, which means nothing once e is not well above the errors' de. Says
 /// so on stderr with what does hold for a near-circular orbit.
-template <typename Trajectory, typename Propagator>
-void warn_near_circular(const Trajectory& m, const Propagator& prop, const strapdown::OrbitRowd& total) {
+void warn_near_circular(const strapdown::OrbitBudget<double>& ob) {
   using namespace strapdown;
-  const Propagationd p = prop(m, std::vector<Sourced>{});
-  const Elements<double> el =
-      orbit_elements(p.nominal.r_i, p.nominal.v_i, m.constants.mu_m3_s2, m.constants.earth_radius_m);
-  const double e = std::hypot(el(1), el(2)), de = std::hypot(total.change(1), total.change(2));
+  const OrbitRowd& total = ob.rows.back();
+  const double e = std::hypot(ob.nominal(1), ob.nominal(2)), de = std::hypot(total.change(1), total.change(2));
   if (e >= 10 * de) return;
   std::cerr << program << ": warning: the injection orbit is near-circular (e = " << io::format_number(e)
             << ", not well above the errors' de = " << io::format_number(de)
             << "): dperigee and dapogee, linear in d|e|, are not meaningful; for a circular orbit their RMS is "
                "sqrt(da^2 + (a de)^2) = "
-            << io::format_number(std::hypot(total.change(0), el(0) * de) / 1e3) << " km (docs/csv.md)\n";
+            << io::format_number(std::hypot(total.change(0), ob.nominal(0) * de) / 1e3) << " km (docs/csv.md)\n";
 }
 
 /// `step_s` is the RK4 step, already checked against the events, for the
@@ -264,9 +261,9 @@ std::string make_table(const Options& o, const strapdown::io::Config& cfg, const
   if (o.table == "sensitivity") return io::budget_csv(sensitivity(m, cfg.instruments, prop, frame), frame);
   if (o.table == "per-source") return io::per_source_csv(per_source(m, cfg.instruments, prop, frame), frame);
   if (o.table == "orbit") {
-    const std::vector<OrbitRowd> rows = orbit_budget(m, cfg.instruments, prop);
-    warn_near_circular(m, prop, rows.back());
-    return io::orbit_csv(rows);
+    const OrbitBudget<double> ob = orbit_budget(m, cfg.instruments, prop);
+    warn_near_circular(ob);
+    return io::orbit_csv(ob.rows);
   }
   if (o.table == "covariance") return io::covariance_csv(injection_covariance(m, cfg.instruments, prop, frame), frame);
   if (o.table == "validation")
@@ -364,7 +361,7 @@ std::string run(const Options& o, const strapdown::io::Config& loaded) {
   } else if (o.table == "targeting") {
     throw strapdown::io::ConfigError(cfg.path, 0, 0,
                                      "--table targeting needs a 'targeting' section, e.g. targeting: {orbit: "
-                                     "{circular_altitude_km: 1000}, free: [stages[3].burn_s, ...]}");
+                                     "{circular_altitude_km: 1000}, free: ['stages[3].burn_s', ...]}");
   }
   const std::string method = o.integrator.value_or(cfg.method);
 #ifndef STRAPDOWN_HAVE_CVODE

@@ -167,7 +167,7 @@ TEST_CASE("orbit table: the budget's rows, and its da is the budget's", "[physic
     const io::Config cfg = test::load_config(test::source_path(file));
     const double step_s = test::flight_step(cfg.step_s);
     const std::vector<BudgetRowd> b = budget(cfg.mission, cfg.instruments, step_s);
-    const std::vector<OrbitRowd> o = orbit_budget(cfg.mission, cfg.instruments, step_s);
+    const std::vector<OrbitRowd> o = orbit_budget(cfg.mission, cfg.instruments, step_s).rows;
     REQUIRE(o.size() == b.size());
     for (std::size_t i = 0; i < b.size(); ++i) {
       INFO(file << ": " << b[i].group << "," << b[i].coefficient);

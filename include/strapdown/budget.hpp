@@ -247,6 +247,14 @@ std::vector<BudgetRow<T>> budget(const Trajectory& mission, const InstrumentErro
   return budget(mission, errors, Rk4Propagator<T>{step_s}, frame);
 }
 
+/// `--table orbit`'s rows and the nominal injection orbit's elements they
+/// are changes of (orbit_elements).
+template <typename T>
+struct OrbitBudget {
+  std::vector<OrbitRow<T>> rows;
+  Elements<T> nominal;
+};
+
 /// `--table orbit`: the budget's rows (the same coefficients and totals)
 /// as changes of the orbit elements at injection (orbit_elements, inertial
 /// by definition): each source's signed (dR, dV) through the element
@@ -254,8 +262,8 @@ std::vector<BudgetRow<T>> budget(const Trajectory& mission, const InstrumentErro
 /// from J P J'. FrameError when R x V vanishes at injection (no orbit
 /// plane).
 template <typename Trajectory, typename T, typename Propagator>
-std::vector<OrbitRow<T>> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                      const Propagator& propagator) {
+OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
+                            const Propagator& propagator) {
   const BudgetParts<T> b = budget_parts(mission, errors, propagator, Frame::inertial);
   const NavState<T>& x = b.propagation.nominal;
   if (!(x.r_i.cross(x.v_i).norm() > T(1e-12) * x.r_i.norm() * x.v_i.norm()))
@@ -287,12 +295,12 @@ std::vector<OrbitRow<T>> orbit_budget(const Trajectory& mission, const Instrumen
     rows.push_back(row);
   }
   append_totals(rows);
-  return rows;
+  return {rows, orbit_elements(x.r_i, x.v_i, mission.constants.mu_m3_s2, mission.constants.earth_radius_m)};
 }
 
 template <typename Trajectory, typename T>
-std::vector<OrbitRow<T>> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                      T step_s = T(default_step_s)) {
+OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
+                            T step_s = T(default_step_s)) {
   return orbit_budget(mission, errors, Rk4Propagator<T>{step_s});
 }
 

@@ -140,70 +140,58 @@ inline Missiond with_free_values(const Missiond& base, const std::vector<FreePar
 
 namespace detail {
 
-/// The conditions' rows of `--table targeting` (names and units), and
-/// (condition_values) their values at an injection state in those units.
-inline std::vector<TargetingRow> condition_rows(const TargetOrbit& o) {
-  std::vector<TargetingRow> rows;
+/// One condition at an injection orbit: its `--table targeting` name,
+/// unit and value there, its residual in metres (an inclination as a times
+/// its error in rad) and whether it is within its tolerance.
+struct Condition {
+  const char* item;
+  const char* unit;
+  double value;
+  double residual_m;
+  bool within;
+};
+
+inline std::vector<Condition> conditions(const Targeting& t, const Elements<double>& el, double earth_radius_m) {
+  const TargetOrbit& o = t.orbit;
+  const auto in_metres = [&](const char* item, const char* unit, double value, double residual_m) {
+    return Condition{item, unit, value, residual_m, std::abs(residual_m) <= t.tolerance_m};
+  };
+  const double a = el(0);
+  std::vector<Condition> out;
   if (o.circular_altitude_m) {
-    rows.push_back({"circular_altitude_km", 0, 0, "km"});  // a - R_e
-    rows.push_back({"ex", 0, 0, "-"});
-    rows.push_back({"ey", 0, 0, "-"});
+    out.push_back(in_metres("circular_altitude_km", "km", (a - earth_radius_m) / 1e3,
+                            a - earth_radius_m - *o.circular_altitude_m));
+    out.push_back(in_metres("ex", "-", el(1), a * el(1)));
+    out.push_back(in_metres("ey", "-", el(2), a * el(2)));
   } else {
-    rows.push_back({"perigee_altitude_km", 0, 0, "km"});
-    rows.push_back({"apogee_altitude_km", 0, 0, "km"});
+    out.push_back(in_metres("perigee_altitude_km", "km", el(6) / 1e3, el(6) - *o.perigee_altitude_m));
+    out.push_back(in_metres("apogee_altitude_km", "km", el(7) / 1e3, el(7) - *o.apogee_altitude_m));
   }
-  if (o.inclination_rad) rows.push_back({"inclination_deg", 0, 0, "deg"});
-  return rows;
+  if (o.inclination_rad) {
+    const double di = el(3) - *o.inclination_rad;
+    out.push_back({"inclination_deg", "deg", el(3) * units::deg_per_rad, a * di,
+                   std::abs(di) * units::deg_per_rad <= t.tolerance_deg});
+  }
+  return out;
 }
 
-inline Eigen::VectorXd condition_values(const TargetOrbit& o, const Elements<double>& el, double earth_radius_m) {
-  Eigen::VectorXd v(Eigen::Index(o.condition_count()));
-  Eigen::Index k = 0;
-  if (o.circular_altitude_m) {
-    v(k++) = (el(0) - earth_radius_m) / 1e3;
-    v(k++) = el(1);
-    v(k++) = el(2);
-  } else {
-    v(k++) = el(6) / 1e3;
-    v(k++) = el(7) / 1e3;
-  }
-  if (o.inclination_rad) v(k++) = el(3) * units::deg_per_rad;
-  return v;
-}
-
-/// The residual in metres (an inclination as a times its error in rad;
-/// entries past the conditions zero), and whether every condition is
-/// within its tolerance.
+/// The conditions of a mission's nominal (RK4 at step_s), their residuals
+/// in metres (entries past the conditions zero) and whether all hold.
 struct Residual {
   ConditionVector metres = ConditionVector::Zero();
   bool within = false;
-  Eigen::VectorXd values;  ///< condition_values
+  std::vector<Condition> conditions;
 };
 
 inline Residual residual(const Targeting& t, const Missiond& m, double step_s) {
   const NavStated x = propagate_nominal(m, step_s);
   const double re = m.constants.earth_radius_m;
-  const Elements<double> el = orbit_elements(x.r_i, x.v_i, m.constants.mu_m3_s2, re);
-  const TargetOrbit& o = t.orbit;
   Residual r;
-  r.values = condition_values(o, el, re);
-  Eigen::Index k = 0;
+  r.conditions = conditions(t, orbit_elements(x.r_i, x.v_i, m.constants.mu_m3_s2, re), re);
   r.within = true;
-  const auto add = [&](double metres, bool ok) {
-    r.metres(k++) = metres;
-    r.within = r.within && ok;
-  };
-  if (o.circular_altitude_m) {
-    add(el(0) - re - *o.circular_altitude_m, std::abs(el(0) - re - *o.circular_altitude_m) <= t.tolerance_m);
-    add(el(0) * el(1), std::abs(el(0) * el(1)) <= t.tolerance_m);
-    add(el(0) * el(2), std::abs(el(0) * el(2)) <= t.tolerance_m);
-  } else {
-    add(el(6) - *o.perigee_altitude_m, std::abs(el(6) - *o.perigee_altitude_m) <= t.tolerance_m);
-    add(el(7) - *o.apogee_altitude_m, std::abs(el(7) - *o.apogee_altitude_m) <= t.tolerance_m);
-  }
-  if (o.inclination_rad) {
-    const double di = el(3) - *o.inclination_rad;
-    add(el(0) * di, std::abs(di) * units::deg_per_rad <= t.tolerance_deg);
+  for (std::size_t k = 0; k < r.conditions.size(); ++k) {
+    r.metres(Eigen::Index(k)) = r.conditions[k].residual_m;
+    r.within = r.within && r.conditions[k].within;
   }
   if (!r.metres.allFinite()) r.within = false;
   return r;
@@ -252,7 +240,7 @@ inline TargetingResult target(const Missiond& base, const Targeting& t, double s
     return detail::residual(t, with_free_values(base, t.free, at), step_s);
   };
   detail::Residual r = residual_at(x);
-  const Eigen::VectorXd initial_values = r.values;
+  const std::vector<detail::Condition> initial = r.conditions;
   const auto failure = [&](int iterations, const std::string& why) {
     std::ostringstream s;
     s.precision(6);
@@ -316,11 +304,9 @@ inline TargetingResult target(const Missiond& base, const Targeting& t, double s
     const FreeParameter& p = t.free[std::size_t(j)];
     out.rows.push_back({p.name, x0(j), x(j), free_unit(p.kind)});
   }
-  std::vector<TargetingRow> cond = detail::condition_rows(t.orbit);
-  for (std::size_t k = 0; k < cond.size(); ++k) {
-    cond[k].initial = initial_values(Eigen::Index(k));
-    cond[k].solved = r.values(Eigen::Index(k));
-    out.rows.push_back(cond[k]);
+  for (std::size_t k = 0; k < r.conditions.size(); ++k) {
+    const detail::Condition& c = r.conditions[k];
+    out.rows.push_back({c.item, initial[k].value, c.value, c.unit});
   }
   return out;
 }
