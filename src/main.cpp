@@ -337,9 +337,26 @@ std::string summary(const Options& o, const strapdown::io::Config& cfg) {
   }
   s << ", injection at " << io::format_number(cfg.injection_time_s()) << " s";
   if (cfg.trajectory) {
-    const AccelerationCheck<double> a = acceleration_check(*cfg.trajectory);
-    s << "; largest |dV/dt - (C f + g)| " << io::format_number(a.largest_m_s2) << " m/s^2 at t = "
-      << io::format_number(a.at_s) << " s";
+    // Leave-one-out estimates of the interpolation (docs/config.md); with
+    // f given, also how well it agrees with the velocities (with f derived
+    // that agreement holds by construction and says nothing).
+    const InterpolationEstimate<double>& e = cfg.trajectory_estimate;
+    const auto g3 = [](double x) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", x);
+      return std::string(b);
+    };
+    s << "; samples up to " << io::format_number(e.spacing_s) << " s apart"
+      << (cfg.trajectory_velocity_derived ? " (velocities derived from positions)" : "")
+      << "; leave-one-out errors: position " << g3(e.position_m) << " m, velocity " << g3(e.velocity_m_s)
+      << " m/s, specific force " << g3(e.force_m_s2) << " m/s^2 at t = " << io::format_number(e.force_at_s)
+      << " s, body rate " << g3(e.rate_rad_s) << " rad/s";
+    if (cfg.trajectory_derived) s << " (force threshold " << g3(cfg.max_force_error_m_s2) << " m/s^2)";
+    else {
+      const AccelerationCheck<double> a = acceleration_check(*cfg.trajectory);
+      s << "; largest |dV/dt - (C f + g)| " << io::format_number(a.largest_m_s2) << " m/s^2 at t = "
+        << io::format_number(a.at_s) << " s";
+    }
   }
   if (!cfg.requirements.empty()) s << ", " << cfg.requirements.size() << " tolerances";
   if (cfg.targeting)

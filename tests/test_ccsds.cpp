@@ -53,29 +53,100 @@ TEST_CASE("CCSDS epochs: calendar and day-of-year forms, differences across mont
   CHECK(io::seconds_between(e, epoch(io::format_epoch(e, 1234.567891))) == Approx(1234.567891).epsilon(1e-12));
 }
 
-TEST_CASE("AEM quaternions: QUATERNION_TYPE and ATTITUDE_DIR give the body-to-inertial rotation", "[io]") {
-  // A body turned +90 deg about inertial z: body x points along inertial y
-  // (v_i = q v_b q* with q = (cos 45, 0, 0, sin 45), CCSDS 504.0-B B2A).
-  const Vector3d x_body(1, 0, 0), y_inertial(0, 1, 0);
+TEST_CASE("AEM direction: the worked example of CCSDS 504.0-B-2 annex F, each way round", "[io]") {
+  // Annex F: a +90 deg turn about Z, (Q1, Q2, Q3, QC) = (0, 0, 0.7071,
+  // 0.7071), A2B, takes X_A = (1, 0, 0) to X_B = (0, -1, 0). The four
+  // cases below are the same numbers read with the inertial frame as A or
+  // B and the direction A2B or B2A; what each must give is written out
+  // from the annex's rule X_to = R(q)^T X_from, not from this project's
+  // writer. X_b = C_ib^T X_i, so the inertial x axis in body axes is
+  // q_ib^-1 (1, 0, 0).
+  const Vector3d x_inertial(1, 0, 0);
   struct Case {
-    std::string meta, q;
+    std::string frames, dir, q;
+    Vector3d x_in_body;
   };
-  const std::string first = "QUATERNION_TYPE = FIRST\n", last = "QUATERNION_TYPE = LAST\n";
   const std::string inertial_a = "REF_FRAME_A = EME2000\nREF_FRAME_B = SC_BODY_1\n";
-  const std::string inertial_b = "REF_FRAME_A = SC_BODY_1\nREF_FRAME_B = EME2000\n";
-  const std::string qc = "0.7071067811865476", qs = qc, qm = "-" + qc;
+  const std::string inertial_b = "REF_FRAME_A = SC_BODY_1\nREF_FRAME_B = J2000\n";  // J2000: EME2000's other name
+  const std::string last = "QUATERNION_TYPE = LAST\n", first = "QUATERNION_TYPE = FIRST\n";
   for (const Case& k : std::vector<Case>{
-           {inertial_a + "ATTITUDE_DIR = B2A\n" + first, qc + " 0 0 " + qs},   // as given
-           {inertial_a + "ATTITUDE_DIR = B2A\n" + last, "0 0 " + qs + " " + qc}, // scalar last
-           {inertial_a + "ATTITUDE_DIR = A2B\n" + first, qc + " 0 0 " + qm},   // the inverse given
-           {inertial_b + "ATTITUDE_DIR = A2B\n" + first, qc + " 0 0 " + qs},   // body is A: A2B is body to inertial
-           {inertial_b + "ATTITUDE_DIR = B2A\n" + last, "0 0 " + qm + " " + qc}}) {
-    INFO(k.meta << k.q);
-    const io::AttitudeEphemeris a = io::parse_aem(aem(k.meta, k.q), "a.aem");
+           {inertial_a, "ATTITUDE_DIR = A2B\n" + last, "0 0 0.7071 0.7071", {0, -1, 0}},  // the annex: X_B = R^T X_A
+           {inertial_a, "ATTITUDE_DIR = A2B\n" + first, "0.7071 0 0 0.7071", {0, -1, 0}},  // scalar first, same turn
+           {inertial_a, "ATTITUDE_DIR = B2A\n" + last, "0 0 0.7071 0.7071", {0, 1, 0}},   // X_A = R^T X_B: X_B = R X_A
+           {inertial_b, "ATTITUDE_DIR = A2B\n" + last, "0 0 0.7071 0.7071", {0, 1, 0}},   // X_B(inertial) = R^T X_A(body)
+           {inertial_b, "ATTITUDE_DIR = B2A\n" + last, "0 0 0.7071 0.7071", {0, -1, 0}}}) {  // X_A(body) = R^T X_B
+    INFO(k.frames << k.dir << k.q);
+    const io::AttitudeEphemeris a = io::parse_aem(aem(k.frames + k.dir, k.q), "a.aem");
     REQUIRE(a.q_ib.size() == 2);
-    CHECK((a.q_ib[0] * x_body - y_inertial).norm() < 1e-15);
+    CHECK((a.q_ib[0].conjugate() * x_inertial - k.x_in_body).norm() < 1e-12);  // 0.7071/0.7071: exactly 90 deg once normalised
     CHECK(a.frame == "EME2000");
   }
+  // AEM 2.0 has no QUATERNION_TYPE (QC is last) and runs from A to B.
+  std::string v2 = aem(inertial_a, "0 0 0.7071 0.7071");
+  v2.replace(v2.find("1.0"), 3, "2.0");
+  const io::AttitudeEphemeris a2 = io::parse_aem(v2, "v2.aem");
+  CHECK((a2.q_ib[0].conjugate() * x_inertial - Vector3d(0, -1, 0)).norm() < 1e-12);
+}
+
+TEST_CASE("GMAT's one attitude as Euler angles and as quaternions: the same rotation, turning about body z", "[io]") {
+  // tests/data/gmat_CCSDS_BasicEulerFile.aem (EULER_ANGLE, 321, A2B) and
+  // gmat_CCSDS_BasicQuatFile.aem (QUATERNION, LAST, A2B) were written by
+  // GMAT for one attitude (tests/data/PROVENANCE.md). Read by the
+  // standard's rules they agree to GMAT's printed digits (bar 1e-6 rad).
+  const std::string dir = test::source_path("tests/data/");
+  const io::AttitudeEphemeris euler = io::read_attitude_file(dir + "gmat_CCSDS_BasicEulerFile.aem");
+  const io::AttitudeEphemeris quat = io::read_attitude_file(dir + "gmat_CCSDS_BasicQuatFile.aem");
+  std::size_t common = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < quat.epochs.size(); ++i)
+    for (std::size_t j = 0; j < euler.epochs.size(); ++j)
+      if (std::abs(io::seconds_between(quat.epochs[i], euler.epochs[j])) < 1e-6) {
+        worst = std::max(worst, quat.q_ib[i].angularDistance(euler.q_ib[j]));
+        ++common;
+      }
+  INFO("common epochs " << common << ", largest angle between the two " << worst << " rad");
+  CHECK(common >= 30);
+  CHECK(worst < 1e-6);
+  // The body rate from consecutive quaternions, Log(q_k^-1 q_k+1) / dt in
+  // body axes: about z alone (x and y below 1e-3 of z).
+  for (const io::AttitudeEphemeris* a : {&quat, &euler}) {
+    Vector3d w_sum = Vector3d::Zero();
+    double xy = 0;
+    for (std::size_t i = 0; i + 1 < a->epochs.size(); ++i) {
+      const double dt = io::seconds_between(a->epochs[i], a->epochs[i + 1]);
+      if (dt <= 0) continue;
+      const Vector3d w = so3::log(Eigen::Quaterniond(a->q_ib[i].conjugate() * a->q_ib[i + 1])) / dt;
+      w_sum += w.cwiseAbs();
+      xy = std::max(xy, std::hypot(w(0), w(1)) / std::abs(w(2)));
+    }
+    INFO("body rate, mean |w| per axis (rad/s): " << w_sum.transpose() / double(a->epochs.size() - 1) << "; largest |w_xy|/|w_z| " << xy);
+    CHECK(xy < 1e-3);
+  }
+}
+
+TEST_CASE("Euler-angle rates give the body rate of the rotation they describe, for all twelve sequences", "[io]") {
+  // Expected: the body rate by finite differences of the rotation itself,
+  // Log(C(t)^T C(t + dt)) / dt at the midpoint (independent of euler_rate's
+  // formula). Angles a(t) = a0 + da t, deg and deg/s, both directions.
+  const double deg = units::rad_per_deg;
+  for (const char* name : {"121", "123", "131", "132", "212", "213", "231", "232", "312", "313", "321", "323"}) {
+    const auto seq = io::parse_euler_sequence(name);
+    REQUIRE(seq);
+    const Vector3d a0 = Vector3d(20, 35, -50) * deg, da = Vector3d(0.7, -0.4, 1.1) * deg;
+    for (bool to_body : {true, false}) {
+      const double t = 3.0, h = 1e-5;
+      const auto C = [&](double s) {
+        return io::body_attitude({io::euler_transform(*seq, a0 + s * da), std::nullopt}, to_body).q_ib;
+      };
+      const Vector3d fd = so3::log(Eigen::Quaterniond(C(t - h).conjugate() * C(t + h))) / (2 * h);
+      const io::BodyAttitude given = io::body_attitude({io::euler_transform(*seq, a0 + t * da), io::euler_rate(*seq, a0 + t * da, da)}, to_body);
+      INFO(name << (to_body ? " inertial to body" : " body to inertial") << ": " << given.w_b->transpose() << " against " << fd.transpose());
+      CHECK((*given.w_b - fd).norm() < 1e-8 * da.norm());
+    }
+  }
+  CHECK(io::parse_euler_sequence("ZYX") == io::parse_euler_sequence("321"));
+  CHECK_FALSE(io::parse_euler_sequence("112"));
+  CHECK_FALSE(io::parse_euler_sequence("3210"));
 }
 
 TEST_CASE("bad OEM and AEM metadata name the file, line and key", "[io]") {
@@ -87,13 +158,17 @@ TEST_CASE("bad OEM and AEM metadata name the file, line and key", "[io]") {
     const char* needle;
   };
   for (const Case& k : std::vector<Case>{
-           {aem("REF_FRAME_A = EME2000\nREF_FRAME_B = SC_BODY_1\nATTITUDE_DIR = B2A\n", q), 4,
-            "the metadata has no 'QUATERNION_TYPE' (required)"},
+           // AEM 1.0 quaternions need QUATERNION_TYPE (2.0 has none): named at ATTITUDE_TYPE.
+           {aem("REF_FRAME_A = EME2000\nREF_FRAME_B = SC_BODY_1\nATTITUDE_DIR = B2A\n", q), 10,
+            "ATTITUDE_TYPE QUATERNION needs 'QUATERNION_TYPE'"},
+           {aem("REF_FRAME_A = EME2000\nREF_FRAME_B = SC_BODY_1\nQUATERNION_TYPE = FIRST\n", q), 4,
+            "the metadata has no 'ATTITUDE_DIR' (required)"},
            {aem(ok_meta + "SPIN_AXIS = 1\n", q), 15, "unsupported metadata key 'SPIN_AXIS'"},
            {aem("REF_FRAME_A = ITRF\nREF_FRAME_B = SC_BODY_1\nATTITUDE_DIR = B2A\nQUATERNION_TYPE = FIRST\n", q), 11,
-            "must be the inertial frame"},
+            "unsupported REF_FRAME_A 'ITRF': an Earth-fixed (rotating) frame (supported: EME2000 (or J2000), ICRF, GCRF"},
+           {aem(ok_meta, "2 0 0 0"), 17, "the quaternion's norm is 2, not 1 (to 0.001)"},
            {aem(ok_meta, "1 0 0"), 17, "an epoch and 4 numbers, not 3"},
-           {aem(ok_meta, "1 0 0 x"), 17, "quaternion component 4 must be a number, not 'x'"},
+           {aem(ok_meta, "1 0 0 x"), 17, "attitude value 4 must be a number, not 'x'"},
            {"CCSDS_AEM_VERS = 3.0\n", 1, "unsupported CCSDS_AEM_VERS '3.0'"},
            {"", 0, "the file is empty"}}) {
     INFO(k.text);
@@ -107,10 +182,40 @@ TEST_CASE("bad OEM and AEM metadata name the file, line and key", "[io]") {
       CHECK(std::string(e.what()).find(k.needle) != std::string::npos);
     }
   }
-  // An ATTITUDE_TYPE other than QUATERNION is named with its value.
-  std::string euler = aem(ok_meta, q);
-  euler.replace(euler.find("ATTITUDE_TYPE = QUATERNION"), 26, "ATTITUDE_TYPE = EULER_ANGLE");
-  CHECK_THROWS_WITH(io::parse_aem(euler, "a.aem"), Catch::Contains("a.aem:10:17: unsupported ATTITUDE_TYPE 'EULER_ANGLE'"));
+  // Issue 19: the message names the real cause. An Euler type without its
+  // sequence is told so (not that EULER_ROT_SEQ is unknown); a nutating
+  // spin is refused by name with what is supported.
+  const auto typed = [&](const std::string& type, const std::string& extra, const std::string& data,
+                         const std::string& meta = "") {
+    std::string t = aem((meta.empty() ? ok_meta : meta) + extra, data);
+    t.replace(t.find("ATTITUDE_TYPE = QUATERNION"), 26, "ATTITUDE_TYPE = " + type);
+    return t;
+  };
+  CHECK_THROWS_WITH(io::parse_aem(typed("EULER_ANGLE", "", "10 20 30"), "a.aem"),
+                    Catch::Contains("a.aem:10:17: ATTITUDE_TYPE EULER_ANGLE needs 'EULER_ROT_SEQ'"));
+  CHECK_THROWS_WITH(io::parse_aem(typed("EULER_ANGLE", "EULER_ROT_SEQ = 331\n", "10 20 30"), "a.aem"),
+                    Catch::Contains("a.aem:15:17: EULER_ROT_SEQ '331' is not a rotation sequence"));
+  CHECK_THROWS_WITH(io::parse_aem(typed("SPIN/NUTATION", "", "1 2 3 4 5 6 7"), "a.aem"),
+                    Catch::Contains("a.aem:10:17: unsupported ATTITUDE_TYPE 'SPIN/NUTATION' (a nutating spin is not read) (supported: QUATERNION, "));
+  CHECK_THROWS_WITH(io::parse_aem(typed("QUATERNION/ANGVEL", "", "1 0 0 0 1 2 3"), "a.aem"),
+                    Catch::Contains("needs 'ANGVEL_FRAME'"));
+  // SPIN: the body's z at (alpha, delta) = (90, 0) deg is inertial y; its
+  // rate about body z.
+  const std::string a2b = "REF_FRAME_A = EME2000\nREF_FRAME_B = SC_BODY_1\nATTITUDE_DIR = A2B\n";
+  const io::AttitudeEphemeris spin = io::parse_aem(typed("SPIN", "", "90 0 30 6", a2b), "a.aem");
+  CHECK((spin.q_ib[0] * Vector3d::UnitZ() - Vector3d::UnitY()).norm() < 1e-12);
+  REQUIRE(spin.w_b[0]);
+  CHECK((*spin.w_b[0] - Vector3d(0, 0, 6 * units::rad_per_deg)).norm() < 1e-15);
+  // QUATERNION/DERIVATIVE: q(t) = (cos(wt/2), 0, 0, sin(wt/2)) turns at w
+  // about z. A2B with A inertial: q_ib = q, the body rate +w about z; B2A:
+  // q_ib = q*, -w.
+  const double w = 0.01;
+  const std::string rate = "1 0 0 0 0 0 0 " + std::to_string(w / 2);
+  const io::AttitudeEphemeris qd = io::parse_aem(typed("QUATERNION/DERIVATIVE", "QUATERNION_TYPE = FIRST\n", rate, a2b), "a.aem");
+  REQUIRE(qd.w_b[0]);
+  CHECK((*qd.w_b[0] - Vector3d(0, 0, w)).norm() < 1e-15);
+  const io::AttitudeEphemeris qd2 = io::parse_aem(typed("QUATERNION/DERIVATIVE", "", rate), "a.aem");
+  CHECK((*qd2.w_b[0] - Vector3d(0, 0, -w)).norm() < 1e-15);
 }
 
 TEST_CASE("the memo's nominal through an OEM and an AEM flies back to its budget", "[physics]") {

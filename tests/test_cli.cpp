@@ -441,7 +441,7 @@ TEST_CASE("every class of bad trajectory input: exit 3, FILE:LINE:COL, no output
        1, 50, "header column 12 is 'fx', expected 'fx_m_s2'"},
       {"short_header.csv", "t_s,x_m,y_m\n", 1, 12, "the header ends after column 3"},
       {"cell.csv", header + "\n" + row0 + "\n1,0,0,6378137,zero,0,0,1,0,0,0,0,0,9.8,0,0,0\n", 3, 15, "'vx_m_s' must be a number, not 'zero'"},
-      {"norm.csv", header + "\n" + row0 + "\n1,0,0,6378137,0,0,0,1.001,0,0,0,0,0,9.8,0,0,0\n", 3, 21, "quaternion's norm"},
+      {"norm.csv", header + "\n" + row0 + "\n1,0,0,6378137,0,0,0,1.01,0,0,0,0,0,9.8,0,0,0\n", 3, 21, "quaternion's norm"},
       {"backwards.csv", header + "\n" + row1 + "\n" + row0 + "\n", 3, 1, "time goes backwards"},
       {"one_sample.csv", header + "\n" + row0 + "\n", 2, 1, "at least two samples"},
       {"nonfinite.csv", header + "\n" + row0 + "\n1,0,0,inf,0,0,0,1,0,0,0,0,0,9.8,0,0,0\n", 3, 7, "'z_m' must be a finite number"},
@@ -485,12 +485,14 @@ TEST_CASE("every class of bad trajectory input: exit 3, FILE:LINE:COL, no output
 }
 
 TEST_CASE("a trajectory from a CCSDS OEM and AEM runs, and their bad input is refused with FILE:LINE:COL", "[cli]") {
-  // The memo's nominal every 1 s written as an OEM and an AEM by the
+  // The memo's nominal every 0.1 s written as an OEM and an AEM by the
   // library's writers, flown back: all,total within 1e-3 of the built-in
-  // (f and w derived, issue 11's bar for derived outputs).
+  // (f and w derived, issue 11's bar for derived outputs). Every 1 s its
+  // derived force is refused (2.7e-3 m/s^2 at the last burn's end against
+  // the default threshold 1e-5: test_ephemeris has the study).
   namespace io = strapdown::io;
   const io::Config& nom = test::nominal_config();
-  const std::vector<strapdown::TrajectorySampled> s = strapdown::sample_trajectory(nom.mission, nom.step_s, 1.0);
+  const std::vector<strapdown::TrajectorySampled> s = strapdown::sample_trajectory(nom.mission, nom.step_s, 0.1);
   const io::Epoch t0 = *io::parse_epoch("2026-12-14T09:30:00");
   const std::string oem = io::ccsds_oem(s, t0), aem = io::ccsds_aem(s, t0);
   write_config("memo.oem", oem);
@@ -500,8 +502,10 @@ TEST_CASE("a trajectory from a CCSDS OEM and AEM runs, and their bad input is re
   const Run check = run("--check '" + cfg.string() + "'");
   INFO(check.err);
   CHECK(check.status == 0);
-  CHECK(check.out.find("memo.oem with " + (scratch() / "memo.aem").string() + ", 822 samples, 0 to 810 s, 13 events, "
-                       "f and w derived") != std::string::npos);
+  CHECK(check.out.find("memo.oem with " + (scratch() / "memo.aem").string() + ", " + std::to_string(s.size()) +
+                       " samples, 0 to 810 s, 13 events, f and w derived") != std::string::npos);
+  CHECK(check.out.find("samples up to 0.1") != std::string::npos);  // the leave-one-out estimates are printed
+  CHECK(check.out.find("(force threshold 1e-05 m/s^2)") != std::string::npos);
   const Run a = run("--table budget '" + cfg.string() + "'");
   REQUIRE(a.status == 0);
   const fs::path builtin_cfg = write_config("builtin_bias.yaml", slurp(nominal).substr(0, slurp(nominal).find("instruments:")) +
@@ -537,12 +541,12 @@ TEST_CASE("a trajectory from a CCSDS OEM and AEM runs, and their bad input is re
       {"missing key", edit(oem, "CENTER_NAME = EARTH\n", ""), aem, "oem", line_of(oem, "META_START"), 1,
        "the metadata has no 'CENTER_NAME' (required)"},
       {"unsupported centre", edit(oem, "CENTER_NAME = EARTH", "CENTER_NAME = MARS"), aem, "oem",
-       line_of(oem, "CENTER_NAME"), 15, "unsupported CENTER_NAME 'MARS' (supported: EARTH)"},
+       line_of(oem, "CENTER_NAME"), 15, "unsupported CENTER_NAME 'MARS' (supported: EARTH, in any case)"},
       {"unsupported frame", edit(oem, "REF_FRAME = EME2000", "REF_FRAME = ITRF"), aem, "oem", line_of(oem, "REF_FRAME"),
-       13, "unsupported REF_FRAME 'ITRF' (supported: EME2000, ICRF, GCRF)"},
+       13, "unsupported REF_FRAME 'ITRF': an Earth-fixed (rotating) frame (supported: EME2000 (or J2000), ICRF, GCRF"},
       {"unknown key", edit(oem, "META_STOP", "SPIN = 1\nMETA_STOP"), aem, "oem", line_of(oem, "META_STOP"), 1,
        "unsupported metadata key 'SPIN'"},
-      {"attitude type", oem, edit(aem, "ATTITUDE_TYPE = QUATERNION", "ATTITUDE_TYPE = EULER_ANGLE"), "aem", line_of(aem, "ATTITUDE_TYPE"), 17, "unsupported ATTITUDE_TYPE 'EULER_ANGLE'"},
+      {"attitude type", oem, edit(aem, "ATTITUDE_TYPE = QUATERNION", "ATTITUDE_TYPE = SPIN/NUTATION"), "aem", line_of(aem, "ATTITUDE_TYPE"), 17, "unsupported ATTITUDE_TYPE 'SPIN/NUTATION' (a nutating spin is not read)"},
       {"not a number", edit(oem, third + " ", third + " x"), aem, "oem", line_of(oem, third), 28,
        "X must be a number"},
       {"quaternion norm", oem, edit(aem, aem.substr(aem.find(third), aem.find('\n', aem.find(third)) - aem.find(third)),
@@ -575,8 +579,9 @@ TEST_CASE("a trajectory from a CCSDS OEM and AEM runs, and their bad input is re
   // The config's side: a CSV and ephemerides together, one without the other.
   for (const auto& [yaml, needle] : std::vector<std::pair<std::string, std::string>>{
            {"trajectory: {file: memo.csv, oem: memo.oem, aem: memo.aem}\n", "either 'file'"},
-           {"trajectory: {oem: memo.oem}\n", "'trajectory.oem' needs 'trajectory.aem'"},
-           {"trajectory: {gravity: j2}\n", "needs 'file' (a trajectory CSV) or 'oem' and 'aem'"}}) {
+           {"trajectory: {oem: memo.oem}\n", "'trajectory.oem' needs 'trajectory.attitude': an attitude file (AEM, STK .a), 'velocity'"},
+           {"trajectory: {ephemeris: memo.oem, oem: memo.oem, aem: memo.aem}\n", "'trajectory.oem' is another name of 'trajectory.ephemeris'; give one"},
+           {"trajectory: {gravity: j2}\n", "needs 'file' (a trajectory CSV) or 'ephemeris' (a CCSDS OEM or an STK .e) and 'attitude'"}}) {
     INFO(yaml);
     const fs::path bad = write_config("bad_ccsds.yaml", yaml);
     const Run r = run("'" + bad.string() + "'");

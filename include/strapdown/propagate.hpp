@@ -46,17 +46,18 @@ void check_flight(const T* x, T t, T earth_radius_m) {
   if (r2 < earth_radius_m * earth_radius_m * (T(1) - T(1e-12))) {
     std::ostringstream msg;
     msg << "the nominal trajectory goes below the Earth's surface at t = " << t << " s (altitude "
-        << (std::sqrt(r2) - earth_radius_m) << " m); raise the thrust or the elevation";
+        << (std::sqrt(r2) - earth_radius_m) << " m)";
     throw NumericalError(msg.str());
   }
 }
 
-/// The radius below which a flight of `traj` is refused: the Earth's for
-/// the built-in vehicle, whose program could fly it into the ground; none
-/// (0) for a given trajectory, whose positions are the user's data.
+/// The radius below which a flight of `traj` is refused: the Earth's, for
+/// the built-in vehicle (whose program could fly it into the ground) and a
+/// given trajectory alike (whose interpolated positions could pass through
+/// the Earth: a file in the wrong units or frame).
 template <typename Trajectory>
 typename Trajectory::Scalar surface_radius(const Trajectory& traj) {
-  return Trajectory::integrated ? traj.constants.earth_radius_m : typename Trajectory::Scalar(0);
+  return traj.constants.earth_radius_m;
 }
 
 /// Throws NumericalError unless every number of x is finite (at the end).

@@ -56,8 +56,11 @@ struct TrajectoryError : std::invalid_argument {
   std::string text;  ///< the message without the sample number
 };
 
-/// Largest |q| - 1 accepted in a sample's quaternion.
-constexpr double quaternion_norm_tolerance = 1e-6;
+/// Largest |q| - 1 accepted in a sample's quaternion (which is then
+/// normalised): a quaternion rounded to five decimals, as the CCSDS Blue
+/// Book's own AEM example writes them, is off by up to about 2e-5; one off
+/// by more than 1e-3 is not a rounded unit quaternion but a mistake.
+constexpr double quaternion_norm_tolerance = 1e-3;
 
 namespace so3 {
 /// Exp([theta]): the rotation by |theta| about theta (Rodrigues).
@@ -126,11 +129,10 @@ std::array<Y, 4> lagrange_coefficients(const std::vector<T>& x, const std::vecto
   return c;
 }
 
-/// Derivative at x[at] of the Lagrange polynomial through (x_j, y_j).
+/// Derivative at xa of the Lagrange polynomial through (x_j, y_j).
 template <typename T, typename Y>
-Y lagrange_derivative(const std::vector<T>& x, const std::vector<Y>& y, std::size_t at) {
+Y lagrange_derivative_at(const std::vector<T>& x, const std::vector<Y>& y, T xa) {
   Y out = Y::Zero();
-  const T xa = x[at];
   for (std::size_t m = 0; m < x.size(); ++m) {
     T dm = T(0);  // L_m'(xa)
     for (std::size_t l = 0; l < x.size(); ++l) {
@@ -143,6 +145,12 @@ Y lagrange_derivative(const std::vector<T>& x, const std::vector<Y>& y, std::siz
     out += dm * y[m];
   }
   return out;
+}
+
+/// Derivative at x[at] of the Lagrange polynomial through (x_j, y_j).
+template <typename T, typename Y>
+Y lagrange_derivative(const std::vector<T>& x, const std::vector<Y>& y, std::size_t at) {
+  return lagrange_derivative_at(x, y, x[at]);
 }
 
 /// Horner on power coefficients.
@@ -194,6 +202,62 @@ Vector3<T> sample_derivative(const std::vector<TrajectorySample<T>>& s, std::siz
   }
   return lagrange_derivative(t, y, j - first);
 }
+
+/// Value, first and second derivative at x of the Hermite polynomial
+/// (degree 2n - 1) through the values p_j and derivatives dp_j at the n
+/// nodes t_j: Newton's divided differences on the doubled nodes.
+template <typename T>
+std::array<Vector3<T>, 3> hermite_at(const std::vector<T>& t, const std::vector<Vector3<T>>& p,
+                                     const std::vector<Vector3<T>>& dp, T x) {
+  const std::size_t m = 2 * t.size();
+  std::vector<T> z(m);
+  std::vector<Vector3<T>> c(m);
+  for (std::size_t k = 0; k < m; ++k) z[k] = t[k / 2] - x, c[k] = p[k / 2];
+  for (std::size_t order = 1; order < m; ++order)
+    for (std::size_t k = m - 1; k >= order; --k) {
+      c[k] = order == 1 && k % 2 == 1 ? dp[k / 2] : Vector3<T>((c[k] - c[k - 1]) / (z[k] - z[k - order]));
+      if (k == order) break;
+    }
+  // Horner on the Newton form, carrying two derivatives; at x, x - z_k = -z_k.
+  Vector3<T> p0 = c[m - 1], p1 = Vector3<T>::Zero(), p2 = Vector3<T>::Zero();
+  for (std::size_t k = m - 1; k-- > 0;) {
+    p2 = T(2) * p1 - z[k] * p2;
+    p1 = p0 - z[k] * p1;
+    p0 = c[k] - z[k] * p0;
+  }
+  return {p0, p1, p2};
+}
+
+/// Nodes of sample j's Hermite fits: the (up to) `n` samples nearest j in
+/// the run [lo, hi), leaving j out when `skip`.
+inline std::vector<std::size_t> nearest(std::size_t j, std::size_t n, std::size_t lo, std::size_t hi, bool skip) {
+  std::vector<std::size_t> out;
+  std::size_t left = j, right = j + 1;
+  if (!skip) out.push_back(j);
+  while (out.size() < n && (left > lo || right < hi)) {
+    // Alternate sides, nearer in index first, to keep the nodes centred.
+    if (left > lo && (right >= hi || j - (left - 1) <= right - j)) out.push_back(--left);
+    else out.push_back(right++);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// dV/dt at sample j: the derivative at t_j of the polynomial through V at
+/// the seven samples nearest j in its run (fewer where the run has fewer;
+/// leaving j out when `skip`): sixth order in the spacing. From the
+/// velocities alone, not a Hermite fit of R and V together: real files'
+/// positions and velocities disagree at the millimetre level (measured on
+/// tests/data/bradsease_LEO_10s.oem: 1.5 mm over 20 s), which a Hermite
+/// second derivative amplifies a hundredfold at the end of a run.
+template <typename T>
+Vector3<T> velocity_derivative(const std::vector<TrajectorySample<T>>& s, std::size_t j, std::size_t lo,
+                               std::size_t hi, bool skip = false) {
+  std::vector<T> t;
+  std::vector<Vector3<T>> v;
+  for (std::size_t m : nearest(j, skip ? 6 : 7, lo, hi, skip)) t.push_back(s[m].t_s - s[j].t_s), v.push_back(s[m].v_i);
+  return lagrange_derivative_at(t, v, T(0));
+}
 }  // namespace detail
 
 /// Checks samples for a SampledTrajectory; throws TrajectoryError at the first
@@ -239,23 +303,23 @@ void check_samples(const std::vector<TrajectorySample<T>>& s, bool outputs = tru
 /// Derives f_b and w_b of every sample from the others: w from the attitude
 /// (the derivative at t_k of the polynomial through the rotation vectors
 /// Log(C_k^T C_j) of up to five samples j around k between the same events)
-/// and f = C^T (dV/dt - g(R)) with dV/dt likewise from the velocities:
-/// fourth order in the sample spacing where five samples are at hand.
-/// Where `dvdt` holds a sample's acceleration (an OEM may give it), that is
-/// used instead of the derivative.
+/// and f = C^T (dV/dt - g(R)) with dV/dt from the velocities of up to seven
+/// samples (detail::velocity_derivative). Where `dvdt` holds a sample's
+/// acceleration (an OEM may give it), that is used instead of the
+/// derivative; where `w_given` holds a body rate (an attitude file may give
+/// it), likewise.
 template <typename T>
 void derive_outputs(std::vector<TrajectorySample<T>>& s, const Constants<T>& k, GravityModel model,
-                    const std::vector<std::optional<Vector3<T>>>& dvdt = {}) {
+                    const std::vector<std::optional<Vector3<T>>>& dvdt = {},
+                    const std::vector<std::optional<Vector3<T>>>& w_given = {}) {
   check_samples(s, false);  // every run between events then has two samples or more
   for (const auto& [lo, hi] : detail::runs(s))
     for (std::size_t j = lo; j < hi; ++j) {
       const Eigen::Quaternion<T> qj = s[j].q_ib.normalized();
-      s[j].w_b = detail::sample_derivative(s, j, lo, hi, [&](std::size_t m) {
+      s[j].w_b = j < w_given.size() && w_given[j] ? *w_given[j] : detail::sample_derivative(s, j, lo, hi, [&](std::size_t m) {
         return so3::log(Eigen::Quaternion<T>(qj.conjugate() * s[m].q_ib.normalized()));
       });
-      const Vector3<T> a = j < dvdt.size() && dvdt[j]
-                               ? *dvdt[j]
-                               : detail::sample_derivative(s, j, lo, hi, [&](std::size_t m) { return s[m].v_i; });
+      const Vector3<T> a = j < dvdt.size() && dvdt[j] ? *dvdt[j] : detail::velocity_derivative(s, j, lo, hi);
       s[j].f_b = qj.toRotationMatrix().transpose() * (a - gravity(model, k, s[j].r_i).g_i);
     }
 }
@@ -303,8 +367,9 @@ class SampledTrajectory {
   static SampledTrajectory derived(std::vector<TrajectorySample<T>> samples, const Constants<T>& k = {},
                                    GravityModel model = GravityModel::point_mass,
                                    T end_s = std::numeric_limits<T>::quiet_NaN(),
-                                   const std::vector<std::optional<Vector3<T>>>& dvdt = {}) {
-    derive_outputs(samples, k, model, dvdt);
+                                   const std::vector<std::optional<Vector3<T>>>& dvdt = {},
+                                   const std::vector<std::optional<Vector3<T>>>& w_given = {}) {
+    derive_outputs(samples, k, model, dvdt, w_given);
     return SampledTrajectory(std::move(samples), k, model, end_s);
   }
 
@@ -465,6 +530,64 @@ AccelerationCheck<T> acceleration_check(const SampledTrajectory<T>& traj) {
       const T d = (a - model).norm();
       if (d > out.largest_m_s2) out = {d, s[j].t_s};
     }
+  return out;
+}
+
+/// How far the interpolation of a trajectory's samples can be trusted,
+/// estimated from the samples themselves by leaving each one out: for each
+/// sample j with a neighbour on each side between the same events, R and V
+/// at t_j from the Hermite polynomial through R and V at the four nearest
+/// other samples (degree 7, as an ephemeris is interpolated), dV/dt from the
+/// six nearest others' velocities, f and w from the cubic through theirs (as
+/// the trajectory interpolates them between samples), each against sample
+/// j's own. The largest differences: an estimate, pessimistic by the
+/// spacing's ratio (the left-out gap is twice the spacing), of the error
+/// between samples.
+/// Default of the config's `trajectory.max_force_error_m_s2`: 1e-5 m/s^2,
+/// about 1 ug. A derived specific force less accurate than that would be
+/// sensed as a force the vehicle never felt, above the resolution of a
+/// navigation-grade accelerometer (the HG9900 preset's bias is 25 ug);
+/// docs/config.md.
+constexpr double default_max_force_error_m_s2 = 1e-5;
+
+template <typename T>
+struct InterpolationEstimate {
+  T position_m = T(0);
+  T velocity_m_s = T(0);
+  T force_m_s2 = T(0);    ///< the larger of dV/dt's and f's
+  T rate_rad_s = T(0);
+  T force_at_s = T(0);    ///< where force_m_s2 is largest
+  std::size_t force_sample = 0;
+  T spacing_s = T(0);     ///< the largest spacing of samples between events
+  std::size_t checked = 0;  ///< samples left out (none in runs of two)
+};
+
+template <typename T>
+InterpolationEstimate<T> interpolation_estimate(const std::vector<TrajectorySample<T>>& s) {
+  InterpolationEstimate<T> out;
+  for (const auto& [lo, hi] : detail::runs(s)) {
+    for (std::size_t j = lo + 1; j < hi; ++j) out.spacing_s = std::max(out.spacing_s, s[j].t_s - s[j - 1].t_s);
+    for (std::size_t j = lo + 1; j + 1 < hi; ++j) {
+      std::vector<T> t, x;
+      std::vector<Vector3<T>> r, v, f, w;
+      for (std::size_t m : detail::nearest(j, 4, lo, hi, true)) {
+        t.push_back(s[m].t_s);
+        x.push_back(s[m].t_s - s[j].t_s);
+        r.push_back(s[m].r_i), v.push_back(s[m].v_i), f.push_back(s[m].f_b), w.push_back(s[m].w_b);
+      }
+      const auto h = detail::hermite_at(t, r, v, s[j].t_s);
+      // dV/dt at t_j without sample j (six others) against with it (seven).
+      const T da = (detail::velocity_derivative(s, j, lo, hi, true) - detail::velocity_derivative(s, j, lo, hi)).norm();
+      const T df = (detail::lagrange_coefficients(x, f)[0] - s[j].f_b).norm();
+      const T dw = (detail::lagrange_coefficients(x, w)[0] - s[j].w_b).norm();
+      out.position_m = std::max(out.position_m, (h[0] - s[j].r_i).norm());
+      out.velocity_m_s = std::max(out.velocity_m_s, (h[1] - s[j].v_i).norm());
+      out.rate_rad_s = std::max(out.rate_rad_s, dw);
+      const T force = std::max(da, df);
+      if (force > out.force_m_s2 || out.checked == 0) out.force_m_s2 = force, out.force_at_s = s[j].t_s, out.force_sample = j;
+      ++out.checked;
+    }
+  }
   return out;
 }
 

@@ -9,6 +9,7 @@
 /// merged on the union of their epochs (each interpolated where the other
 /// has a sample) and f, w derived as for an 11-column CSV.
 
+#include "strapdown/io/attitude_formats.hpp"
 #include "strapdown/io/error.hpp"
 #include "strapdown/io/format.hpp"
 #include "strapdown/io/text_file.hpp"
@@ -136,8 +137,50 @@ inline std::string format_epoch(const Epoch& epoch, double t_s) {
   return buf;
 }
 
-/// The inertial frames an OEM or AEM may name.
-inline bool is_inertial_frame(const std::string& f) { return f == "EME2000" || f == "ICRF" || f == "GCRF"; }
+/// `s` in upper case (ASCII): CCSDS values compare without case.
+inline std::string upper(std::string s) {
+  for (char& c : s)
+    if (c >= 'a' && c <= 'z') c = char(c - 'a' + 'A');
+  return s;
+}
+
+/// The Earth-centred inertial frame a file names, as this project reads it:
+/// EME2000 (J2000 is its older name), ICRF or GCRF, compared without case;
+/// nullopt for any other frame. The three differ by the frame bias (about
+/// 23 mas, 1.1e-7 rad, a constant rotation): the error equations see the
+/// same dynamics in each (docs/model.md section 3).
+inline std::optional<std::string> inertial_frame(const std::string& f) {
+  const std::string u = upper(f);
+  if (u == "EME2000" || u == "J2000") return std::string("EME2000");
+  if (u == "ICRF" || u == "GCRF") return u;
+  return std::nullopt;
+}
+
+/// What the inertial frames are, for messages.
+constexpr const char* supported_frames = "EME2000 (or J2000), ICRF, GCRF: Earth-centred inertial";
+
+/// Why `value` of `key` is not an inertial frame: Earth-fixed, of date, or
+/// unknown; with what is supported.
+inline std::string frame_refusal(const std::string& key, const std::string& value) {
+  const std::string u = upper(value);
+  const auto starts = [&](const char* p) { return u.rfind(p, 0) == 0; };
+  std::string why = "not an inertial frame this tool reads";
+  if (starts("ITRF") || starts("ITRS") || starts("IERS") || starts("ECEF") || starts("EFG") || starts("GTOD") ||
+      starts("TIRS") || starts("CIRS") || u == "FIXED")
+    why = "an Earth-fixed (rotating) frame";
+  else if (u == "TOD" || u == "MOD" || u == "TEME" || starts("TOD") || starts("MOD"))
+    why = "a frame of date (it precesses and nutates with the epoch)";
+  return "unsupported " + key + " '" + value + "': " + why + " (supported: " + supported_frames + ")";
+}
+
+/// Whether a CENTER_NAME is the Earth (compared without case).
+inline bool is_earth(const std::string& center) { return upper(center) == "EARTH"; }
+
+/// Why a CENTER_NAME other than the Earth is refused.
+inline std::string center_refusal(const std::string& value) {
+  return "unsupported CENTER_NAME '" + value + "' (supported: EARTH, in any case): the gravity model and the "
+         "injection orbit are the Earth's";
+}
 
 namespace detail {
 
@@ -276,8 +319,8 @@ class KvnReader {
 };
 
 /// Reads the header: `version_key` = one of `versions`, CREATION_DATE and
-/// ORIGINATOR.
-inline void read_header(KvnReader& rd, const std::string& version_key, const std::vector<std::string>& versions) {
+/// ORIGINATOR; returns the version.
+inline std::string read_header(KvnReader& rd, const std::string& version_key, const std::vector<std::string>& versions) {
   if (rd.done()) rd.fail_end("the file is empty; expected '" + version_key + " = " + versions.back() + "'");
   const KvnLine first = rd.peek();
   const auto kv = KvnReader::key_value(first);
@@ -287,8 +330,9 @@ inline void read_header(KvnReader& rd, const std::string& version_key, const std
   if (std::find(versions.begin(), versions.end(), kv->second.value) == versions.end())
     rd.fail(kv->second.line, kv->second.column, "unsupported " + version_key + " '" + kv->second.value +
                                                     "' (supported: " + KvnReader::join(versions) + ")");
-  rd.block("header", "", {version_key, "CREATION_DATE", "ORIGINATOR", "MESSAGE_ID"},
+  rd.block("header", "", {version_key, "CREATION_DATE", "ORIGINATOR", "MESSAGE_ID", "CLASSIFICATION"},
            {version_key, "CREATION_DATE", "ORIGINATOR"});
+  return kv->second.value;
 }
 
 /// Checks that metadata `key` is one of `valid`.
@@ -321,21 +365,23 @@ inline Epoch data_epoch(const KvnReader& rd, const std::pair<std::string, int>& 
 }
 }  // namespace detail
 
-/// States read from an OEM: each with its epoch and line.
+/// States read from an ephemeris (OEM, STK .e): each with its epoch and line.
 struct OrbitEphemeris {
   std::vector<Epoch> epochs;
   std::vector<Vector3d> r_m, v_m_s;
   std::vector<std::optional<Vector3d>> a_m_s2;  ///< where the line gave one
   std::vector<int> lines;
-  std::string frame, time_system;
+  std::string frame, time_system;  ///< frame: as inertial_frame() names it
   int frame_line = 0;
 };
 
-/// Attitudes read from an AEM, as body to inertial quaternions.
+/// Attitudes read from an attitude file (AEM, STK .a), as body to inertial
+/// quaternions, with the body rate where the file gives one.
 struct AttitudeEphemeris {
   std::vector<Epoch> epochs;
   std::vector<Eigen::Quaterniond> q_ib;
-  std::vector<int> lines, columns;  ///< of each epoch and of its first quaternion cell
+  std::vector<std::optional<Vector3d>> w_b;  ///< rad/s, body axes
+  std::vector<int> lines, columns;  ///< of each epoch and of its first attitude cell
   std::string frame, time_system;
   int frame_line = 0, frame_column = 0;
 };
@@ -343,10 +389,15 @@ struct AttitudeEphemeris {
 /// Largest OEM or AEM accepted, bytes (as for a trajectory CSV).
 constexpr std::size_t max_ccsds_bytes = max_trajectory_bytes;
 
-/// Parses OEM text; `name` is used in messages.
+/// Largest |q| - 1 of a file's quaternion: rounded to five decimals (the
+/// Blue Book's own example) it is off by up to 2e-5; beyond 1e-3 it is not
+/// a rounded unit quaternion but a mistake. Within it, q is normalised.
+constexpr double file_quaternion_norm_tolerance = 1e-3;
+
+/// Parses OEM text (versions 1.0, 2.0 and 3.0); `name` is used in messages.
 inline OrbitEphemeris parse_oem(const std::string& text, const std::string& name) {
   detail::KvnReader rd(text, name);
-  detail::read_header(rd, "CCSDS_OEM_VERS", {"2.0"});
+  detail::read_header(rd, "CCSDS_OEM_VERS", {"1.0", "2.0", "3.0"});
   OrbitEphemeris out;
   std::optional<detail::KvnValue> frame, time_system;
   const std::vector<std::string> keys = {"OBJECT_NAME", "OBJECT_ID", "CENTER_NAME", "REF_FRAME", "REF_FRAME_EPOCH",
@@ -354,10 +405,14 @@ inline OrbitEphemeris parse_oem(const std::string& text, const std::string& name
                                          "STOP_TIME", "INTERPOLATION", "INTERPOLATION_DEGREE"};
   while (!rd.done()) {
     rd.expect("META_START", "to begin a segment");
-    const auto meta = rd.block("metadata", "META_STOP", keys,
-                               {"OBJECT_NAME", "OBJECT_ID", "CENTER_NAME", "REF_FRAME", "TIME_SYSTEM", "START_TIME", "STOP_TIME"});
-    detail::expect_value(rd, meta, "CENTER_NAME", {"EARTH"});
-    detail::expect_value(rd, meta, "REF_FRAME", {"EME2000", "ICRF", "GCRF"});
+    auto meta = rd.block("metadata", "META_STOP", keys,
+                         {"OBJECT_NAME", "OBJECT_ID", "CENTER_NAME", "REF_FRAME", "TIME_SYSTEM", "START_TIME", "STOP_TIME"});
+    const detail::KvnValue& center = meta.at("CENTER_NAME");
+    if (!is_earth(center.value)) rd.fail(center.line, center.column, center_refusal(center.value));
+    detail::KvnValue& ref = meta.at("REF_FRAME");
+    const auto inertial = inertial_frame(ref.value);
+    if (!inertial) rd.fail(ref.line, ref.column, frame_refusal("REF_FRAME", ref.value));
+    ref.value = *inertial;
     detail::expect_same(rd, meta, "REF_FRAME", frame);
     detail::expect_same(rd, meta, "TIME_SYSTEM", time_system);
     const Epoch start = rd.epoch(meta, "START_TIME"), stop = rd.epoch(meta, "STOP_TIME");
@@ -390,52 +445,192 @@ inline OrbitEphemeris parse_oem(const std::string& text, const std::string& name
   return out;
 }
 
-/// Parses AEM text; `name` is used in messages.
+namespace detail {
+/// An AEM attitude type: how many numbers follow a data line's epoch, and
+/// what they are.
+enum class AemForm { quaternion, quaternion_derivative, quaternion_rate, quaternion_angvel, euler, euler_derivative,
+                     euler_angvel, spin };
+struct AemType {
+  const char* name;
+  AemForm form;
+  std::size_t numbers;
+};
+inline const std::vector<AemType>& aem_types() {
+  static const std::vector<AemType> t = {
+      {"QUATERNION", AemForm::quaternion, 4},
+      {"QUATERNION/DERIVATIVE", AemForm::quaternion_derivative, 8},
+      {"QUATERNION/RATE", AemForm::quaternion_rate, 7},
+      {"QUATERNION/ANGVEL", AemForm::quaternion_angvel, 7},
+      {"EULER_ANGLE", AemForm::euler, 3},
+      {"EULER_ANGLE/RATE", AemForm::euler_derivative, 6},  // 1.0's name of 2.0's EULER_ANGLE/DERIVATIVE
+      {"EULER_ANGLE/DERIVATIVE", AemForm::euler_derivative, 6},
+      {"EULER_ANGLE/ANGVEL", AemForm::euler_angvel, 6},
+      {"SPIN", AemForm::spin, 4}};
+  return t;
+}
+inline bool is_quaternion(AemForm f) { return f <= AemForm::quaternion_angvel; }
+inline bool is_euler(AemForm f) { return f >= AemForm::euler && f <= AemForm::euler_angvel; }
+inline bool has_angvel(AemForm f) { return f == AemForm::quaternion_angvel || f == AemForm::euler_angvel; }
+}  // namespace detail
+
+/// Parses AEM text (versions 1.0 and 2.0); `name` is used in messages.
+/// Every attitude type but SPIN/NUTATION and SPIN/NUTATION_MOM is read
+/// (io/attitude_formats.hpp has the conventions); rates are kept where the
+/// standard defines them as the body's motion: quaternion derivatives,
+/// Euler-angle derivatives (EULER_ANGLE/RATE of 1.0), angular velocities
+/// (ANGVEL, in ANGVEL_FRAME or RATE_FRAME) and the spin rate. The rates of
+/// 1.0's QUATERNION/RATE are not used: the standard does not say whether
+/// they are body rates or Euler-angle rates (Orekit reads the latter), so
+/// the body rate is derived from the quaternions instead.
 inline AttitudeEphemeris parse_aem(const std::string& text, const std::string& name) {
   detail::KvnReader rd(text, name);
-  detail::read_header(rd, "CCSDS_AEM_VERS", {"1.0", "2.0"});
+  const std::string version = detail::read_header(rd, "CCSDS_AEM_VERS", {"1.0", "2.0"});
+  const bool v1 = version == "1.0";
   AttitudeEphemeris out;
   std::optional<detail::KvnValue> frame, time_system;
   const std::vector<std::string> keys = {
       "OBJECT_NAME", "OBJECT_ID", "CENTER_NAME", "REF_FRAME_A", "REF_FRAME_B", "ATTITUDE_DIR", "TIME_SYSTEM",
       "START_TIME", "USEABLE_START_TIME", "USEABLE_STOP_TIME", "STOP_TIME", "ATTITUDE_TYPE", "QUATERNION_TYPE",
-      "INTERPOLATION_METHOD", "INTERPOLATION_DEGREE"};
+      "EULER_ROT_SEQ", "RATE_FRAME", "ANGVEL_FRAME", "INTERPOLATION_METHOD", "INTERPOLATION_DEGREE"};
+  std::vector<std::string> type_names;
+  for (const detail::AemType& t : detail::aem_types()) type_names.push_back(t.name);
   while (!rd.done()) {
     rd.expect("META_START", "to begin a segment");
-    const auto meta = rd.block("metadata", "META_STOP", keys,
-                               {"OBJECT_NAME", "OBJECT_ID", "REF_FRAME_A", "REF_FRAME_B", "ATTITUDE_DIR", "TIME_SYSTEM",
-                                "START_TIME", "STOP_TIME", "ATTITUDE_TYPE", "QUATERNION_TYPE"});
-    detail::expect_value(rd, meta, "ATTITUDE_TYPE", {"QUATERNION"});
-    detail::expect_value(rd, meta, "QUATERNION_TYPE", {"FIRST", "LAST"});
-    detail::expect_value(rd, meta, "ATTITUDE_DIR", {"A2B", "B2A"});
+    std::vector<std::string> required = {"OBJECT_NAME", "OBJECT_ID", "REF_FRAME_A", "REF_FRAME_B", "TIME_SYSTEM",
+                                         "START_TIME", "STOP_TIME", "ATTITUDE_TYPE"};
+    if (v1) required.push_back("ATTITUDE_DIR");  // 2.0 always runs from A to B
+    auto meta = rd.block("metadata", "META_STOP", keys, required);
+    // The type, spelt with a space or an underscore, in any case.
+    const detail::KvnValue& type_value = meta.at("ATTITUDE_TYPE");
+    std::string type_name = upper(type_value.value);
+    std::replace(type_name.begin(), type_name.end(), ' ', '_');
+    const auto type = std::find_if(detail::aem_types().begin(), detail::aem_types().end(),
+                                   [&](const detail::AemType& t) { return type_name == t.name; });
+    if (type == detail::aem_types().end()) {
+      const bool nutation = type_name == "SPIN/NUTATION" || type_name == "SPIN/NUTATION_MOM";
+      rd.fail(type_value.line, type_value.column,
+              "unsupported ATTITUDE_TYPE '" + type_value.value + "'" +
+                  (nutation ? " (a nutating spin is not read)" : "") + " (supported: " + detail::KvnReader::join(type_names) + ")");
+    }
+    const detail::AemForm form = type->form;
+    const auto need = [&](const std::string& key, const std::string& why) -> const detail::KvnValue& {
+      if (!meta.count(key))
+        rd.fail(type_value.line, type_value.column, "ATTITUDE_TYPE " + std::string(type->name) + " needs '" + key + "' in the metadata (" + why + ")");
+      return meta.at(key);
+    };
+    // Frames: one inertial, the other the body.
     const detail::KvnValue& a = meta.at("REF_FRAME_A");
     const detail::KvnValue& b = meta.at("REF_FRAME_B");
-    const bool a_inertial = is_inertial_frame(a.value), b_inertial = is_inertial_frame(b.value);
-    if (a_inertial == b_inertial)
-      rd.fail(a.line, a.column, "one of REF_FRAME_A ('" + a.value + "') and REF_FRAME_B ('" + b.value +
-                                    "') must be the inertial frame (EME2000, ICRF or GCRF) and the other the body");
-    // The quaternion as given takes A to B (A2B) or B to A (B2A); body to
-    // inertial is that or its inverse.
-    const bool as_given = (meta.at("ATTITUDE_DIR").value == "B2A") == a_inertial;
-    detail::expect_same(rd, meta, a_inertial ? "REF_FRAME_A" : "REF_FRAME_B", frame);
+    const auto fa = inertial_frame(a.value), fb = inertial_frame(b.value);
+    if (bool(fa) == bool(fb)) {
+      const detail::KvnValue& bad = fa ? b : a;
+      const std::string key = fa ? "REF_FRAME_B" : "REF_FRAME_A";
+      rd.fail(bad.line, bad.column,
+              fa ? "REF_FRAME_A ('" + a.value + "') and REF_FRAME_B ('" + b.value + "') are both inertial frames; one must be the body"
+                 : "neither REF_FRAME_A ('" + a.value + "') nor REF_FRAME_B ('" + b.value +
+                       "') is an inertial frame: one must be the inertial frame and the other the body; " +
+                       frame_refusal(key, bad.value));
+    }
+    detail::KvnValue inertial = fa ? a : b;
+    inertial.value = fa ? *fa : *fb;
+    meta[fa ? "REF_FRAME_A" : "REF_FRAME_B"] = inertial;
+    detail::expect_same(rd, meta, fa ? "REF_FRAME_A" : "REF_FRAME_B", frame);
     detail::expect_same(rd, meta, "TIME_SYSTEM", time_system);
-    const bool scalar_first = meta.at("QUATERNION_TYPE").value == "FIRST";
+    // The direction: A2B (2.0's only one) or B2A.
+    bool a2b = true;
+    if (meta.count("ATTITUDE_DIR")) {
+      detail::expect_value(rd, meta, "ATTITUDE_DIR", {"A2B", "B2A"});
+      a2b = meta.at("ATTITUDE_DIR").value == "A2B";
+    }
+    const bool to_body = a2b == bool(fa);
+    // Quaternion order: 1.0 says; 2.0 writes QC last.
+    bool scalar_first = false;
+    if (detail::is_quaternion(form)) {
+      if (v1) need("QUATERNION_TYPE", "FIRST or LAST: where the scalar QC stands");
+      if (meta.count("QUATERNION_TYPE")) {
+        detail::expect_value(rd, meta, "QUATERNION_TYPE", {"FIRST", "LAST"});
+        scalar_first = meta.at("QUATERNION_TYPE").value == "FIRST";
+      }
+    }
+    EulerSequence seq{};
+    if (detail::is_euler(form)) {
+      const detail::KvnValue& s = need("EULER_ROT_SEQ", "the axes of the three turns, such as 321 or ZYX");
+      const auto parsed = parse_euler_sequence(s.value);
+      if (!parsed)
+        rd.fail(s.line, s.column, "EULER_ROT_SEQ '" + s.value + "' is not a rotation sequence (three axes 1, 2, 3 or X, Y, Z, "
+                                  "no two consecutive the same: 121, 123, 131, 132, 212, 213, 231, 232, 312, 313, 321, 323)");
+      seq = *parsed;
+    } else if (form == detail::AemForm::spin) {
+      seq = spin_sequence;
+    }
+    // The frame of an angular velocity: the direction's "to" frame or "from" frame.
+    bool rate_in_to = true;
+    if (detail::has_angvel(form)) {
+      const std::string key = meta.count("ANGVEL_FRAME") || !meta.count("RATE_FRAME") ? "ANGVEL_FRAME" : "RATE_FRAME";
+      const detail::KvnValue& f = need(key, "the frame of the angular velocity: REF_FRAME_A or REF_FRAME_B");
+      const std::string u = upper(f.value);
+      const bool is_a = u == "REF_FRAME_A" || u == upper(a.value) || (fa && inertial_frame(u) == fa);
+      const bool is_b = u == "REF_FRAME_B" || u == upper(b.value) || (fb && inertial_frame(u) == fb);
+      if (is_a == is_b)
+        rd.fail(f.line, f.column, key + " '" + f.value + "' must name REF_FRAME_A ('" + a.value + "') or REF_FRAME_B ('" + b.value + "')");
+      rate_in_to = is_b == a2b;
+    }
     const Epoch start = rd.epoch(meta, "START_TIME"), stop = rd.epoch(meta, "STOP_TIME");
     rd.expect("DATA_START", "after META_STOP");
+    const double deg = std::acos(-1.0) / 180.0;
     for (;;) {
       if (rd.done()) rd.fail_end("the data that follow DATA_START have no DATA_STOP");
       const detail::KvnLine& l = rd.next();
       if (l.text == "DATA_STOP") break;
       const auto cells = detail::data_cells(l);
-      if (cells.size() != 5)
-        rd.fail(l.line, l.column, "an AEM QUATERNION data line is an epoch and 4 numbers, not " +
-                                      std::to_string(cells.size() - 1) + " ('" + l.text + "')");
+      if (cells.size() != type->numbers + 1)
+        rd.fail(l.line, l.column, "an AEM " + std::string(type->name) + " data line is an epoch and " +
+                                      std::to_string(type->numbers) + " numbers, not " + std::to_string(cells.size() - 1) +
+                                      " ('" + l.text + "')");
       out.epochs.push_back(detail::data_epoch(rd, cells[0], l.line, start, stop));
-      double c[4];
-      for (std::size_t k = 0; k < 4; ++k) c[k] = rd.number(cells[k + 1], l.line, "quaternion component " + std::to_string(k + 1));
-      const Eigen::Quaterniond q = scalar_first ? Eigen::Quaterniond(c[0], c[1], c[2], c[3])
-                                                : Eigen::Quaterniond(c[3], c[0], c[1], c[2]);
-      out.q_ib.push_back(as_given ? q : q.conjugate());
+      double c[8];
+      for (std::size_t k = 0; k < type->numbers; ++k)
+        c[k] = rd.number(cells[k + 1], l.line, "attitude value " + std::to_string(k + 1));
+      DirectedAttitude att;
+      Eigen::Quaterniond q_ib_raw, dq_raw;
+      bool from_dq = false;
+      if (detail::is_quaternion(form)) {
+        const Eigen::Quaterniond q = scalar_first ? Eigen::Quaterniond(c[0], c[1], c[2], c[3]) : Eigen::Quaterniond(c[3], c[0], c[1], c[2]);
+        const double norm = q.norm();
+        if (!(std::abs(norm - 1.0) <= file_quaternion_norm_tolerance)) {
+          char m[160];
+          std::snprintf(m, sizeof m, "the quaternion's norm is %.10g, not 1 (to %g)", norm, file_quaternion_norm_tolerance);
+          rd.fail(l.line, cells[1].second, m);
+        }
+        att.T = q.normalized().toRotationMatrix().transpose();  // X_to = R(q)^T X_from
+        if (form == detail::AemForm::quaternion_derivative) {
+          const Eigen::Quaterniond dq = scalar_first ? Eigen::Quaterniond(c[4], c[5], c[6], c[7]) : Eigen::Quaterniond(c[7], c[4], c[5], c[6]);
+          // Body to inertial is q (to the body) or its conjugate.
+          q_ib_raw = to_body ? q : q.conjugate();
+          dq_raw = to_body ? dq : dq.conjugate();
+          from_dq = true;
+        } else if (form == detail::AemForm::quaternion_angvel) {
+          const Vector3d w(c[4] * deg, c[5] * deg, c[6] * deg);
+          att.w_to = rate_in_to ? w : Vector3d(att.T * w);
+        }
+      } else {
+        const Vector3d angles = form == detail::AemForm::spin ? spin_angles(c[0] * deg, c[1] * deg, c[2] * deg)
+                                                              : Vector3d(c[0] * deg, c[1] * deg, c[2] * deg);
+        att.T = euler_transform(seq, angles);
+        if (form == detail::AemForm::euler_derivative) {
+          att.w_to = euler_rate(seq, angles, Vector3d(c[3] * deg, c[4] * deg, c[5] * deg));
+        } else if (form == detail::AemForm::euler_angvel) {
+          const Vector3d w(c[3] * deg, c[4] * deg, c[5] * deg);
+          att.w_to = rate_in_to ? w : Vector3d(att.T * w);
+        } else if (form == detail::AemForm::spin) {
+          att.w_to = Vector3d(0, 0, c[3] * deg);  // about the body's z: the spin axis holds still
+        }
+      }
+      BodyAttitude body = body_attitude(att, to_body);
+      if (from_dq) body.w_b = quaternion_rate(q_ib_raw, dq_raw);
+      if (form == detail::AemForm::spin && !to_body) body.w_b.reset();  // a spin of the inertial frame: derived instead
+      out.q_ib.push_back(body.q_ib);
+      out.w_b.push_back(body.w_b);
       out.lines.push_back(l.line);
       out.columns.push_back(cells[1].second);
     }
@@ -489,13 +684,15 @@ void check_file(const std::vector<TrajectorySampled>& s, const std::string& name
 /// derived) on the union of their epochs. Each file's values are taken at
 /// its own samples and interpolated at the other's by a cubic through the
 /// four nearest samples between its events: positions and velocities by
-/// Lagrange cubics, attitudes as rotation vectors relative to the nearest
+/// the Hermite polynomial through both (degree 7), attitudes (and given
+/// rates) by cubics, the attitude as rotation vectors relative to the nearest
 /// sample (exact for a constant-rate rotation). A time repeated in either
 /// file is an event of the merged trajectory. `dvdt` holds the OEM's
 /// accelerations at the samples where it gave them.
 struct MergedEphemeris {
   TrajectoryFile file;  ///< has_outputs = false; lines are the OEM's (0 where it has no sample)
-  std::vector<std::optional<Vector3d>> dvdt;
+  std::vector<std::optional<Vector3d>> dvdt;  ///< the OEM's accelerations, where given
+  std::vector<std::optional<Vector3d>> w_b;   ///< the AEM's body rates, where given
 };
 
 inline MergedEphemeris merge_ephemerides(const OrbitEphemeris& oem, const std::string& oem_name,
@@ -567,15 +764,29 @@ inline MergedEphemeris merge_ephemerides(const OrbitEphemeris& oem, const std::s
         out.dvdt.push_back(oem.a_m_s2[*m]);
         out.file.lines.push_back(oem.lines[*m]);
       } else {
-        s.r_i = detail::local_cubic<Vector3d>(to, ro.first, ro.second, t, [&](std::size_t k) { return oem.r_m[k]; });
-        s.v_i = detail::local_cubic<Vector3d>(to, ro.first, ro.second, t, [&](std::size_t k) { return oem.v_m_s[k]; });
+        // Hermite through R and V at the four nearest samples (degree 7).
+        const std::size_t right = std::size_t(std::upper_bound(to.begin() + std::ptrdiff_t(ro.first),
+                                                               to.begin() + std::ptrdiff_t(ro.second), t) - to.begin());
+        std::vector<double> tn;
+        std::vector<Vector3d> rn, vn;
+        for (std::size_t k : strapdown::detail::nearest(right > ro.first ? right - 1 : ro.first, 4, ro.first, ro.second, false))
+          tn.push_back(to[k]), rn.push_back(oem.r_m[k]), vn.push_back(oem.v_m_s[k]);
+        const auto h = strapdown::detail::hermite_at(tn, rn, vn, t);
+        s.r_i = h[0], s.v_i = h[1];
         out.dvdt.push_back(std::nullopt);
         out.file.lines.push_back(0);
       }
       const auto ra = detail::run_of(aem_runs, ta, t, before);
       if (const auto m = exact(ta, ra, t)) {
         s.q_ib = aem.q_ib[*m].normalized();
+        out.w_b.push_back(*m < aem.w_b.size() ? aem.w_b[*m] : std::nullopt);
       } else {
+        // Given rates interpolated like the attitude, where the run has them all.
+        bool rates = aem.w_b.size() == aem.q_ib.size();
+        for (std::size_t k = ra.first; rates && k < ra.second; ++k) rates = bool(aem.w_b[k]);
+        out.w_b.push_back(rates ? std::optional<Vector3d>(detail::local_cubic<Vector3d>(
+                                      ta, ra.first, ra.second, t, [&](std::size_t k) { return *aem.w_b[k]; }))
+                                : std::nullopt);
         const std::size_t right = std::size_t(std::upper_bound(ta.begin() + ra.first, ta.begin() + ra.second, t) - ta.begin());
         const std::size_t ref = (right < ra.second && (right == ra.first || ta[right] - t < t - ta[right - 1])) ? right : right - 1;
         const Eigen::Quaterniond q0 = aem.q_ib[ref].normalized();
@@ -619,12 +830,13 @@ inline std::string ccsds_oem(const std::vector<TrajectorySampled>& samples, cons
   return out;
 }
 
-/// Samples' attitudes as an AEM (EME2000 to SC_BODY_1, B2A, scalar first).
+/// Samples' attitudes as an AEM: from EME2000 to SC_BODY_1 (A2B), scalar
+/// first, so each line's quaternion is q_ib itself (X_B = R(q)^T X_A).
 inline std::string ccsds_aem(const std::vector<TrajectorySampled>& samples, const Epoch& epoch,
                              const std::string& object = "STRAPDOWN NOMINAL") {
   std::string out = "CCSDS_AEM_VERS = 1.0\nCREATION_DATE = " + format_epoch(epoch, 0.0) +
                     "\nORIGINATOR = strapdown\n\nMETA_START\nOBJECT_NAME = " + object +
-                    "\nOBJECT_ID = 0000-000A\nREF_FRAME_A = EME2000\nREF_FRAME_B = SC_BODY_1\nATTITUDE_DIR = B2A\n"
+                    "\nOBJECT_ID = 0000-000A\nREF_FRAME_A = EME2000\nREF_FRAME_B = SC_BODY_1\nATTITUDE_DIR = A2B\n"
                     "TIME_SYSTEM = UTC\nSTART_TIME = " +
                     format_epoch(epoch, samples.front().t_s) + "\nSTOP_TIME = " + format_epoch(epoch, samples.back().t_s) +
                     "\nATTITUDE_TYPE = QUATERNION\nQUATERNION_TYPE = FIRST\nMETA_STOP\n\nDATA_START\n";

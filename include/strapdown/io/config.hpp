@@ -9,6 +9,7 @@
 #include "strapdown/io/format.hpp"
 #include "strapdown/io/text_file.hpp"
 #include "strapdown/io/ccsds.hpp"
+#include "strapdown/io/ephemeris.hpp"
 #include "strapdown/io/trajectory_csv.hpp"
 #include "strapdown/instrument_errors.hpp"
 #include "strapdown/mission.hpp"
@@ -66,8 +67,11 @@ struct Config {
   /// `trajectory:` an imported nominal, flown instead of `mission`.
   std::optional<SampledTrajectoryd> trajectory;
   std::string trajectory_path;     ///< the CSV or OEM, as resolved (relative to the config's folder)
-  std::string attitude_path;       ///< the AEM, when the trajectory came as OEM and AEM
+  std::string attitude_path;       ///< the attitude file, or "velocity"/"constant", for an ephemeris
   bool trajectory_derived = false; ///< f and w were derived from the samples
+  bool trajectory_velocity_derived = false;  ///< the ephemeris gave positions only
+  InterpolationEstimate<double> trajectory_estimate;  ///< leave-one-out, of the samples flown
+  double max_force_error_m_s2 = 0;
   int trajectory_line = 0, trajectory_column = 0;
 
   /// The time of injection of whichever nominal the config flies.
@@ -348,50 +352,103 @@ inline GravityModel gravity_model(const Reader& rd, const YAML::Node& n, const s
   rd.fail(n, "unknown " + key + " '" + g + "' (valid: point_mass, j2)");
 }
 
-/// `trajectory: {file | oem and aem, gravity, end_s}`: the samples, read
-/// relative to the config's folder, f and w derived when the files leave
-/// them out (an 11-column CSV, or always for OEM and AEM).
+/// `trajectory: {file | ephemeris and attitude, gravity, end_s,
+/// max_force_error_m_s2}`: the samples, read relative to the config's
+/// folder, f and w derived when the files leave them out (an 11-column
+/// CSV, or always for an ephemeris). `oem` and `aem` are older names of
+/// `ephemeris` and `attitude`.
 inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg) {
   rd.expect_map(tr, "trajectory");
-  rd.only_keys(tr, "trajectory", {"file", "oem", "aem", "gravity", "end_s"});
+  rd.only_keys(tr, "trajectory", {"file", "ephemeris", "attitude", "oem", "aem", "gravity", "end_s", "max_force_error_m_s2"});
   cfg.trajectory_line = line_of(tr);
   cfg.trajectory_column = column_of(tr);
   const std::filesystem::path base = std::filesystem::path(cfg.path).parent_path();
-  auto resolve = [&](const char* key) {
-    const std::string rel = rd.text(tr[key], std::string("trajectory.") + key);
+  auto resolve_node = [&](const YAML::Node& n, const std::string& key) {
+    const std::string rel = rd.text(n, "trajectory." + key);
     return std::filesystem::path(rel).is_absolute() || base.empty() ? rel : (base / rel).string();
   };
-  if (tr["file"] && (tr["oem"] || tr["aem"]))
-    rd.fail(tr[tr["oem"] ? "oem" : "aem"], "'trajectory' takes either 'file' (a trajectory CSV) or 'oem' and 'aem' "
-                                           "(CCSDS ephemerides), not both");
-  if (!tr["file"] && !tr["oem"] && !tr["aem"])
-    rd.fail(tr, "'trajectory' needs 'file' (a trajectory CSV) or 'oem' and 'aem' (CCSDS ephemerides)");
-  if (!tr["file"] && !(tr["oem"] && tr["aem"]))
-    rd.fail(tr[tr["oem"] ? "oem" : "aem"], tr["oem"] ? "'trajectory.oem' needs 'trajectory.aem' for the attitude"
-                                                     : "'trajectory.aem' needs 'trajectory.oem' for the orbit");
+  // ephemeris/oem and attitude/aem: one name each.
+  const auto one_of = [&](const char* key, const char* alias) -> std::pair<YAML::Node, std::string> {
+    if (tr[key] && tr[alias]) rd.fail(tr[alias], std::string("'trajectory.") + alias + "' is another name of 'trajectory." + key + "'; give one");
+    return tr[key] ? std::make_pair(tr[key], std::string(key)) : std::make_pair(tr[alias], std::string(alias));
+  };
+  const auto [eph, eph_key] = one_of("ephemeris", "oem");
+  const auto [att, att_key] = one_of("attitude", "aem");
+  if (tr["file"] && (eph || att))
+    rd.fail(eph ? eph : att, "'trajectory' takes either 'file' (a trajectory CSV) or 'ephemeris' and 'attitude', not both");
+  if (!tr["file"] && !eph)
+    rd.fail(att ? att : tr, "'trajectory' needs 'file' (a trajectory CSV) or 'ephemeris' (a CCSDS OEM or an STK .e) and 'attitude'");
+  if (eph && !att)
+    rd.fail(eph, "'trajectory." + eph_key + "' needs 'trajectory.attitude': an attitude file (AEM, STK .a), 'velocity' "
+                 "(body x along V, y along R x V) or {constant: [qw, qx, qy, qz]} (body to inertial)");
   const GravityModel model = tr["gravity"] ? gravity_model(rd, tr["gravity"], "trajectory.gravity") : GravityModel::point_mass;
   double end_s = std::numeric_limits<double>::quiet_NaN();
   if (tr["end_s"]) end_s = rd.number(tr["end_s"], "trajectory.end_s");
+  double max_force_error = default_max_force_error_m_s2;
+  if (tr["max_force_error_m_s2"]) {
+    max_force_error = rd.number(tr["max_force_error_m_s2"], "trajectory.max_force_error_m_s2");
+    if (!(max_force_error > 0)) rd.fail(tr["max_force_error_m_s2"], "'trajectory.max_force_error_m_s2' must be positive");
+  }
   TrajectoryFile f;
-  std::vector<std::optional<Eigen::Vector3d>> dvdt;
+  std::vector<std::optional<Eigen::Vector3d>> dvdt, w_given;
   if (tr["file"]) {
-    cfg.trajectory_path = resolve("file");
+    cfg.trajectory_path = resolve_node(tr["file"], "file");
     f = read_trajectory_csv(cfg.trajectory_path);
   } else {
-    cfg.trajectory_path = resolve("oem");
-    cfg.attitude_path = resolve("aem");
-    MergedEphemeris m = read_ephemerides(cfg.trajectory_path, cfg.attitude_path);
+    cfg.trajectory_path = resolve_node(eph, eph_key);
+    EphemerisFile e = read_ephemeris_file(cfg.trajectory_path);
+    cfg.trajectory_velocity_derived = e.velocity_derived;
+    AttitudeEphemeris a;
+    if (att.IsMap()) {
+      rd.only_keys(att, "trajectory." + att_key, {"constant"});
+      const YAML::Node c = att["constant"];
+      if (!c) rd.fail(att, "'trajectory." + att_key + "' as a map takes 'constant: [qw, qx, qy, qz]'");
+      if (!c.IsSequence() || c.size() != 4) rd.fail(c, "'trajectory." + att_key + ".constant' must be 4 numbers [qw, qx, qy, qz]");
+      const Eigen::Quaterniond q(rd.number(c[0], "qw"), rd.number(c[1], "qx"), rd.number(c[2], "qy"), rd.number(c[3], "qz"));
+      if (!(std::abs(q.norm() - 1.0) <= quaternion_norm_tolerance))
+        rd.fail(c, "'trajectory." + att_key + ".constant' has norm " + format_number(q.norm()) + ", not 1 (to " +
+                       format_number(quaternion_norm_tolerance) + ")");
+      cfg.attitude_path = "constant";
+      a = rule_attitude(e.orbit, cfg.trajectory_path, q.normalized());
+    } else if (att.IsScalar() && att.Scalar() == "velocity") {
+      cfg.attitude_path = "velocity";
+      a = rule_attitude(e.orbit, cfg.trajectory_path, std::nullopt);
+    } else {
+      cfg.attitude_path = resolve_node(att, att_key);
+      a = read_attitude_file(cfg.attitude_path);
+    }
+    MergedEphemeris m = merge_ephemerides(e.orbit, cfg.trajectory_path, a, cfg.attitude_path);
     f = std::move(m.file);
     dvdt = std::move(m.dvdt);
+    w_given = std::move(m.w_b);
   }
   cfg.trajectory_derived = !f.has_outputs;
   try {
     if (f.has_outputs) cfg.trajectory.emplace(std::move(f.samples), cfg.mission.constants, model, end_s);
-    else cfg.trajectory.emplace(SampledTrajectoryd::derived(std::move(f.samples), cfg.mission.constants, model, end_s, dvdt));
+    else
+      cfg.trajectory.emplace(
+          SampledTrajectoryd::derived(std::move(f.samples), cfg.mission.constants, model, end_s, dvdt, w_given));
   } catch (const TrajectoryError& e) {
     throw ConfigError(cfg.trajectory_path, e.sample < f.lines.size() ? f.lines[e.sample] : 0, 1, e.text);
   } catch (const std::invalid_argument& e) {
     rd.fail(tr["end_s"] ? tr["end_s"] : tr, std::string("'trajectory.end_s': ") + e.what());
+  }
+  // How far the interpolation can be trusted; a derived force beyond the
+  // threshold is refused (docs/config.md).
+  cfg.trajectory_estimate = interpolation_estimate(cfg.trajectory->samples());
+  cfg.max_force_error_m_s2 = max_force_error;
+  const InterpolationEstimate<double>& est = cfg.trajectory_estimate;
+  if (cfg.trajectory_derived && est.force_m_s2 > max_force_error) {
+    const std::size_t j = est.force_sample;
+    const int line = j < f.lines.size() ? f.lines[j] : 0;
+    std::ostringstream m;
+    m.precision(3);
+    m << "the specific force derived from " << cfg.trajectory_path << " is uncertain by about " << est.force_m_s2
+      << " m/s^2 (leaving out the sample at t = " << est.force_at_s << " s";
+    if (line > 0) m << ", line " << line;
+    m << "; samples up to " << est.spacing_s << " s apart), more than trajectory.max_force_error_m_s2 = " << max_force_error
+      << " m/s^2: give the trajectory more densely sampled or with accelerations, or raise the threshold";
+    rd.fail(tr["max_force_error_m_s2"] ? tr["max_force_error_m_s2"] : tr, m.str());
   }
 }
 }  // namespace detail

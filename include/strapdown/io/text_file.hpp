@@ -22,7 +22,7 @@ struct TextFileKind {
 
 /// The whole of `path`; ConfigError (no position) when it is missing, a
 /// folder or not a regular file, unreadable, larger than max_bytes or holds
-/// a NUL byte.
+/// a NUL byte. A leading UTF-8 byte-order mark is dropped.
 inline std::string read_text_file(const std::string& path, std::size_t max_bytes, const TextFileKind& kind) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -39,6 +39,8 @@ inline std::string read_text_file(const std::string& path, std::size_t max_bytes
     if (text.size() > max_bytes)
       throw ConfigError(path, 0, 0, "larger than " + std::to_string(max_bytes) + " bytes" + kind.too_large);
   }
+  // A UTF-8 byte-order mark (Windows tools write one) is not content.
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
   if (text.find('\0') != std::string::npos)
     throw ConfigError(path, 0, 0, std::string("contains NUL bytes; not a ") + kind.format + " text file");
   return text;
