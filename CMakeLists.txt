@@ -6,7 +6,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(STRAPDOWN_BUILD_CLI "Build the strapdown_budget executable (needs yaml-cpp)" ON)
+option(STRAPDOWN_BUILD_CLI "Build the strapdown_budget executable (needs yaml-cpp and pugixml)" ON)
 option(STRAPDOWN_BUILD_TESTS "Build the test suite (needs Catch2 v2)" ON)
 option(STRAPDOWN_WITH_CVODE "Build the CVODE integrator (strapdown/cvode.hpp) when SUNDIALS is found" ON)
 option(STRAPDOWN_FUZZ "Build the libFuzzer targets fuzz_config and fuzz_trajectory (needs clang)" OFF)
@@ -29,13 +29,15 @@ target_compile_features(strapdown INTERFACE cxx_std_17)
 
 set(strapdown_export_targets strapdown)
 
-# YAML configuration reading (strapdown/io/config.hpp): the model plus yaml-cpp.
+# Reading configs and other tools' files (strapdown/io/): the model plus
+# yaml-cpp (the YAML config) and pugixml (CCSDS OEM and AEM in XML).
 find_package(yaml-cpp QUIET)
-if(TARGET yaml-cpp)
+find_package(pugixml QUIET)
+if(TARGET yaml-cpp AND TARGET pugixml::pugixml)
   add_library(strapdown_io INTERFACE)
   add_library(strapdown::io ALIAS strapdown_io)
   set_target_properties(strapdown_io PROPERTIES EXPORT_NAME io)
-  target_link_libraries(strapdown_io INTERFACE strapdown yaml-cpp)
+  target_link_libraries(strapdown_io INTERFACE strapdown yaml-cpp pugixml::pugixml)
   list(APPEND strapdown_export_targets strapdown_io)
 endif()
 
@@ -70,8 +72,8 @@ if(STRAPDOWN_NATIVE)
 endif()
 
 if(STRAPDOWN_BUILD_CLI)
-  if(NOT TARGET yaml-cpp)
-    message(FATAL_ERROR "strapdown_budget needs yaml-cpp (Debian: libyaml-cpp-dev), "
+  if(NOT TARGET strapdown_io)
+    message(FATAL_ERROR "strapdown_budget needs yaml-cpp and pugixml (Debian: libyaml-cpp-dev libpugixml-dev), "
                         "or configure with -DSTRAPDOWN_BUILD_CLI=OFF")
   endif()
   add_executable(strapdown_budget src/main.cpp)
@@ -82,7 +84,7 @@ if(STRAPDOWN_BUILD_CLI)
 endif()
 
 # Installation with an exported package: find_package(strapdown) gives
-# strapdown::strapdown (and strapdown::io where yaml-cpp was found).
+# strapdown::strapdown (and strapdown::io where yaml-cpp and pugixml were found).
 install(DIRECTORY include/strapdown DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS ${strapdown_export_targets} EXPORT strapdownTargets)
 set(strapdown_cmake_dir ${CMAKE_INSTALL_DATADIR}/strapdown/cmake)
@@ -96,7 +98,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/strapdownConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/strapdownConfigVersion.cmake
         DESTINATION ${strapdown_cmake_dir})
 
-if(STRAPDOWN_BUILD_BENCHMARKS AND TARGET yaml-cpp)
+if(STRAPDOWN_BUILD_BENCHMARKS AND TARGET strapdown_io)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_executable(strapdown_bench bench/bench_budget.cpp)

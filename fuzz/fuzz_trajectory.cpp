@@ -3,7 +3,8 @@
 // merge. Any bytes must give samples or a ConfigError, never a crash, a
 // hang or a sanitizer report. The first byte picks the reader (0 CSV, 1 OEM,
 // 2 AEM, 3 STK .e, 4 STK .a, 5 an ephemeris and an attitude of any format
-// split at a line "====", 6 an ephemeris with the velocity-frame attitude);
+// split at a line "====", 6 an ephemeris with the velocity-frame attitude,
+// 7 an OEM in XML, 8 an AEM in XML);
 // what reads is then built into a SampledTrajectory (f and w derived where
 // absent), its leave-one-out estimate and its step timeline, as a run would.
 
@@ -40,17 +41,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   namespace io = strapdown::io;
   try {
     const auto orbit = [](const std::string& t, const char* name) {
-      return io::detect_format(t) == io::FileFormat::stk_ephemeris ? io::parse_stk_ephemeris(t, name) : io::parse_oem(t, name);
+      const io::FileFormat f = io::detect_format(t);
+      return f == io::FileFormat::stk_ephemeris ? io::parse_stk_ephemeris(t, name)
+             : f == io::FileFormat::oem_xml     ? io::parse_oem_xml(t, name)
+                                                : io::parse_oem(t, name);
     };
     const auto attitude = [](const std::string& t, const char* name) {
-      return io::detect_format(t) == io::FileFormat::stk_attitude ? io::parse_stk_attitude(t, name) : io::parse_aem(t, name);
+      const io::FileFormat f = io::detect_format(t);
+      return f == io::FileFormat::stk_attitude ? io::parse_stk_attitude(t, name)
+             : f == io::FileFormat::aem_xml    ? io::parse_aem_xml(t, name)
+                                               : io::parse_aem(t, name);
     };
-    switch (data[0] % 7) {
+    switch (data[0] % 9) {
       case 0: fly(io::parse_trajectory_csv(text, "fuzz.csv")); break;
       case 1: (void)io::parse_oem(text, "fuzz.oem"); break;
       case 2: (void)io::parse_aem(text, "fuzz.aem"); break;
       case 3: (void)io::parse_stk_ephemeris(text, "fuzz.e"); break;
       case 4: (void)io::parse_stk_attitude(text, "fuzz.a"); break;
+      case 7: (void)io::parse_oem_xml(text, "fuzz.xml"); break;
+      case 8: (void)io::parse_aem_xml(text, "fuzz.xml"); break;
       case 5: {
         const std::size_t cut = text.find("\n====\n");
         if (cut == std::string::npos) return 0;

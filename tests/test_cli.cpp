@@ -351,6 +351,27 @@ TEST_CASE("a trajectory that goes underground is a numerical failure, exit 4", "
   CHECK(slurp(out) == "precious\n");
 }
 
+TEST_CASE("an imported trajectory through the Earth is a numerical failure too, exit 4 with the time", "[cli]") {
+  // Issue 19: a file in the wrong units or frame can pass through the
+  // Earth; its interpolated radius is checked like the built-in vehicle's.
+  // Falling straight down at 100 m/s from 1 km, f given (no threshold):
+  // the surface is crossed at t = 10 s, inside the first 0.01 s step after it.
+  const std::string header = strapdown::io::trajectory_header;
+  std::string csv = header + "\n";
+  for (int t = 0; t <= 20; t += 2) {
+    const double z = 6378137.0 + 1000.0 - 100.0 * t;
+    csv += std::to_string(t) + ",0,0," + strapdown::io::format_number(z) + ",0,0,-100,1,0,0,0,0,0,0,0,0,0\n";
+  }
+  write_config("through.csv", csv);
+  const fs::path cfg = write_config("through.yaml", "trajectory: {file: through.csv}\n"
+                                                    "instruments: {accelerometer: {bias_g: [1e-4, 1e-4, 1e-4]}}\n");
+  const Run r = run("--frame inertial '" + cfg.string() + "'");
+  CHECK(r.status == 4);
+  CHECK(r.out.empty());
+  INFO(r.err);
+  CHECK(r.err.find("below the Earth's surface at t = 10.0") != std::string::npos);
+}
+
 TEST_CASE("the output file gets the mode the umask gives, as any program's does", "[cli]") {
   // mkstemp's 0600 must not survive the rename: 0666 & ~022 = 0644.
   const fs::path out = scratch() / "mode.csv";

@@ -5,6 +5,7 @@
 // is refused.
 
 #include "strapdown/io/ephemeris.hpp"
+#include "strapdown/nonlinear_flight.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>
@@ -24,6 +25,13 @@ std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = "/tmp/strapdown_test_ephemeris_" + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
+}
+
+/// `text` with its first `from` replaced by `to` (which must be there).
+std::string edited(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
 }
 
 std::string slurp(const std::string& path) {
@@ -103,15 +111,12 @@ TEST_CASE("CCSDS values the standard allows: OEM 1.0 and 3.0, CENTER_NAME in any
     v.replace(v.find("2.0"), 3, version);
     CHECK(io::parse_oem(v, "v.oem").epochs.size() == 361);
   }
-  std::string j2000 = oem;
-  j2000.replace(j2000.find("REF_FRAME            = ICRF"), 27, "REF_FRAME            = J2000");
-  CHECK(io::parse_oem(j2000, "j.oem").frame == "EME2000");
-  std::string mars = oem;
-  mars.replace(mars.find("CENTER_NAME          = Earth"), 28, "CENTER_NAME          = MARS");
-  CHECK_THROWS_WITH(io::parse_oem(mars, "m.oem"), Catch::Contains("m.oem:11:24: unsupported CENTER_NAME 'MARS' (supported: EARTH, in any case)"));
-  std::string itrf = oem;
-  itrf.replace(itrf.find("REF_FRAME            = ICRF"), 27, "REF_FRAME            = ITRF2014");
-  CHECK_THROWS_WITH(io::parse_oem(itrf, "i.oem"), Catch::Contains("i.oem:12:24: unsupported REF_FRAME 'ITRF2014': an Earth-fixed (rotating) frame"));
+  const std::string frame = "REF_FRAME            = ICRF";
+  CHECK(io::parse_oem(edited(oem, frame, "REF_FRAME            = J2000"), "j.oem").frame == "EME2000");
+  CHECK_THROWS_WITH(io::parse_oem(edited(oem, "CENTER_NAME          = Earth", "CENTER_NAME          = MARS"), "m.oem"),
+                    Catch::Contains("m.oem:11:24: unsupported CENTER_NAME 'MARS' (supported: EARTH, in any case)"));
+  CHECK_THROWS_WITH(io::parse_oem(edited(oem, frame, "REF_FRAME            = ITRF2014"), "i.oem"),
+                    Catch::Contains("i.oem:12:24: unsupported REF_FRAME 'ITRF2014': an Earth-fixed (rotating) frame"));
 }
 
 TEST_CASE("STK .e and .a: units, frames, segment boundaries, and STK's attitude convention", "[io]") {
@@ -130,15 +135,14 @@ TEST_CASE("STK .e and .a: units, frames, segment boundaries, and STK's attitude 
   CHECK(o.r_m[1] == Vector3d(7000e3, 75e3, 0));
   CHECK(o.v_m_s[2] == Vector3d(0, 7600, 0));
   CHECK(io::seconds_between(io::Epoch{io::detail::days_from_civil(2020, 6, 1), 43200.0}, o.epochs[3]) == 20.0);
-  std::string no_pair = e;
-  no_pair.replace(no_pair.find("10 7000 75 0 0 7.6 0\n"), 21, "");
-  CHECK_THROWS_WITH(io::parse_stk_ephemeris(no_pair, "b.e"), Catch::Contains("b.e:11:1: the segment boundary at 10 s has 1 data lines"));
-  std::string fixed = e;
-  fixed.replace(fixed.find("CoordinateSystem J2000"), 22, "CoordinateSystem Fixed");
-  CHECK_THROWS_WITH(io::parse_stk_ephemeris(fixed, "f.e"), Catch::Contains("f.e:8:18: unsupported CoordinateSystem 'Fixed'"));
-  std::string lla = e;
-  lla.replace(lla.find("EphemerisTimePosVel"), 19, "EphemerisLLATimePos");
-  CHECK_THROWS_WITH(io::parse_stk_ephemeris(lla, "l.e"), Catch::Contains("unsupported data format 'EphemerisLLATimePos' (supported: EphemerisTimePos, "));
+  CHECK_THROWS_WITH(io::parse_stk_ephemeris(edited(e, "10 7000 75 0 0 7.6 0\n", ""), "b.e"),
+                    Catch::Contains("b.e:11:1: the segment boundary at 10 s has 1 data lines"));
+  CHECK_THROWS_WITH(io::parse_stk_ephemeris(edited(e, "CoordinateSystem J2000", "CoordinateSystem Fixed"), "f.e"),
+                    Catch::Contains("f.e:8:18: unsupported CoordinateSystem 'Fixed'"));
+  CHECK_THROWS_WITH(io::parse_stk_ephemeris(edited(e, "EphemerisTimePosVel", "EphemerisLLATimePos"), "l.e"),
+                    Catch::Contains("unsupported data format 'EphemerisLLATimePos' (supported: EphemerisTimePos, "));
+  CHECK_THROWS_WITH(io::parse_stk_ephemeris(edited(e, "DistanceUnit Kilometers", "DistanceUnit Miles"), "u.e"),
+                    Catch::Contains("u.e:6:14: unsupported DistanceUnit 'Miles' (supported: Meters, Kilometers)"));
 
   const std::string head = "stk.v.11.0\nBEGIN Attitude\nScenarioEpoch 1 Jun 2020 12:00:00.000\nCentralBody Earth\nCoordinateAxes J2000\n";
   const std::string s = "0.7071067811865476";
@@ -248,5 +252,187 @@ TEST_CASE("sampling study: a J2 orbit every 10, 60 and 240 s gives one budget, o
     if (every <= 60.0) CHECK_FALSE(refused);  // measured: 4.3e-10 and 3.3e-6 m/s^2 (a day)
     if (!refused) CHECK(d < 0.01);           // measured: 60 s against 10 s 4.5e-4
     if (every == 240.0) CHECK(refused);      // measured: 3.2e-3 m/s^2; flown, it would be 12 % off
+  }
+}
+
+namespace {
+/// RK4 of R'' = g(R) (point mass) from (r, v) over `span_s` at 1 s: the
+/// nonlinear equations, integrated here.
+void coast(Vector3d& r, Vector3d& v, double span_s, std::vector<std::pair<Vector3d, Vector3d>>* every10 = nullptr) {
+  const Constantsd k;
+  const auto acc = [&](const Vector3d& x) { return gravity(GravityModel::point_mass, k, x).g_i; };
+  const double h = 1.0;
+  for (long n = 0; n < std::lround(span_s / h); ++n) {
+    if (every10 && n % 10 == 0) every10->push_back({r, v});
+    const Vector3d k1v = acc(r), k1r = v;
+    const Vector3d k2v = acc(r + h / 2 * k1r), k2r = v + h / 2 * k1v;
+    const Vector3d k3v = acc(r + h / 2 * k2r), k3r = v + h / 2 * k2v;
+    const Vector3d k4v = acc(r + h * k3r), k4r = v + h * k3v;
+    r += h / 6 * (k1r + 2 * k2r + 2 * k3r + k4r);
+    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  }
+  if (every10) every10->push_back({r, v});
+}
+
+/// An STK-like ephemeris (metres, EphemerisTimePosVel, one
+/// SegmentBoundaryTimes entry) of a circular 500 km coast with a 50 m/s
+/// prograde burn at 1000 s, 3000 s in all, every 10 s.
+std::string burn_ephemeris(Vector3d& r_burn, Vector3d& dv_burn) {
+  const Constantsd k;
+  Vector3d r(6878e3, 0, 0), v(0, std::sqrt(k.mu_m3_s2 / 6878e3) * std::cos(0.5), std::sqrt(k.mu_m3_s2 / 6878e3) * std::sin(0.5));
+  std::vector<std::pair<Vector3d, Vector3d>> first, second;
+  coast(r, v, 1000, &first);
+  r_burn = r;
+  dv_burn = 50.0 * v.normalized();
+  v += dv_burn;
+  coast(r, v, 2000, &second);
+  std::string e = "stk.v.11.0\nBEGIN Ephemeris\nScenarioEpoch 1 Jun 2020 12:00:00.000\nCentralBody Earth\n"
+                  "CoordinateSystem ICRF\nBEGIN SegmentBoundaryTimes\n 1000\nEND SegmentBoundaryTimes\nEphemerisTimePosVel\n";
+  const auto line = [&](double t, const std::pair<Vector3d, Vector3d>& s) {
+    e += io::format_number(t);
+    for (int c = 0; c < 3; ++c) e += " " + io::format_number(s.first(c));
+    for (int c = 0; c < 3; ++c) e += " " + io::format_number(s.second(c));
+    e += "\n";
+  };
+  for (std::size_t i = 0; i < first.size(); ++i) line(10.0 * double(i), first[i]);
+  for (std::size_t i = 0; i < second.size(); ++i) line(1000 + 10.0 * double(i), second[i]);
+  return e + "END Ephemeris\n";
+}
+}  // namespace
+
+TEST_CASE("an impulsive burn: the instruments sense it, and the error after it follows the orbit's dynamics", "[physics]") {
+  // Issue 19. A coast, a 50 m/s burn at a segment boundary, a coast; the
+  // velocity-frame attitude (body x along V). Expected values: right after
+  // the burn an accelerometer scale factor s on x gives dV = s dV_burn
+  // (the jump condition, docs/model.md section 5); from there to the end
+  // the error is what the nonlinear point-mass equations give when
+  // started from the nominal's state plus that dV (integrated here by RK4,
+  // differenced; bar 1e-3 relative).
+  Vector3d r_burn, dv_burn;
+  const io::OrbitEphemeris o = io::parse_stk_ephemeris(burn_ephemeris(r_burn, dv_burn), "burn.e");
+  const io::MergedEphemeris m = io::merge_ephemerides(o, "burn.e", io::rule_attitude(o, "burn.e", std::nullopt), "velocity");
+  const SampledTrajectoryd tr = SampledTrajectoryd::derived(m.file.samples, {}, GravityModel::point_mass, std::nan(""), m.dvdt);
+  REQUIRE(tr.impulses().size() == 1);
+  CHECK((tr.impulses()[0].C_ib * tr.impulses()[0].dv_b - dv_burn).norm() < 1e-9);
+  const double s = 5e-4;
+  const std::vector<Sourced> src = {{Coefficient::accel_scale_factor, 0, s}};
+  Vector3d dv_after = Vector3d::Zero();
+  bool seen = false;
+  const Propagationd p = propagate(tr, src, 1.0, [&](const Eigen::VectorXd& x, double t) {
+    if (!seen && t > 1000.0) dv_after = layout::error_state(x.data(), source_lanes(tr, src), 0).dv_i, seen = true;
+  });
+  // One 1 s step after the burn: dV has moved by G dR dt, about 1e-6 of it.
+  INFO("dV just after the burn " << dv_after.transpose() << " against s dV_burn " << (s * dv_burn).transpose());
+  CHECK((dv_after - s * dv_burn).norm() < 1e-5 * (s * dv_burn).norm());
+  // After: the nonlinear equations from the nominal state plus s dV_burn,
+  // minus the nominal, by RK4 at 1 s; both started just after the burn.
+  Vector3d r0 = r_burn, v0 = tr.samples()[101].v_i, r1 = r_burn, v1 = v0 + s * dv_burn;
+  REQUIRE(tr.samples()[101].t_s == 1000.0);
+  coast(r0, v0, 2000);
+  coast(r1, v1, 2000);
+  const Vector3d dr = r1 - r0, dv = v1 - v0;
+  INFO("linear dR " << p.errors[0].dr_i.transpose() << " against " << dr.transpose() << "; dV " << p.errors[0].dv_i.transpose()
+                    << " against " << dv.transpose());
+  CHECK((p.errors[0].dr_i - dr).norm() < 1e-3 * dr.norm());
+  CHECK((p.errors[0].dv_i - dv).norm() < 1e-3 * dv.norm());
+  // Without the jump the coast's derived force (about 1e-9 m/s^2) is all a
+  // scale factor sees: the error would be a million times smaller.
+  CHECK(dr.norm() > 50);
+
+  // A gyro's force term integrates the impulse: e1 (1 deg/h/g on y, of the
+  // thrust-axis force) turns theta_y by e1 dv_x / g0, and the impulse,
+  // sensed while theta grows, gives dV = C (theta / 2 x dv_b).
+  const std::vector<Sourced> gyro = {{Coefficient::g_drift, 1, 1.0}};
+  seen = false;
+  Vector3d theta = Vector3d::Zero(), dv_gyro = Vector3d::Zero();
+  propagate(tr, gyro, 1.0, [&](const Eigen::VectorXd& x, double t) {
+    if (!seen && t > 1000.0) {
+      const ErrorStated e = layout::error_state(x.data(), source_lanes(tr, gyro), 0);
+      theta = e.theta_b, dv_gyro = e.dv_i, seen = true;
+    }
+  });
+  const Impulse<double> imp = tr.impulses()[0];
+  const double e1 = units::rad_per_deg / 3600.0 / Constantsd{}.g0_m_s2;  // rad/s per m/s^2
+  const Vector3d theta_expected(0, e1 * imp.dv_b(0), 0);
+  INFO("theta " << theta.transpose() << " against " << theta_expected.transpose() << "; dv_b " << imp.dv_b.transpose());
+  CHECK((theta - theta_expected).norm() < 1e-6 * theta_expected.norm());
+  CHECK((dv_gyro - imp.C_ib * (theta_expected / 2).cross(imp.dv_b)).norm() < 1e-3 * (theta_expected.norm() * 25));
+
+  // The navigation computer's nonlinear equations across the burn agree
+  // with the linear result (a small scale factor, so the quadratic part is
+  // below the bar).
+  InstrumentErrorsd ins;
+  ins[Coefficient::accel_scale_factor] << 1e-6, 0, 0;
+  const IndicatedFlight<double> f = fly_indicated(tr, ins, 1.0);
+  const Propagationd lin = propagate(tr, {{Coefficient::accel_scale_factor, 0, 1e-6}}, 1.0);
+  const Vector3d ndr = f.indicated.r_i - f.truth.r_i;
+  CHECK((ndr - lin.errors[0].dr_i).norm() < 1e-3 * lin.errors[0].dr_i.norm());
+}
+
+TEST_CASE("CCSDS XML: the same content as KVN gives the same samples; errors at the XML's line", "[io]") {
+  // Written here after the NDM/XML layout (CCSDS 505.0): an OEM of the
+  // first three states of tests/data/bradsease_LEO_10s.oem, qualified and
+  // inside an ndm; an AEM of two quaternions (QC written first: the
+  // components are named) and one of Euler angles whose sequence comes
+  // from the rotation elements' angle attributes, as the standard's
+  // example writes it.
+  const std::string head = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  const std::string oem_xml =
+      head + "<ndm:ndm xmlns:ndm=\"urn:ccsds:schema:ndmxml\">\n<ndm:oem id=\"CCSDS_OEM_VERS\" version=\"2.0\">\n"
+             "<ndm:header><ndm:CREATION_DATE>2020-06-01T00:34:28</ndm:CREATION_DATE><ndm:ORIGINATOR>Test</ndm:ORIGINATOR></ndm:header>\n"
+             "<ndm:body><ndm:segment>\n<ndm:metadata>\n<ndm:OBJECT_NAME>TEST_OBJ</ndm:OBJECT_NAME><ndm:OBJECT_ID>0000-000A</ndm:OBJECT_ID>\n"
+             "<ndm:CENTER_NAME>Earth</ndm:CENTER_NAME><ndm:REF_FRAME>ICRF</ndm:REF_FRAME><ndm:TIME_SYSTEM>UTC</ndm:TIME_SYSTEM>\n"
+             "<ndm:START_TIME>2020-06-01T12:00:00</ndm:START_TIME><ndm:STOP_TIME>2020-06-01T12:00:20</ndm:STOP_TIME>\n"
+             "</ndm:metadata>\n<ndm:data>\n"
+             "<ndm:stateVector><ndm:EPOCH>2020-06-01T12:00:00</ndm:EPOCH><ndm:X>-4706.641952872011</ndm:X><ndm:Y>-2918.623186846944</ndm:Y>"
+             "<ndm:Z>3932.995817738559</ndm:Z><ndm:X_DOT>0.6077667602389965</ndm:X_DOT><ndm:Y_DOT>-6.470290930680426</ndm:Y_DOT>"
+             "<ndm:Z_DOT>-4.059846290755485</ndm:Z_DOT></ndm:stateVector>\n"
+             "<ndm:stateVector><ndm:EPOCH>2020-06-01T12:00:10</ndm:EPOCH><ndm:X>-4700.265430169727</ndm:X><ndm:Y>-2983.139300409308</ndm:Y>"
+             "<ndm:Z>3892.147727341395</ndm:Z><ndm:X_DOT>0.6675304710453071</ndm:X_DOT><ndm:Y_DOT>-6.432795791294935</ndm:Y_DOT>"
+             "<ndm:Z_DOT>-4.109703057519924</ndm:Z_DOT></ndm:stateVector>\n"
+             "<ndm:stateVector><ndm:EPOCH>2020-06-01T12:00:20</ndm:EPOCH><ndm:X>-4693.291684781027</ndm:X><ndm:Y>-3047.276370669087</ndm:Y>"
+             "<ndm:Z>3850.803678824201</ndm:Z><ndm:X_DOT>0.7272101199321003</ndm:X_DOT><ndm:Y_DOT>-6.394482807751816</ndm:Y_DOT>"
+             "<ndm:Z_DOT>-4.159036763181199</ndm:Z_DOT></ndm:stateVector>\n"
+             "</ndm:data></ndm:segment></ndm:body></ndm:oem></ndm:ndm>\n";
+  const io::OrbitEphemeris x = io::read_ephemeris_file(write_temp("o.xml", oem_xml)).orbit;
+  const io::OrbitEphemeris k = io::read_ephemeris_file(data("bradsease_LEO_10s.oem")).orbit;
+  REQUIRE(x.epochs.size() == 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(x.r_m[i] == k.r_m[i]);
+    CHECK(x.v_m_s[i] == k.v_m_s[i]);
+    CHECK(io::seconds_between(x.epochs[i], k.epochs[i]) == 0.0);
+  }
+  CHECK(x.frame == "ICRF");
+  // A bad value is named at its element's line.
+  std::string bad = oem_xml;
+  bad.replace(bad.find("<ndm:REF_FRAME>ICRF"), 19, "<ndm:REF_FRAME>ITRF");
+  CHECK_THROWS_WITH(io::read_ephemeris_file(write_temp("bad.xml", bad)), Catch::Contains("bad.xml:8:1: unsupported REF_FRAME 'ITRF'"));
+  CHECK_THROWS_WITH(io::read_ephemeris_file(write_temp("broken.xml", oem_xml.substr(0, 300))), Catch::Contains("not well-formed XML"));
+
+  const auto aem_xml = [&](const std::string& type, const std::string& states) {
+    return head + "<aem id=\"CCSDS_AEM_VERS\" version=\"1.0\">\n<header><CREATION_DATE>2008-071T17:09:49</CREATION_DATE>"
+                  "<ORIGINATOR>test</ORIGINATOR></header>\n<body><segment>\n<metadata><OBJECT_NAME>X</OBJECT_NAME>"
+                  "<OBJECT_ID>1</OBJECT_ID>\n<REF_FRAME_A>J2000</REF_FRAME_A><REF_FRAME_B>SC_BODY_1</REF_FRAME_B>"
+                  "<ATTITUDE_DIR>A2B</ATTITUDE_DIR>\n<TIME_SYSTEM>UTC</TIME_SYSTEM><START_TIME>2020-090T05:00:00</START_TIME>"
+                  "<STOP_TIME>2020-090T05:00:10</STOP_TIME>\n<ATTITUDE_TYPE>" + type + "</ATTITUDE_TYPE></metadata>\n<data>\n" +
+           states + "</data></segment></body></aem>\n";
+  };
+  // +90 deg about z, A2B: the annex's X_B = (0, -1, 0) for X_A = x, both ways.
+  const std::string s = "0.7071067811865476";
+  const std::string quat = aem_xml("QUATERNION",
+      "<attitudeState><quaternionState><EPOCH>2020-090T05:00:00</EPOCH><quaternion><QC>" + s + "</QC><Q1>0</Q1><Q2>0</Q2><Q3>" + s +
+      "</Q3></quaternion></quaternionState></attitudeState>\n<attitudeState><quaternionState><EPOCH>2020-090T05:00:10</EPOCH>"
+      "<quaternion><QC>" + s + "</QC><Q1>0</Q1><Q2>0</Q2><Q3>" + s + "</Q3></quaternion></quaternionState></attitudeState>\n");
+  const std::string euler = aem_xml("EULER_ANGLE",
+      "<attitudeState><eulerAngle><EPOCH>2020-090T05:00:00</EPOCH><rotationAngles><rotation1 angle=\"Z_ANGLE\" units=\"deg\">90"
+      "</rotation1><rotation2 angle=\"Y_ANGLE\" units=\"deg\">0</rotation2><rotation3 angle=\"X_ANGLE\" units=\"deg\">0</rotation3>"
+      "</rotationAngles></eulerAngle></attitudeState>\n<attitudeState><eulerAngle><EPOCH>2020-090T05:00:10</EPOCH><rotationAngles>"
+      "<rotation1 angle=\"Z_ANGLE\" units=\"deg\">90</rotation1><rotation2 angle=\"Y_ANGLE\" units=\"deg\">0</rotation2>"
+      "<rotation3 angle=\"X_ANGLE\" units=\"deg\">0</rotation3></rotationAngles></eulerAngle></attitudeState>\n");
+  for (const std::string* text : {&quat, &euler}) {
+    const io::AttitudeEphemeris a = io::read_attitude_file(write_temp("a.xml", *text));
+    REQUIRE(a.q_ib.size() == 2);
+    CHECK((a.q_ib[1].conjugate() * Vector3d::UnitX() - Vector3d(0, -1, 0)).norm() < 1e-12);
+    CHECK(a.frame == "EME2000");
   }
 }

@@ -111,6 +111,7 @@ struct CovarianceNode {
   Eigen::Matrix<T, 6, 3> z;  ///< Phi(t, 0)^-1 (0; I)
   Matrix3<T> C;              ///< C_ib
   Vector3<T> a;              ///< C f, the specific force in inertial axes
+  Vector3<T> impulse = Vector3<T>::Zero();  ///< C dv_b of an impulsive burn at t (the node after it)
 };
 
 /// Weights of the ends of a step of length d on int_0^d e^-(r/tau) h(r) dr
@@ -201,6 +202,9 @@ void covariance_sweep(const std::vector<CovarianceNode<T>>& nodes, const Matrix6
       }
       a.h_next = h;
     }
+    // An impulsive burn at this node turns every earlier attitude error:
+    // L = int -z [C f] gains -z [C dv_b] for the times before it.
+    if (nd.impulse != Vector3<T>::Zero()) L += -nd.z * skew(nd.impulse);
   }
   for (std::size_t i = 0; i < acc.size(); ++i) {
     const Matrix6<T> P = phi * acc[i].M * phi.transpose();
@@ -267,9 +271,15 @@ propagate_with_covariance(const Trajectory& traj, const std::vector<Source<typen
     nodes.push_back(n);
   };
   FusedRk4 stepper;
-  for (const Interval<T>& iv : grid.intervals) {
-    sys.set_interval(iv);
-    if (any) record(x, iv.begin_s);  // the interval's side of an event
+  const std::vector<Impulse<T>> impulses = traj.impulses();
+  for (std::size_t k = 0; k < grid.intervals.size(); ++k) {
+    const Interval<T>& iv = grid.intervals[k];
+    enter_interval(grid.intervals, k, sys, x);
+    if (any) {
+      record(x, iv.begin_s);  // the interval's side of an event
+      for (const Impulse<T>& imp : impulses)
+        if (k > 0 && same_event(imp.time_s, iv.begin_s)) nodes.back().impulse += imp.C_ib * imp.dv_b;
+    }
     const std::int64_t calls = iv.steps + iv.lead + iv.tail;
     std::int64_t call = 0;
     integrate_interval(grid, iv, stepper, sys, surface_radius(traj), x, [&](const State& xs, T t) {

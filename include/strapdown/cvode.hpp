@@ -65,7 +65,10 @@ struct CvodePropagator {
     std::int64_t steps_taken = 0;
     for (std::size_t i = 0; i < intervals.size(); ++i) {
       const Interval<double>& iv = intervals[i];
-      sys.set_interval(iv);
+      {
+        Eigen::Map<Eigen::VectorXd> x(y_data, n);
+        enter_interval(intervals, i, sys, x);  // an impulsive burn's jump, at an event
+      }
       // Restart at every event: the right-hand side is discontinuous there.
       if (i > 0) check(CVodeReInit(mem.get(), iv.begin_s, y.get()), "CVodeReInit");
       check(CVodeSetStopTime(mem.get(), iv.end_s), "CVodeSetStopTime");

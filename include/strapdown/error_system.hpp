@@ -66,6 +66,42 @@ class ErrorMatrixSystem {
     }
   }
 
+  /// At the event t, once the interval that starts there is entered: the
+  /// jump of every source's error state across an impulsive burn at t
+  /// (docs/model.md section 5), with the inputs of that interval. Over the
+  /// burn the instruments sense dv_b: a source of force weight k on input
+  /// axis j adds k dv_j to its output axis, as a change of theta (gyro) or
+  /// of C^-1 dV (accelerometer); the attitude error turns the impulse,
+  /// dV += C (theta_mid x dv_b) with theta_mid halfway through the burn. A
+  /// given trajectory's nominal is stored as it is after the event.
+  template <typename State>
+  void at_event(State& x, T t) const {
+    using R = typename SourceInputs<T>::Row;
+    constexpr std::size_t W = lane_width;
+    if constexpr (!Trajectory::integrated) layout::store(traj_.state(segment_, t).nav, x.data());
+    for (const Impulse<T>& imp : traj_.impulses()) {
+      if (!same_event(imp.time_s, t)) continue;
+      for (std::size_t b = 0; b < inputs_.blocks; ++b) {
+        const T* in = inputs_.block(b);
+        T* e = x.data() + layout::error_offset + b * block_size;
+        for (std::size_t j = 0; j < W; ++j) {
+          const T f_in = in[R::in_x * W + j] * imp.dv_b(0) + in[R::in_y * W + j] * imp.dv_b(1) + in[R::in_z * W + j] * imp.dv_b(2);
+          const T q = in[R::force * W + j] * f_in;
+          const Vector3<T> du(in[R::out_x * W + j] * q, in[R::out_y * W + j] * q, in[R::out_z * W + j] * q);
+          Vector3<T> dv = Vector3<T>::Zero();
+          if (b < inputs_.attitude_blocks) {
+            const Vector3<T> theta(e[0 * W + j], e[1 * W + j], e[2 * W + j]);
+            dv = imp.C_ib * (theta + du / T(2)).cross(imp.dv_b);
+            for (int c = 0; c < 3; ++c) e[std::size_t(c) * W + j] += du(c);
+          } else {
+            dv = imp.C_ib * du;
+          }
+          for (int c = 0; c < 3; ++c) e[std::size_t(6 + c) * W + j] += dv(c);
+        }
+      }
+    }
+  }
+
   /// The nominal at stage state y (NavState or layout::NavMap) and time t:
   /// writes y' to dydt (eqs. 9, 14) and returns the nominal point that the
   /// sources' equations need. A given trajectory's point is its own, and

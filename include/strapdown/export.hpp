@@ -48,8 +48,9 @@ std::vector<TrajectorySample<typename Trajectory::Scalar>> sample_trajectory(con
     out.push_back(s);
   };
   FusedRk4 stepper;
-  for (const Interval<T>& iv : grid.intervals) {
-    sys.set_interval(iv);
+  for (std::size_t k = 0; k < grid.intervals.size(); ++k) {
+    const Interval<T>& iv = grid.intervals[k];
+    enter_interval(grid.intervals, k, sys, x);  // a given trajectory's state after an event
     seg = traj.segment(iv);
     record(x, iv.begin_s);  // the first sample, or the values just after an event
     integrate_interval(grid, iv, stepper, sys, surface_radius(traj), x, [&](const auto& packed, T t) {

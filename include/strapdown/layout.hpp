@@ -120,9 +120,17 @@ layout::Lanes source_lanes(const Trajectory& traj, const std::vector<Source<type
     intervals = event_intervals(traj);
     for (const Interval<T>& iv : intervals) peaks.push_back(traj.peak_outputs(traj.segment(iv)));
   }
+  std::vector<Impulse<T>> impulses;
+  if (!sources.empty()) impulses = traj.impulses();
   const auto live = [&](const Source<T>& s) {
     const SourceInput<T> in = input_of(s, traj.constants);
     if (in.basis == Basis::initial) return s.value != T(0) && s.active_at_launch();
+    // An impulsive burn is sensed by the force terms of the interval it starts.
+    for (const Impulse<T>& imp : impulses)
+      for (const Interval<T>& iv : intervals)
+        if (same_event(iv.begin_s, imp.time_s) && source_weights_in(s, traj.constants, iv).force != T(0) &&
+            imp.dv_b(in.input_axis) != T(0))
+          return true;
     for (std::size_t i = 0; i < intervals.size(); ++i) {
       const BasisWeights<T> k = source_weights_in(s, traj.constants, intervals[i]);
       const T w = peaks[i].w_b(in.input_axis), f = peaks[i].f_b(in.input_axis);

@@ -85,6 +85,9 @@ struct Mission {
     return {s.w_b.cwiseAbs(), Vector3<T>(s.phase.burning() ? vehicle.thrust_acceleration(s.phase, s.phase.end_s, constants.g0_m_s2) : T(0), T(0), T(0))};
   }
 
+  /// The built-in vehicle's burns are finite: no impulses.
+  std::vector<Impulse<T>> impulses() const { return {}; }
+
   /// The named phases of the flight: `<stage name> burn` and `<stage name> coast`.
   std::vector<FlightPhase<T>> phases() const {
     std::vector<FlightPhase<T>> out;

@@ -12,6 +12,7 @@
 #include "strapdown/nominal.hpp"
 #include "strapdown/propagate.hpp"
 #include "strapdown/rk4.hpp"
+#include "strapdown/sampled.hpp"
 #include "strapdown/timeline.hpp"
 
 #include <Eigen/Geometry>
@@ -130,6 +131,26 @@ class IndicatedSystem {
     segment_ = traj_.segment(iv);
     package_ = ChannelMap<T>{};
     for (const Source<T>& s : sources_) package_.add(input_of(s, traj_.constants), source_weights_in(s, traj_.constants, iv));
+  }
+
+  /// At the event t: across an impulsive burn there, the truth's velocity
+  /// gains C dv_b and the computer's C' J (dv_b + df) with its attitude
+  /// turned by dtheta = (its force terms) dv_b over the burn, J = int_0^1
+  /// Exp(s dtheta) ds (the burn's direction held); R does not jump. The
+  /// force^2 terms have no limit for an impulse and are left out, as in
+  /// the linear jump (ErrorMatrixSystem::at_event).
+  void at_event(State& x, T t) const {
+    for (const Impulse<T>& imp : traj_.impulses()) {
+      if (!same_event(imp.time_s, t)) continue;
+      const Eigen::Matrix<T, 6, 1> e = package_.force * imp.dv_b;
+      layout::NavMap<T> truth(x.data()), nav(x.data() + layout::nav_block);
+      truth.v_i += Matrix3<T>(truth.C_ib) * imp.dv_b;
+      const Vector3<T> dtheta = e.template head<3>();
+      const Matrix3<T> K = skew(dtheta);
+      const Matrix3<T> J = Matrix3<T>::Identity() + K / T(2) + K * K / T(6);  // dtheta is small
+      nav.v_i += Matrix3<T>(nav.C_ib) * J * (imp.dv_b + e.template tail<3>());
+      nav.C_ib = Matrix3<T>(nav.C_ib) * so3::exp(dtheta);
+    }
   }
 
   /// Before a step of h: the noise held over it.

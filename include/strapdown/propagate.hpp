@@ -89,14 +89,23 @@ void integrate_interval(const Timeline<T>& grid, const Interval<T>& iv, Stepper&
   }
 }
 
+/// Enters interval k of `intervals`: the system's inputs there, and at an
+/// event (every interval but the first starts at one) what happens to the
+/// state across it (System::at_event: an impulsive burn's jump).
+template <typename T, typename System, typename State>
+void enter_interval(const std::vector<Interval<T>>& intervals, std::size_t k, System& sys, State& x) {
+  sys.set_interval(intervals[k]);
+  if (k > 0) sys.at_event(x, intervals[k].begin_s);
+}
+
 /// Integrates the system over the whole timeline, interval by interval, so
 /// that every step lies inside one interval between events.
 template <typename T, typename Stepper, typename System, typename State, typename Observer>
 void integrate_timeline(const Timeline<T>& grid, Stepper& stepper, System& sys, T earth_radius_m, State& x,
                         Observer&& obs) {
-  for (const Interval<T>& iv : grid.intervals) {
-    sys.set_interval(iv);
-    integrate_interval(grid, iv, stepper, sys, earth_radius_m, x, obs);
+  for (std::size_t k = 0; k < grid.intervals.size(); ++k) {
+    enter_interval(grid.intervals, k, sys, x);
+    integrate_interval(grid, grid.intervals[k], stepper, sys, earth_radius_m, x, obs);
   }
   check_finite(x);
 }

@@ -289,8 +289,14 @@ void check_samples(const std::vector<TrajectorySample<T>>& s, bool outputs = tru
       if (i == 1) throw TrajectoryError(i, "an event (a repeated time) at the first sample");
       if (i == s.size() - 1) throw TrajectoryError(i, "an event (a repeated time) at the last sample");
       if (s[i - 2].t_s == x.t_s) throw TrajectoryError(i, "a time appears on more than two consecutive samples");
-      if (!((x.r_i - s[i - 1].r_i).norm() <= T(1e-6) * std::max(T(1), x.r_i.norm())))
-        throw TrajectoryError(i, "the position jumps at an event (a repeated time)");
+      if (!((x.r_i - s[i - 1].r_i).norm() <= T(1e-6) * std::max(T(1), x.r_i.norm()))) {
+        std::ostringstream m;
+        m.precision(6);
+        m << "the position jumps by " << (x.r_i - s[i - 1].r_i).norm() << " m at the event (a repeated time) t = " << x.t_s
+          << " s between samples " << i - 1 << " and " << i << " (a velocity may jump there: an impulsive burn; a "
+          << "position may not)";
+        throw TrajectoryError(i, m.str());
+      }
     } else if (dt < T(min_event_separation_s)) {
       std::ostringstream m;
       m.precision(15);
@@ -431,6 +437,20 @@ class SampledTrajectory {
         m.f_b = m.f_b.cwiseMax(samples_[j].f_b.cwiseAbs());
       }
     return m;
+  }
+
+  /// The velocity jumps at events before injection, as impulsive burns:
+  /// dv_b = C^T (V+ - V-) with C the attitude just before.
+  std::vector<Impulse<T>> impulses() const {
+    std::vector<Impulse<T>> out;
+    for (std::size_t i = 1; i < samples_.size(); ++i) {
+      const TrajectorySample<T>& a = samples_[i - 1];
+      const TrajectorySample<T>& b = samples_[i];
+      if (b.t_s != a.t_s || !(b.t_s < end_s_) || b.v_i == a.v_i) continue;
+      const Matrix3<T> C = a.q_ib.toRotationMatrix();
+      out.push_back({b.t_s, C.transpose() * (b.v_i - a.v_i), C});
+    }
+    return out;
   }
 
   /// The intervals between events, named by their times in seconds.

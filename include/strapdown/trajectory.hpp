@@ -23,9 +23,12 @@
 ///     TrajectoryPoint<T> state(const Segment&, T t) const; // given only: everything at t
 ///     TrueOutputs<T> peak_outputs(const Segment&) const;   // bounds of |w_b|, |f_b| per axis
 ///     std::vector<FlightPhase<T>> phases() const;         // named windows for --table phases
+///     std::vector<Impulse<T>> impulses() const;           // impulsive burns, at events
 ///
 /// f_b and w_b may jump only at events; inside an interval they are smooth,
-/// so an integration step never straddles an event.
+/// so an integration step never straddles an event. V may jump at an event
+/// too: an impulsive burn, whose specific force is a delta of integral
+/// dv_b (docs/model.md section 5, the jump conditions).
 
 #include "strapdown/gravity.hpp"
 #include "strapdown/nominal.hpp"
@@ -76,6 +79,16 @@ template <typename T>
 struct TrajectoryPoint {
   NavState<T> nav;
   TrueOutputs<T> outputs;
+};
+
+/// An impulsive burn at an event: the velocity change the accelerometers
+/// sense, in body axes (the integral of f_b over the burn), and the
+/// attitude it is sensed in (the burn's direction is held).
+template <typename T>
+struct Impulse {
+  T time_s;
+  Vector3<T> dv_b;  ///< m/s, body axes
+  Matrix3<T> C_ib;
 };
 
 /// A named stretch of the flight (a stage's burn, or the time between two

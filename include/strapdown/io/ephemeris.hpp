@@ -4,11 +4,12 @@
 /// velocities) and an attitude, each recognised from its content, not its
 /// name, and merged into trajectory samples (f and w then derived).
 ///
-/// Ephemerides: CCSDS OEM (KVN, versions 1.0 to 3.0), STK .e. Attitudes:
-/// CCSDS AEM (KVN, 1.0 and 2.0), STK .a; or a rule instead of a file: a
+/// Ephemerides: CCSDS OEM (KVN, versions 1.0 to 3.0, or XML), STK .e.
+/// Attitudes: CCSDS AEM (KVN, 1.0 and 2.0, or XML), STK .a; or a rule instead of a file: a
 /// constant attitude, or the velocity frame (x along V, y along R x V).
 
 #include "strapdown/io/ccsds.hpp"
+#include "strapdown/io/ccsds_xml.hpp"
 #include "strapdown/io/stk.hpp"
 #include "strapdown/io/text_file.hpp"
 
@@ -18,7 +19,7 @@
 namespace strapdown::io {
 
 /// What a file is, from its first significant line.
-enum class FileFormat { oem, aem, stk_ephemeris, stk_attitude, unknown };
+enum class FileFormat { oem, aem, oem_xml, aem_xml, stk_ephemeris, stk_attitude, unknown };
 
 inline FileFormat detect_format(const std::string& text) {
   // The first line that is neither blank nor a comment.
@@ -38,6 +39,25 @@ inline FileFormat detect_format(const std::string& text) {
       else if (u.rfind("BEGIN ATTITUDE", 0) == 0) first = "A";
     }
   });
+  if (!first.empty() && first[0] == '<') {
+    // XML: the first element that is not a declaration, a comment or an ndm wrapper.
+    std::size_t at = 0;
+    while ((at = text.find('<', at)) != std::string::npos) {
+      const char c = at + 1 < text.size() ? text[at + 1] : '\0';
+      if (c == '?' || c == '!') {
+        ++at;
+        continue;
+      }
+      std::size_t e = text.find_first_of(" \t\r\n>/", at + 1);
+      std::string name = text.substr(at + 1, e == std::string::npos ? std::string::npos : e - at - 1);
+      if (const std::size_t colon = name.find(':'); colon != std::string::npos) name = name.substr(colon + 1);
+      if (name == "oem") return FileFormat::oem_xml;
+      if (name == "aem") return FileFormat::aem_xml;
+      if (name != "ndm") return FileFormat::unknown;
+      ++at;
+    }
+    return FileFormat::unknown;
+  }
   if (first == "E") return FileFormat::stk_ephemeris;
   if (first == "A") return FileFormat::stk_attitude;
   if (first.rfind("CCSDS_OEM_VERS", 0) == 0) return FileFormat::oem;
@@ -49,6 +69,8 @@ inline const char* format_name(FileFormat f) {
   switch (f) {
     case FileFormat::oem: return "a CCSDS OEM (an ephemeris)";
     case FileFormat::aem: return "a CCSDS AEM (an attitude file)";
+    case FileFormat::oem_xml: return "a CCSDS OEM in XML (an ephemeris)";
+    case FileFormat::aem_xml: return "a CCSDS AEM in XML (an attitude file)";
     case FileFormat::stk_ephemeris: return "an STK ephemeris (.e)";
     case FileFormat::stk_attitude: return "an STK attitude file (.a)";
     default: return "not a format this tool reads";
@@ -68,11 +90,12 @@ inline EphemerisFile read_ephemeris_file(const std::string& path) {
   EphemerisFile out;
   out.format = detect_format(text);
   if (out.format == FileFormat::oem) out.orbit = parse_oem(text, path);
+  else if (out.format == FileFormat::oem_xml) out.orbit = parse_oem_xml(text, path);
   else if (out.format == FileFormat::stk_ephemeris) out.orbit = parse_stk_ephemeris(text, path, &out.velocity_derived);
   else
     throw ConfigError(path, 1, 1, std::string("is ") + format_name(out.format) +
-                                      "; an ephemeris is a CCSDS OEM (first line CCSDS_OEM_VERS = ...) or an STK .e "
-                                      "(stk.v.N.M, BEGIN Ephemeris)");
+                                      "; an ephemeris is a CCSDS OEM (first line CCSDS_OEM_VERS = ..., or XML <oem>) or an "
+                                      "STK .e (stk.v.N.M, BEGIN Ephemeris)");
   return out;
 }
 
@@ -81,10 +104,11 @@ inline AttitudeEphemeris read_attitude_file(const std::string& path) {
   const std::string text = read_text_file(path, max_ccsds_bytes, {"attitude file", ", the limit for an attitude file", "attitude"});
   const FileFormat f = detect_format(text);
   if (f == FileFormat::aem) return parse_aem(text, path);
+  if (f == FileFormat::aem_xml) return parse_aem_xml(text, path);
   if (f == FileFormat::stk_attitude) return parse_stk_attitude(text, path);
   throw ConfigError(path, 1, 1, std::string("is ") + format_name(f) +
-                                    "; an attitude file is a CCSDS AEM (first line CCSDS_AEM_VERS = ...) or an STK .a "
-                                    "(stk.v.N.M, BEGIN Attitude)");
+                                    "; an attitude file is a CCSDS AEM (first line CCSDS_AEM_VERS = ..., or XML <aem>) or "
+                                    "an STK .a (stk.v.N.M, BEGIN Attitude)");
 }
 
 /// An attitude on the ephemeris's own epochs, by a rule: `constant` (body

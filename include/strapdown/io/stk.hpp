@@ -134,6 +134,24 @@ inline std::string stk_frame(const StkBlock& b, const std::string& key, const st
                                                 "TrueOfDate, MeanOfDate, TEMEOfDate and custom frames are not)");
 }
 
+/// What both kinds of STK file share: the epoch, the inertial frame of
+/// `frame_key` (CoordinateSystem or CoordinateAxes) and the time scale (UTCG).
+struct StkHeader {
+  Epoch epoch;
+  std::string frame;
+  int frame_line = 0;
+};
+inline StkHeader stk_header(const StkBlock& b, const KvnReader& rd, const std::string& frame_key) {
+  const int last = b.format.line;
+  StkHeader h{stk_epoch(b, rd.name(), last), stk_frame(b, frame_key, rd.name(), last), b.keys.at(frame_key).line};
+  if (b.keys.count("TimeScale")) {
+    const KvnValue& v = b.keys.at("TimeScale");
+    if (upper(v.value) != "UTCG" && upper(v.value) != "UTC")
+      rd.fail(v.line, v.column, "unsupported TimeScale '" + v.value + "' (supported: UTCG)");
+  }
+  return h;
+}
+
 /// A data line's numbers.
 inline std::vector<double> stk_numbers(const KvnReader& rd, const KvnLine& l, std::size_t n, const std::string& format,
                                        const std::string& what) {
@@ -158,14 +176,10 @@ inline OrbitEphemeris parse_stk_ephemeris(const std::string& text, const std::st
        "DistanceUnit", "CentralBody", "CoordinateSystem", "CoordinateSystemEpoch", "BlockingFactor", "TimeScale"},
       formats);
   const detail::KvnReader rd(text, name);
-  const int last = b.format.line;
+  const detail::StkHeader h = detail::stk_header(b, rd, "CoordinateSystem");
+  const Epoch epoch = h.epoch;
   OrbitEphemeris out;
-  const Epoch epoch = detail::stk_epoch(b, name, last);
-  out.frame = detail::stk_frame(b, "CoordinateSystem", name, last);
-  out.frame_line = b.keys.at("CoordinateSystem").line;
-  out.time_system = "UTC";
-  if (b.keys.count("TimeScale") && upper(b.keys.at("TimeScale").value) != "UTCG" && upper(b.keys.at("TimeScale").value) != "UTC")
-    rd.fail(b.keys.at("TimeScale").line, b.keys.at("TimeScale").column, "unsupported TimeScale '" + b.keys.at("TimeScale").value + "' (supported: UTCG)");
+  out.frame = h.frame, out.frame_line = h.frame_line, out.time_system = "UTC";
   if (b.keys.count("CentralBody") && !is_earth(b.keys.at("CentralBody").value))
     rd.fail(b.keys.at("CentralBody").line, b.keys.at("CentralBody").column,
             "unsupported CentralBody '" + b.keys.at("CentralBody").value + "' (supported: Earth)");
@@ -223,12 +237,10 @@ inline AttitudeEphemeris parse_stk_attitude(const std::string& text, const std::
        "CentralBody", "CoordinateAxes", "CoordinateAxesEpoch", "Sequence", "TimeScale"},
       formats);
   const detail::KvnReader rd(text, name);
-  const int last = b.format.line;
+  const detail::StkHeader h = detail::stk_header(b, rd, "CoordinateAxes");
+  const Epoch epoch = h.epoch;
   AttitudeEphemeris out;
-  const Epoch epoch = detail::stk_epoch(b, name, last);
-  out.frame = detail::stk_frame(b, "CoordinateAxes", name, last);
-  out.frame_line = b.keys.at("CoordinateAxes").line;
-  out.time_system = "UTC";
+  out.frame = h.frame, out.frame_line = h.frame_line, out.time_system = "UTC";
   const bool euler = b.format.value == "AttitudeTimeEulerAngles";
   EulerSequence seq{};
   if (euler) {
