@@ -5,6 +5,7 @@
 // is refused.
 
 #include "strapdown/io/ephemeris.hpp"
+#include "strapdown/covariance.hpp"
 #include "strapdown/nonlinear_flight.hpp"
 #include "support.hpp"
 
@@ -357,6 +358,24 @@ TEST_CASE("an impulsive burn: the instruments sense it, and the error after it f
   INFO("theta " << theta.transpose() << " against " << theta_expected.transpose() << "; dv_b " << imp.dv_b.transpose());
   CHECK((theta - theta_expected).norm() < 1e-6 * theta_expected.norm());
   CHECK((dv_gyro - imp.C_ib * (theta_expected / 2).cross(imp.dv_b)).norm() < 1e-3 * (theta_expected.norm() * 25));
+
+  // The covariance's form of the burn (the gyro integral's -z [C dv_b])
+  // against the deterministic jump: a gyro bias of endless correlation is
+  // one random constant, so its covariance is y y' for y the error of a
+  // constant drift of one sigma (test_covariance's check, across a burn;
+  // bar 1e-5). About body z, the burn's attitude error turns dv_b.
+  for (int axis : {1, 2}) {
+    const Propagationd drift = propagate(tr, {{Coefficient::drift, axis, 0.1}}, 1.0);
+    Vector6<double> y;
+    y << drift.errors[0].dr_i, drift.errors[0].dv_i;
+    InstrumentErrorsd gm;
+    gm[Coefficient::gyro_bias_instability](axis) = 0.1;
+    gm.tau(Coefficient::gyro_bias_instability).setConstant(1e13);
+    const RandomCovariance<double> rc = random_covariance(tr, gm, 1.0);
+    const Matrix6<double> expected = y * y.transpose();
+    INFO("axis " << axis << ": covariance against y y' " << (rc.terms.at(0).covariance - expected).norm() / expected.norm());
+    CHECK((rc.terms.at(0).covariance - expected).norm() < 1e-5 * expected.norm());
+  }
 
   // The navigation computer's nonlinear equations across the burn agree
   // with the linear result (a small scale factor, so the quadratic part is
