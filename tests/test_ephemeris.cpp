@@ -20,7 +20,20 @@ using namespace strapdown;
 
 namespace {
 
-std::string data(const std::string& name) { return test::source_path("tests/data/" + name); }
+std::string data_file(const std::string& name) { return test::source_path("tests/data/" + name); }
+
+/// One classical RK4 step of R'' = g(R), written here: the nonlinear
+/// equations the tests below compare the library against.
+void orbit_step(Vector3d& r, Vector3d& v, double h, GravityModel model) {
+  const Constantsd k;
+  const auto acc = [&](const Vector3d& x) { return gravity(model, k, x).g_i; };
+  const Vector3d k1v = acc(r), k1r = v;
+  const Vector3d k2v = acc(r + h / 2 * k1r), k2r = v + h / 2 * k1v;
+  const Vector3d k3v = acc(r + h / 2 * k2r), k3r = v + h / 2 * k2v;
+  const Vector3d k4v = acc(r + h * k3r), k4r = v + h * k3v;
+  r += h / 6 * (k1r + 2 * k2r + 2 * k3r + k4r);
+  v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+}
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = "/tmp/strapdown_test_ephemeris_" + name;
@@ -35,7 +48,7 @@ std::string edited(std::string text, const std::string& from, const std::string&
   return text.replace(at, from.size(), to);
 }
 
-std::string slurp(const std::string& path) {
+std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
@@ -69,36 +82,36 @@ TEST_CASE("every file of tests/data is read, or refused naming the cause", "[io]
                                          {"orekit_AEMExample05.txt", false, 1}}) { // EULER_ANGLE/RATE 312, Mars centre
     INFO(r.file);
     if (r.ephemeris) {
-      const io::EphemerisFile e = io::read_ephemeris_file(data(r.file));
+      const io::EphemerisFile e = io::read_ephemeris_file(data_file(r.file));
       CHECK(e.orbit.epochs.size() == r.samples);
     } else {
-      const io::AttitudeEphemeris a = io::read_attitude_file(data(r.file));
+      const io::AttitudeEphemeris a = io::read_attitude_file(data_file(r.file));
       CHECK(!a.epochs.empty());
       if (r.samples) CHECK(a.epochs.size() == r.samples);
       CHECK(a.frame == "EME2000");
     }
   }
   // Rates given by the file are kept: QUATERNION/DERIVATIVE and EULER_ANGLE/RATE.
-  CHECK(io::read_attitude_file(data("orekit_AEMExample04.txt")).w_b[0]);
-  CHECK(io::read_attitude_file(data("orekit_AEMExample05.txt")).w_b[0]);
-  CHECK_THROWS_WITH(io::read_ephemeris_file(data("orekit_OEMExample2.txt")),
+  CHECK(io::read_attitude_file(data_file("orekit_AEMExample04.txt")).w_b[0]);
+  CHECK(io::read_attitude_file(data_file("orekit_AEMExample05.txt")).w_b[0]);
+  CHECK_THROWS_WITH(io::read_ephemeris_file(data_file("orekit_OEMExample2.txt")),
                     Catch::Contains("orekit_OEMExample2.txt:11:13: unsupported REF_FRAME 'TOD': a frame of date"));
-  CHECK_THROWS_WITH(io::read_attitude_file(data("orekit_AEMExample12.txt")),
+  CHECK_THROWS_WITH(io::read_attitude_file(data_file("orekit_AEMExample12.txt")),
                     Catch::Contains("orekit_AEMExample12.txt:9:24: neither REF_FRAME_A ('ITRF-93') nor REF_FRAME_B "
                                     "('SC_BODY_1') is an inertial frame"));
-  CHECK_THROWS_WITH(io::read_attitude_file(data("orekit_AEMExample12.txt")), Catch::Contains("Earth-fixed"));
+  CHECK_THROWS_WITH(io::read_attitude_file(data_file("orekit_AEMExample12.txt")), Catch::Contains("Earth-fixed"));
   // A file in the other role is named for what it is.
-  CHECK_THROWS_WITH(io::read_ephemeris_file(data("gmat_CCSDS_BasicQuatFile.aem")),
+  CHECK_THROWS_WITH(io::read_ephemeris_file(data_file("gmat_CCSDS_BasicQuatFile.aem")),
                     Catch::Contains("is a CCSDS AEM (an attitude file); an ephemeris is"));
-  CHECK_THROWS_WITH(io::read_attitude_file(data("orekit_stk_02674_p.e")),
+  CHECK_THROWS_WITH(io::read_attitude_file(data_file("orekit_stk_02674_p.e")),
                     Catch::Contains("is an STK ephemeris (.e); an attitude file is"));
 }
 
 TEST_CASE("a byte-order mark and CRLF line ends, as Windows tools write them, read as the plain file", "[io]") {
-  const std::string plain = slurp(data("gmat_CCSDS_BasicQuatFile.aem"));
+  const std::string plain = read_bytes(data_file("gmat_CCSDS_BasicQuatFile.aem"));
   std::string crlf;
   for (char c : plain) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
-  const io::AttitudeEphemeris a = io::read_attitude_file(data("gmat_CCSDS_BasicQuatFile.aem"));
+  const io::AttitudeEphemeris a = io::read_attitude_file(data_file("gmat_CCSDS_BasicQuatFile.aem"));
   const io::AttitudeEphemeris b = io::read_attitude_file(write_temp("bom.aem", "\xEF\xBB\xBF" + crlf));
   REQUIRE(a.q_ib.size() == b.q_ib.size());
   for (std::size_t i = 0; i < a.q_ib.size(); ++i) CHECK(a.q_ib[i].coeffs() == b.q_ib[i].coeffs());
@@ -106,7 +119,7 @@ TEST_CASE("a byte-order mark and CRLF line ends, as Windows tools write them, re
 }
 
 TEST_CASE("CCSDS values the standard allows: OEM 1.0 and 3.0, CENTER_NAME in any case, J2000", "[io]") {
-  std::string oem = slurp(data("bradsease_LEO_10s.oem"));
+  std::string oem = read_bytes(data_file("bradsease_LEO_10s.oem"));
   for (const char* version : {"1.0", "3.0"}) {
     std::string v = oem;
     v.replace(v.find("2.0"), 3, version);
@@ -158,19 +171,19 @@ TEST_CASE("STK .e and .a: units, frames, segment boundaries, and STK's attitude 
 }
 
 TEST_CASE("an ephemeris with an attitude rule: the velocity frame, or a constant attitude", "[io]") {
-  const io::Config v = config_for(data("bradsease_LEO_10s.oem"), "velocity");
+  const io::Config v = config_for(data_file("bradsease_LEO_10s.oem"), "velocity");
   REQUIRE(v.trajectory);
   for (const TrajectorySampled& s : v.trajectory->samples()) {
     const Matrix3d C = s.q_ib.toRotationMatrix();
     CHECK((C.col(0) - s.v_i.normalized()).norm() < 1e-12);
     CHECK((C.col(1) - s.r_i.cross(s.v_i).normalized()).norm() < 1e-12);
   }
-  const io::Config c = config_for(data("bradsease_LEO_10s.oem"), "{constant: [0.5, 0.5, 0.5, 0.5]}");
+  const io::Config c = config_for(data_file("bradsease_LEO_10s.oem"), "{constant: [0.5, 0.5, 0.5, 0.5]}");
   CHECK((c.trajectory->samples()[7].q_ib.coeffs() - Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5).coeffs()).norm() < 1e-15);
   CHECK(c.trajectory->samples()[7].w_b.norm() < 1e-12);  // a constant attitude does not turn
-  CHECK_THROWS_WITH(config_for(data("bradsease_LEO_10s.oem"), "{constant: [1, 1, 0, 0]}"),
+  CHECK_THROWS_WITH(config_for(data_file("bradsease_LEO_10s.oem"), "{constant: [1, 1, 0, 0]}"),
                     Catch::Contains("'trajectory.attitude.constant' has norm 1.4142135623730951, not 1"));
-  CHECK_THROWS_WITH(test::parse_config("trajectory: {ephemeris: " + data("bradsease_LEO_10s.oem") + "}\n", "/tmp/c.yaml"),
+  CHECK_THROWS_WITH(test::parse_config("trajectory: {ephemeris: " + data_file("bradsease_LEO_10s.oem") + "}\n", "/tmp/c.yaml"),
                     Catch::Contains("'trajectory.ephemeris' needs 'trajectory.attitude'"));
 }
 
@@ -179,7 +192,7 @@ TEST_CASE("a coarse ephemeris is refused by the force threshold, naming the spac
   // silently: the derived specific force is uncertain by metres per
   // second squared.
   try {
-    config_for(data("orekit_OEMExample5.txt"), "velocity");
+    config_for(data_file("orekit_OEMExample5.txt"), "velocity");
     FAIL("accepted");
   } catch (const io::ConfigError& e) {
     INFO(e.what());
@@ -188,7 +201,7 @@ TEST_CASE("a coarse ephemeris is refused by the force threshold, naming the spac
     CHECK(std::string(e.what()).find("more than trajectory.max_force_error_m_s2 = 1e-05 m/s^2") != std::string::npos);
   }
   // The 10 s file passes: its estimate is far below the threshold.
-  const io::Config ok = config_for(data("bradsease_LEO_10s.oem"), "velocity");
+  const io::Config ok = config_for(data_file("bradsease_LEO_10s.oem"), "velocity");
   INFO("10 s LEO: force estimate " << ok.trajectory_estimate.force_m_s2 << " m/s^2");
   CHECK(ok.trajectory_estimate.force_m_s2 < 1e-7);
   CHECK(ok.trajectory_estimate.spacing_s == 10.0);
@@ -203,7 +216,7 @@ std::vector<TrajectorySampled> j2_orbit(double every_s, double span_s) {
   const double a = 6778e3, e = 0.0008, inc = 51.6 * units::rad_per_deg;
   const double rp = a * (1 - e), vp = std::sqrt(k.mu_m3_s2 * (1 + e) / rp);
   Vector3d r(rp, 0, 0), v(0, vp * std::cos(inc), vp * std::sin(inc));
-  const auto acc = [&](const Vector3d& x) { return gravity(GravityModel::j2, k, x).g_i; };
+  const GravityModel model = GravityModel::j2;
   std::vector<TrajectorySampled> out;
   const double h = 1.0;
   const long every = std::lround(every_s / h);
@@ -218,12 +231,7 @@ std::vector<TrajectorySampled> j2_orbit(double every_s, double span_s) {
       s.q_ib = Eigen::Quaterniond(C);
       out.push_back(s);
     }
-    const Vector3d k1v = acc(r), k1r = v;
-    const Vector3d k2v = acc(r + h / 2 * k1r), k2r = v + h / 2 * k1v;
-    const Vector3d k3v = acc(r + h / 2 * k2r), k3r = v + h / 2 * k2v;
-    const Vector3d k4v = acc(r + h * k3r), k4r = v + h * k3v;
-    r += h / 6 * (k1r + 2 * k2r + 2 * k3r + k4r);
-    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    orbit_step(r, v, h, model);
   }
   return out;
 }
@@ -260,17 +268,11 @@ namespace {
 /// RK4 of R'' = g(R) (point mass) from (r, v) over `span_s` at 1 s: the
 /// nonlinear equations, integrated here.
 void coast(Vector3d& r, Vector3d& v, double span_s, std::vector<std::pair<Vector3d, Vector3d>>* every10 = nullptr) {
-  const Constantsd k;
-  const auto acc = [&](const Vector3d& x) { return gravity(GravityModel::point_mass, k, x).g_i; };
+  const GravityModel model = GravityModel::point_mass;
   const double h = 1.0;
   for (long n = 0; n < std::lround(span_s / h); ++n) {
     if (every10 && n % 10 == 0) every10->push_back({r, v});
-    const Vector3d k1v = acc(r), k1r = v;
-    const Vector3d k2v = acc(r + h / 2 * k1r), k2r = v + h / 2 * k1v;
-    const Vector3d k3v = acc(r + h / 2 * k2r), k3r = v + h / 2 * k2v;
-    const Vector3d k4v = acc(r + h * k3r), k4r = v + h * k3v;
-    r += h / 6 * (k1r + 2 * k2r + 2 * k3r + k4r);
-    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    orbit_step(r, v, h, model);
   }
   if (every10) every10->push_back({r, v});
 }
@@ -414,7 +416,7 @@ TEST_CASE("CCSDS XML: the same content as KVN gives the same samples; errors at 
              "<ndm:Z_DOT>-4.159036763181199</ndm:Z_DOT></ndm:stateVector>\n"
              "</ndm:data></ndm:segment></ndm:body></ndm:oem></ndm:ndm>\n";
   const io::OrbitEphemeris x = io::read_ephemeris_file(write_temp("o.xml", oem_xml)).orbit;
-  const io::OrbitEphemeris k = io::read_ephemeris_file(data("bradsease_LEO_10s.oem")).orbit;
+  const io::OrbitEphemeris k = io::read_ephemeris_file(data_file("bradsease_LEO_10s.oem")).orbit;
   REQUIRE(x.epochs.size() == 3);
   for (std::size_t i = 0; i < 3; ++i) {
     CHECK(x.r_m[i] == k.r_m[i]);
