@@ -7,12 +7,15 @@
 // 7 an OEM in XML, 8 an AEM in XML);
 // what reads is then built into a SampledTrajectory (f and w derived where
 // absent), its leave-one-out estimate and its step timeline, as a run would.
+// STRAPDOWN_FUZZ_READER=N in the environment fixes the reader to N (the
+// first byte is then still skipped), to give one reader a run of its own.
 
 #include "strapdown/io/ephemeris.hpp"
 #include "strapdown/io/trajectory_csv.hpp"
 #include "strapdown/timeline.hpp"
 
 #include <cstddef>
+#include <cstdlib>
 #include <cstdint>
 #include <string>
 
@@ -52,7 +55,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
              : f == io::FileFormat::aem_xml    ? io::parse_aem_xml(t, name)
                                                : io::parse_aem(t, name);
     };
-    switch (data[0] % 9) {
+    static const int forced = std::getenv("STRAPDOWN_FUZZ_READER") ? std::atoi(std::getenv("STRAPDOWN_FUZZ_READER")) : -1;
+    switch (forced >= 0 ? forced % 9 : data[0] % 9) {
       case 0: fly(io::parse_trajectory_csv(text, "fuzz.csv")); break;
       case 1: (void)io::parse_oem(text, "fuzz.oem"); break;
       case 2: (void)io::parse_aem(text, "fuzz.aem"); break;
