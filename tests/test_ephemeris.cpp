@@ -456,4 +456,23 @@ TEST_CASE("CCSDS XML: the same content as KVN gives the same samples; errors at 
     CHECK((a.q_ib[1].conjugate() * Vector3d::UnitX() - Vector3d(0, -1, 0)).norm() < 1e-12);
     CHECK(a.frame == "EME2000");
   }
+  // A spin and a quaternion with its derivative, as elements: the spin axis
+  // at (alpha, delta) = (90, 0) deg is inertial y, turning at 6 deg/s
+  // about body z; q(t) = (cos(wt/2), 0, 0, sin(wt/2)) turns at w about z.
+  const auto spin_state = [](const std::string& t) {
+    return "<attitudeState><spin><EPOCH>" + t + "</EPOCH><SPIN_ALPHA>90</SPIN_ALPHA><SPIN_DELTA>0</SPIN_DELTA>"
+           "<SPIN_ANGLE>30</SPIN_ANGLE><SPIN_ANGLE_VEL>6</SPIN_ANGLE_VEL></spin></attitudeState>\n";
+  };
+  const io::AttitudeEphemeris spin = io::read_attitude_file(
+      write_temp("s.xml", aem_xml("SPIN", spin_state("2020-090T05:00:00") + spin_state("2020-090T05:00:10"))));
+  CHECK((spin.q_ib[0] * Vector3d::UnitZ() - Vector3d::UnitY()).norm() < 1e-12);
+  CHECK((*spin.w_b[0] - Vector3d(0, 0, 6 * units::rad_per_deg)).norm() < 1e-15);
+  const auto qd_state = [](const std::string& t) {
+    return "<attitudeState><quaternionDerivative><EPOCH>" + t + "</EPOCH><quaternion><Q1>0</Q1><Q2>0</Q2><Q3>0</Q3><QC>1</QC>"
+           "</quaternion><quaternionRate><Q1_DOT>0</Q1_DOT><Q2_DOT>0</Q2_DOT><Q3_DOT>0.005</Q3_DOT><QC_DOT>0</QC_DOT>"
+           "</quaternionRate></quaternionDerivative></attitudeState>\n";
+  };
+  const io::AttitudeEphemeris qd = io::read_attitude_file(
+      write_temp("d.xml", aem_xml("QUATERNION/DERIVATIVE", qd_state("2020-090T05:00:00") + qd_state("2020-090T05:00:10"))));
+  CHECK((*qd.w_b[1] - Vector3d(0, 0, 0.01)).norm() < 1e-15);
 }
