@@ -214,6 +214,16 @@ TEST_CASE("bad OEM and AEM metadata name the file, line and key", "[io]") {
   const io::AttitudeEphemeris qd = io::parse_aem(typed("QUATERNION/DERIVATIVE", "QUATERNION_TYPE = FIRST\n", rate, a2b), "a.aem");
   REQUIRE(qd.w_b[0]);
   CHECK((*qd.w_b[0] - Vector3d(0, 0, w)).norm() < 1e-15);
+  // QUATERNION/ANGVEL: the body's rate given in body axes is w_b; given in
+  // the inertial frame it is carried into body axes: with the +90 deg turn
+  // about z, inertial x is body -y.
+  const std::string turned = "0 0 0.7071067811865476 0.7071067811865476 1 0 0";
+  const io::AttitudeEphemeris in_body =
+      io::parse_aem(typed("QUATERNION/ANGVEL", "QUATERNION_TYPE = LAST\nANGVEL_FRAME = SC_BODY_1\n", turned, a2b), "a.aem");
+  CHECK((*in_body.w_b[0] - Vector3d(units::rad_per_deg, 0, 0)).norm() < 1e-15);
+  const io::AttitudeEphemeris in_inertial =
+      io::parse_aem(typed("QUATERNION/ANGVEL", "QUATERNION_TYPE = LAST\nANGVEL_FRAME = EME2000\n", turned, a2b), "a.aem");
+  CHECK((*in_inertial.w_b[0] - Vector3d(0, -units::rad_per_deg, 0)).norm() < 1e-15);
   const io::AttitudeEphemeris qd2 = io::parse_aem(typed("QUATERNION/DERIVATIVE", "", rate), "a.aem");
   CHECK((*qd2.w_b[0] - Vector3d(0, 0, -w)).norm() < 1e-15);
 }
