@@ -81,6 +81,11 @@ TEST_CASE("AEM direction: the worked example of CCSDS 504.0-B-2 annex F, each wa
     CHECK((a.q_ib[0].conjugate() * x_inertial - k.x_in_body).norm() < 1e-12);  // 0.7071/0.7071: exactly 90 deg once normalised
     CHECK(a.frame == "EME2000");
   }
+  // One rotation written both ways: A2B with q and B2A with its inverse
+  // (0, 0, -0.7071, 0.7071) give the same C_ib.
+  const io::AttitudeEphemeris a2b = io::parse_aem(aem(inertial_a + "ATTITUDE_DIR = A2B\n" + last, "0 0 0.7071 0.7071"), "a.aem");
+  const io::AttitudeEphemeris b2a = io::parse_aem(aem(inertial_a + "ATTITUDE_DIR = B2A\n" + last, "0 0 -0.7071 0.7071"), "b.aem");
+  CHECK((a2b.q_ib[0].toRotationMatrix() - b2a.q_ib[0].toRotationMatrix()).norm() < 1e-12);
   // AEM 2.0 has no QUATERNION_TYPE (QC is last) and runs from A to B.
   std::string v2 = aem(inertial_a, "0 0 0.7071 0.7071");
   v2.replace(v2.find("1.0"), 3, "2.0");
