@@ -340,7 +340,8 @@ std::string summary(const Options& o, const strapdown::io::Config& cfg) {
     // Leave-one-out estimates of the interpolation (docs/config.md); with
     // f given, also how well it agrees with the velocities (with f derived
     // that agreement holds by construction and says nothing).
-    const InterpolationEstimate<double>& e = cfg.trajectory_estimate;
+    const InterpolationEstimate<double> e =
+        cfg.trajectory_estimate ? *cfg.trajectory_estimate : interpolation_estimate(cfg.trajectory->samples());
     const auto g3 = [](double x) {
       char b[32];
       std::snprintf(b, sizeof b, "%.3g", x);

@@ -202,9 +202,10 @@ TEST_CASE("a coarse ephemeris is refused by the force threshold, naming the spac
   }
   // The 10 s file passes: its estimate is far below the threshold.
   const io::Config ok = config_for(data_file("bradsease_LEO_10s.oem"), "velocity");
-  INFO("10 s LEO: force estimate " << ok.trajectory_estimate.force_m_s2 << " m/s^2");
-  CHECK(ok.trajectory_estimate.force_m_s2 < 1e-7);
-  CHECK(ok.trajectory_estimate.spacing_s == 10.0);
+  REQUIRE(ok.trajectory_estimate);
+  INFO("10 s LEO: force estimate " << ok.trajectory_estimate->force_m_s2 << " m/s^2");
+  CHECK(ok.trajectory_estimate->force_m_s2 < 1e-7);
+  CHECK(ok.trajectory_estimate->spacing_s == 10.0);
 }
 
 namespace {
@@ -359,6 +360,7 @@ TEST_CASE("an impulsive burn: the instruments sense it, and the error after it f
   const Vector3d theta_expected(0, e1 * imp.dv_b(0), 0);
   INFO("theta " << theta.transpose() << " against " << theta_expected.transpose() << "; dv_b " << imp.dv_b.transpose());
   CHECK((theta - theta_expected).norm() < 1e-6 * theta_expected.norm());
+  // bar 1e-3 of the expected |dV| = |theta| / 2 * 50 m/s
   CHECK((dv_gyro - imp.C_ib * (theta_expected / 2).cross(imp.dv_b)).norm() < 1e-3 * (theta_expected.norm() * 25));
 
   // The covariance's form of the burn (the gyro integral's -z [C dv_b])

@@ -271,7 +271,7 @@ propagate_with_covariance(const Trajectory& traj, const std::vector<Source<typen
     nodes.push_back(n);
   };
   FusedRk4 stepper;
-  const std::vector<Impulse<T>> impulses = traj.impulses();
+  const auto& impulses = traj.impulses();
   for (std::size_t k = 0; k < grid.intervals.size(); ++k) {
     const Interval<T>& iv = grid.intervals[k];
     enter_interval(grid.intervals, k, sys, x);

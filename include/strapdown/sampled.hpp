@@ -203,11 +203,11 @@ Vector3<T> sample_derivative(const std::vector<TrajectorySample<T>>& s, std::siz
   return lagrange_derivative(t, y, j - first);
 }
 
-/// Value, first and second derivative at x of the Hermite polynomial
-/// (degree 2n - 1) through the values p_j and derivatives dp_j at the n
-/// nodes t_j: Newton's divided differences on the doubled nodes.
+/// Value and derivative at x of the Hermite polynomial (degree 2n - 1)
+/// through the values p_j and derivatives dp_j at the n nodes t_j: Newton's
+/// divided differences on the doubled nodes.
 template <typename T>
-std::array<Vector3<T>, 3> hermite_at(const std::vector<T>& t, const std::vector<Vector3<T>>& p,
+std::array<Vector3<T>, 2> hermite_at(const std::vector<T>& t, const std::vector<Vector3<T>>& p,
                                      const std::vector<Vector3<T>>& dp, T x) {
   const std::size_t m = 2 * t.size();
   std::vector<T> z(m);
@@ -218,18 +218,17 @@ std::array<Vector3<T>, 3> hermite_at(const std::vector<T>& t, const std::vector<
       c[k] = order == 1 && k % 2 == 1 ? dp[k / 2] : Vector3<T>((c[k] - c[k - 1]) / (z[k] - z[k - order]));
       if (k == order) break;
     }
-  // Horner on the Newton form, carrying two derivatives; at x, x - z_k = -z_k.
-  Vector3<T> p0 = c[m - 1], p1 = Vector3<T>::Zero(), p2 = Vector3<T>::Zero();
+  // Horner on the Newton form, carrying the derivative; at x, x - z_k = -z_k.
+  Vector3<T> p0 = c[m - 1], p1 = Vector3<T>::Zero();
   for (std::size_t k = m - 1; k-- > 0;) {
-    p2 = T(2) * p1 - z[k] * p2;
     p1 = p0 - z[k] * p1;
     p0 = c[k] - z[k] * p0;
   }
-  return {p0, p1, p2};
+  return {p0, p1};
 }
 
-/// Nodes of sample j's Hermite fits: the (up to) `n` samples nearest j in
-/// the run [lo, hi), leaving j out when `skip`.
+/// The (up to) `n` samples nearest j in the run [lo, hi), in order, leaving
+/// j out when `skip`: the nodes of the fits about sample j.
 inline std::vector<std::size_t> nearest(std::size_t j, std::size_t n, std::size_t lo, std::size_t hi, bool skip) {
   std::vector<std::size_t> out;
   std::size_t left = j, right = j + 1;
@@ -367,6 +366,13 @@ class SampledTrajectory {
       throw std::invalid_argument(m.str());
     }
     build();
+    for (std::size_t i = 1; i < samples_.size(); ++i) {
+      const TrajectorySample<T>& a = samples_[i - 1];
+      const TrajectorySample<T>& b = samples_[i];
+      if (b.t_s != a.t_s || !(b.t_s < end_s_) || b.v_i == a.v_i) continue;
+      const Matrix3<T> C = a.q_ib.toRotationMatrix();
+      impulses_.push_back({b.t_s, C.transpose() * (b.v_i - a.v_i), C});
+    }
   }
 
   /// The same from samples without f_b and w_b: they are derived (derive_outputs).
@@ -441,17 +447,7 @@ class SampledTrajectory {
 
   /// The velocity jumps at events before injection, as impulsive burns:
   /// dv_b = C^T (V+ - V-) with C the attitude just before.
-  std::vector<Impulse<T>> impulses() const {
-    std::vector<Impulse<T>> out;
-    for (std::size_t i = 1; i < samples_.size(); ++i) {
-      const TrajectorySample<T>& a = samples_[i - 1];
-      const TrajectorySample<T>& b = samples_[i];
-      if (b.t_s != a.t_s || !(b.t_s < end_s_) || b.v_i == a.v_i) continue;
-      const Matrix3<T> C = a.q_ib.toRotationMatrix();
-      out.push_back({b.t_s, C.transpose() * (b.v_i - a.v_i), C});
-    }
-    return out;
-  }
+  const std::vector<Impulse<T>>& impulses() const { return impulses_; }
 
   /// The intervals between events, named by their times in seconds.
   std::vector<FlightPhase<T>> phases() const {
@@ -536,6 +532,7 @@ class SampledTrajectory {
   T end_s_ = T(0);
   std::vector<Piece> pieces_;
   std::vector<T> piece_t0_;
+  std::vector<Impulse<T>> impulses_;
 };
 using SampledTrajectoryd = SampledTrajectory<double>;
 
@@ -553,6 +550,13 @@ AccelerationCheck<T> acceleration_check(const SampledTrajectory<T>& traj) {
   return out;
 }
 
+/// Default of the config's `trajectory.max_force_error_m_s2`: 1e-5 m/s^2,
+/// about 1 ug. A derived specific force less accurate than that would be
+/// sensed as a force the vehicle never felt, above the resolution of a
+/// navigation-grade accelerometer (the HG9900 preset's bias is 25 ug);
+/// docs/config.md.
+constexpr double default_max_force_error_m_s2 = 1e-5;
+
 /// How far the interpolation of a trajectory's samples can be trusted,
 /// estimated from the samples themselves by leaving each one out: for each
 /// sample j with a neighbour on each side between the same events, R and V
@@ -563,13 +567,6 @@ AccelerationCheck<T> acceleration_check(const SampledTrajectory<T>& traj) {
 /// j's own. The largest differences: an estimate, pessimistic by the
 /// spacing's ratio (the left-out gap is twice the spacing), of the error
 /// between samples.
-/// Default of the config's `trajectory.max_force_error_m_s2`: 1e-5 m/s^2,
-/// about 1 ug. A derived specific force less accurate than that would be
-/// sensed as a force the vehicle never felt, above the resolution of a
-/// navigation-grade accelerometer (the HG9900 preset's bias is 25 ug);
-/// docs/config.md.
-constexpr double default_max_force_error_m_s2 = 1e-5;
-
 template <typename T>
 struct InterpolationEstimate {
   T position_m = T(0);

@@ -23,7 +23,7 @@
 ///     TrajectoryPoint<T> state(const Segment&, T t) const; // given only: everything at t
 ///     TrueOutputs<T> peak_outputs(const Segment&) const;   // bounds of |w_b|, |f_b| per axis
 ///     std::vector<FlightPhase<T>> phases() const;         // named windows for --table phases
-///     std::vector<Impulse<T>> impulses() const;           // impulsive burns, at events
+///     std::vector<Impulse<T>> impulses() const;           // impulsive burns, at events (or a const& to them)
 ///
 /// f_b and w_b may jump only at events; inside an interval they are smooth,
 /// so an integration step never straddles an event. V may jump at an event

@@ -75,7 +75,7 @@ constexpr EulerSequence spin_sequence{2, 0, 2};
 
 /// The spin's angles (rad) as the Euler angles of spin_sequence.
 inline Vector3d spin_angles(double alpha_rad, double delta_rad, double spin_rad) {
-  const double quarter = std::acos(-1.0) / 2;
+  const double quarter = units::pi / 2;
   return {quarter + alpha_rad, quarter - delta_rad, spin_rad};
 }
 

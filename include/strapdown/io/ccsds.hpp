@@ -389,10 +389,17 @@ struct AttitudeEphemeris {
 /// Largest OEM or AEM accepted, bytes (as for a trajectory CSV).
 constexpr std::size_t max_ccsds_bytes = max_trajectory_bytes;
 
-/// Largest |q| - 1 of a file's quaternion: rounded to five decimals (the
-/// Blue Book's own example) it is off by up to 2e-5; beyond 1e-3 it is not
-/// a rounded unit quaternion but a mistake. Within it, q is normalised.
-constexpr double file_quaternion_norm_tolerance = 1e-3;
+namespace detail {
+/// Why a file's quaternion is refused: its norm off 1 by more than
+/// quaternion_norm_tolerance (sampled.hpp); nullopt when it is fine (it is
+/// then normalised).
+inline std::optional<std::string> quaternion_norm_problem(const Eigen::Quaterniond& q) {
+  if (std::abs(q.norm() - 1.0) <= quaternion_norm_tolerance) return std::nullopt;
+  char m[160];
+  std::snprintf(m, sizeof m, "the quaternion's norm is %.10g, not 1 (to %g)", q.norm(), quaternion_norm_tolerance);
+  return std::string(m);
+}
+}  // namespace detail
 
 /// Parses OEM text (versions 1.0, 2.0 and 3.0); `name` is used in messages.
 inline OrbitEphemeris parse_oem(const std::string& text, const std::string& name) {
@@ -577,7 +584,7 @@ inline AttitudeEphemeris parse_aem(const std::string& text, const std::string& n
     }
     const Epoch start = rd.epoch(meta, "START_TIME"), stop = rd.epoch(meta, "STOP_TIME");
     rd.expect("DATA_START", "after META_STOP");
-    const double deg = std::acos(-1.0) / 180.0;
+    const double deg = units::rad_per_deg;
     for (;;) {
       if (rd.done()) rd.fail_end("the data that follow DATA_START have no DATA_STOP");
       const detail::KvnLine& l = rd.next();
@@ -596,12 +603,7 @@ inline AttitudeEphemeris parse_aem(const std::string& text, const std::string& n
       bool from_dq = false;
       if (detail::is_quaternion(form)) {
         const Eigen::Quaterniond q = scalar_first ? Eigen::Quaterniond(c[0], c[1], c[2], c[3]) : Eigen::Quaterniond(c[3], c[0], c[1], c[2]);
-        const double norm = q.norm();
-        if (!(std::abs(norm - 1.0) <= file_quaternion_norm_tolerance)) {
-          char m[160];
-          std::snprintf(m, sizeof m, "the quaternion's norm is %.10g, not 1 (to %g)", norm, file_quaternion_norm_tolerance);
-          rd.fail(l.line, cells[1].second, m);
-        }
+        if (const auto problem = detail::quaternion_norm_problem(q)) rd.fail(l.line, cells[1].second, *problem);
         att.T = q.normalized().toRotationMatrix().transpose();  // X_to = R(q)^T X_from
         if (form == detail::AemForm::quaternion_derivative) {
           const Eigen::Quaterniond dq = scalar_first ? Eigen::Quaterniond(c[4], c[5], c[6], c[7]) : Eigen::Quaterniond(c[7], c[4], c[5], c[6]);
@@ -609,22 +611,18 @@ inline AttitudeEphemeris parse_aem(const std::string& text, const std::string& n
           q_ib_raw = to_body ? q : q.conjugate();
           dq_raw = to_body ? dq : dq.conjugate();
           from_dq = true;
-        } else if (form == detail::AemForm::quaternion_angvel) {
-          const Vector3d w(c[4] * deg, c[5] * deg, c[6] * deg);
-          att.w_to = rate_in_to ? w : Vector3d(att.T * w);
         }
       } else {
         const Vector3d angles = form == detail::AemForm::spin ? spin_angles(c[0] * deg, c[1] * deg, c[2] * deg)
                                                               : Vector3d(c[0] * deg, c[1] * deg, c[2] * deg);
         att.T = euler_transform(seq, angles);
-        if (form == detail::AemForm::euler_derivative) {
-          att.w_to = euler_rate(seq, angles, Vector3d(c[3] * deg, c[4] * deg, c[5] * deg));
-        } else if (form == detail::AemForm::euler_angvel) {
-          const Vector3d w(c[3] * deg, c[4] * deg, c[5] * deg);
-          att.w_to = rate_in_to ? w : Vector3d(att.T * w);
-        } else if (form == detail::AemForm::spin) {
-          att.w_to = Vector3d(0, 0, c[3] * deg);  // about the body's z: the spin axis holds still
-        }
+        if (form == detail::AemForm::euler_derivative) att.w_to = euler_rate(seq, angles, Vector3d(c[3] * deg, c[4] * deg, c[5] * deg));
+        if (form == detail::AemForm::spin) att.w_to = Vector3d(0, 0, c[3] * deg);  // about the body's z: the spin axis holds still
+      }
+      if (detail::has_angvel(form)) {  // the last three numbers, in the direction's "to" or "from" axes
+        const std::size_t r = type->numbers - 3;
+        const Vector3d w(c[r] * deg, c[r + 1] * deg, c[r + 2] * deg);
+        att.w_to = rate_in_to ? w : Vector3d(att.T * w);
       }
       BodyAttitude body = body_attitude(att, to_body);
       if (from_dq) body.w_b = quaternion_rate(q_ib_raw, dq_raw);

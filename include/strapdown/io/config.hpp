@@ -70,7 +70,9 @@ struct Config {
   std::string attitude_path;       ///< the attitude file, or "velocity"/"constant", for an ephemeris
   bool trajectory_derived = false; ///< f and w were derived from the samples
   bool trajectory_velocity_derived = false;  ///< the ephemeris gave positions only
-  InterpolationEstimate<double> trajectory_estimate;  ///< leave-one-out, of the samples flown
+  /// Leave-one-out estimate of the samples flown, when f and w were derived
+  /// (the threshold needs it); --check computes it otherwise.
+  std::optional<InterpolationEstimate<double>> trajectory_estimate;
   double max_force_error_m_s2 = 0;
   int trajectory_line = 0, trajectory_column = 0;
 
@@ -435,10 +437,11 @@ inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg)
   }
   // How far the interpolation can be trusted; a derived force beyond the
   // threshold is refused (docs/config.md).
-  cfg.trajectory_estimate = interpolation_estimate(cfg.trajectory->samples());
   cfg.max_force_error_m_s2 = max_force_error;
-  const InterpolationEstimate<double>& est = cfg.trajectory_estimate;
-  if (cfg.trajectory_derived && est.force_m_s2 > max_force_error) {
+  if (!cfg.trajectory_derived) return;
+  cfg.trajectory_estimate = interpolation_estimate(cfg.trajectory->samples());
+  const InterpolationEstimate<double>& est = *cfg.trajectory_estimate;
+  if (est.force_m_s2 > max_force_error) {
     const std::size_t j = est.force_sample;
     const int line = j < f.lines.size() ? f.lines[j] : 0;
     std::ostringstream m;

@@ -251,7 +251,7 @@ inline AttitudeEphemeris parse_stk_attitude(const std::string& text, const std::
     seq = *s;
   }
   const bool scalar_first = b.format.value == "AttitudeTimeQuatScalarFirst";
-  const double deg = std::acos(-1.0) / 180.0;
+  const double deg = units::rad_per_deg;
   for (const detail::KvnLine& l : b.data) {
     const std::vector<double> v = detail::stk_numbers(rd, l, euler ? 4 : 5, b.format.value, euler ? "time and three angles (deg)" : "time and a quaternion");
     DirectedAttitude att;
@@ -259,11 +259,7 @@ inline AttitudeEphemeris parse_stk_attitude(const std::string& text, const std::
       att.T = euler_transform(seq, Vector3d(v[1], v[2], v[3]) * deg);
     } else {
       const Eigen::Quaterniond q = scalar_first ? Eigen::Quaterniond(v[1], v[2], v[3], v[4]) : Eigen::Quaterniond(v[4], v[1], v[2], v[3]);
-      if (!(std::abs(q.norm() - 1.0) <= file_quaternion_norm_tolerance)) {
-        char m[160];
-        std::snprintf(m, sizeof m, "the quaternion's norm is %.10g, not 1 (to %g)", q.norm(), file_quaternion_norm_tolerance);
-        rd.fail(l.line, l.column, m);
-      }
+      if (const auto problem = detail::quaternion_norm_problem(q)) rd.fail(l.line, l.column, *problem);
       att.T = q.normalized().toRotationMatrix().transpose();
     }
     out.epochs.push_back(Epoch{epoch.day, epoch.second + v[0]});
