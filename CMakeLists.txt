@@ -8,7 +8,7 @@ endif()
 
 option(STRAPDOWN_BUILD_CLI "Build the strapdown_budget executable (needs yaml-cpp and pugixml)" ON)
 option(STRAPDOWN_BUILD_TESTS "Build the test suite (needs Catch2 v2)" ON)
-option(STRAPDOWN_WITH_CVODE "Build the CVODE integrator (strapdown/cvode.hpp) when SUNDIALS is found" ON)
+option(STRAPDOWN_WITH_CVODE "Build the CVODE integrator (strapdown/propagation/cvode.hpp) when SUNDIALS is found" ON)
 option(STRAPDOWN_FUZZ "Build the libFuzzer targets fuzz_config and fuzz_trajectory (needs clang)" OFF)
 option(STRAPDOWN_NATIVE "Compile this project's executables for the build machine's CPU (-march=native)" ON)
 option(STRAPDOWN_BUILD_BENCHMARKS "Build bench/ (needs Google Benchmark) when it is found" ON)
@@ -41,7 +41,7 @@ if(TARGET yaml-cpp AND TARGET pugixml::pugixml)
   list(APPEND strapdown_export_targets strapdown_io)
 endif()
 
-# The CVODE integrator (strapdown/cvode.hpp): the model plus SUNDIALS.
+# The CVODE integrator (strapdown/propagation/cvode.hpp): the model plus SUNDIALS.
 if(STRAPDOWN_WITH_CVODE)
   find_package(SUNDIALS 6 QUIET COMPONENTS cvode nvecserial)
   if(SUNDIALS_FOUND)
@@ -73,11 +73,13 @@ endif()
 
 if(STRAPDOWN_BUILD_CLI)
   if(NOT TARGET strapdown_io)
-    message(FATAL_ERROR "strapdown_budget needs yaml-cpp and pugixml (Debian: libyaml-cpp-dev libpugixml-dev), "
+    message(FATAL_ERROR "strapdown_budget needs yaml-cpp and pugixml (Debian: libyaml-cpp-dev libpugixml-dev) and CLI11 (libcli11-dev), "
                         "or configure with -DSTRAPDOWN_BUILD_CLI=OFF")
   endif()
+  # The command line is parsed by CLI11 (Debian: libcli11-dev), headers only.
+  find_package(CLI11 2 REQUIRED CONFIG)
   add_executable(strapdown_budget src/main.cpp)
-  target_link_libraries(strapdown_budget PRIVATE strapdown::io $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
+  target_link_libraries(strapdown_budget PRIVATE strapdown::io CLI11::CLI11 $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
   target_compile_options(strapdown_budget PRIVATE ${strapdown_flags})
   target_compile_definitions(strapdown_budget PRIVATE STRAPDOWN_VERSION="${PROJECT_VERSION}")
   install(TARGETS strapdown_budget RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

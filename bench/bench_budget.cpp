@@ -3,10 +3,10 @@
 
 #include "strapdown/io/config.hpp"
 #include "strapdown/strapdown.hpp"
-#include "strapdown/export.hpp"
+#include "strapdown/analysis/export.hpp"
 
 #ifdef STRAPDOWN_HAVE_CVODE
-#include "strapdown/cvode.hpp"
+#include "strapdown/propagation/cvode.hpp"
 #endif
 
 #include <benchmark/benchmark.h>
@@ -33,7 +33,7 @@ std::vector<Sourced> live_pairs() {
   for (Coefficient c : memo_coefficients())
     for (int axis = 0; axis < 3; ++axis) {
       const Sourced s{c, axis, 1.0};
-      if (source_lanes(nominal().mission, {s}).of[0] != layout::Lanes::none) out.push_back(s);
+      if (source_lanes(nominal().mission, {s}).of[0] != Lanes::none) out.push_back(s);
     }
   return out;
 }

@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)strapdown::make_timeline(cfg.mission, cfg.step_s).total_steps();
     (void)strapdown::sources(cfg.instruments).size();
     (void)strapdown::random_terms(cfg.instruments).size();
-  } catch (const strapdown::io::ConfigError&) {
+  } catch (const strapdown::ConfigError&) {
   } catch (const strapdown::TimelineError&) {
   }
   return 0;

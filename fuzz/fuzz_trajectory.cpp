@@ -12,7 +12,7 @@
 
 #include "strapdown/io/ephemeris.hpp"
 #include "strapdown/io/trajectory_csv.hpp"
-#include "strapdown/timeline.hpp"
+#include "strapdown/propagation/timeline.hpp"
 
 #include <cstddef>
 #include <cstdlib>
@@ -79,7 +79,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fly(std::move(m.file), m.dvdt, m.w_b);
       }
     }
-  } catch (const io::ConfigError&) {
+  } catch (const ConfigError&) {
   }
   return 0;
 }

@@ -1,16 +1,19 @@
 // strapdown_budget: the command-line front end. Parse flags, load the config,
-// call the library, write one CSV table. No physics here.
+// call the library through its table registry (strapdown/io/tables.hpp),
+// write one CSV table. No physics here.
 
-#include "strapdown/strapdown.hpp"
-#include "strapdown/export.hpp"
 #include "strapdown/io/config.hpp"
-#include "strapdown/io/csv.hpp"
+#include "strapdown/io/tables.hpp"
 #ifdef STRAPDOWN_HAVE_CVODE
-#include "strapdown/cvode.hpp"
+#include "strapdown/propagation/cvode.hpp"
 #endif
 
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -29,72 +32,11 @@
 
 namespace {
 
+namespace io = strapdown::io;
 constexpr const char* program = "strapdown_budget";
 
 /// Exit statuses (documented in --help and the README).
 enum Exit : int { ok = 0, usage_error = 2, config_error = 3, numerical_error = 4, output_error = 5 };
-
-constexpr const char* usage_text =
-    R"(usage: strapdown_budget [--table T] [--integrator rk4|cvode] [--step S] [OPTIONS] [-o FILE] CONFIG.yaml
-       strapdown_budget --check CONFIG.yaml
-
-Linear error budget of a strapdown inertial package at orbit injection
-(NAL TM-225, the error-matrix method). Writes one CSV table to stdout or FILE.
-
-  --table T         budget       per-coefficient injection errors and totals (memo Table 5; default)
-                    sensitivity  the same per unit coefficient, no totals (memo Table 3)
-                    per-source   signed errors per unit coefficient, every axis
-                                 (random terms: 1-sigma per unit PSD root)
-                    covariance   the 6x6 injection covariance of (dR, dV), SI,
-                                 every term (deterministic ones as 1 sigma)
-                    injection    the nominal injection state
-                    orbit        the budget's rows as orbit-element changes at
-                                 injection: da, dex, dey, di, draan, du,
-                                 dperigee, dapogee (inertial elements)
-                    targeting    the config's `targeting` solved: each free
-                                 parameter and each orbit condition, before
-                                 and after (every table flies the solved
-                                 nominal)
-                    validation   linear prediction against the nonlinear navigation
-                                 equations, each source at 1, 10, 100, 1000 x its value
-                    monte-carlo  every coefficient drawn from N(0, value^2), nonlinear
-                                 flights: sample RMS against the linear budget
-                    requirements instrument accuracy from the config's `requirements`
-                                 tolerances: alone, balanced, and the spec's margin
-                    phases       signed contribution of each coefficient during each
-                                 stage burn and coast
-                    history      RSS errors per coefficient over time (RK4)
-                    trajectory   the nominal as trajectory CSV (the format a config's
-                                 `trajectory: {file: ...}` reads): a sample every
-                                 --every seconds and a repeated pair at each event
-  --integrator I    rk4    fixed-step RK4 (default unless the config says cvode)
-                    cvode  SUNDIALS CVODE, Adams, integration.rtol/atol of the
-                           config (default 1e-10, 1e-12)
-  --step S          RK4 step in seconds (default: the config's, else 0.01); a
-                    step that would cross an event is shortened to end on it
-  --frame F         local     error components vertical, horizontal, cross-track
-                              at the nominal injection state, and the orbit
-                              columns dH, E, da, de, dplane (default)
-                    inertial  components on the inertial axes (dVx..dRz), no
-                              orbit columns; for budget, sensitivity, per-source,
-                              covariance, phases, history and monte-carlo (and
-                              its samples)
-  --samples N       monte-carlo: number of samples (default 1000)
-  --seed S          monte-carlo: seed of the random streams (default 1); the
-                    result is the same for a seed whatever the thread count
-  --samples-out F   monte-carlo: also write every sample's errors to F (CSV)
-  --threads T       validation, monte-carlo: threads (default: all cores)
-  --every S         history, trajectory: interval in seconds (default 10 for
-                    history, 0.1 for trajectory), whole RK4 steps
-  -o FILE           write the table to FILE (created only on success)
-  --check           validate CONFIG and print a one-line summary; no integration
-  -h, --help        this text
-  --version         the version
-
-Exit status: 0 success, 2 usage error, 3 config error, 4 numerical failure
-(non-finite state, trajectory below the surface), 5 cannot write the output.
-On any failure nothing is written to stdout and FILE is left untouched.
-)";
 
 #ifdef STRAPDOWN_HAVE_CVODE
 constexpr bool have_cvode = true;
@@ -104,12 +46,9 @@ constexpr bool have_cvode = false;
 
 struct Options {
   std::string table = "budget";
-  std::optional<std::string> integrator;
+  std::optional<std::string> integrator;  ///< rk4 | cvode, when given
   std::optional<double> step_s;
-  std::size_t samples = 1000;
-  std::uint64_t seed = 1;
-  unsigned threads = 0;
-  std::optional<double> every_s;
+  io::TableSettings settings;
   std::optional<strapdown::Frame> frame;
   std::string output;
   std::string samples_out;
@@ -161,249 +100,200 @@ strapdown::Progress progress_reporter(const std::string& what) {
   };
 }
 
+/// The tables that take `option`, from the registry: "a, b and c".
+std::string tables_taking(unsigned option) {
+  std::vector<std::string> names;
+  for (const io::TableInfo& t : io::tables())
+    if (t.options & option) names.push_back(t.name);
+  std::string s;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    s += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
+  return s;
+}
+
+/// `words` broken into lines of at most `width` characters, each after
+/// the first indented by `indent` spaces.
+std::string wrap(const std::string& words, std::size_t width, std::size_t indent) {
+  std::istringstream in(words);
+  std::string word, out, line;
+  while (in >> word) {
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out += line + "\n" + std::string(indent, ' ');
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  return out + line;
+}
+
+/// --table's help: every table of the registry with its help lines.
+std::string table_help() {
+  std::string s = "the table to write:";
+  for (const io::TableInfo& t : io::tables()) {
+    std::string help = t.help, pad = std::string(13 - t.name.size(), ' ');
+    for (std::size_t at = 0; (at = help.find('\n', at)) != std::string::npos; at += 14) help.insert(at + 1, 13, ' ');
+    s += "\n" + t.name + pad + help;
+  }
+  return s;
+}
+
 Options parse_args(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::optional<std::string> inline_value;
-    if (arg.rfind("--", 0) == 0 && arg.find('=') != std::string::npos) {
-      inline_value = arg.substr(arg.find('=') + 1);
-      arg = arg.substr(0, arg.find('='));
-    }
-    const auto value = [&]() -> std::string {
-      if (inline_value) return *inline_value;
-      if (i + 1 >= argc) usage_failure("option '" + arg + "' needs a value");
-      return argv[++i];
+  std::string integrator, step, every, samples, seed, threads, frame;
+  CLI::App app("Linear error budget of a strapdown inertial package at orbit injection\n"
+               "(NAL TM-225, the error-matrix method). Writes one CSV table to stdout or FILE.",
+               program);
+  app.get_formatter()->column_width(20);
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated flag: the last wins
+  app.set_version_flag("--version", std::string(program) + " " + STRAPDOWN_VERSION);
+  std::vector<std::string> names;
+  for (const io::TableInfo& t : io::tables()) names.push_back(t.name);
+  const auto one_of = [](std::vector<std::string> allowed, std::string what) {
+    return [=](const std::string& v) {
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      return std::find(allowed.begin(), allowed.end(), v) != allowed.end()
+                 ? std::string()
+                 : "unknown " + what + " '" + v + "' (" + list + ")";
     };
-    if (arg == "-h" || arg == "--help") {
-      std::cout << usage_text;
-      std::exit(ok);
-    } else if (arg == "--version") {
-      std::cout << program << " " << STRAPDOWN_VERSION << "\n";
-      std::exit(ok);
-    } else if (arg == "--table") {
-      o.table = value();
-      if (o.table != "budget" && o.table != "sensitivity" && o.table != "per-source" &&
-          o.table != "injection" && o.table != "validation" && o.table != "monte-carlo" &&
-          o.table != "requirements" && o.table != "phases" && o.table != "history" && o.table != "trajectory" &&
-          o.table != "covariance" && o.table != "orbit" && o.table != "targeting")
-        usage_failure("unknown table '" + o.table +
-                      "' (budget, sensitivity, per-source, covariance, injection, orbit, targeting, validation, monte-carlo, "
-                      "requirements, phases, history, trajectory)");
-    } else if (arg == "--integrator") {
-      const std::string v = value();
-      if (v != "rk4" && v != "cvode") usage_failure("unknown integrator '" + v + "' (rk4, cvode)");
-      if (v == "cvode" && !have_cvode)
-        usage_failure("integrator 'cvode' is not available: this build has no SUNDIALS");
-      o.integrator = v;
-    } else if (arg == "--step") {
-      o.step_s = positive_seconds(arg, value());
-    } else if (arg == "--every") {
-      o.every_s = positive_seconds(arg, value());
-    } else if (arg == "--frame") {
-      const std::string v = value();
-      if (v != "local" && v != "inertial") usage_failure("unknown frame '" + v + "' (local, inertial)");
-      o.frame = v == "local" ? strapdown::Frame::local : strapdown::Frame::inertial;
-    } else if (arg == "--samples") {
-      o.samples = std::size_t(whole_number(arg, value(), 1));
-    } else if (arg == "--seed") {
-      o.seed = whole_number(arg, value(), 0);
-    } else if (arg == "--threads") {
-      o.threads = unsigned(whole_number(arg, value(), 1));
-    } else if (arg == "--samples-out") {
-      o.samples_out = value();
-    } else if (arg == "--check") {
-      o.check = true;
-    } else if (arg == "-o" || arg == "--output") {
-      o.output = value();
-    } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
-      usage_failure("unknown option '" + arg + "'");
-    } else {
-      if (!o.config.empty()) usage_failure("more than one config file given");
-      o.config = arg;
-    }
+  };
+  app.add_option("--table", o.table, table_help())->type_name("T")->check(one_of(names, "table"));
+  app.add_option("--integrator", integrator,
+                 "rk4    fixed-step RK4 (default unless the config says cvode)\n"
+                 "cvode  SUNDIALS CVODE, Adams, integration.rtol/atol of the\n"
+                 "       config (default 1e-10, 1e-12)")
+      ->type_name("I")
+      ->check(one_of({"rk4", "cvode"}, "integrator"));
+  app.add_option("--step", step,
+                 "RK4 step in seconds (default: the config's, else 0.01); a\n"
+                 "step that would cross an event is shortened to end on it")
+      ->type_name("S");
+  app.add_option("--frame", frame,
+                 "local     error components vertical, horizontal, cross-track\n"
+                 "          at the nominal injection state, and the orbit\n"
+                 "          columns dH, E, da, de, dplane (default)\n"
+                 "inertial  " + wrap("components on the inertial axes (dVx..dRz), no orbit columns; for " +
+                                         tables_taking(io::frame_option), 50, 10))
+      ->type_name("F")
+      ->check(one_of({"local", "inertial"}, "frame"));
+  app.add_option("--samples", samples, "monte-carlo: number of samples (default 1000)")->type_name("N");
+  app.add_option("--seed", seed,
+                 "monte-carlo: seed of the random streams (default 1); the\n"
+                 "result is the same for a seed whatever the thread count")
+      ->type_name("S");
+  app.add_option("--samples-out", o.samples_out, "monte-carlo: also write every sample's errors to F (CSV)")
+      ->type_name("F");
+  app.add_option("--threads", threads, tables_taking(io::threads_option) + ": threads (default: all cores)")
+      ->type_name("T");
+  app.add_option("--every", every,
+                 "history, trajectory: interval in seconds (default 10 for\n"
+                 "history, 0.1 for trajectory), whole RK4 steps")
+      ->type_name("S");
+  app.add_option("-o,--output", o.output, "write the table to FILE (created only on success)")->type_name("FILE");
+  app.add_flag("--check", o.check, "validate CONFIG and print a one-line summary; no integration");
+  app.add_option("config", o.config, "the YAML config")->type_name("CONFIG.yaml")->required();
+  app.footer("Exit status: 0 success, 2 usage error, 3 config error, 4 numerical failure\n"
+             "(non-finite state, trajectory below the surface), 5 cannot write the output.\n"
+             "On any failure nothing is written to stdout and FILE is left untouched.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    std::exit(ok);
+  } catch (const CLI::CallForVersion&) {
+    std::cout << app.version() << "\n";
+    std::exit(ok);
+  } catch (const CLI::ParseError& e) {
+    usage_failure(e.what());
   }
-  if (o.config.empty()) usage_failure("no config file given");
-  if (!o.samples_out.empty() && o.table != "monte-carlo") usage_failure("--samples-out needs --table monte-carlo");
-  if (o.frame && (o.table == "injection" || o.table == "validation" || o.table == "requirements" ||
-                  o.table == "trajectory" || o.table == "orbit" || o.table == "targeting"))
-    usage_failure("--frame applies to budget, sensitivity, per-source, covariance, phases, history and monte-carlo, not to --table " +
-                  o.table);
+  if (!integrator.empty()) o.integrator = integrator;
+  if (o.integrator == "cvode" && !have_cvode)
+    usage_failure("integrator 'cvode' is not available: this build has no SUNDIALS");
+  if (!step.empty()) o.step_s = positive_seconds("--step", step);
+  if (!every.empty()) o.settings.every_s = positive_seconds("--every", every);
+  if (!samples.empty()) o.settings.samples = std::size_t(whole_number("--samples", samples, 1));
+  if (!seed.empty()) o.settings.seed = whole_number("--seed", seed, 0);
+  if (!threads.empty()) o.settings.threads = unsigned(whole_number("--threads", threads, 1));
+  if (!frame.empty()) o.frame = frame == "local" ? strapdown::Frame::local : strapdown::Frame::inertial;
+  const io::TableInfo table = *io::find_table(o.table);
+  if (!o.samples_out.empty() && !(table.options & io::samples_option))
+    usage_failure("--samples-out needs --table " + tables_taking(io::samples_option));
+  if (o.frame && !(table.options & io::frame_option))
+    usage_failure("--frame applies to " + tables_taking(io::frame_option) + ", not to --table " + o.table);
+  o.settings.frame = o.frame.value_or(strapdown::Frame::local);
+  o.settings.want_samples = !o.samples_out.empty();
+  o.settings.progress = [](const char* what) { return progress_reporter(what); };
   return o;
 }
 
-/// Extra output beside the table (--samples-out), written only on success.
-std::string samples_text;
-
-/// `--table orbit`: dperigee and dapogee are linear in d|e| = (ex dex + ey
-/// dey)/e, which means nothing once e is not well above the errors' de. Says
-/// so on stderr with what does hold for a near-circular orbit.
-void warn_near_circular(const strapdown::OrbitBudget<double>& ob) {
-  using namespace strapdown;
-  const OrbitRowd& total = ob.rows.back();
-  const double e = std::hypot(ob.nominal(1), ob.nominal(2)), de = std::hypot(total.change(1), total.change(2));
-  if (e >= 10 * de) return;
-  std::cerr << program << ": warning: the injection orbit is near-circular (e = " << io::format_number(e)
-            << ", not well above the errors' de = " << io::format_number(de)
-            << "): dperigee and dapogee, linear in d|e|, are not meaningful; for a circular orbit their RMS is "
-               "sqrt(da^2 + (a de)^2) = "
-            << io::format_number(std::hypot(total.change(0), ob.nominal(0) * de) / 1e3) << " km (docs/csv.md)\n";
-}
-
-/// `step_s` is the RK4 step, already checked against the events, for the
-/// tables that fly RK4 whatever the integrator (validation, monte-carlo,
-/// history) and for `prop` when it is RK4.
-template <typename Trajectory, typename Propagator>
-std::string make_table(const Options& o, const strapdown::io::Config& cfg, const Trajectory& m,
-                       const Propagator& prop, double step_s) {
-  using namespace strapdown;
-  const Frame frame = o.frame.value_or(Frame::local);
-  if (o.table == "sensitivity") return io::budget_csv(sensitivity(m, cfg.instruments, prop, frame), frame);
-  if (o.table == "per-source") return io::per_source_csv(per_source(m, cfg.instruments, prop, frame), frame);
-  if (o.table == "orbit") {
-    const OrbitBudget<double> ob = orbit_budget(m, cfg.instruments, prop);
-    warn_near_circular(ob);
-    return io::orbit_csv(ob.rows);
-  }
-  if (o.table == "covariance") return io::covariance_csv(injection_covariance(m, cfg.instruments, prop, frame), frame);
-  if (o.table == "validation")
-    return io::validation_csv(validation(m, cfg.instruments, prop, step_s, {1, 10, 100, 1000}, o.threads,
-                                         progress_reporter("validation flights")));
-  if (o.table == "monte-carlo") {
-    const BudgetRowd linear = budget(m, cfg.instruments, prop, frame).back();  // a bad frame fails before the flights
-    const MonteCarlo mc = monte_carlo(m, cfg.instruments, o.samples, o.seed, step_s, o.threads,
-                                      progress_reporter("monte-carlo samples"), frame);
-    if (!o.samples_out.empty()) samples_text = io::monte_carlo_samples_csv(mc.samples, frame);
-    return io::monte_carlo_csv(mc.rms, linear, frame);
-  }
-  if (o.table == "requirements") {
-    if (cfg.requirements.empty())
-      throw io::ConfigError(cfg.path, 0, 0,
-                            "--table requirements needs a 'requirements' section of tolerances, "
-                            "e.g. requirements: {dVv_m_s: 5.0, dH_km: 5.0}");
-    return io::requirements_csv(requirements(m, cfg.instruments, cfg.requirements, prop));
-  }
-  if (o.table == "phases") return io::phases_csv(phase_breakdown(m, cfg.instruments, prop, frame).rows, frame);
-  if (o.table == "history") {
-    try {
-      return io::history_csv(history(m, cfg.instruments, step_s, o.every_s.value_or(10.0), frame), frame);
-    } catch (const TimelineError& e) {
-      usage_failure(std::string("--every: ") + e.what());
-    }
-  }
-  if (o.table == "trajectory") {
-    try {
-      return io::trajectory_csv(sample_trajectory(m, step_s, o.every_s.value_or(0.1)));
-    } catch (const TimelineError& e) {
-      usage_failure(std::string("--every: ") + e.what());
-    }
-  }
-  if (o.table == "injection") {
-    const Propagationd p = prop(m, std::vector<Sourced>{});
-    const auto s = summarize_injection(m.initial_state(), p.nominal, p.time_s, m.constants.mu_m3_s2,
-                                       m.constants.earth_radius_m);
-    std::optional<double> mass;
-    if constexpr (std::is_same_v<Trajectory, Missiond>) mass = m.vehicle.final_mass_t();
-    return io::injection_csv(s, mass, p.steps, p.integrator);
-  }
-  return io::budget_csv(budget(m, cfg.instruments, prop, frame), frame);
-}
-
-/// `--check`: what the config defines, without integrating.
-std::string summary(const Options& o, const strapdown::io::Config& cfg) {
-  using namespace strapdown;
-  const std::string method = o.integrator.value_or(cfg.method);
-  const std::size_t random = random_terms(cfg.instruments).size();
-  const std::string random_text = random ? std::to_string(random) + " random terms, " : "";
-  std::ostringstream s;
-  if (cfg.trajectory) {
-    const SampledTrajectoryd& tr = *cfg.trajectory;
-    s << cfg.path << ": ok: trajectory " << cfg.trajectory_path
-      << (cfg.attitude_path.empty() ? "" : " with " + cfg.attitude_path) << ", " << tr.samples().size() << " samples, "
-      << io::format_number(tr.samples().front().t_s) << " to " << io::format_number(tr.samples().back().t_s)
-      << " s, " << event_intervals(tr).size() + 1 << " events, " << (cfg.trajectory_derived ? "f and w derived, " : "")
-      << name(tr.gravity) << " gravity, " << sources(cfg.instruments).size() << " sources, " << random_text << method;
-  } else {
-    s << cfg.path << ": ok: " << cfg.mission.vehicle.stages.size() << " stages, "
-      << event_intervals(cfg.mission).size() + 1 << " events, " << cfg.mission.program.segments.size()
-      << " rate segments, " << sources(cfg.instruments).size() << " sources, " << random_text << method;
-  }
-  if (method == "rk4") {
-    const double step_s = o.step_s.value_or(cfg.step_s);
-    io::check_step(cfg, step_s);
-    const std::int64_t steps = cfg.trajectory ? make_timeline(*cfg.trajectory, step_s).total_steps()
-                                              : make_timeline(cfg.mission, step_s).total_steps();
-    s << " " << io::format_number(step_s) << " s (" << steps << " steps)";
-  }
-  s << ", injection at " << io::format_number(cfg.injection_time_s()) << " s";
-  if (cfg.trajectory) {
-    // Leave-one-out estimates of the interpolation (docs/config.md); with
-    // f given, also how well it agrees with the velocities (with f derived
-    // that agreement holds by construction and says nothing).
-    const InterpolationEstimate<double> e =
-        cfg.trajectory_estimate ? *cfg.trajectory_estimate : interpolation_estimate(cfg.trajectory->samples());
-    const auto g3 = [](double x) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.3g", x);
-      return std::string(b);
-    };
-    s << "; samples up to " << io::format_number(e.spacing_s) << " s apart"
-      << (cfg.trajectory_velocity_derived ? " (velocities derived from positions)" : "")
-      << "; leave-one-out errors: position " << g3(e.position_m) << " m, velocity " << g3(e.velocity_m_s)
-      << " m/s, specific force " << g3(e.force_m_s2) << " m/s^2 at t = " << io::format_number(e.force_at_s)
-      << " s, body rate " << g3(e.rate_rad_s) << " rad/s";
-    if (cfg.trajectory_derived) s << " (force threshold " << g3(cfg.max_force_error_m_s2) << " m/s^2)";
-    else {
-      const AccelerationCheck<double> a = acceleration_check(*cfg.trajectory);
-      s << "; largest |dV/dt - (C f + g)| " << io::format_number(a.largest_m_s2) << " m/s^2 at t = "
-        << io::format_number(a.at_s) << " s";
-    }
-  }
-  if (!cfg.requirements.empty()) s << ", " << cfg.requirements.size() << " tolerances";
-  if (cfg.targeting)
-    s << ", targeting " << cfg.targeting->orbit.condition_count() << " orbit conditions with "
-      << cfg.targeting->free.size() << " free parameters (not solved by --check)";
-  return s.str() + "\n";
-}
-
-/// The integrator the flags and the config ask for, about the targeted
-/// nominal when the config has `targeting` (solved with RK4 at the step).
-std::string run(const Options& o, const strapdown::io::Config& loaded) {
-  strapdown::io::Config cfg = loaded;
+/// The table the flags ask for, flown with the integrator the flags and
+/// the config ask for, about the targeted nominal when the config has
+/// `targeting` (solved with RK4 at the step).
+io::TableOutput run(const Options& o, const io::Config& loaded) {
+  io::Config cfg = loaded;
+  const double step_s = o.step_s.value_or(cfg.step_s);
   if (cfg.targeting) {
-    const double step_s = o.step_s.value_or(cfg.step_s);
-    strapdown::io::check_step(cfg, step_s);
+    io::check_step(cfg, step_s);
     const strapdown::TargetingResult t = strapdown::target(cfg.mission, *cfg.targeting, step_s);
-    if (o.table == "targeting") return strapdown::io::targeting_csv(t.rows);
+    if (o.table == "targeting") return {io::targeting_csv(t.rows), {}};
     cfg.mission = t.mission;
   } else if (o.table == "targeting") {
-    throw strapdown::io::ConfigError(cfg.path, 0, 0,
-                                     "--table targeting needs a 'targeting' section, e.g. targeting: {orbit: "
-                                     "{circular_altitude_km: 1000}, free: ['stages[3].burn_s', ...]}");
+    throw strapdown::ConfigError(cfg.path, 0, 0,
+                                 "--table targeting needs a 'targeting' section, e.g. targeting: {orbit: "
+                                 "{circular_altitude_km: 1000}, free: ['stages[3].burn_s', ...]}");
   }
   const std::string method = o.integrator.value_or(cfg.method);
-#ifndef STRAPDOWN_HAVE_CVODE
-  if (method == "cvode")
-    throw strapdown::io::ConfigError(cfg.path, cfg.method_line, cfg.method_column,
-                                     "integration.method 'cvode' is not available: this build has no SUNDIALS");
-#endif
-  const double step_s = o.step_s.value_or(cfg.step_s);
-  const bool flies_rk4 = method == "rk4" || o.table == "validation" || o.table == "monte-carlo" ||
-                         o.table == "history" || o.table == "trajectory" ||
-                         !strapdown::random_terms(cfg.instruments).empty();  // their covariance is RK4
-  if (flies_rk4) strapdown::io::check_step(cfg, step_s);
+  if (method == "cvode" && !have_cvode)
+    throw strapdown::ConfigError(cfg.path, cfg.method_line, cfg.method_column,
+                                 "integration.method 'cvode' is not available: this build has no SUNDIALS");
+  const io::TableInfo table = *io::find_table(o.table);
+  // The random terms' covariance is RK4 whatever the integrator.
+  if (method == "rk4" || table.flies_rk4 || !strapdown::random_terms(cfg.instruments).empty())
+    io::check_step(cfg, step_s);
+  io::TableNotes notes;
   const auto with = [&](const auto& propagator) {
-    return cfg.trajectory ? make_table(o, cfg, *cfg.trajectory, propagator, step_s)
-                          : make_table(o, cfg, cfg.mission, propagator, step_s);
+    const auto write = [&](const auto& trajectory) {
+      const io::Flight<std::decay_t<decltype(trajectory)>, std::decay_t<decltype(propagator)>> f{
+          cfg, trajectory, propagator, step_s, o.settings};
+      try {
+        return io::write_table(o.table, f, notes);
+      } catch (const strapdown::TimelineError& e) {
+        if (table.options & io::every_option) usage_failure(std::string("--every: ") + e.what());
+        throw;
+      }
+    };
+    return cfg.trajectory ? write(*cfg.trajectory) : write(cfg.mission);
   };
+  io::TableOutput out;
 #ifdef STRAPDOWN_HAVE_CVODE
   if (method == "cvode") {
     strapdown::CvodePropagator cvode{cfg.rtol, cfg.atol};
-    cvode.random_step_s = step_s;  // the random terms' covariance is RK4
-    return with(cvode);
+    cvode.covariance_step_s = step_s;
+    out = with(cvode);
   }
 #endif
-  return with(strapdown::Rk4Propagatord{step_s});
+  if (method == "rk4") out = with(strapdown::Rk4Propagatord{step_s});
+  if (notes.orbit) {
+    const io::OrbitNote& n = *notes.orbit;
+    std::cerr << program << ": warning: the injection orbit is near-circular (e = " << io::format_number(n.e)
+              << ", not well above the errors' de = " << io::format_number(n.de)
+              << "): dperigee and dapogee, linear in d|e|, are not meaningful; for a circular orbit their RMS is "
+                 "sqrt(da^2 + (a de)^2) = "
+              << io::format_number(n.circular_rms_km) << " km (docs/csv.md)\n";
+  }
+  return out;
+}
+
+/// The one place a failure becomes an exit status and a message, by the
+/// error's type (strapdown/errors.hpp); a message without a file gets the
+/// config's name, and the CLI adds its own hints to the library's words.
+[[noreturn]] void fail(const Options& o, const std::exception& e) {
+  const auto* error = dynamic_cast<const strapdown::Error*>(&e);
+  std::string text = error && !error->file.empty() ? e.what() : o.config + ": " + e.what();
+  if (dynamic_cast<const strapdown::FrameError*>(&e) && o.table != "orbit") text += ": use --frame inertial";
+  if (dynamic_cast<const strapdown::InputError*>(&e)) die(config_error, text);
+  if (dynamic_cast<const strapdown::OutputError*>(&e)) die(output_error, text);
+  die(numerical_error, text);  // NumericalError, and anything unforeseen
 }
 
 /// Writes `text` to `path` through a temporary file in the same folder, so
@@ -414,7 +304,7 @@ void write_atomically(const std::string& path, const std::string& text) {
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) die(output_error, path + ": cannot create a file in " + dir.string());
+  if (fd < 0) throw strapdown::OutputError(path + ": cannot create a file in " + dir.string());
   // mkstemp creates the file 0600 and the rename keeps that mode: give it
   // the mode any program's new file gets, 0666 less the user's umask.
   const mode_t mask = ::umask(0);
@@ -427,14 +317,14 @@ void write_atomically(const std::string& path, const std::string& text) {
     out.close();
     if (!out) {
       std::remove(tmpl.c_str());
-      die(output_error, path + ": write failed");
+      throw strapdown::OutputError(path + ": write failed");
     }
   }
   std::error_code ec;
   fs::rename(tmpl, target, ec);
   if (ec) {
     std::remove(tmpl.c_str());
-    die(output_error, path + ": cannot replace: " + ec.message());
+    throw strapdown::OutputError(path + ": cannot replace: " + ec.message());
   }
 }
 
@@ -442,29 +332,28 @@ void write_atomically(const std::string& path, const std::string& text) {
 
 int main(int argc, char** argv) {
   const Options o = parse_args(argc, argv);
-  std::string table;
+  io::TableOutput out;
   try {
-    const strapdown::io::Config cfg = strapdown::io::load_config(o.config);
+    const io::Config cfg = io::load_config(o.config);
     for (const auto& w : cfg.warnings) std::cerr << program << ": " << w.text << "\n";
-    table = o.check ? summary(o, cfg) : run(o, cfg);
-  } catch (const strapdown::io::ConfigError& e) {
-    die(config_error, e.what());
-  } catch (const strapdown::TimelineError& e) {
-    die(config_error, o.config + ": " + e.what());
-  } catch (const strapdown::FrameError& e) {
-    die(config_error, o.config + ": " + e.what());
-  } catch (const strapdown::NumericalError& e) {
-    die(numerical_error, o.config + ": " + e.what());
+    out = o.check ? io::TableOutput{io::config_summary(cfg, o.integrator.value_or(cfg.method),
+                                                       o.step_s.value_or(cfg.step_s)),
+                                    {}}
+                  : run(o, cfg);
   } catch (const std::exception& e) {
-    die(numerical_error, o.config + ": " + e.what());
+    fail(o, e);
   }
-  if (!o.samples_out.empty()) write_atomically(o.samples_out, samples_text);
-  if (o.output.empty() || o.output == "-") {
-    std::cout << table;
-    std::cout.flush();
-    if (!std::cout) die(output_error, "cannot write to stdout");
-  } else {
-    write_atomically(o.output, table);
+  try {
+    if (!o.samples_out.empty()) write_atomically(o.samples_out, out.samples);
+    if (o.output.empty() || o.output == "-") {
+      std::cout << out.table;
+      std::cout.flush();
+      if (!std::cout) throw strapdown::OutputError("cannot write to stdout");
+    } else {
+      write_atomically(o.output, out.table);
+    }
+  } catch (const strapdown::OutputError& e) {
+    die(output_error, e.what());
   }
   return ok;
 }

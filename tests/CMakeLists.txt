@@ -12,7 +12,7 @@ target_link_libraries(strapdown_test_support PUBLIC strapdown::io Catch2::Catch2
 target_compile_options(strapdown_test_support PRIVATE ${strapdown_flags})
 target_compile_definitions(strapdown_test_support PUBLIC STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-set(strapdown_test_names paper rk4 vehicle propagate nominal instrument_errors error_matrix injection budget
+set(strapdown_test_names paper rk4 vehicle propagate navigation instrument_errors error_matrix injection budget
     requirements breakdown validation config cli sampled gravity ccsds covariance datasheet launch_site
     targeting ephemeris)
 if(TARGET strapdown_cvode)

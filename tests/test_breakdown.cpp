@@ -1,6 +1,6 @@
 // Phase breakdown and time histories.
 
-#include "strapdown/breakdown.hpp"
+#include "strapdown/analysis/breakdown.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

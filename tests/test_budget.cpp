@@ -149,7 +149,10 @@ TEST_CASE("a final velocity along R has no local frame: the error names the iner
   const SampledTrajectoryd still(s);
   InstrumentErrorsd e;
   e[Coefficient::bias] << 1e-4, 0, 0;
-  CHECK_THROWS_WITH(budget(still, e, 0.1), Catch::Contains("--frame inertial"));
+  // The library names its own API, not a CLI flag (the CLI adds "use
+  // --frame inertial", test_cli).
+  CHECK_THROWS_AS(budget(still, e, 0.1), FrameError);
+  CHECK_THROWS_WITH(budget(still, e, 0.1), Catch::Contains("Frame::inertial") && !Catch::Contains("--"));
   const std::vector<BudgetRowd> rows = budget(still, e, 0.1, Frame::inertial);
   // A 1e-4 g bias on body x (inertial x) for 10 s: dV = b t, dR = b t^2 / 2
   // to first order (gravity gradient over 10 s: relative 1e-5).

@@ -1,7 +1,7 @@
 // CCSDS OEM and AEM (KVN): epochs, the quaternion conventions, the merge of
 // the two files, and the memo's nominal flown back from them.
 
-#include "strapdown/export.hpp"
+#include "strapdown/analysis/export.hpp"
 #include "strapdown/io/ccsds.hpp"
 #include "support.hpp"
 
@@ -180,7 +180,7 @@ TEST_CASE("bad OEM and AEM metadata name the file, line and key", "[io]") {
     try {
       io::parse_aem(k.text, "a.aem");
       FAIL("accepted");
-    } catch (const io::ConfigError& e) {
+    } catch (const ConfigError& e) {
       INFO(e.what());
       CHECK(e.file == "a.aem");
       CHECK(e.line == k.line);

@@ -2,7 +2,7 @@
 // partial output on failure (docs/csv.md).
 
 #include "support.hpp"
-#include "strapdown/export.hpp"
+#include "strapdown/analysis/export.hpp"
 #include "strapdown/io/ccsds.hpp"
 #include "strapdown/io/csv.hpp"
 

@@ -40,7 +40,7 @@ void expect_error(const std::string& text, int line, const std::string& needle) 
   try {
     test::parse_config(text, "bad.yaml");
     FAIL("no error for:\n" << text);
-  } catch (const io::ConfigError& e) {
+  } catch (const ConfigError& e) {
     INFO(e.what());
     CHECK(e.file == "bad.yaml");
     CHECK(e.line == line);
@@ -127,7 +127,7 @@ TEST_CASE("bad configs name the line and the key", "[config]") {
   SECTION("not a map, not YAML, empty") {
     expect_error("- 1\n- 2\n", 1, "must be a map");
     expect_error("launch: {elevation_deg: [1, 2\n", 2, "not valid YAML");
-    CHECK_THROWS_AS(test::parse_config("", "bad.yaml"), io::ConfigError);
+    CHECK_THROWS_AS(test::parse_config("", "bad.yaml"), ConfigError);
   }
 }
 

@@ -2,7 +2,7 @@
 // forms on a vehicle standing still, the limit of a random constant, the
 // budget rows and the total covariance, and Monte Carlo with noise.
 
-#include "strapdown/validation.hpp"
+#include "strapdown/analysis/validation.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

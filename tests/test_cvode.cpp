@@ -1,6 +1,6 @@
-// The CVODE path (strapdown/cvode.hpp) against RK4 at 0.01 s.
+// The CVODE path (strapdown/propagation/cvode.hpp) against RK4 at 0.01 s.
 
-#include "strapdown/cvode.hpp"
+#include "strapdown/propagation/cvode.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

@@ -3,7 +3,7 @@
 // cross-check.
 
 #include "strapdown/io/csv.hpp"
-#include "strapdown/validation.hpp"
+#include "strapdown/analysis/validation.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

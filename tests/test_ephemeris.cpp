@@ -5,8 +5,8 @@
 // is refused.
 
 #include "strapdown/io/ephemeris.hpp"
-#include "strapdown/covariance.hpp"
-#include "strapdown/nonlinear_flight.hpp"
+#include "strapdown/analysis/covariance.hpp"
+#include "strapdown/propagation/nonlinear_flight.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>
@@ -194,7 +194,7 @@ TEST_CASE("a coarse ephemeris is refused by the force threshold, naming the spac
   try {
     config_for(data_file("orekit_OEMExample5.txt"), "velocity");
     FAIL("accepted");
-  } catch (const io::ConfigError& e) {
+  } catch (const ConfigError& e) {
     INFO(e.what());
     CHECK(e.file == "/tmp/c.yaml");
     CHECK(std::string(e.what()).find("samples up to 1.8e+03 s apart") != std::string::npos);

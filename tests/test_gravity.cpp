@@ -1,6 +1,6 @@
 // Gravity and its gradient: point mass and J2.
 
-#include "strapdown/validation.hpp"
+#include "strapdown/analysis/validation.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

@@ -144,7 +144,7 @@ TEST_CASE("launch site keys: read, and refused out of range at their key", "[con
     try {
       test::parse_config(launch + vehicle, "bad.yaml");
       FAIL("accepted: " << launch);
-    } catch (const io::ConfigError& e) {
+    } catch (const ConfigError& e) {
       INFO(e.what());
       CHECK(e.line == 1);
       CHECK(e.message.find(needle) != std::string::npos);

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <limits>
+#include <optional>
 
 using namespace strapdown;
 
@@ -61,14 +62,14 @@ TEST_CASE("sources take lanes by kind; a source with no input anywhere takes non
   const io::Config& cfg = test::nominal_config();
   const std::vector<Sourced> src = sources(cfg.instruments);
   REQUIRE(src.size() == 17);
-  const layout::Lanes lanes = source_lanes(cfg.mission, src);
+  const Lanes lanes = source_lanes(cfg.mission, src);
   CHECK(lanes.attitude == lane_width);
   CHECK(lanes.total == 2 * lane_width);
   std::size_t none = 0;
   for (std::size_t k = 0; k < src.size(); ++k) {
     const bool gyro = info(src[k].coefficient).group == Group::gyro;
     INFO(info(src[k].coefficient).name << " axis " << src[k].axis);
-    if (lanes.of[k] == layout::Lanes::none) {
+    if (lanes.of[k] == Lanes::none) {
       ++none;
       CHECK((src[k].coefficient == Coefficient::gyro_scale_factor ? src[k].axis != 1 : src[k].axis != 0));
       continue;
@@ -82,7 +83,7 @@ TEST_CASE("sources take lanes by kind; a source with no input anywhere takes non
   // every source, and a zero reference leaves no tolerance there.)
   const Propagationd p = propagate(cfg.mission, src, cfg.step_s);
   for (std::size_t k = 0; k < src.size(); ++k)
-    if (lanes.of[k] == layout::Lanes::none) {
+    if (lanes.of[k] == Lanes::none) {
       CHECK(p.errors[k].dr_i.norm() == 0.0);
       CHECK(p.errors[k].dv_i.norm() == 0.0);
       CHECK(p.errors[k].theta_b.norm() == 0.0);
@@ -93,12 +94,12 @@ TEST_CASE("sources take lanes by kind; a source with no input anywhere takes non
   Sourced phi{Coefficient::misalignment, 1, 0.01};
   CHECK(source_lanes(cfg.mission, {phi}).of[0] == 0);
   phi.window_begin_s = 100.0;
-  CHECK(source_lanes(cfg.mission, {phi}).of[0] == layout::Lanes::none);
+  CHECK(source_lanes(cfg.mission, {phi}).of[0] == Lanes::none);
   // A bias confined to a window still has input there; a zero value has none.
   Sourced bias{Coefficient::bias, 2, 1e-4};
   bias.window_begin_s = 252.0;
   CHECK(source_lanes(cfg.mission, {bias}).of[0] == 0);
-  CHECK(source_lanes(cfg.mission, {Sourced{Coefficient::drift, 0, 0.0}}).of[0] == layout::Lanes::none);
+  CHECK(source_lanes(cfg.mission, {Sourced{Coefficient::drift, 0, 0.0}}).of[0] == Lanes::none);
 }
 
 TEST_CASE("the fused RK4 step is RK4 on the system's right-hand side", "[physics]") {
@@ -116,8 +117,8 @@ TEST_CASE("the fused RK4 step is RK4 on the system's right-hand side", "[physics
     FusedRk4 fused_stepper;
     Rk4<Eigen::VectorXd> plain_stepper;
     const double r_e = cfg.mission.constants.earth_radius_m;
-    integrate_timeline(grid, fused_stepper, sys, r_e, fused, [](const auto&, double) {});
-    integrate_timeline(grid, plain_stepper, sys, r_e, plain, [](const auto&, double) {});
+    integrate_timeline(grid, fused_stepper, sys, fused, FlightCheck<double>(r_e));
+    integrate_timeline(grid, plain_stepper, sys, plain, FlightCheck<double>(r_e));
     INFO(file);
     const NavStated nf = layout::nav_state(fused.data()), np = layout::nav_state(plain.data());
     CHECK((nf.r_i - np.r_i).norm() <= 1e-12 * np.r_i.norm());
@@ -192,4 +193,111 @@ TEST_CASE("the budget in long double agrees with double: rounding does not reach
   INFO("long double against double: " << d);
   CHECK(d < 1e-11);
   CHECK(d > 0);  // the two really were computed apart
+}
+
+namespace {
+// A type with every trajectory member but impulses(): not a trajectory.
+struct NoImpulses {
+  using Scalar = double;
+  using Segment = int;
+  Constantsd constants;
+  GravityModel gravity = GravityModel::point_mass;
+  NavStated initial_state() const { return {}; }
+  std::vector<Event<double>> events() const { return {}; }
+  Segment segment(const Interval<double>&) const { return 0; }
+  TrueOutputs<double> outputs(const Segment&, double) const { return {}; }
+  TrueOutputs<double> peak_outputs(const Segment&) const { return {}; }
+  std::vector<FlightPhase<double>> phases() const { return {}; }
+};
+// RK4 at a step, but declaring that it is not RK4 (rk4_step_s: nullopt):
+// a budget must then take the generic way (its own propagation, the random
+// terms in a pass of their own at random_step_s).
+struct OpaqueRk4 {
+  double step_s;
+  template <typename Trajectory>
+  Propagationd operator()(const Trajectory& traj, const std::vector<Sourced>& sources) const {
+    return propagate(traj, sources, step_s);
+  }
+  double random_step_s() const { return step_s; }
+  std::optional<double> rk4_step_s() const { return std::nullopt; }
+};
+// Counts the driver's hooks.
+struct CountingObserver : Observer {
+  std::size_t entered = 0, left = 0, finished = 0;
+  std::int64_t steps = 0;
+  double last_t = -1;
+  template <typename State>
+  void enter(const Interval<double>& iv, std::size_t k, const State&) {
+    CHECK(k == entered);
+    CHECK(iv.begin_s >= last_t);
+    ++entered;
+  }
+  template <typename State>
+  void step(const State&, double t) {
+    CHECK(t > last_t);
+    last_t = t;
+    ++steps;
+  }
+  template <typename State>
+  void leave(const Interval<double>& iv, const State&) {
+    CHECK(last_t == Approx(iv.end_s).margin(1e-9));
+    ++left;
+  }
+  template <typename State>
+  void finish(const State&) { ++finished; }
+};
+}  // namespace
+
+TEST_CASE("trajectories and propagators are checked traits", "[physics]") {
+  // The two trajectory kinds: the built-in vehicle integrates C, R, V;
+  // a sampled trajectory gives them (state()).
+  STATIC_REQUIRE(is_trajectory_v<Missiond>);
+  STATIC_REQUIRE(!gives_state_v<Missiond>);
+  STATIC_REQUIRE(is_trajectory_v<SampledTrajectoryd>);
+  STATIC_REQUIRE(gives_state_v<SampledTrajectoryd>);
+  STATIC_REQUIRE(!is_trajectory_v<NoImpulses>);
+  STATIC_REQUIRE(!is_trajectory_v<Rk4Propagatord>);
+  STATIC_REQUIRE(is_propagator_v<Rk4Propagatord, double>);
+  STATIC_REQUIRE(is_propagator_v<OpaqueRk4, double>);
+  STATIC_REQUIRE(!is_propagator_v<double, double>);
+  STATIC_REQUIRE(is_step_or_propagator_v<double, double>);
+  STATIC_REQUIRE(!is_step_or_propagator_v<InstrumentErrorsd, double>);
+}
+
+TEST_CASE("a propagator that is not RK4 takes the generic way to the same budget", "[physics]") {
+  // memo_hg1700 has random terms: with Rk4Propagator they share the
+  // sources' pass (propagate_with_covariance), with OpaqueRk4 they get a
+  // pass of their own. The arithmetic of each lane is the same in both, so
+  // the rows agree to the last bits (1e-12 of each column's scale).
+  const io::Config cfg = test::load_config(test::source_path("configs/memo_hg1700.yaml"));
+  REQUIRE(!random_terms(cfg.instruments).empty());
+  const double step = test::flight_step(0.05);
+  const std::vector<BudgetRowd> a = budget(cfg.mission, cfg.instruments, Rk4Propagatord{step});
+  const std::vector<BudgetRowd> b = budget(cfg.mission, cfg.instruments, OpaqueRk4{step});
+  const std::vector<BudgetRowd> c = budget(cfg.mission, cfg.instruments, step);  // a number: RK4 at it
+  CHECK(test::budget_difference(a, b) <= 1e-12);
+  CHECK(test::budget_difference(a, c) == 0.0);
+}
+
+TEST_CASE("the driver calls every observer's hooks once per interval and step, in order", "[physics]") {
+  const Missiond& m = test::nominal_config().mission;
+  const Timeline<double> grid = make_timeline(m, 0.1);
+  const std::vector<Sourced> none;
+  ErrorMatrixSystem<Missiond> sys(m, none);
+  Eigen::VectorXd x = initial_packed(m, none, sys.lanes());
+  FusedRk4 stepper;
+  CountingObserver a, b;
+  integrate_timeline(grid, stepper, sys, x, FlightCheck<double>(m.constants.earth_radius_m), a, b);
+  for (const CountingObserver* o : {&a, &b}) {
+    CHECK(o->entered == grid.intervals.size());
+    CHECK(o->left == grid.intervals.size());
+    CHECK(o->steps == grid.total_steps());
+    CHECK(o->finished == 1);
+    CHECK(o->last_t == Approx(810.0));
+  }
+  // The flight check is an observer too: a surface above the whole flight
+  // refuses the first step.
+  Eigen::VectorXd y = initial_packed(m, none, sys.lanes());
+  CHECK_THROWS_AS(integrate_timeline(grid, stepper, sys, y, FlightCheck<double>(2 * m.constants.earth_radius_m)),
+                  NumericalError);
 }

@@ -1,7 +1,7 @@
 // The inverse problem: allocations recomputed as budgets meet the
 // tolerances they were derived from.
 
-#include "strapdown/requirements.hpp"
+#include "strapdown/analysis/requirements.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

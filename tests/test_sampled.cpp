@@ -2,8 +2,8 @@
 // round trip of the built-in nominal through samples, and textbook closed
 // forms flown on trajectories built from arrays.
 
-#include "strapdown/export.hpp"
-#include "strapdown/validation.hpp"
+#include "strapdown/analysis/export.hpp"
+#include "strapdown/analysis/validation.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

@@ -200,7 +200,7 @@ TEST_CASE("targeting keys: read, and refused at their key", "[config]") {
     try {
       test::parse_config(vehicle + targeting, "bad.yaml");
       FAIL("accepted: " << targeting);
-    } catch (const io::ConfigError& e) {
+    } catch (const ConfigError& e) {
       INFO(e.what());
       CHECK(e.line == line);
       CHECK(e.message.find(needle) != std::string::npos);

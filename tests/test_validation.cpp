@@ -1,7 +1,7 @@
 // The linear model against the nonlinear navigation equations: per source
 // over a range of scales, and Monte Carlo with all coefficients at once.
 
-#include "strapdown/validation.hpp"
+#include "strapdown/analysis/validation.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>

@@ -10,11 +10,13 @@
 /// has a sample) and f, w derived as for an 11-column CSV.
 
 #include "strapdown/io/attitude_formats.hpp"
-#include "strapdown/io/error.hpp"
+#include "strapdown/errors.hpp"
 #include "strapdown/io/format.hpp"
 #include "strapdown/io/text_file.hpp"
 #include "strapdown/io/trajectory_csv.hpp"
-#include "strapdown/sampled.hpp"
+#include "strapdown/nominal/sampled.hpp"
+#include "strapdown/nominal/interpolation.hpp"
+#include "strapdown/so3.hpp"
 
 #include <algorithm>
 #include <array>

@@ -15,7 +15,7 @@
 /// sequence where the metadata has no EULER_ROT_SEQ.
 
 #include "strapdown/io/ccsds.hpp"
-#include "strapdown/io/error.hpp"
+#include "strapdown/errors.hpp"
 
 #include <pugixml.hpp>
 

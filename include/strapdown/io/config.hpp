@@ -4,19 +4,19 @@
 /// instrument package, with errors that name the file, line, column and key.
 /// This is the only header that depends on yaml-cpp.
 
-#include "strapdown/budget.hpp"
-#include "strapdown/io/error.hpp"
+#include "strapdown/analysis/budget.hpp"
+#include "strapdown/errors.hpp"
 #include "strapdown/io/format.hpp"
 #include "strapdown/io/text_file.hpp"
 #include "strapdown/io/ccsds.hpp"
 #include "strapdown/io/ephemeris.hpp"
 #include "strapdown/io/trajectory_csv.hpp"
-#include "strapdown/instrument_errors.hpp"
-#include "strapdown/mission.hpp"
-#include "strapdown/propagate.hpp"
-#include "strapdown/sampled.hpp"
-#include "strapdown/requirements.hpp"
-#include "strapdown/targeting.hpp"
+#include "strapdown/instruments/instrument_errors.hpp"
+#include "strapdown/nominal/mission.hpp"
+#include "strapdown/propagation/propagate.hpp"
+#include "strapdown/nominal/sampled.hpp"
+#include "strapdown/analysis/requirements.hpp"
+#include "strapdown/analysis/targeting.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -119,7 +119,7 @@ class Reader {
 
   std::string position(const YAML::Node& at) const {
     const YAML::Mark m = at.Mark();
-    return ConfigError::format(file_, m.line + 1, m.column + 1, "");
+    return Error::located(file_, m.line + 1, m.column + 1, "");
   }
 
   void expect_map(const YAML::Node& n, const std::string& key) const {
@@ -432,7 +432,7 @@ inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg)
           SampledTrajectoryd::derived(std::move(f.samples), cfg.mission.constants, model, end_s, dvdt, w_given));
   } catch (const TrajectoryError& e) {
     throw ConfigError(cfg.trajectory_path, e.sample < f.lines.size() ? f.lines[e.sample] : 0, 1, e.text);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     rd.fail(tr["end_s"] ? tr["end_s"] : tr, std::string("'trajectory.end_s': ") + e.what());
   }
   // How far the interpolation can be trusted; a derived force beyond the

@@ -4,13 +4,13 @@
 /// one string, so a caller can write it only once everything has succeeded.
 /// Cells are SI-derived display units (m/s, km, deg); numbers round-trip.
 
-#include "strapdown/budget.hpp"
-#include "strapdown/injection.hpp"
+#include "strapdown/analysis/budget.hpp"
+#include "strapdown/analysis/injection.hpp"
 #include "strapdown/io/format.hpp"
-#include "strapdown/breakdown.hpp"
-#include "strapdown/requirements.hpp"
-#include "strapdown/targeting.hpp"
-#include "strapdown/validation.hpp"
+#include "strapdown/analysis/breakdown.hpp"
+#include "strapdown/analysis/requirements.hpp"
+#include "strapdown/analysis/targeting.hpp"
+#include "strapdown/analysis/validation.hpp"
 
 #include <cmath>
 #include <optional>

@@ -19,7 +19,7 @@
 
 #include "strapdown/io/attitude_formats.hpp"
 #include "strapdown/io/ccsds.hpp"
-#include "strapdown/io/error.hpp"
+#include "strapdown/errors.hpp"
 
 #include <cerrno>
 #include <cmath>

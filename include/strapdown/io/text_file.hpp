@@ -4,7 +4,7 @@
 /// exists, is a regular file (not a folder, a device or a pipe), is not
 /// over a size limit, holds no NUL bytes.
 
-#include "strapdown/io/error.hpp"
+#include "strapdown/errors.hpp"
 
 #include <cstddef>
 #include <filesystem>

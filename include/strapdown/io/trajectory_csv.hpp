@@ -7,10 +7,10 @@
 /// axes and may be left out together (then derived). A time repeated on two
 /// consecutive rows is an event.
 
-#include "strapdown/io/error.hpp"
+#include "strapdown/errors.hpp"
 #include "strapdown/io/format.hpp"
 #include "strapdown/io/text_file.hpp"
-#include "strapdown/sampled.hpp"
+#include "strapdown/nominal/sampled.hpp"
 
 #include <array>
 #include <cerrno>

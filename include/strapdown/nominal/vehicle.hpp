@@ -1,5 +1,5 @@
 #pragma once
-/// @file vehicle.hpp
+/// @file nominal/vehicle.hpp
 /// Stages, the burn/coast timeline and the thrust acceleration (the memo's
 /// THRUST and NACCEL subprograms, Table 1).
 

@@ -1,19 +1,20 @@
 #pragma once
-/// @file nonlinear_flight.hpp
+/// @file propagation/nonlinear_flight.hpp
 /// The navigation computer's own nonlinear equations fed with the outputs
 /// of an erroneous package, flown beside the true nominal: indicated minus
 /// true is the exact error that the error-matrix method linearises. The
 /// evidence behind --table validation and --table monte-carlo.
 
-#include "strapdown/covariance.hpp"
-#include "strapdown/gravity.hpp"
-#include "strapdown/instrument_errors.hpp"
-#include "strapdown/layout.hpp"
-#include "strapdown/nominal.hpp"
-#include "strapdown/propagate.hpp"
-#include "strapdown/rk4.hpp"
-#include "strapdown/sampled.hpp"
-#include "strapdown/timeline.hpp"
+#include "strapdown/analysis/covariance.hpp"
+#include "strapdown/nominal/gravity.hpp"
+#include "strapdown/instruments/instrument_errors.hpp"
+#include "strapdown/propagation/layout.hpp"
+#include "strapdown/nominal/navigation.hpp"
+#include "strapdown/propagation/propagate.hpp"
+#include "strapdown/propagation/rk4.hpp"
+#include "strapdown/nominal/sampled.hpp"
+#include "strapdown/so3.hpp"
+#include "strapdown/propagation/timeline.hpp"
 
 #include <Eigen/Geometry>
 
@@ -215,7 +216,7 @@ IndicatedFlight<typename Trajectory::Scalar> fly_indicated(const Trajectory& tra
   layout::store(indicated, x.data() + layout::nav_block);
   IndicatedSystem<Trajectory> sys(traj, errors, stream);
   SteppedRk4<typename IndicatedSystem<Trajectory>::State> stepper;
-  integrate_timeline(grid, stepper, sys, surface_radius(traj), x, [](const auto&, T) {});
+  integrate_timeline(grid, stepper, sys, x, FlightCheck<T>(surface_radius(traj)));
   return {layout::nav_state(x.data()), layout::nav_state(x.data() + layout::nav_block)};
 }
 

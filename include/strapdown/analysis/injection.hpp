@@ -1,10 +1,10 @@
 #pragma once
-/// @file injection.hpp
+/// @file analysis/injection.hpp
 /// The state at injection: the local vertical/horizontal/cross-track frame
 /// (eqs. 28-29 generalised), the osculating orbit, and the linear change of
 /// its elements caused by a position and velocity error.
 
-#include "strapdown/nominal.hpp"
+#include "strapdown/nominal/navigation.hpp"
 #include "strapdown/types.hpp"
 
 #include <algorithm>

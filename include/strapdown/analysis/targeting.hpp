@@ -1,14 +1,15 @@
 #pragma once
-/// @file targeting.hpp
+/// @file analysis/targeting.hpp
 /// Targeting the built-in vehicle's nominal to an orbit: Newton's method on
 /// chosen parameters of the flight (burn and coast times, program rates,
 /// launch azimuth and elevation), with a central-difference Jacobian and,
 /// when more parameters are free than there are conditions, the
 /// least-squares step of least (scaled) length.
 
-#include "strapdown/injection.hpp"
-#include "strapdown/mission.hpp"
-#include "strapdown/propagate.hpp"
+#include "strapdown/errors.hpp"
+#include "strapdown/analysis/injection.hpp"
+#include "strapdown/nominal/mission.hpp"
+#include "strapdown/propagation/propagate.hpp"
 
 #include <Eigen/Dense>
 
@@ -96,12 +97,6 @@ struct Targeting {
   double tolerance_m = 1.0;
   double tolerance_deg = 1e-7;
   int max_iterations = 30;
-};
-
-/// Newton did not reach the orbit: the message gives the iteration count
-/// and the residual.
-struct TargetingError : NumericalError {
-  using NumericalError::NumericalError;
 };
 
 /// A row of `--table targeting`: a free parameter, or a condition (its

@@ -1,18 +1,15 @@
 #pragma once
-/// @file trajectory.hpp
+/// @file nominal/trajectory.hpp
 /// The nominal trajectory as the error equations consume it, and the
 /// intervals between its events.
 ///
 /// The error-matrix method needs, along the nominal: the attitude C_ib
 /// (body to inertial), the specific force f_b and body rate w_b that the
 /// instruments sense, and R, V for the gravity gradient and the injection
-/// frame. A *trajectory* is any type that provides them:
+/// frame. A *trajectory* is any type that provides them (checked by
+/// `is_trajectory_v` below, with a message by `check_trajectory`):
 ///
 ///     using Scalar = T;
-///     static constexpr bool integrated;
-///         // true: C, R, V come from integrating eqs. 9 and 14 with the
-///         // outputs below (the built-in vehicle, Mission); false: they
-///         // are given at any time by state() (SampledTrajectory)
 ///     Constants<T> constants;                 // data members
 ///     GravityModel gravity;
 ///     NavState<T> initial_state() const;      // C, R, V at the first event
@@ -20,18 +17,27 @@
 ///     using Segment = ...;                    // what holds between two events
 ///     Segment segment(const Interval<T>&) const;
 ///     TrueOutputs<T> outputs(const Segment&, T t) const;   // w_b, f_b at t
-///     TrajectoryPoint<T> state(const Segment&, T t) const; // given only: everything at t
 ///     TrueOutputs<T> peak_outputs(const Segment&) const;   // bounds of |w_b|, |f_b| per axis
-///     std::vector<FlightPhase<T>> phases() const;         // named windows for --table phases
+///     std::vector<FlightPhase<T>> phases() const;         // named windows of the phase breakdown
 ///     std::vector<Impulse<T>> impulses() const;           // impulsive burns, at events (or a const& to them)
+///
+/// and, for a trajectory that gives its navigation state (a *given*
+/// trajectory, `gives_state_v`: SampledTrajectory), also
+///
+///     TrajectoryPoint<T> state(const Segment&, T t) const; // C, R, V and w_b, f_b at t
+///
+/// Without state(), C, R and V are integrated from the outputs by eqs. 9
+/// and 14 (the built-in vehicle, Mission). The propagation differs between
+/// the two kinds through this trait alone.
 ///
 /// f_b and w_b may jump only at events; inside an interval they are smooth,
 /// so an integration step never straddles an event. V may jump at an event
 /// too: an impulsive burn, whose specific force is a delta of integral
 /// dv_b (docs/model.md section 5, the jump conditions).
 
-#include "strapdown/gravity.hpp"
-#include "strapdown/nominal.hpp"
+#include "strapdown/errors.hpp"
+#include "strapdown/nominal/gravity.hpp"
+#include "strapdown/nominal/navigation.hpp"
 #include "strapdown/types.hpp"
 
 #include <algorithm>
@@ -41,6 +47,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace strapdown {
@@ -100,12 +108,6 @@ struct FlightPhase {
   T end_s;
 };
 
-/// Thrown when events cannot be laid out (two events closer than the
-/// integration can resolve, no events) or a step grid is impossible.
-struct TimelineError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
-};
-
 /// Two event times closer than this, and not equal, are an error: no
 /// integration step can be that short and mean anything.
 constexpr double min_event_separation_s = 1e-9;
@@ -151,6 +153,67 @@ std::vector<Interval<typename Trajectory::Scalar>> event_intervals(const Traject
 template <typename Trajectory>
 typename Trajectory::Scalar injection_time_s(const Trajectory& traj) {
   return traj.events().back().time_s;
+}
+
+namespace detail {
+template <typename, template <typename> class, typename = void>
+struct detected : std::false_type {};
+template <typename X, template <typename> class Op>
+struct detected<X, Op, std::void_t<Op<X>>> : std::true_type {};
+
+template <typename X>
+using segment_of = decltype(std::declval<const X&>().segment(std::declval<const Interval<typename X::Scalar>&>()));
+template <typename X>
+using outputs_of = std::enable_if_t<std::is_same_v<
+    decltype(std::declval<const X&>().outputs(std::declval<const typename X::Segment&>(), typename X::Scalar())),
+    TrueOutputs<typename X::Scalar>>>;
+template <typename X>
+using peaks_of = std::enable_if_t<std::is_same_v<
+    decltype(std::declval<const X&>().peak_outputs(std::declval<const typename X::Segment&>())),
+    TrueOutputs<typename X::Scalar>>>;
+template <typename X>
+using state_of = std::enable_if_t<std::is_same_v<
+    decltype(std::declval<const X&>().state(std::declval<const typename X::Segment&>(), typename X::Scalar())),
+    TrajectoryPoint<typename X::Scalar>>>;
+template <typename X>
+using initial_of = std::enable_if_t<
+    std::is_same_v<decltype(std::declval<const X&>().initial_state()), NavState<typename X::Scalar>>>;
+template <typename X>
+using events_of = std::enable_if_t<
+    std::is_same_v<decltype(std::declval<const X&>().events()), std::vector<Event<typename X::Scalar>>>>;
+template <typename X>
+using impulses_of = std::enable_if_t<std::is_convertible_v<decltype(std::declval<const X&>().impulses()),
+                                                           std::vector<Impulse<typename X::Scalar>>>>;
+template <typename X>
+using phases_of = std::enable_if_t<
+    std::is_same_v<decltype(std::declval<const X&>().phases()), std::vector<FlightPhase<typename X::Scalar>>>>;
+template <typename X>
+using data_of = std::enable_if_t<std::is_same_v<decltype(X::constants), Constants<typename X::Scalar>> &&
+                                 std::is_same_v<decltype(X::gravity), GravityModel>>;
+}  // namespace detail
+
+/// Whether X is a trajectory (the members listed at the top of this file).
+template <typename X>
+constexpr bool is_trajectory_v =
+    detail::detected<X, detail::segment_of>::value && detail::detected<X, detail::outputs_of>::value &&
+    detail::detected<X, detail::peaks_of>::value && detail::detected<X, detail::initial_of>::value &&
+    detail::detected<X, detail::events_of>::value && detail::detected<X, detail::impulses_of>::value &&
+    detail::detected<X, detail::phases_of>::value && detail::detected<X, detail::data_of>::value;
+
+/// Whether trajectory X gives its navigation state at any time (state()),
+/// rather than having it integrated from its outputs.
+template <typename X>
+constexpr bool gives_state_v = is_trajectory_v<X> && detail::detected<X, detail::state_of>::value;
+
+/// Fails to compile, with a message, unless X is a trajectory: called at
+/// the entry of the propagation, so that a type that lacks a member is
+/// named there and not deep inside a template.
+template <typename X>
+constexpr void check_trajectory() {
+  static_assert(is_trajectory_v<X>,
+                "not a trajectory: it needs Scalar, constants, gravity, initial_state(), events(), Segment, "
+                "segment(Interval), outputs(Segment, t), peak_outputs(Segment), phases() and impulses() "
+                "(strapdown/nominal/trajectory.hpp)");
 }
 
 }  // namespace strapdown

@@ -1,5 +1,5 @@
 #pragma once
-/// @file attitude_program.hpp
+/// @file nominal/attitude_program.hpp
 /// The piecewise-constant body-rate program (the memo's NRATE, Table 2),
 /// on all three body axes.
 

@@ -1,14 +1,14 @@
 #pragma once
-/// @file mission.hpp
+/// @file nominal/mission.hpp
 /// The memo's vehicle as a trajectory (see trajectory.hpp): stages, the
 /// body-rate program and the launch elevation; thrust along body x. Its C,
 /// R, V are integrated (eqs. 9 and 14) alongside the errors.
 
-#include "strapdown/attitude_program.hpp"
-#include "strapdown/gravity.hpp"
-#include "strapdown/nominal.hpp"
-#include "strapdown/trajectory.hpp"
-#include "strapdown/vehicle.hpp"
+#include "strapdown/nominal/attitude_program.hpp"
+#include "strapdown/nominal/gravity.hpp"
+#include "strapdown/nominal/navigation.hpp"
+#include "strapdown/nominal/trajectory.hpp"
+#include "strapdown/nominal/vehicle.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -21,7 +21,6 @@ namespace strapdown {
 template <typename T>
 struct Mission {
   using Scalar = T;
-  static constexpr bool integrated = true;
 
   Constants<T> constants;
   GravityModel gravity = GravityModel::point_mass;
@@ -97,5 +96,6 @@ struct Mission {
   }
 };
 using Missiond = Mission<double>;
+static_assert(is_trajectory_v<Missiond> && !gives_state_v<Missiond>, "the built-in vehicle is a trajectory whose state is integrated");
 
 }  // namespace strapdown

@@ -1,14 +1,14 @@
 #pragma once
-/// @file export.hpp
+/// @file analysis/export.hpp
 /// Any nominal as samples (`--table trajectory`): one every `every_s`
 /// seconds of the step grid, and a repeated pair at every event (the values
 /// just before, then just after), so that the samples fly back as a
 /// SampledTrajectory with the same events.
 
-#include "strapdown/error_system.hpp"
-#include "strapdown/propagate.hpp"
-#include "strapdown/sampled.hpp"
-#include "strapdown/timeline.hpp"
+#include "strapdown/propagation/error_system.hpp"
+#include "strapdown/propagation/propagate.hpp"
+#include "strapdown/nominal/sampled.hpp"
+#include "strapdown/propagation/timeline.hpp"
 
 #include <Eigen/Geometry>
 
@@ -32,10 +32,11 @@ std::vector<TrajectorySample<typename Trajectory::Scalar>> sample_trajectory(con
   const Timeline<T> grid = make_timeline(traj, step_s);
   const std::vector<Source<T>> none;
   ErrorMatrixSystem<Trajectory> sys(traj, none);
-  Eigen::Matrix<T, Eigen::Dynamic, 1> x = initial_packed(traj, none, sys.lanes());
+  using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+  State x = initial_packed(traj, none, sys.lanes());
   std::vector<TrajectorySample<T>> out;
   typename Trajectory::Segment seg{};
-  const auto record = [&](const Eigen::Matrix<T, Eigen::Dynamic, 1>& packed, T t) {
+  const auto record = [&](const State& packed, T t) {
     const NavState<T> nav = layout::nav_state(packed.data());
     TrajectorySample<T> s;
     s.t_s = t;
@@ -47,20 +48,24 @@ std::vector<TrajectorySample<typename Trajectory::Scalar>> sample_trajectory(con
     s.w_b = o.w_b;
     out.push_back(s);
   };
-  FusedRk4 stepper;
-  for (std::size_t k = 0; k < grid.intervals.size(); ++k) {
-    const Interval<T>& iv = grid.intervals[k];
-    enter_interval(grid.intervals, k, sys, x);  // a given trajectory's state after an event
+  // The samples, as an observer of the driver: each interval's first
+  // values (the start, or just after an event), its grid points every
+  // `stride` steps, and its last values (just before an event, or
+  // injection).
+  const Interval<T>* now = nullptr;
+  const auto enter = [&](const Interval<T>& iv, std::size_t, const State& packed) {
+    now = &iv;
     seg = traj.segment(iv);
-    record(x, iv.begin_s);  // the first sample, or the values just after an event
-    integrate_interval(grid, iv, stepper, sys, surface_radius(traj), x, [&](const auto& packed, T t) {
-      const std::int64_t n = grid_index(t, step_s);
-      const bool inside = t < iv.end_s - T(grid_tolerance) * step_s;  // the end is recorded below
-      if (n >= 0 && inside && n % stride == 0) record(packed, t);
-    });
-    record(x, iv.end_s);  // the values just before the event, or injection
-  }
-  check_finite(x);
+    record(packed, iv.begin_s);
+  };
+  const auto step = [&](const State& packed, T t) {
+    const std::int64_t n = grid_index(t, step_s);
+    const bool inside = t < now->end_s - T(grid_tolerance) * step_s;  // the end is recorded on leaving
+    if (n >= 0 && inside && n % stride == 0) record(packed, t);
+  };
+  const auto leave = [&](const Interval<T>& iv, const State& packed) { record(packed, iv.end_s); };
+  FusedRk4 stepper;
+  integrate_timeline(grid, stepper, sys, x, FlightCheck<T>(surface_radius(traj)), Hooks(enter, step, leave));
   return out;
 }
 

@@ -1,12 +1,12 @@
 #pragma once
-/// @file timeline.hpp
+/// @file propagation/timeline.hpp
 /// The integration grid: a fixed RK4 step laid over a trajectory's event
 /// intervals. Full steps sit on the global grid k h; a step that would cross
 /// an event is shortened to end on it, and the next starts there and ends
 /// on the grid again. Events on the grid (the memo's case) give whole
 /// steps only.
 
-#include "strapdown/trajectory.hpp"
+#include "strapdown/nominal/trajectory.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -1,16 +1,16 @@
 #pragma once
-/// @file budget.hpp
+/// @file analysis/budget.hpp
 /// The error budget at injection: each source's errors (local or inertial), the
 /// per-coefficient RSS rows (eq. 27), the group totals and the memo's orbit
 /// error (Table 5), plus the per-unit tables (Table 3 and per source).
 
-#include "strapdown/columns.hpp"
-#include "strapdown/covariance.hpp"
-#include "strapdown/injection.hpp"
-#include "strapdown/instrument_errors.hpp"
-#include "strapdown/mission.hpp"
-#include "strapdown/propagate.hpp"
-#include "strapdown/trajectory.hpp"
+#include "strapdown/analysis/columns.hpp"
+#include "strapdown/analysis/covariance.hpp"
+#include "strapdown/analysis/injection.hpp"
+#include "strapdown/instruments/instrument_errors.hpp"
+#include "strapdown/nominal/mission.hpp"
+#include "strapdown/propagation/propagate.hpp"
+#include "strapdown/nominal/trajectory.hpp"
 
 #include <algorithm>
 #include <array>
@@ -172,27 +172,6 @@ void append_totals(std::vector<Row>& rows) {
   rows.push_back(detail::rss_total(totals, "all", ""));
 }
 
-namespace detail {
-template <typename P, typename = void>
-struct steps_fixed : std::false_type {};
-template <typename P>
-struct steps_fixed<P, std::void_t<decltype(std::declval<const P&>().step_s)>> : std::true_type {};
-template <typename P, typename = void>
-struct names_random_step : std::false_type {};
-template <typename P>
-struct names_random_step<P, std::void_t<decltype(std::declval<const P&>().random_step_s)>> : std::true_type {};
-}  // namespace detail
-
-/// The RK4 step of the random terms' covariance with `propagator`: its own
-/// step (Rk4Propagator), its `random_step_s` (CvodePropagator), else the
-/// memo's 0.01 s.
-template <typename Propagator>
-double random_step_s(const Propagator& propagator) {
-  if constexpr (detail::steps_fixed<Propagator>::value) return double(propagator.step_s);
-  else if constexpr (detail::names_random_step<Propagator>::value) return propagator.random_step_s;
-  else return default_step_s;
-}
-
 /// Everything a budget is made of: the deterministic sources' propagation
 /// and the random terms' covariance.
 template <typename T>
@@ -203,48 +182,48 @@ struct BudgetParts {
   RandomCovariance<T> random;
 };
 
-/// The parts of a budget. With RK4 the sources and the random terms share
-/// one pass (propagate_with_covariance); another propagator's sources are
-/// its own, and the random terms get an RK4 pass at random_step_s.
-template <typename Trajectory, typename T, typename Propagator>
+/// The parts of a budget, with `step_or_propagator` (as_propagator). A
+/// propagator that flies RK4 (rk4_step_s) gives the sources and the random
+/// terms from one pass (propagate_with_covariance); another's sources are
+/// its own, and the random terms get an RK4 pass at its random_step_s.
+template <typename Trajectory, typename T, typename P>
 BudgetParts<T> budget_parts(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                            const Propagator& propagator, Frame frame) {
+                            const P& step_or_propagator, Frame frame) {
+  const auto propagator = as_propagator<T>(step_or_propagator);
+  check_propagator<decltype(propagator), Trajectory>();
   BudgetParts<T> b;
   b.sources = sources(errors);
-  if constexpr (std::is_same_v<Propagator, Rk4Propagator<T>>) {
-    auto [prop, random] = propagate_with_covariance(mission, b.sources, errors, propagator.step_s);
+  if (const std::optional<T> step_s = propagator.rk4_step_s()) {
+    auto [prop, random] = propagate_with_covariance(mission, b.sources, errors, *step_s);
     b.propagation = std::move(prop);
     b.random = std::move(random);
   } else {
     b.propagation = propagator(mission, b.sources);
-    b.random = random_covariance(mission, errors, T(random_step_s(propagator)));
+    b.random = random_covariance(mission, errors, T(propagator.random_step_s()));
   }
   b.impacts = source_impacts(b.propagation, b.sources, mission.constants.mu_m3_s2, frame);
   return b;
 }
 
+/// Every analysis below takes `propagator` as a propagator object
+/// (propagate.hpp: Rk4Propagator, CvodePropagator) or as a number, the RK4
+/// step in seconds; by default RK4 at the memo's 0.01 s.
+#define STRAPDOWN_PROPAGATOR_ARG(T) \
+  typename Propagator = Rk4Propagator<T>, typename = std::enable_if_t<is_step_or_propagator_v<Propagator, T>>
+
 /// The memo's Table 5 for an instrument package: the coefficient rows and
-/// the three totals, propagated by `propagator` (see Rk4Propagator), with
-/// the components in `frame`. Random terms' rows are 1-sigma and add to
-/// the totals as the deterministic rows do (taken as 1 sigma, as the memo
-/// does).
-template <typename Trajectory, typename T, typename Propagator,
-          typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
+/// the three totals, propagated by `propagator`, with the components in
+/// `frame`. Random terms' rows are 1-sigma and add to the totals as the
+/// deterministic rows do (taken as 1 sigma, as the memo does).
+template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 std::vector<BudgetRow<T>> budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                 const Propagator& propagator, Frame frame = Frame::local) {
+                                 const Propagator& propagator = {}, Frame frame = Frame::local) {
   const BudgetParts<T> b = budget_parts(mission, errors, propagator, frame);
   const Propagation<T>& p = b.propagation;
   std::vector<BudgetRow<T>> rows = coefficient_rows(errors, b.impacts, p.nominal.v_i.norm(), p.nominal.r_i.norm(),
                                                     frame, b.random, mission.constants.mu_m3_s2);
   append_totals(rows);
   return rows;
-}
-
-/// The budget with RK4 at step_s.
-template <typename Trajectory, typename T>
-std::vector<BudgetRow<T>> budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                 T step_s = T(default_step_s), Frame frame = Frame::local) {
-  return budget(mission, errors, Rk4Propagator<T>{step_s}, frame);
 }
 
 /// `--table orbit`'s rows and the nominal injection orbit's elements they
@@ -261,14 +240,14 @@ struct OrbitBudget {
 /// Jacobian, RSS over the coefficient's sources; a random term's 1 sigma
 /// from J P J'. FrameError when R x V vanishes at injection (no orbit
 /// plane).
-template <typename Trajectory, typename T, typename Propagator>
+template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                            const Propagator& propagator) {
+                            const Propagator& propagator = {}) {
   const BudgetParts<T> b = budget_parts(mission, errors, propagator, Frame::inertial);
   const NavState<T>& x = b.propagation.nominal;
   if (!(x.r_i.cross(x.v_i).norm() > T(1e-12) * x.r_i.norm() * x.v_i.norm()))
     throw FrameError("the final velocity is zero or parallel to R: the orbit plane, and so the orbit elements "
-                     "of --table orbit, are undefined");
+                     "of the orbit budget, are undefined");
   const Eigen::Matrix<T, element_count, 6> J = element_jacobian(x.r_i, x.v_i, mission.constants.mu_m3_s2);
   Elements<T> undefined = Elements<T>::Zero();  // NaN where an element is undefined (J's row is NaN), else 0
   for (int i = 0; i < element_count; ++i)
@@ -298,18 +277,12 @@ OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>
   return {rows, orbit_elements(x.r_i, x.v_i, mission.constants.mu_m3_s2, mission.constants.earth_radius_m)};
 }
 
-template <typename Trajectory, typename T>
-OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                            T step_s = T(default_step_s)) {
-  return orbit_budget(mission, errors, Rk4Propagator<T>{step_s});
-}
-
 /// The total injection covariance of (dR, dV), SI, in `frame` (local:
 /// vertical, horizontal, cross-track at the nominal injection state): every
 /// deterministic source as 1 sigma (y y') plus every random term's.
-template <typename Trajectory, typename T, typename Propagator>
+template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 Matrix6<T> injection_covariance(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                const Propagator& propagator, Frame frame = Frame::local) {
+                                const Propagator& propagator = {}, Frame frame = Frame::local) {
   const BudgetParts<T> b = budget_parts(mission, errors, propagator, Frame::inertial);
   Matrix6<T> P = b.random.total();
   for (const ErrorState<T>& e : b.propagation.errors) P += outer_covariance(e.dr_i, e.dv_i);
@@ -334,19 +307,12 @@ InstrumentErrors<T> unit_errors(const InstrumentErrors<T>& errors) {
 
 /// The memo's Table 3: each coefficient at one unit where the package
 /// applies it, no totals.
-template <typename Trajectory, typename T, typename Propagator,
-          typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
+template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 std::vector<BudgetRow<T>> sensitivity(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                      const Propagator& propagator, Frame frame = Frame::local) {
+                                      const Propagator& propagator = {}, Frame frame = Frame::local) {
   std::vector<BudgetRow<T>> rows = budget(mission, unit_errors(errors), propagator, frame);
   rows.erase(std::remove_if(rows.begin(), rows.end(), [](const BudgetRow<T>& r) { return r.total; }), rows.end());
   return rows;
-}
-
-template <typename Trajectory, typename T>
-std::vector<BudgetRow<T>> sensitivity(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                      T step_s = T(default_step_s), Frame frame = Frame::local) {
-  return sensitivity(mission, errors, Rk4Propagator<T>{step_s}, frame);
 }
 
 /// Every (coefficient, axis) of the memo's terms at one unit, in budget order.
@@ -374,32 +340,25 @@ InstrumentErrors<T> unit_datasheet_terms(const InstrumentErrors<T>& errors) {
 }
 
 /// Signed injection errors of every (coefficient, axis) of the memo's terms at one unit.
-template <typename Trajectory, typename Propagator, typename T = typename Trajectory::Scalar,
-          typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
-std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Propagator& propagator,
+template <typename Trajectory, typename T = typename Trajectory::Scalar, STRAPDOWN_PROPAGATOR_ARG(T)>
+std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Propagator& propagator = {},
                                         Frame frame = Frame::local) {
   const std::vector<Source<T>> src = unit_sources<T>();
-  return source_impacts(propagator(mission, src), src, mission.constants.mu_m3_s2, frame);
-}
-
-template <typename Trajectory, typename T = typename Trajectory::Scalar>
-std::vector<SourceImpact<T>> per_source(const Trajectory& mission, typename Trajectory::Scalar step_s = T(default_step_s),
-                                        Frame frame = Frame::local) {
-  return per_source(mission, Rk4Propagator<T>{step_s}, frame);
+  return source_impacts(as_propagator<T>(propagator)(mission, src), src, mission.constants.mu_m3_s2, frame);
 }
 
 /// The same, then every axis or element of the datasheet terms configured
 /// in `errors` at one unit: a deterministic one signed, a random one as
 /// 1-sigma per unit of its PSD root (or sigma), by axis.
-template <typename Trajectory, typename Propagator, typename T = typename Trajectory::Scalar,
-          typename = std::enable_if_t<!std::is_arithmetic_v<Propagator>>>
+template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                        const Propagator& propagator, Frame frame = Frame::local) {
+                                        const Propagator& step_or_propagator = {}, Frame frame = Frame::local) {
+  const auto propagator = as_propagator<T>(step_or_propagator);
   const InstrumentErrors<T> unit = unit_datasheet_terms(errors);
   std::vector<Source<T>> src = unit_sources<T>();
   for (const Source<T>& s : sources(unit)) src.push_back(s);
   std::vector<SourceImpact<T>> out = source_impacts(propagator(mission, src), src, mission.constants.mu_m3_s2, frame);
-  const RandomCovariance<T> random = random_covariance(mission, unit, T(random_step_s(propagator)));
+  const RandomCovariance<T> random = random_covariance(mission, unit, T(propagator.random_step_s()));
   for (const RandomTerm<T>& t : random.terms) {
     SourceImpact<T> s;
     static_cast<ErrorColumns<T>&>(s) =
@@ -409,5 +368,7 @@ std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Instrum
   }
   return out;
 }
+
+#undef STRAPDOWN_PROPAGATOR_ARG
 
 }  // namespace strapdown

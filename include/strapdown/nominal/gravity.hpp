@@ -1,5 +1,5 @@
 #pragma once
-/// @file gravity.hpp
+/// @file nominal/gravity.hpp
 /// The Earth's gravity and its gradient (the memo's NGRAV and EGRAV): the
 /// point mass of eq. 9 and, optionally, the J2 zonal term. The gradient is
 /// what eq. 11 applies to the position error.

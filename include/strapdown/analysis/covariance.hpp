@@ -1,5 +1,5 @@
 #pragma once
-/// @file covariance.hpp
+/// @file analysis/covariance.hpp
 /// Random instrument errors (angle and velocity random walk, bias
 /// instability, rate random walk) as the linear covariance of the injection
 /// error, along the same nominal and with the same error equations (eqs.
@@ -29,13 +29,13 @@
 /// L, v and N and the integrals by the trapezoidal rule (v exactly for h
 /// linear between nodes).
 
-#include "strapdown/columns.hpp"
-#include "strapdown/error_system.hpp"
-#include "strapdown/injection.hpp"
-#include "strapdown/instrument_errors.hpp"
-#include "strapdown/layout.hpp"
-#include "strapdown/propagate.hpp"
-#include "strapdown/timeline.hpp"
+#include "strapdown/analysis/columns.hpp"
+#include "strapdown/propagation/error_system.hpp"
+#include "strapdown/analysis/injection.hpp"
+#include "strapdown/instruments/instrument_errors.hpp"
+#include "strapdown/propagation/layout.hpp"
+#include "strapdown/propagation/propagate.hpp"
+#include "strapdown/propagation/timeline.hpp"
 
 #include <Eigen/Core>
 
@@ -234,7 +234,7 @@ propagate_with_covariance(const Trajectory& traj, const std::vector<Source<typen
 
   const Timeline<T> grid = make_timeline(traj, step_s);
   std::vector<Source<T>> all = sources;
-  layout::Lanes lanes = source_lanes(traj, sources);
+  Lanes lanes = source_lanes(traj, sources);
   const std::size_t first = lanes.total;  // the transition lanes, if any
   if (any) {
     for (std::size_t c = 0; c < 6; ++c) {
@@ -270,24 +270,24 @@ propagate_with_covariance(const Trajectory& traj, const std::vector<Source<typen
     n.a = p.C_ib * p.f_b;
     nodes.push_back(n);
   };
-  FusedRk4 stepper;
+  // The nodes, as an observer of the driver: each interval's side of its
+  // event (with an impulsive burn there), every `every` steps and its end.
   const auto& impulses = traj.impulses();
-  for (std::size_t k = 0; k < grid.intervals.size(); ++k) {
-    const Interval<T>& iv = grid.intervals[k];
-    enter_interval(grid.intervals, k, sys, x);
-    if (any) {
-      record(x, iv.begin_s);  // the interval's side of an event
-      for (const Impulse<T>& imp : impulses)
-        if (k > 0 && same_event(imp.time_s, iv.begin_s)) nodes.back().impulse += imp.C_ib * imp.dv_b;
-    }
-    const std::int64_t calls = iv.steps + iv.lead + iv.tail;
-    std::int64_t call = 0;
-    integrate_interval(grid, iv, stepper, sys, surface_radius(traj), x, [&](const State& xs, T t) {
-      ++call;
-      if (any && (call % every == 0 || call == calls)) record(xs, t);
-    });
-  }
-  check_finite(x);
+  std::int64_t calls = 0, call = 0;
+  const auto enter = [&](const Interval<T>& iv, std::size_t k, const State& xs) {
+    calls = iv.steps + iv.lead + iv.tail;
+    call = 0;
+    record(xs, iv.begin_s);
+    for (const Impulse<T>& imp : impulses)
+      if (k > 0 && same_event(imp.time_s, iv.begin_s)) nodes.back().impulse += imp.C_ib * imp.dv_b;
+  };
+  const auto step = [&](const State& xs, T t) {
+    ++call;
+    if (call % every == 0 || call == calls) record(xs, t);
+  };
+  FusedRk4 stepper;
+  if (any) integrate_timeline(grid, stepper, sys, x, FlightCheck<T>(surface_radius(traj)), Hooks(enter, step, ignore));
+  else integrate_timeline(grid, stepper, sys, x, FlightCheck<T>(surface_radius(traj)));
   Propagation<T> prop = propagation_from(x.data(), lanes, sources.size(), grid.intervals.back().end_s,
                                          grid.total_steps(), "rk4");
   if (!any) return {std::move(prop), std::move(random)};

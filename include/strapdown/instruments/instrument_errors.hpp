@@ -1,5 +1,5 @@
 #pragma once
-/// @file instrument_errors.hpp
+/// @file instruments/instrument_errors.hpp
 /// The gyro and accelerometer error model of eqs. 2-7, generalised to every
 /// axis (docs/model.md section 4), and the sources of the error budget (the memo's
 /// EACCEL subprogram).
@@ -121,25 +121,6 @@ inline constexpr std::array<Coefficient, memo_coefficient_count> memo_coefficien
           Coefficient::accel_scale_factor, Coefficient::misalignment};
 }
 
-/// One (coefficient, axis) pair, or for a 3x3 term one (output axis,
-/// input axis) element: the unit of the error budget. A source
-/// acts only inside its window [window_begin_s, window_end_s) (the whole
-/// flight by default), which splits an error by flight phase; an alignment
-/// error acts at launch, so it counts in the window that holds t = 0.
-template <typename T>
-struct Source {
-  Coefficient coefficient = Coefficient::drift;
-  int axis = 0;      ///< 0 = x (roll), 1 = y (pitch), 2 = z (yaw); a 3x3 term's output axis i
-  T value = T(0);    ///< config units
-  T window_begin_s = -std::numeric_limits<T>::infinity();
-  T window_end_s = std::numeric_limits<T>::infinity();
-  int input = -1;    ///< a 3x3 term's input axis j; -1 for a per-axis term
-
-  bool active_on(T begin_s, T end_s) const { return begin_s >= window_begin_s && end_s <= window_end_s; }
-  bool active_at_launch() const { return window_begin_s <= T(0) && T(0) < window_end_s; }
-};
-using Sourced = Source<double>;
-
 /// Error coefficients per body axis (x, y, z) or per element, in config
 /// units.
 template <typename T>
@@ -181,201 +162,11 @@ struct InstrumentErrors {
 };
 using InstrumentErrorsd = InstrumentErrors<double>;
 
-/// Every non-zero axis or element of a deterministic term, coefficient-major
-/// (elements row-major): the sources the error-matrix method propagates.
-/// Random terms are not sources: their injection error is a covariance
-/// (covariance.hpp).
-template <typename T>
-std::vector<Source<T>> sources(const InstrumentErrors<T>& errors) {
-  std::vector<Source<T>> out;
-  for (Coefficient c : all_coefficients()) {
-    if (is_random(c)) continue;
-    for (int axis = 0; axis < 3; ++axis) {
-      if (info(c).shape == Shape::axes) {
-        if (errors[c](axis) != T(0)) out.push_back(Source<T>{c, axis, errors[c](axis)});
-        continue;
-      }
-      for (int j = 0; j < 3; ++j)
-        if (errors.matrix(c)(axis, j) != T(0)) {
-          Source<T> s{c, axis, errors.matrix(c)(axis, j)};
-          s.input = j;
-          out.push_back(s);
-        }
-    }
-  }
-  return out;
-}
-
-/// Gyro-rate and specific-force output errors (body axes, SI).
-template <typename T>
-struct OutputErrors {
-  Vector3<T> dw_b = Vector3<T>::Zero();  ///< rad/s
-  Vector3<T> df_b = Vector3<T>::Zero();  ///< m/s^2
-};
-
-/// What multiplies a coefficient in eqs. 2-7: every term is
-/// (value in SI) x (a function of one component of the true w_b or f_b),
-/// added to one output channel.
-enum class Basis {
-  one,     ///< e0, bias: 1
-  rate,    ///< kg:       w_j
-  force,   ///< e1, eP, eS of the accelerometers: f_j
-  force2,  ///< e2:       f_j^2
-  initial, ///< misalignment: no output error, an initial attitude error
-};
-
-/// Where a term enters: output channel 0-2 are the gyro rates about x, y,
-/// z; 3-5 the specific forces along x, y, z. `input_axis` j is the body axis
-/// of w_b or f_b that the basis reads; `scale` takes the coefficient from
-/// config units to the SI factor of the basis.
-template <typename T>
-struct SourceInput {
-  int channel;
-  int input_axis;
-  Basis basis;
-  T scale;
-};
-
-/// Eqs. 2-7, generalised to every axis, and a datasheet's terms:
-///   dw_i = e0_i + e1_i (f_x/g0) + e2_i (f_x/g0)^2 + kg_i w_i
-///          + m_ij w_j + G_ij f_j/g0
-///   df_i = bias_i g0 + (pulse_i + ka_i) f_i + m_ij f_j + K2_i 1e-6 g0 (f_i/g0)^2
-/// with f_x the specific force along body x, the thrust axis of the memo's
-/// vehicle (its g-sensitive drifts are those of the load along x); `input`
-/// is j for a 3x3 term. A random term enters its own axis with basis one:
-/// `scale` takes its value to the SI PSD root (or sigma).
-template <typename T>
-SourceInput<T> source_input(Coefficient c, int axis, T g0, int input = -1) {
-  const T si = T(info(c).si_per_unit);
-  switch (c) {
-    case Coefficient::drift: return {axis, axis, Basis::one, si};
-    case Coefficient::g_drift: return {axis, 0, Basis::force, si * (T(1) / g0)};
-    case Coefficient::g2_drift: return {axis, 0, Basis::force2, si * (T(1) / (g0 * g0))};
-    case Coefficient::gyro_scale_factor: return {axis, axis, Basis::rate, si};
-    case Coefficient::bias: return {3 + axis, axis, Basis::one, si * g0};
-    case Coefficient::pulse_rebalance:
-    case Coefficient::accel_scale_factor: return {3 + axis, axis, Basis::force, si};
-    case Coefficient::misalignment: return {axis, axis, Basis::initial, si};
-    case Coefficient::gyro_misalignment: return {axis, input, Basis::rate, si};
-    case Coefficient::g_sensitivity: return {axis, input, Basis::force, si * (T(1) / g0)};
-    case Coefficient::accel_misalignment: return {3 + axis, input, Basis::force, si};
-    case Coefficient::second_order: return {3 + axis, axis, Basis::force2, si * (T(1) / g0)};
-    case Coefficient::arw:
-    case Coefficient::gyro_bias_instability:
-    case Coefficient::rate_random_walk: return {axis, axis, Basis::one, si};
-    case Coefficient::vrw: return {3 + axis, axis, Basis::one, si};
-    case Coefficient::accel_bias_instability: return {3 + axis, axis, Basis::one, si * g0};
-  }
-  return {axis, axis, Basis::one, si};
-}
-
-/// How source s enters its channel.
-template <typename T>
-SourceInput<T> source_input(const Source<T>& s, T g0) {
-  return source_input(s.coefficient, s.axis, g0, s.input);
-}
-
-/// True for a gyro-channel (or alignment) term: it drives the attitude error.
-template <typename T>
-bool drives_attitude(const SourceInput<T>& in) { return in.channel < 3; }
-
-/// The value of a basis function at the true rates and specific force.
-template <typename T>
-T basis_value(Basis b, int input_axis, const Vector3<T>& w_b, const Vector3<T>& f_b) {
-  switch (b) {
-    case Basis::one: return T(1);
-    case Basis::rate: return w_b(input_axis);
-    case Basis::force: return f_b(input_axis);
-    case Basis::force2: return f_b(input_axis) * f_b(input_axis);
-    case Basis::initial: return T(0);
-  }
-  return T(0);
-}
-
-/// A term's SI factors on the four basis functions (1, w_j, f_j, f_j^2): the
-/// form in which the propagation carries a source's input.
-template <typename T>
-struct BasisWeights {
-  T one = T(0), rate = T(0), force = T(0), force2 = T(0);
-  bool zero() const { return one == T(0) && rate == T(0) && force == T(0) && force2 == T(0); }
-};
-
-/// The weights of a term of `value` config units.
-template <typename T>
-BasisWeights<T> basis_weights(const SourceInput<T>& in, T value) {
-  BasisWeights<T> k;
-  const T v = value * in.scale;
-  switch (in.basis) {
-    case Basis::one: k.one = v; break;
-    case Basis::rate: k.rate = v; break;
-    case Basis::force: k.force = v; break;
-    case Basis::force2: k.force2 = v; break;
-    case Basis::initial: break;
-  }
-  return k;
-}
-
-/// Adds one source's term of eqs. 2-7 to `out`: its value in config
-/// units, w_b in rad/s, f_b in m/s^2.
-template <typename T>
-void add_output_error(const Source<T>& s, const Vector3<T>& w_b, const Vector3<T>& f_b, T g0, OutputErrors<T>& out) {
-  const SourceInput<T> in = source_input(s, g0);
-  const T term = s.value * in.scale * basis_value(in.basis, in.input_axis, w_b, f_b);
-  if (in.channel < 3) out.dw_b(in.channel) += term;
-  else out.df_b(in.channel - 3) += term;
-}
-
-/// Output errors of one source (eqs. 2-7 with a single non-zero coefficient).
-template <typename T>
-OutputErrors<T> output_errors(const Source<T>& s, const Vector3<T>& w_b, const Vector3<T>& f_b,
-                              T g0) {
-  OutputErrors<T> out;
-  add_output_error(s, w_b, f_b, g0, out);
-  return out;
-}
-
-/// A package's output errors as one linear map of the basis functions, per
-/// output channel (dw_b x, y, z, then df_b x, y, z):
-///   out_c = one_c + rate_c . w_b + force_c . f_b + force2_c . (f_b o f_b)
-/// (o: element by element). The nonlinear flight evaluates a whole package
-/// with it at the cost of one source.
-template <typename T>
-struct ChannelMap {
-  Eigen::Matrix<T, 6, 1> one = Eigen::Matrix<T, 6, 1>::Zero();
-  Eigen::Matrix<T, 6, 3> rate = Eigen::Matrix<T, 6, 3>::Zero();
-  Eigen::Matrix<T, 6, 3> force = Eigen::Matrix<T, 6, 3>::Zero();
-  Eigen::Matrix<T, 6, 3> force2 = Eigen::Matrix<T, 6, 3>::Zero();
-
-  void add(const SourceInput<T>& in, const BasisWeights<T>& k) {
-    one(in.channel) += k.one;
-    rate(in.channel, in.input_axis) += k.rate;
-    force(in.channel, in.input_axis) += k.force;
-    force2(in.channel, in.input_axis) += k.force2;
-  }
-
-  OutputErrors<T> operator()(const Vector3<T>& w_b, const Vector3<T>& f_b) const {
-    const Eigen::Matrix<T, 6, 1> o = one + rate * w_b + force * f_b + force2 * f_b.cwiseAbs2();
-    OutputErrors<T> out;
-    out.dw_b = o.template head<3>();
-    out.df_b = o.template tail<3>();
-    return out;
-  }
-};
-
 /// Initial attitude error of a package: the alignment angles in rad, so
 /// that dC(0) = C0 [phi] (or C'(0) = C0 exp([phi]) in the nonlinear flight).
 template <typename T>
 Vector3<T> initial_attitude_error(const InstrumentErrors<T>& errors) {
   return errors[Coefficient::misalignment] * T(info(Coefficient::misalignment).si_per_unit);
-}
-
-/// Output errors of a whole instrument package's deterministic terms at once.
-template <typename T>
-OutputErrors<T> output_errors(const InstrumentErrors<T>& errors, const Vector3<T>& w_b,
-                              const Vector3<T>& f_b, T g0) {
-  OutputErrors<T> out;
-  for (const Source<T>& s : sources(errors)) add_output_error(s, w_b, f_b, g0, out);
-  return out;
 }
 
 }  // namespace strapdown

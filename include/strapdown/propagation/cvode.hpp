@@ -1,5 +1,5 @@
 #pragma once
-/// @file cvode.hpp
+/// @file propagation/cvode.hpp
 /// The same propagation as propagate.hpp (nominal plus every source, one
 /// state) with SUNDIALS CVODE: Adams-Moulton with a fixed-point nonlinear
 /// solver (the problem is not stiff, so no linear solver is needed),
@@ -8,7 +8,7 @@
 /// (Debian 12: libsundials-dev 6.4.1); link SUNDIALS::cvode and
 /// SUNDIALS::nvecserial.
 
-#include "strapdown/propagate.hpp"
+#include "strapdown/propagation/propagate.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -16,6 +16,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,7 +32,11 @@ struct CvodePropagator {
   long max_steps_per_interval = 5'000'000;
   /// The RK4 step of the random terms' covariance (covariance.hpp), which
   /// budget() computes beside this propagation.
-  double random_step_s = default_step_s;
+  double covariance_step_s = default_step_s;
+
+  double random_step_s() const { return covariance_step_s; }
+  /// Not RK4: a budget's random terms get an RK4 pass of their own.
+  std::optional<double> rk4_step_s() const { return std::nullopt; }
 
   template <typename Trajectory>
   Propagation<double> operator()(const Trajectory& mission, const std::vector<Sourced>& sources) const {
@@ -86,7 +91,7 @@ struct CvodePropagator {
     }
     // A given trajectory's nominal is its own at injection; the nominal
     // block CVODE carried is only the integral of its derivative.
-    if constexpr (!Trajectory::integrated) {
+    if constexpr (gives_state_v<Trajectory>) {
       layout::store(mission.state(mission.segment(intervals.back()), intervals.back().end_s).nav, y_data);
     }
     check_finite(Eigen::Map<const Eigen::VectorXd>(y_data, n));

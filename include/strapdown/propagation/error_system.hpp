@@ -1,17 +1,17 @@
 #pragma once
-/// @file error_system.hpp
+/// @file propagation/error_system.hpp
 /// The ODE system of the error-matrix method (the memo's MAIN loop body):
 /// the nominal (integrated, eqs. 9 and 14, or read from a given
 /// trajectory) and every source's error state (eqs. 11, 12, 15) in one
 /// packed state, with one evaluation of the nominal per RK4 stage shared
 /// by all sources.
 
-#include "strapdown/error_matrix.hpp"
-#include "strapdown/gravity.hpp"
-#include "strapdown/instrument_errors.hpp"
-#include "strapdown/layout.hpp"
-#include "strapdown/nominal.hpp"
-#include "strapdown/trajectory.hpp"
+#include "strapdown/propagation/error_matrix.hpp"
+#include "strapdown/nominal/gravity.hpp"
+#include "strapdown/instruments/instrument_errors.hpp"
+#include "strapdown/propagation/layout.hpp"
+#include "strapdown/nominal/navigation.hpp"
+#include "strapdown/nominal/trajectory.hpp"
 
 #include <Eigen/Core>
 
@@ -36,14 +36,15 @@ class ErrorMatrixSystem {
 
   /// With the lanes given: a lane the caller starts from an initial error
   /// of its own carries a source of no input (covariance.hpp).
-  ErrorMatrixSystem(const Trajectory& traj, const std::vector<Source<T>>& sources, layout::Lanes lanes)
+  ErrorMatrixSystem(const Trajectory& traj, const std::vector<Source<T>>& sources, Lanes lanes)
       : traj_(traj), sources_(sources), lanes_(std::move(lanes)) {
+    check_trajectory<Trajectory>();
     using R = typename SourceInputs<T>::Row;
     inputs_.blocks = lanes_.total / lane_width;
     inputs_.attitude_blocks = lanes_.attitude / lane_width;
     inputs_.data.assign(inputs_.blocks * SourceInputs<T>::stride, T(0));
     for (std::size_t k = 0; k < sources.size(); ++k)
-      if (const std::size_t l = lanes_.of[k]; l != layout::Lanes::none) {
+      if (const std::size_t l = lanes_.of[k]; l != Lanes::none) {
         const SourceInput<T> in = input_of(sources[k], traj.constants);
         input(l, R::in_x + std::size_t(in.input_axis)) = T(1);
         input(l, R::out_x + std::size_t(in.channel % 3)) = T(1);
@@ -57,7 +58,7 @@ class ErrorMatrixSystem {
     have_last_ = false;  // at an event the values jump: the last step's end is the other side
     for (std::size_t k = 0; k < sources_.size(); ++k) {
       const std::size_t l = lanes_.of[k];
-      if (l == layout::Lanes::none) continue;
+      if (l == Lanes::none) continue;
       const BasisWeights<T> w = source_weights_in(sources_[k], traj_.constants, iv);
       input(l, R::one) = w.one;
       input(l, R::rate) = w.rate;
@@ -78,7 +79,7 @@ class ErrorMatrixSystem {
   void at_event(State& x, T t) const {
     using R = typename SourceInputs<T>::Row;
     constexpr std::size_t W = lane_width;
-    if constexpr (!Trajectory::integrated) layout::store(traj_.state(segment_, t).nav, x.data());
+    if constexpr (gives_state_v<Trajectory>) layout::store(traj_.state(segment_, t).nav, x.data());
     for (const Impulse<T>& imp : traj_.impulses()) {
       if (!same_event(imp.time_s, t)) continue;
       for (std::size_t b = 0; b < inputs_.blocks; ++b) {
@@ -108,7 +109,7 @@ class ErrorMatrixSystem {
   /// y' its derivative there.
   template <typename Nav, typename NavOut>
   STRAPDOWN_INLINE NominalPoint<T> nominal_rates(const Nav& y, T t, NavOut&& dydt) const {
-    if constexpr (Trajectory::integrated) {
+    if constexpr (!gives_state_v<Trajectory>) {
       const TrueOutputs<T> in = traj_.outputs(segment_, t);
       const Gravity<T> g = gravity(traj_.gravity, traj_.constants, Vector3<T>(y.r_i));
       nominal_derivative(y, skew(in.w_b), in.f_b, g.g_i, dydt);
@@ -136,7 +137,7 @@ class ErrorMatrixSystem {
   void rk4_step(State& x, T t, T h) const {
     const T h2 = h / T(2);
     Rk4Stages<T> p;
-    if constexpr (Trajectory::integrated) {
+    if constexpr (!gives_state_v<Trajectory>) {
       NavState<T> k1, k2, k3, k4;
       const NavState<T> x0 = layout::nav_state(x.data());
       p[0] = nominal_rates(x0, t, k1);
@@ -168,7 +169,7 @@ class ErrorMatrixSystem {
   }
 
   /// Where each source sits in the packed state.
-  const layout::Lanes& lanes() const { return lanes_; }
+  const Lanes& lanes() const { return lanes_; }
   /// The sources' inputs in the current interval, by lane.
   const SourceInputs<T>& inputs() const { return inputs_; }
   const Trajectory& trajectory() const { return traj_; }
@@ -191,7 +192,7 @@ class ErrorMatrixSystem {
 
   const Trajectory& traj_;
   const std::vector<Source<T>>& sources_;
-  layout::Lanes lanes_;
+  Lanes lanes_;
   SourceInputs<T> inputs_;
   typename Trajectory::Segment segment_{};
   // A given trajectory's point at the end of the last step (rk4_step).

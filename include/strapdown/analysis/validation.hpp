@@ -1,14 +1,14 @@
 #pragma once
-/// @file validation.hpp
+/// @file analysis/validation.hpp
 /// Evidence for the linear model from the same tool: the navigation
 /// computer's nonlinear equations flown with erroneous instruments (see
 /// IndicatedSystem), source by source against the error-matrix prediction,
 /// and all sources at once with random coefficients (Monte Carlo).
 
-#include "strapdown/budget.hpp"
-#include "strapdown/nonlinear_flight.hpp"
+#include "strapdown/analysis/budget.hpp"
+#include "strapdown/propagation/nonlinear_flight.hpp"
 #include "strapdown/parallel.hpp"
-#include "strapdown/propagate.hpp"
+#include "strapdown/propagation/propagate.hpp"
 
 #include <array>
 #include <cmath>

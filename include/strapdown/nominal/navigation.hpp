@@ -1,9 +1,9 @@
 #pragma once
-/// @file nominal.hpp
+/// @file nominal/navigation.hpp
 /// The strapdown navigation equations: attitude (eq. 14, the memo's NDIRIX)
 /// and translation (eqs. 9-10); gravity is in gravity.hpp.
 
-#include "strapdown/gravity.hpp"
+#include "strapdown/nominal/gravity.hpp"
 #include "strapdown/types.hpp"
 
 namespace strapdown {

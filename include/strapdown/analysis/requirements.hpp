@@ -1,11 +1,11 @@
 #pragma once
-/// @file requirements.hpp
+/// @file analysis/requirements.hpp
 /// The inverse problem the memo sets out to answer: from allowed injection
 /// errors to required instrument accuracy. Everything follows from the
 /// linearity of the error equations: a coefficient's row is proportional to
 /// its value, so one budget at the configured values gives every allocation.
 
-#include "strapdown/budget.hpp"
+#include "strapdown/analysis/budget.hpp"
 
 #include <algorithm>
 #include <cmath>

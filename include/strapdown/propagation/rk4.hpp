@@ -1,5 +1,5 @@
 #pragma once
-/// @file rk4.hpp
+/// @file propagation/rk4.hpp
 /// A generic fixed-step fourth-order Runge-Kutta kernel in the shape of
 /// Boost.Odeint: a system `sys(const State& x, State& dxdt, T t)` and an
 /// observer `obs(const State& x, T t)`. It knows nothing about rockets.

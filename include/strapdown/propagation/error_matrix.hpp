@@ -1,10 +1,10 @@
 #pragma once
-/// @file error_matrix.hpp
+/// @file propagation/error_matrix.hpp
 /// The error-matrix equations: linear variations of the navigation equations
 /// about the nominal (eqs. 11, 12, 15; the memo's EDIRIX and EGRAV), for a
 /// batch of sources laid out so that the compiler vectorises across them.
 
-#include "strapdown/instrument_errors.hpp"
+#include "strapdown/instruments/sources.hpp"
 #include "strapdown/types.hpp"
 
 #include <array>
@@ -99,13 +99,6 @@ inline void error_rates(const NominalPoint<T>& p, const T (&u)[3], const T (&e)[
   de[8] = C(2, 0) * qx + C(2, 1) * qy + C(2, 2) * qz + G(2, 0) * e[3] + G(2, 1) * e[4] + G(2, 2) * e[5];
 }
 
-/// Sources are computed lane_width at a time (eight doubles: one AVX-512
-/// vector, two AVX2 ones), in blocks: block b holds lanes 8b to 8b + 7, and
-/// component c of its lane j is element c * lane_width + j of the block
-/// (c = 0-2 theta, 3-5 dR, 6-8 dV). Every address inside a block is then a
-/// compile-time offset, and the loop over a block's lanes is one vector
-/// operation per line with no remainder. Unused lanes stay zero.
-constexpr std::size_t lane_width = 8;
 /// Numbers per block of error states.
 constexpr std::size_t block_size = error_components * lane_width;
 

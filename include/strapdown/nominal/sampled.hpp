@@ -1,5 +1,5 @@
 #pragma once
-/// @file sampled.hpp
+/// @file nominal/sampled.hpp
 /// A nominal trajectory that the user brings, as samples in time (from a
 /// file or from arrays): position and velocity in an Earth-centred inertial
 /// frame, the body-to-inertial attitude quaternion, and the specific force
@@ -16,9 +16,12 @@
 ///   f, w: the cubic through the four nearest samples between the same two
 ///      events (fewer where the run has fewer), fourth order.
 
-#include "strapdown/gravity.hpp"
-#include "strapdown/nominal.hpp"
-#include "strapdown/trajectory.hpp"
+#include "strapdown/errors.hpp"
+#include "strapdown/nominal/gravity.hpp"
+#include "strapdown/nominal/interpolation.hpp"
+#include "strapdown/nominal/navigation.hpp"
+#include "strapdown/so3.hpp"
+#include "strapdown/nominal/trajectory.hpp"
 #include "strapdown/types.hpp"
 
 #include <Eigen/Geometry>
@@ -48,124 +51,13 @@ struct TrajectorySample {
 };
 using TrajectorySampled = TrajectorySample<double>;
 
-/// A sample that cannot be flown: `sample` is its 0-based index.
-struct TrajectoryError : std::invalid_argument {
-  TrajectoryError(std::size_t sample_, const std::string& message)
-      : std::invalid_argument("sample " + std::to_string(sample_) + ": " + message), sample(sample_), text(message) {}
-  std::size_t sample;
-  std::string text;  ///< the message without the sample number
-};
-
 /// Largest |q| - 1 accepted in a sample's quaternion (which is then
 /// normalised): a quaternion rounded to five decimals, as the CCSDS Blue
 /// Book's own AEM example writes them, is off by up to about 2e-5; one off
 /// by more than 1e-3 is not a rounded unit quaternion but a mistake.
 constexpr double quaternion_norm_tolerance = 1e-3;
 
-namespace so3 {
-/// Exp([theta]): the rotation by |theta| about theta (Rodrigues).
-template <typename T>
-STRAPDOWN_INLINE Matrix3<T> exp(const Vector3<T>& theta) {
-  const T a2 = theta.squaredNorm();
-  T s, c;  // sin(a)/a, (1 - cos(a))/a^2
-  if (a2 < T(1e-8)) {
-    s = T(1) - a2 / T(6);
-    c = T(0.5) - a2 / T(24);
-  } else {
-    const T a = std::sqrt(a2);
-    s = std::sin(a) / a;
-    c = (T(1) - std::cos(a)) / a2;
-  }
-  // [theta]^2 = theta theta^T - |theta|^2 I: no matrix product.
-  Matrix3<T> R = s * skew(theta);
-  R.noalias() += c * (theta * theta.transpose());
-  R.diagonal().array() += T(1) - c * a2;
-  return R;
-}
-
-/// Log of a unit quaternion as a rotation vector (the shorter way round).
-template <typename T>
-Vector3<T> log(Eigen::Quaternion<T> q) {
-  if (q.w() < T(0)) q.coeffs() = -q.coeffs();
-  const Vector3<T> v = q.vec();
-  const T n = v.norm();
-  if (n < T(1e-12)) return T(2) * v / q.w();
-  return (T(2) * std::atan2(n, q.w()) / n) * v;
-}
-
-/// Jr^-1(theta) w: the rate of the rotation vector theta whose rotation
-/// C0 Exp(theta) turns at body rate w.
-template <typename T>
-Vector3<T> inverse_right_jacobian_times(const Vector3<T>& theta, const Vector3<T>& w) {
-  const T a2 = theta.squaredNorm();
-  T k;
-  if (a2 < T(1e-6)) {
-    k = T(1) / T(12) + a2 / T(720);
-  } else {
-    const T a = std::sqrt(a2);
-    k = T(1) / a2 - (T(1) + std::cos(a)) / (T(2) * a * std::sin(a));
-  }
-  const Vector3<T> tw = theta.cross(w);
-  return w + T(0.5) * tw + k * theta.cross(tw);
-}
-}  // namespace so3
-
 namespace detail {
-/// Power coefficients (in x) of the Lagrange polynomial through (x_j, y_j).
-template <typename T, typename Y>
-std::array<Y, 4> lagrange_coefficients(const std::vector<T>& x, const std::vector<Y>& y) {
-  std::array<Y, 4> c;
-  for (Y& v : c) v = Y::Zero();
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    std::array<T, 4> p{T(1), T(0), T(0), T(0)};  // prod (x - x_m)/(x_j - x_m)
-    for (std::size_t m = 0; m < x.size(); ++m) {
-      if (m == j) continue;
-      const T d = x[j] - x[m];
-      for (std::size_t e = 3; e > 0; --e) p[e] = (p[e - 1] - x[m] * p[e]) / d;
-      p[0] = -x[m] * p[0] / d;
-    }
-    for (std::size_t e = 0; e < 4; ++e) c[e] += p[e] * y[j];
-  }
-  return c;
-}
-
-/// Derivative at xa of the Lagrange polynomial through (x_j, y_j).
-template <typename T, typename Y>
-Y lagrange_derivative_at(const std::vector<T>& x, const std::vector<Y>& y, T xa) {
-  Y out = Y::Zero();
-  for (std::size_t m = 0; m < x.size(); ++m) {
-    T dm = T(0);  // L_m'(xa)
-    for (std::size_t l = 0; l < x.size(); ++l) {
-      if (l == m) continue;
-      T prod = T(1) / (x[m] - x[l]);
-      for (std::size_t k = 0; k < x.size(); ++k)
-        if (k != m && k != l) prod *= (xa - x[k]) / (x[m] - x[k]);
-      dm += prod;
-    }
-    out += dm * y[m];
-  }
-  return out;
-}
-
-/// Derivative at x[at] of the Lagrange polynomial through (x_j, y_j).
-template <typename T, typename Y>
-Y lagrange_derivative(const std::vector<T>& x, const std::vector<Y>& y, std::size_t at) {
-  return lagrange_derivative_at(x, y, x[at]);
-}
-
-/// Horner on power coefficients.
-template <typename Y, typename T>
-STRAPDOWN_INLINE Y horner(const std::array<Y, 4>& c, T s) {
-  return c[0] + s * (c[1] + s * (c[2] + s * c[3]));
-}
-
-/// Cubic Hermite on [0, 1]: values p0, p1 and derivatives (in s) m0, m1.
-template <typename Y>
-std::array<Y, 4> hermite(const Y& p0, const Y& m0, const Y& p1, const Y& m1) {
-  using S = typename Y::Scalar;
-  return {p0, m0, Y(S(-3) * p0 - S(2) * m0 + S(3) * p1 - m1), Y(S(2) * p0 + m0 - S(2) * p1 + m1)};
-}
-
 /// Runs of samples between events: [begin, end) index ranges.
 template <typename T>
 std::vector<std::pair<std::size_t, std::size_t>> runs(const std::vector<TrajectorySample<T>>& s) {
@@ -180,13 +72,6 @@ std::vector<std::pair<std::size_t, std::size_t>> runs(const std::vector<Trajecto
   return out;
 }
 
-/// Up to n nodes around [a, b] inside [lo, hi), as a window start.
-inline std::size_t window(std::size_t a, std::size_t n, std::size_t lo, std::size_t hi) {
-  const std::size_t count = std::min(n, hi - lo);
-  std::size_t first = a >= lo + (n - 1) / 2 ? a - (n - 1) / 2 : lo;
-  if (first + count > hi) first = hi - count;
-  return std::max(first, lo);
-}
 /// The derivative at t_j of the polynomial through value(m) at the (up to)
 /// five samples m nearest j in the run [lo, hi) between two events: fourth
 /// order in the spacing where five are at hand.
@@ -201,45 +86,6 @@ Vector3<T> sample_derivative(const std::vector<TrajectorySample<T>>& s, std::siz
     y.push_back(value(m));
   }
   return lagrange_derivative(t, y, j - first);
-}
-
-/// Value and derivative at x of the Hermite polynomial (degree 2n - 1)
-/// through the values p_j and derivatives dp_j at the n nodes t_j: Newton's
-/// divided differences on the doubled nodes.
-template <typename T>
-std::array<Vector3<T>, 2> hermite_at(const std::vector<T>& t, const std::vector<Vector3<T>>& p,
-                                     const std::vector<Vector3<T>>& dp, T x) {
-  const std::size_t m = 2 * t.size();
-  std::vector<T> z(m);
-  std::vector<Vector3<T>> c(m);
-  for (std::size_t k = 0; k < m; ++k) z[k] = t[k / 2] - x, c[k] = p[k / 2];
-  for (std::size_t order = 1; order < m; ++order)
-    for (std::size_t k = m - 1; k >= order; --k) {
-      c[k] = order == 1 && k % 2 == 1 ? dp[k / 2] : Vector3<T>((c[k] - c[k - 1]) / (z[k] - z[k - order]));
-      if (k == order) break;
-    }
-  // Horner on the Newton form, carrying the derivative; at x, x - z_k = -z_k.
-  Vector3<T> p0 = c[m - 1], p1 = Vector3<T>::Zero();
-  for (std::size_t k = m - 1; k-- > 0;) {
-    p1 = p0 - z[k] * p1;
-    p0 = c[k] - z[k] * p0;
-  }
-  return {p0, p1};
-}
-
-/// The (up to) `n` samples nearest j in the run [lo, hi), in order, leaving
-/// j out when `skip`: the nodes of the fits about sample j.
-inline std::vector<std::size_t> nearest(std::size_t j, std::size_t n, std::size_t lo, std::size_t hi, bool skip) {
-  std::vector<std::size_t> out;
-  std::size_t left = j, right = j + 1;
-  if (!skip) out.push_back(j);
-  while (out.size() < n && (left > lo || right < hi)) {
-    // Alternate sides, nearer in index first, to keep the nodes centred.
-    if (left > lo && (right >= hi || j - (left - 1) <= right - j)) out.push_back(--left);
-    else out.push_back(right++);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
 /// dV/dt at sample j: the derivative at t_j of the polynomial through V at
@@ -343,13 +189,12 @@ template <typename T>
 class SampledTrajectory {
  public:
   using Scalar = T;
-  static constexpr bool integrated = false;
 
   Constants<T> constants;
   GravityModel gravity = GravityModel::point_mass;
 
   /// Throws TrajectoryError for samples that cannot be flown (check_samples),
-  /// and std::invalid_argument for an end_s outside (first, last sample].
+  /// and InputError for an end_s outside (first, last sample].
   /// end_s: injection; NaN means the last sample.
   SampledTrajectory(std::vector<TrajectorySample<T>> samples, const Constants<T>& k = {},
                     GravityModel model = GravityModel::point_mass,
@@ -363,7 +208,7 @@ class SampledTrajectory {
       m.precision(15);
       m << "the injection time " << end_s_ << " s is outside the samples' span (" << samples_.front().t_s << ", "
         << samples_.back().t_s << "] s";
-      throw std::invalid_argument(m.str());
+      throw InputError(m.str());
     }
     build();
     for (std::size_t i = 1; i < samples_.size(); ++i) {
@@ -535,6 +380,7 @@ class SampledTrajectory {
   std::vector<Impulse<T>> impulses_;
 };
 using SampledTrajectoryd = SampledTrajectory<double>;
+static_assert(gives_state_v<SampledTrajectoryd>, "a sampled trajectory gives its state at any time");
 
 template <typename T>
 AccelerationCheck<T> acceleration_check(const SampledTrajectory<T>& traj) {

@@ -1,13 +1,13 @@
 #pragma once
-/// @file breakdown.hpp
+/// @file analysis/breakdown.hpp
 /// Where the injection error comes from: the contribution of each flight
 /// phase (a source switched on only inside that window, still propagated to
 /// injection), and the error growth over time. Both follow from linearity:
 /// the phase contributions of a source add up to its full-run error.
 
-#include "strapdown/budget.hpp"
-#include "strapdown/injection.hpp"
-#include "strapdown/propagate.hpp"
+#include "strapdown/analysis/budget.hpp"
+#include "strapdown/analysis/injection.hpp"
+#include "strapdown/propagation/propagate.hpp"
 
 #include <cmath>
 #include <string>
@@ -100,7 +100,7 @@ std::vector<HistoryRow> history(const Trajectory& mission, const InstrumentError
   const std::int64_t stride = whole_steps(every_s, step_s, std::string("the history interval"));
   if (stride <= 0) throw TimelineError("the history interval must be at least one step");
   const std::vector<Sourced> src = sources(errors);
-  const layout::Lanes lanes = source_lanes(mission, src);
+  const Lanes lanes = source_lanes(mission, src);
   const double end_s = injection_time_s(mission);
   std::vector<HistoryRow> rows;
   const auto record = [&](const Eigen::VectorXd& x, double t) {

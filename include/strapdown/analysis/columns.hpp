@@ -1,11 +1,12 @@
 #pragma once
-/// @file columns.hpp
+/// @file analysis/columns.hpp
 /// The injection-error columns every table shares, each described once: its
 /// CSV name in either frame, its unit, the factor from the SI value a row
 /// holds, and what it is. The CSV writers, the requirements and the tests
 /// all read this table (docs/csv.md lists it for a reader).
 
-#include "strapdown/injection.hpp"
+#include "strapdown/errors.hpp"
+#include "strapdown/analysis/injection.hpp"
 #include "strapdown/types.hpp"
 
 #include <array>
@@ -127,18 +128,13 @@ T memo_orbit_error_ratio(const Vector3<T>& dv_m_s, const Vector3<T>& dr_m, T spe
   return std::sqrt(a * a + b * b);
 }
 
-/// The local frame cannot be formed: the final velocity is zero or along R.
-struct FrameError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
-};
-
 /// The local frame at the injection state r, v; FrameError when R x V
 /// vanishes (to 1e-12 of |R| |V|).
 template <typename T>
 Matrix3<T> injection_frame(const Vector3<T>& r, const Vector3<T>& v) {
   if (!(r.cross(v).norm() > T(1e-12) * r.norm() * v.norm()))
     throw FrameError("the final velocity is zero or parallel to R, so the local frame (vertical, horizontal, "
-                     "cross-track) is undefined: use --frame inertial (Frame::inertial)");
+                     "cross-track) is undefined (the inertial components, Frame::inertial, are not)");
   return local_frame(r, v);
 }
 

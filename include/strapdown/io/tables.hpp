@@ -1,0 +1,329 @@
+#pragma once
+/// @file io/tables.hpp
+/// The table registry: every table a front end (the CLI, and the Python
+/// package) can write, each named once with its help line, the options it
+/// takes, whether it flies RK4 whatever the integrator, and its writer
+/// from a flight to CSV. Usage, validation and dispatch all read it.
+
+#include "strapdown/analysis/breakdown.hpp"
+#include "strapdown/analysis/budget.hpp"
+#include "strapdown/analysis/export.hpp"
+#include "strapdown/analysis/requirements.hpp"
+#include "strapdown/analysis/validation.hpp"
+#include "strapdown/errors.hpp"
+#include "strapdown/io/config.hpp"
+#include "strapdown/io/csv.hpp"
+#include "strapdown/io/trajectory_csv.hpp"
+#include "strapdown/parallel.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <sstream>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace strapdown::io {
+
+/// The options a table may take beyond the config and the integrator (the
+/// CLI's flags of the same names).
+enum TableOption : unsigned {
+  frame_option = 1u << 0,        ///< frame: local or inertial components
+  samples_option = 1u << 1,      ///< samples, seed, samples-out: the Monte Carlo's
+  threads_option = 1u << 2,      ///< threads
+  every_option = 1u << 3,        ///< every: an interval in seconds, whole RK4 steps
+};
+
+/// The values of those options for one table.
+struct TableSettings {
+  Frame frame = Frame::local;
+  std::size_t samples = 1000;
+  std::uint64_t seed = 1;
+  unsigned threads = 0;            ///< 0: all cores
+  std::optional<double> every_s;   ///< the table's default when empty
+  bool want_samples = false;       ///< monte-carlo: also write every sample (TableOutput::samples)
+  /// A progress reporter for a long run named `what`, or none.
+  std::function<Progress(const char* what)> progress;
+
+  Progress progress_for(const char* what) const { return progress ? progress(what) : Progress{}; }
+};
+
+/// What a table writes: its CSV, and for the Monte Carlo with
+/// want_samples every sample's errors (CSV).
+struct TableOutput {
+  TableOutput(std::string table_ = {}, std::string samples_ = {})
+      : table(std::move(table_)), samples(std::move(samples_)) {}
+  std::string table;
+  std::string samples;
+};
+
+/// Everything a writer flies: the config (instruments, requirements), the
+/// nominal, the propagator of the budget tables, the RK4 step of the
+/// tables that fly RK4 whatever the integrator, and the settings.
+template <typename Trajectory, typename Propagator>
+struct Flight {
+  const Config& config;
+  const Trajectory& trajectory;
+  const Propagator& propagator;
+  double step_s;
+  const TableSettings& settings;
+};
+
+/// The near-circular orbit's dperigee and dapogee: what the orbit table's
+/// writer tells the user beside it (a front end decides how).
+struct OrbitNote {
+  double e = 0, de = 0;  ///< the nominal eccentricity and the errors' total de
+  double circular_rms_km = 0;  ///< sqrt(da^2 + (a de)^2), what holds for a circular orbit
+};
+
+/// Whether `ob`'s orbit is near-circular (e not well above the errors' de:
+/// under 10 de): dperigee and dapogee, linear in d|e| = (ex dex + ey
+/// dey)/e, then mean nothing. With what does hold (docs/csv.md).
+inline std::optional<OrbitNote> near_circular(const OrbitBudget<double>& ob) {
+  const OrbitRowd& total = ob.rows.back();
+  const double e = std::hypot(ob.nominal(1), ob.nominal(2)), de = std::hypot(total.change(1), total.change(2));
+  if (e >= 10 * de) return std::nullopt;
+  return OrbitNote{e, de, std::hypot(total.change(0), ob.nominal(0) * de) / 1e3};
+}
+
+/// The vehicle's mass at injection, t; none for a trajectory without one.
+template <typename T>
+std::optional<double> injection_mass_t(const Mission<T>& m) { return m.vehicle.final_mass_t(); }
+template <typename Trajectory>
+std::optional<double> injection_mass_t(const Trajectory&) { return std::nullopt; }
+
+/// One entry of the registry.
+template <typename Write>
+struct TableSpec {
+  const char* name;
+  const char* help;   ///< lines separated by '\n', no options named
+  unsigned options;   ///< TableOption flags
+  bool flies_rk4;     ///< flown with RK4 at the step whatever the integrator
+  Write write;        ///< write(flight, notes) -> TableOutput
+};
+template <typename Write>
+TableSpec(const char*, const char*, unsigned, bool, Write) -> TableSpec<Write>;
+
+/// Notes a writer leaves beside its table (a front end shows them).
+struct TableNotes {
+  std::optional<OrbitNote> orbit;
+};
+
+/// The registry, in the order the tables are listed. A writer takes a
+/// Flight of any trajectory and propagator.
+inline const auto& table_registry() {
+  static const auto registry = std::make_tuple(
+      TableSpec{"budget", "per-coefficient injection errors and totals (memo Table 5; default)", frame_option, false,
+                [](const auto& f, TableNotes&) {
+                  return TableOutput{budget_csv(budget(f.trajectory, f.config.instruments, f.propagator,
+                                                       f.settings.frame),
+                                                f.settings.frame)};
+                }},
+      TableSpec{"sensitivity", "the same per unit coefficient, no totals (memo Table 3)", frame_option, false,
+                [](const auto& f, TableNotes&) {
+                  return TableOutput{budget_csv(sensitivity(f.trajectory, f.config.instruments, f.propagator,
+                                                            f.settings.frame),
+                                                f.settings.frame)};
+                }},
+      TableSpec{"per-source",
+                "signed errors per unit coefficient, every axis\n(random terms: 1-sigma per unit PSD root)",
+                frame_option, false,
+                [](const auto& f, TableNotes&) {
+                  return TableOutput{per_source_csv(per_source(f.trajectory, f.config.instruments, f.propagator,
+                                                               f.settings.frame),
+                                                    f.settings.frame)};
+                }},
+      TableSpec{"covariance",
+                "the 6x6 injection covariance of (dR, dV), SI,\nevery term (deterministic ones as 1 sigma)",
+                frame_option, false,
+                [](const auto& f, TableNotes&) {
+                  return TableOutput{covariance_csv(injection_covariance(f.trajectory, f.config.instruments,
+                                                                         f.propagator, f.settings.frame),
+                                                    f.settings.frame)};
+                }},
+      TableSpec{"injection", "the nominal injection state", 0u, false,
+                [](const auto& f, TableNotes&) {
+                  using T = typename std::decay_t<decltype(f.trajectory)>::Scalar;
+                  const Propagation<T> p = as_propagator<T>(f.propagator)(f.trajectory, std::vector<Source<T>>{});
+                  const Constants<T>& k = f.trajectory.constants;
+                  const auto s = summarize_injection(f.trajectory.initial_state(), p.nominal, p.time_s, k.mu_m3_s2,
+                                                     k.earth_radius_m);
+                  return TableOutput{injection_csv(s, injection_mass_t(f.trajectory), p.steps, p.integrator)};
+                }},
+      TableSpec{"orbit",
+                "the budget's rows as orbit-element changes at\ninjection: da, dex, dey, di, draan, du,\n"
+                "dperigee, dapogee (inertial elements)",
+                0u, false,
+                [](const auto& f, TableNotes& notes) {
+                  const OrbitBudget<double> ob = orbit_budget(f.trajectory, f.config.instruments, f.propagator);
+                  notes.orbit = near_circular(ob);
+                  return TableOutput{orbit_csv(ob.rows)};
+                }},
+      TableSpec{"targeting",
+                "the config's `targeting` solved: each free\nparameter and each orbit condition, before\n"
+                "and after (every table flies the solved\nnominal)",
+                0u, true, nullptr},  // solved before any flight (the front end's run)
+      TableSpec{"validation",
+                "linear prediction against the nonlinear navigation\nequations, each source at 1, 10, 100, 1000 x "
+                "its value",
+                threads_option, true,
+                [](const auto& f, TableNotes&) {
+                  return TableOutput{validation_csv(validation(f.trajectory, f.config.instruments, f.propagator,
+                                                               f.step_s, {1, 10, 100, 1000}, f.settings.threads,
+                                                               f.settings.progress_for("validation flights")))};
+                }},
+      TableSpec{"monte-carlo",
+                "every coefficient drawn from N(0, value^2), nonlinear\nflights: sample RMS against the linear "
+                "budget",
+                frame_option | samples_option | threads_option, true,
+                [](const auto& f, TableNotes&) {
+                  const TableSettings& o = f.settings;
+                  // The linear budget first: a bad frame fails before the flights.
+                  const BudgetRowd linear = budget(f.trajectory, f.config.instruments, f.propagator, o.frame).back();
+                  const MonteCarlo mc = monte_carlo(f.trajectory, f.config.instruments, o.samples, o.seed, f.step_s,
+                                                    o.threads, o.progress_for("monte-carlo samples"), o.frame);
+                  TableOutput out{monte_carlo_csv(mc.rms, linear, o.frame)};
+                  if (o.want_samples) out.samples = monte_carlo_samples_csv(mc.samples, o.frame);
+                  return out;
+                }},
+      TableSpec{"requirements",
+                "instrument accuracy from the config's `requirements`\ntolerances: alone, balanced, and the spec's "
+                "margin",
+                0u, false,
+                [](const auto& f, TableNotes&) {
+                  if (f.config.requirements.empty())
+                    throw ConfigError(f.config.path, 0, 0,
+                                      "the requirements table needs a 'requirements' section of tolerances, "
+                                      "e.g. requirements: {dVv_m_s: 5.0, dH_km: 5.0}");
+                  return TableOutput{requirements_csv(
+                      requirements(f.trajectory, f.config.instruments, f.config.requirements, f.propagator))};
+                }},
+      TableSpec{"phases", "signed contribution of each coefficient during each\nstage burn and coast", frame_option,
+                false,
+                [](const auto& f, TableNotes&) {
+                  return TableOutput{phases_csv(
+                      phase_breakdown(f.trajectory, f.config.instruments, f.propagator, f.settings.frame).rows,
+                      f.settings.frame)};
+                }},
+      TableSpec{"history", "RSS errors per coefficient over time (RK4)", frame_option | every_option, true,
+                [](const auto& f, TableNotes&) {
+                  return TableOutput{history_csv(history(f.trajectory, f.config.instruments, f.step_s,
+                                                         f.settings.every_s.value_or(10.0), f.settings.frame),
+                                                 f.settings.frame)};
+                }},
+      TableSpec{"trajectory",
+                "the nominal as trajectory CSV (the format a config's\n`trajectory: {file: ...}` reads): a sample "
+                "every\n`every` seconds and a repeated pair at each event",
+                every_option, true, [](const auto& f, TableNotes&) {
+                  return TableOutput{trajectory_csv(sample_trajectory(f.trajectory, f.step_s,
+                                                                      f.settings.every_s.value_or(0.1)))};
+                }});
+  return registry;
+}
+
+/// A registry entry without its writer.
+struct TableInfo {
+  std::string name;
+  std::string help;
+  unsigned options = 0;
+  bool flies_rk4 = false;
+};
+
+/// Every table, in the registry's order.
+inline std::vector<TableInfo> tables() {
+  std::vector<TableInfo> out;
+  std::apply([&](const auto&... t) { (out.push_back({t.name, t.help, t.options, t.flies_rk4}), ...); },
+             table_registry());
+  return out;
+}
+
+/// The table called `name`, or none.
+inline std::optional<TableInfo> find_table(const std::string& name) {
+  for (const TableInfo& t : tables())
+    if (t.name == name) return t;
+  return std::nullopt;
+}
+
+/// What `cfg` defines, in one line, without integrating (the CLI's
+/// --check): the nominal, the sources and random terms, the integrator
+/// (`method`, and with RK4 the step and its count), injection, and for a
+/// given trajectory how far its interpolation can be trusted.
+inline std::string config_summary(const Config& cfg, const std::string& method, double step_s) {
+  const std::size_t random = random_terms(cfg.instruments).size();
+  const std::string random_text = random ? std::to_string(random) + " random terms, " : "";
+  std::ostringstream s;
+  if (cfg.trajectory) {
+    const SampledTrajectoryd& tr = *cfg.trajectory;
+    s << cfg.path << ": ok: trajectory " << cfg.trajectory_path
+      << (cfg.attitude_path.empty() ? "" : " with " + cfg.attitude_path) << ", " << tr.samples().size() << " samples, "
+      << format_number(tr.samples().front().t_s) << " to " << format_number(tr.samples().back().t_s)
+      << " s, " << event_intervals(tr).size() + 1 << " events, " << (cfg.trajectory_derived ? "f and w derived, " : "")
+      << name(tr.gravity) << " gravity, " << sources(cfg.instruments).size() << " sources, " << random_text << method;
+  } else {
+    s << cfg.path << ": ok: " << cfg.mission.vehicle.stages.size() << " stages, "
+      << event_intervals(cfg.mission).size() + 1 << " events, " << cfg.mission.program.segments.size()
+      << " rate segments, " << sources(cfg.instruments).size() << " sources, " << random_text << method;
+  }
+  if (method == "rk4") {
+    check_step(cfg, step_s);
+    const std::int64_t steps = cfg.trajectory ? make_timeline(*cfg.trajectory, step_s).total_steps()
+                                              : make_timeline(cfg.mission, step_s).total_steps();
+    s << " " << format_number(step_s) << " s (" << steps << " steps)";
+  }
+  s << ", injection at " << format_number(cfg.injection_time_s()) << " s";
+  if (cfg.trajectory) {
+    // Leave-one-out estimates of the interpolation (docs/config.md); with
+    // f given, also how well it agrees with the velocities (with f derived
+    // that agreement holds by construction and says nothing).
+    const InterpolationEstimate<double> e =
+        cfg.trajectory_estimate ? *cfg.trajectory_estimate : interpolation_estimate(cfg.trajectory->samples());
+    const auto g3 = [](double x) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", x);
+      return std::string(b);
+    };
+    s << "; samples up to " << format_number(e.spacing_s) << " s apart"
+      << (cfg.trajectory_velocity_derived ? " (velocities derived from positions)" : "")
+      << "; leave-one-out errors: position " << g3(e.position_m) << " m, velocity " << g3(e.velocity_m_s)
+      << " m/s, specific force " << g3(e.force_m_s2) << " m/s^2 at t = " << format_number(e.force_at_s)
+      << " s, body rate " << g3(e.rate_rad_s) << " rad/s";
+    if (cfg.trajectory_derived) s << " (force threshold " << g3(cfg.max_force_error_m_s2) << " m/s^2)";
+    else {
+      const AccelerationCheck<double> a = acceleration_check(*cfg.trajectory);
+      s << "; largest |dV/dt - (C f + g)| " << format_number(a.largest_m_s2) << " m/s^2 at t = "
+        << format_number(a.at_s) << " s";
+    }
+  }
+  if (!cfg.requirements.empty()) s << ", " << cfg.requirements.size() << " tolerances";
+  if (cfg.targeting)
+    s << ", targeting " << cfg.targeting->orbit.condition_count() << " orbit conditions with "
+      << cfg.targeting->free.size() << " free parameters (not solved by the check)";
+  return s.str() + "\n";
+}
+
+/// Writes table `name` (one the registry has, other than targeting) for
+/// flight f; notes what the writer leaves beside it.
+template <typename Trajectory, typename Propagator>
+TableOutput write_table(const std::string& name, const Flight<Trajectory, Propagator>& f, TableNotes& notes) {
+  std::optional<TableOutput> out;
+  std::apply(
+      [&](const auto&... t) {
+        const auto one = [&](const auto& spec) {
+          if constexpr (!std::is_same_v<std::decay_t<decltype(spec.write)>, std::nullptr_t>)
+            if (!out && name == spec.name) out = spec.write(f, notes);
+        };
+        (one(t), ...);
+      },
+      table_registry());
+  if (!out) throw std::invalid_argument("write_table: no writer for table '" + name + "'");
+  return *out;
+}
+
+}  // namespace strapdown::io
