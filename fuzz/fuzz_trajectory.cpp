@@ -79,7 +79,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fly(std::move(m.file), m.dvdt, m.w_b);
       }
     }
-  } catch (const ConfigError&) {
+  } catch (const strapdown::ConfigError&) {
   }
   return 0;
 }
