@@ -83,7 +83,7 @@ BENCHMARK(budget_rk4)->Unit(benchmark::kMillisecond);
 static void budget_imported(benchmark::State& state) {
   // The same budget flown on the memo's nominal imported as samples every
   // 0.1 s (--table trajectory --every 0.1): interpolation in place of the
-  // integrated nominal. Issue 11's goal: within 1.5x of budget_rk4.
+  // integrated nominal. The goal: within 1.5x of budget_rk4.
   const io::Config& cfg = nominal();
   static const SampledTrajectoryd imported(sample_trajectory(cfg.mission, default_step_s, 0.1), cfg.mission.constants);
   for (auto _ : state) benchmark::DoNotOptimize(budget(imported, cfg.instruments, default_step_s));
@@ -107,7 +107,7 @@ InstrumentErrorsd every_random_term() {
 
 static void covariance_random(benchmark::State& state) {
   // The covariance of every random term (5 terms x 3 axes = 15) for the
-  // memo's case, with its own RK4 pass of the nominal: issue 12's goal is
+  // memo's case, with its own RK4 pass of the nominal: the goal is
   // no more than budget_rk4 (the 17 deterministic sources).
   const io::Config& cfg = nominal();
   const InstrumentErrorsd e = every_random_term();

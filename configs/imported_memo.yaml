@@ -2,8 +2,8 @@ title: TM-225 nominal flown back from its own samples (an imported trajectory)
 # configs/memo_trajectory.csv was written by
 #   strapdown_budget --table trajectory --every 5 configs/nominal.yaml
 # (a sample every 5 s and a repeated pair at every event). Flying it back
-# gives configs/nominal.yaml's budget to about 1e-4 (README, Your own
-# trajectory); every 0.1 s, to 1e-10.
+# gives configs/nominal.yaml's budget to about 1e-4 (docs/trajectory.md);
+# every 0.1 s, to 1e-10.
 trajectory:
   file: memo_trajectory.csv   # relative to this file
   gravity: point_mass         # or j2

@@ -63,9 +63,32 @@ TEST_CASE("history: from launch to injection, ending on the budget", "[physics]"
   CHECK_THROWS_AS(history(cfg.mission, cfg.instruments, cfg.step_s, 0.015), TimelineError);
 }
 
-TEST_CASE("history at launch: the frame falls back to R(0) and the launch Y axis", "[physics]") {
-  const Matrix3d L = local_frame_in_flight(Vector3d(0, 0, 6.4e6), Vector3d::Zero().eval());
+TEST_CASE("history at launch: the frame falls back to R(0) and the launch plane of the trajectory", "[physics]") {
+  // The memo's vehicle: the launch plane is X-Z (docs/model.md section 2),
+  // so the cross-track axis is Y and the horizontal one east (+X).
+  const Vector3d memo = launch_cross_track(test::nominal_config().mission);
+  CHECK((memo - Vector3d::UnitY()).norm() < 1e-15);
+  const Matrix3d L = local_frame_in_flight(Vector3d(0, 0, 6.4e6), Vector3d::Zero().eval(), memo);
   CHECK((L.row(0).transpose() - Vector3d::UnitZ()).norm() == 0);
-  CHECK((L.row(2).transpose() - Vector3d::UnitY()).norm() == 0);
+  CHECK((L.row(2).transpose() - Vector3d::UnitY()).norm() < 1e-15);
   CHECK((L.row(1).transpose() - Vector3d(1, 0, 0)).norm() < 1e-15);  // horizontal toward east
+  // A site at 28.5 N launching north-east (azimuth 45 deg), the Earth not
+  // turning: V(0) = 0, and the launch plane is no longer the inertial X-Z.
+  // The cross-track axis from the trajectory is the one the flight then
+  // keeps: the direction of R x V one second after lift-off (the plane of
+  // a non-rotating point-mass flight with a pitch-only program is fixed).
+  std::string text = strapdown::io::read_text_file(test::source_path("configs/nominal.yaml"),
+                                                   strapdown::io::max_config_bytes, {"config file", "", "YAML"});
+  const std::string launch = "launch: {elevation_deg: 80.0";
+  REQUIRE(text.find(launch) != std::string::npos);
+  text.replace(text.find(launch), launch.size(), launch + ", latitude_deg: 28.5, azimuth_deg: 45.0");
+  const io::Config site = test::parse_config(text, test::source_path("configs/site_test.yaml"));
+  const Vector3d u = launch_cross_track(site.mission);
+  NavStated one;
+  propagate(site.mission, {}, 0.01, [&](const Eigen::VectorXd& x, double t) {
+    if (std::abs(t - 1.0) < 1e-9) one = layout::nav_state(x.data());
+  });
+  const Vector3d h = one.r_i.cross(one.v_i).normalized();
+  CHECK((u - h).norm() < 1e-9);
+  CHECK(std::abs(u.dot(Vector3d::UnitY())) < 0.9);  // not the memo's Y
 }

@@ -14,7 +14,7 @@ namespace {
 const char* const config_files[] = {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"};
 
 void check_scaled(const BudgetRowd& big, const BudgetRowd& small, double factor, double tol) {
-  INFO(big.group << "," << big.coefficient);
+  INFO(group_name(big.group) << "," << big.coefficient);
   CHECK((big.dv_m_s - factor * small.dv_m_s).norm() <= tol * factor * small.dv_m_s.norm());
   CHECK((big.dr_m - factor * small.dr_m).norm() <= tol * factor * small.dr_m.norm());
   CHECK(std::abs(big.dH_m - factor * small.dH_m) <= tol * factor * small.dH_m);
@@ -63,7 +63,7 @@ TEST_CASE("rows are the RSS over axes of the signed per-source errors", "[physic
         dv2 += (v * s.dv_m_s).cwiseAbs2();
         dr2 += (v * s.dr_m).cwiseAbs2();
       }
-      INFO(file << " " << rows[c].group << "," << rows[c].coefficient);
+      INFO(file << " " << group_name(rows[c].group) << "," << rows[c].coefficient);
       CHECK((rows[c].dv_m_s - dv2.cwiseSqrt()).norm() <= 1e-9 * (1 + rows[c].dv_m_s.norm()));
       CHECK((rows[c].dr_m - dr2.cwiseSqrt()).norm() <= 1e-9 * (1 + rows[c].dr_m.norm()));
     }
@@ -78,22 +78,22 @@ TEST_CASE("totals: each group RSS its rows, all RSS the groups", "[physics]") {
   REQUIRE(rows.size() == 12);
   std::map<std::string, double> dH2, dVc2;
   for (std::size_t i = 0; i < 8; ++i) {
-    dH2[rows[i].group] += rows[i].dH_m * rows[i].dH_m;
-    dVc2[rows[i].group] += rows[i].dv_m_s(2) * rows[i].dv_m_s(2);
+    dH2[group_name(rows[i].group)] += rows[i].dH_m * rows[i].dH_m;
+    dVc2[group_name(rows[i].group)] += rows[i].dv_m_s(2) * rows[i].dv_m_s(2);
   }
   const char* groups[] = {"gyro", "accelerometer", "alignment"};
   double all2 = 0;
   for (int g = 0; g < 3; ++g) {
     const BudgetRowd& t = rows[8 + g];
     INFO(groups[g]);
-    CHECK(t.group == groups[g]);
+    CHECK(group_name(t.group) == std::string(groups[g]));
     CHECK(t.coefficient == "total");
     CHECK(t.dH_m > 0);
     CHECK(t.dH_m == Approx(std::sqrt(dH2[groups[g]])).epsilon(1e-14));
     CHECK(t.dv_m_s(2) == Approx(std::sqrt(dVc2[groups[g]])).epsilon(1e-14));
     all2 += t.dH_m * t.dH_m;
   }
-  CHECK(rows[11].group == "all");
+  CHECK(rows[11].group == Group::all);
   CHECK(rows[11].dH_m == Approx(std::sqrt(all2)).epsilon(1e-14));
 }
 
@@ -132,7 +132,7 @@ TEST_CASE("the inertial frame holds the same errors on other axes", "[physics]")
   const std::vector<BudgetRowd> b = budget(cfg.mission, cfg.instruments, cfg.step_s, Frame::inertial);
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    INFO(a[i].group << "," << a[i].coefficient);
+    INFO(group_name(a[i].group) << "," << a[i].coefficient);
     CHECK(std::abs(a[i].dv_m_s.norm() - b[i].dv_m_s.norm()) <= 1e-12 * a[i].dv_m_s.norm());
     CHECK(std::abs(a[i].dr_m.norm() - b[i].dr_m.norm()) <= 1e-12 * a[i].dr_m.norm());
   }
@@ -173,7 +173,7 @@ TEST_CASE("orbit table: the budget's rows, and its da is the budget's", "[physic
     const std::vector<OrbitRowd> o = orbit_budget(cfg.mission, cfg.instruments, step_s).rows;
     REQUIRE(o.size() == b.size());
     for (std::size_t i = 0; i < b.size(); ++i) {
-      INFO(file << ": " << b[i].group << "," << b[i].coefficient);
+      INFO(file << ": " << group_name(b[i].group) << "," << b[i].coefficient);
       CHECK(o[i].group == b[i].group);
       CHECK(o[i].coefficient == b[i].coefficient);
       CHECK(o[i].total == b[i].total);
@@ -218,7 +218,7 @@ TEST_CASE("orbit-element errors against the nonlinear equations", "[physics]") {
     for (const Elements<double>& l : linear) scale = std::max(scale, std::abs(l(i)));
     REQUIRE(scale > 0);
     for (std::size_t k = 0; k < src.size(); ++k) {
-      INFO("element " << i << ", " << info(src[k].coefficient).group_name << "," << info(src[k].coefficient).name
+      INFO("element " << i << ", " << group_name(info(src[k].coefficient).group) << "," << info(src[k].coefficient).name
                       << " axis " << src[k].axis << ": linear " << linear[k](i) << " nonlinear " << nonlinear[k](i));
       CHECK(std::abs(nonlinear[k](i) - linear[k](i)) <= 1e-3 * scale);
     }

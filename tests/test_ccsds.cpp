@@ -187,7 +187,7 @@ TEST_CASE("bad OEM and AEM metadata name the file, line and key", "[io]") {
       CHECK(std::string(e.what()).find(k.needle) != std::string::npos);
     }
   }
-  // Issue 19: the message names the real cause. An Euler type without its
+  // The message names the real cause. An Euler type without its
   // sequence is told so (not that EULER_ROT_SEQ is unknown); a nutating
   // spin is refused by name with what is supported.
   const auto typed = [&](const std::string& type, const std::string& extra, const std::string& data,
@@ -234,7 +234,7 @@ TEST_CASE("bad OEM and AEM metadata name the file, line and key", "[io]") {
 }
 
 TEST_CASE("the memo's nominal through an OEM and an AEM flies back to its budget", "[physics]") {
-  // Issue 11: f and w derived from the samples give every budget entry to
+  // f and w derived from the samples give every budget entry to
   // 1e-3 relative (the derived-CSV bar). The expected budget is the
   // built-in nominal's; the files are written from its own samples.
   const io::Config& cfg = test::nominal_config();

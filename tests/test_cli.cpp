@@ -91,7 +91,7 @@ TEST_CASE("every table has its exact header and row count", "[cli]") {
       {"budget", strapdown::io::budget_header(), 12},
       {"sensitivity", strapdown::io::budget_header(), 8},
       {"per-source", strapdown::io::per_source_header(), 24},
-      {"injection", strapdown::io::injection_header, 17},  // issue 13 added inclination ... apogee (5 rows)
+      {"injection", strapdown::io::injection_header, 17},  // inclination ... apogee: 5 rows
       {"validation --step 0.05", strapdown::io::validation_header, 17 * 4},
       {"monte-carlo --samples 4 --step 0.02", strapdown::io::budget_header(), 3},
       {"phases", strapdown::io::phases_header(), 7 * 7},
@@ -273,7 +273,7 @@ TEST_CASE("every class of bad config: exit 3, FILE:LINE:COL, no output, -o untou
       {"overlap.yaml", base + "attitude_program:\n  - {from_s: 0, to_s: 30}\n  - {from_s: 20, to_s: 40}\n", 6, "overlaps"},
       {"backwards.yaml", base + "attitude_program:\n  - {from_s: 30, to_s: 20}\n", 5, "must be later than from_s"},
       {"past_end.yaml", base + "attitude_program:\n  - {from_s: 30, to_s: 90}\n", 5, "extends past injection at 60 s"},
-      // Events need not fall on the step grid (issue 11); two that are
+      // Events need not fall on the step grid (docs/config.md); two that are
       // closer than 1e-9 s without being the same event are an error.
       {"close_events.yaml", base + "attitude_program:\n  - {from_s: 0, to_s: 59.9999999995}\n", 3, "closer than 1e-09 s"},
       {"too_many_steps.yaml", with_stage("total_mass_t: 10.0, burnout_mass_t: 4.0, thrust_tf: 30.0, isp_s: 300.0, burn_s: 600000.0") + "integration: {step_s: 0.001}\n",
@@ -281,7 +281,7 @@ TEST_CASE("every class of bad config: exit 3, FILE:LINE:COL, no output, -o untou
       {"integrator.yaml", base + "integration: {method: euler}\n", 4, "unknown integration.method 'euler'"},
       {"deep.yaml", base + "title: " + std::string(1000, '[') + std::string(1000, ']') + "\n", 4, "nested deeper than"},
       {"alias_bomb.yaml", bomb, 4, "unknown key 'a0'"},  // refused before any alias is followed
-      // A datasheet's terms (issue 12).
+      // A datasheet's terms (docs/model.md section 4).
       {"not_3x3.yaml", base + "instruments: {gyro: {misalignment_mrad: [[0, 1, 0], [0, 0, 0]]}}\n", 4, "3x3 list of lists"},
       {"diagonal.yaml", base + "instruments: {accelerometer: {misalignment_rad: [[1e-3, 0, 0], [0, 0, 0], [0, 0, 0]]}}\n", 4,
        "on the diagonal, which must be 0"},
@@ -352,7 +352,7 @@ TEST_CASE("a trajectory that goes underground is a numerical failure, exit 4", "
 }
 
 TEST_CASE("an imported trajectory through the Earth is a numerical failure too, exit 4 with the time", "[cli]") {
-  // Issue 19: a file in the wrong units or frame can pass through the
+  // A file in the wrong units or frame can pass through the
   // Earth; its interpolated radius is checked like the built-in vehicle's.
   // Falling straight down at 100 m/s from 1 km, f given (no threshold):
   // the surface is crossed at t = 10 s, inside the first 0.01 s step after it.
@@ -409,7 +409,7 @@ TEST_CASE("a text cell with a comma or a quote is quoted as RFC 4180 says", "[cl
 }
 
 TEST_CASE("a trajectory exported with --table trajectory flies back to the same budget", "[cli]") {
-  // Issue 11's round trip through files: samples every 1 s, flown back,
+  // The round trip through files: samples every 1 s, flown back,
   // give the built-in budget to 1e-4 per entry (cells near zero against
   // their column's largest, as in test_sampled).
   const fs::path csv = scratch() / "memo_1s.csv";
@@ -508,7 +508,7 @@ TEST_CASE("every class of bad trajectory input: exit 3, FILE:LINE:COL, no output
 TEST_CASE("a trajectory from a CCSDS OEM and AEM runs, and their bad input is refused with FILE:LINE:COL", "[cli]") {
   // The memo's nominal every 0.1 s written as an OEM and an AEM by the
   // library's writers, flown back: all,total within 1e-3 of the built-in
-  // (f and w derived, issue 11's bar for derived outputs). Every 1 s its
+  // (f and w derived: the bar for derived outputs, docs/config.md). Every 1 s its
   // derived force is refused (2.7e-3 m/s^2 at the last burn's end against
   // the default threshold 1e-5: test_ephemeris has the study).
   namespace io = strapdown::io;

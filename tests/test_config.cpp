@@ -118,7 +118,7 @@ TEST_CASE("bad configs name the line and the key", "[config]") {
     expect_error(with_line(6, "  - {from_s: 20, to_s: 80, pitch_deg_s: 1.0}"), 6, "extends past injection at 70 s");
   }
   SECTION("two events closer than 1e-9 s that are not the same event") {
-    // Events off the step grid are fine (issue 11); these two are not.
+    // Events off the step grid are fine (docs/config.md); these two are not.
     expect_error(with_line(6, "  - {from_s: 10, to_s: 60.0000000004, pitch_deg_s: 1.0}"), 6, "closer than 1e-09 s");
   }
   SECTION("unknown integration method") {
@@ -160,7 +160,7 @@ TEST_CASE("missing files and directories", "[config]") {
 }
 
 TEST_CASE("datasheet units: ppm, mg and ug give the base unit's values; two units of one term are an error", "[config]") {
-  // 1 ppm = 1e-6, 1 mg = 1e-3 g, 1 ug = 1e-6 g (issue 12's unit variants).
+  // 1 ppm = 1e-6, 1 mg = 1e-3 g, 1 ug = 1e-6 g (the unit variants of docs/config.md).
   const std::string base = with_line(8, "  gyro: {scale_factor: [5e-6, 5e-6, 5e-6]}\n"
                                         "  accelerometer: {bias_g: [2.5e-5, 1e-3, 0], scale_factor: [1e-4, 0, 0]}");
   const io::Config a = test::parse_config(base, "a.yaml");

@@ -67,7 +67,7 @@ TEST_CASE("standing still for an hour: white, Gauss-Markov and random-walk error
   //   exponential (Van Loan 1978, "Computing integrals involving the matrix
   //   exponential"): exp([-F Q; 0 F'] d) = [. E12; 0 E22], Phi = E22',
   //   P(t + d) = Phi P(t) Phi' + Phi E12. Independent of the tool's adjoint form.
-  // Agreement 1e-4 (the issue's bar) at a 1 s step.
+  // Agreement 1e-4 (the bar set for the quadrature) at a 1 s step.
   const double T = 3600.0, h = 1.0;
   const SampledTrajectoryd still = test::standing_still(T);
   const Constantsd& k = still.constants;
@@ -148,7 +148,7 @@ TEST_CASE("a Gauss-Markov bias of endless correlation is the memo's constant bia
       const Matrix6<double> expected = outer_covariance(prop.errors[0].dr_i, prop.errors[0].dv_i);
       const RandomCovariance<double> rc =
           random_covariance(cfg.mission, one_term(p.random, axis, p.random_value, tau), step_s);
-      INFO(info(p.random).group_name << " axis " << axis);
+      INFO(group_name(info(p.random).group) << " axis " << axis);
       CHECK((rc.terms.at(0).covariance - expected).norm() < 1e-5 * expected.norm());
     }
   }
@@ -171,7 +171,7 @@ TEST_CASE("the quadrature nodes 0.05 s apart agree with nodes at every RK4 step 
   const RandomCovariance<double> fine = random_covariance(cfg.mission, e, step_s, step_s);
   REQUIRE(coarse.terms.size() == 15);
   for (std::size_t i = 0; i < 15; ++i) {
-    INFO(info(coarse.terms[i].coefficient).group_name << "," << info(coarse.terms[i].coefficient).name << " axis "
+    INFO(group_name(info(coarse.terms[i].coefficient).group) << "," << info(coarse.terms[i].coefficient).name << " axis "
                                                      << coarse.terms[i].axis);
     const Matrix6<double>& a = coarse.terms[i].covariance;
     const Matrix6<double>& b = fine.terms[i].covariance;
@@ -195,7 +195,7 @@ TEST_CASE("with RK4 the random terms ride in the sources' pass, changing nothing
   REQUIRE(with.size() == without.size() + 2);
   for (std::size_t i = 0; i < 8; ++i) {  // gyro arw after row 3, accelerometer bias_instability after row 6
     const BudgetRowd& w = with[i < 4 ? i : i < 7 ? i + 1 : i + 2];
-    INFO(without[i].group << "," << without[i].coefficient);
+    INFO(group_name(without[i].group) << "," << without[i].coefficient);
     CHECK(w.coefficient == without[i].coefficient);
     CHECK(w.dv_m_s == without[i].dv_m_s);
     CHECK(w.dr_m == without[i].dr_m);
@@ -221,7 +221,7 @@ TEST_CASE("random rows: 1 sigma of the covariance, dH by the memo's formula, in 
   REQUIRE(rc.terms.size() == 9);
   const auto row = [&](const std::string& group, const std::string& name) {
     for (const BudgetRowd& r : rows)
-      if (r.group == group && r.coefficient == name) return r;
+      if (group_name(r.group) == group && r.coefficient == name) return r;
     FAIL("no row " << group << "," << name);
     return BudgetRowd{};
   };
@@ -260,7 +260,7 @@ TEST_CASE("Monte Carlo with noise sequences matches the linear covariance (tacti
   // and both together: N = 1000 nonlinear flights with the noise held over
   // each 0.05 s RK4 step, against the 1-sigma rows at the same step. The
   // sample RMS of N Gaussian draws spreads by 1/sqrt(2N) = 2.2 %; the
-  // issue's bar is 10 %.
+  // bar is 10 %.
   // dH and E are compared with their exact RMS, sqrt of the quadratic form
   // of the covariance; the memo's formula from the 1-sigma values (the
   // budget's dH) adds two terms' magnitudes and is not an RMS.

@@ -8,7 +8,7 @@
 using namespace strapdown;
 
 namespace {
-/// Agreement to 1e-6 relative, or 1e-9 absolute near zero (the bar).
+/// Agreement to 1e-6 relative, or 1e-9 absolute near zero (the bar).
 bool close(double a, double b) { return std::abs(a - b) <= std::max(1e-6 * std::abs(b), 1e-9); }
 }  // namespace
 
@@ -20,7 +20,7 @@ TEST_CASE("CVODE at rtol 1e-10 reproduces the RK4 budget to 1e-6", "[physics]") 
     REQUIRE(cv.size() == rk4.size());
     double worst = 0;
     for (std::size_t i = 0; i < rk4.size(); ++i) {
-      INFO(file << " " << rk4[i].group << "," << rk4[i].coefficient);
+      INFO(file << " " << group_name(rk4[i].group) << "," << rk4[i].coefficient);
       for (int j = 0; j < 3; ++j) {
         CHECK(close(cv[i].dv_m_s(j), rk4[i].dv_m_s(j)));
         CHECK(close(cv[i].dr_m(j) / 1e3, rk4[i].dr_m(j) / 1e3));  // in the CSV's km

@@ -60,7 +60,7 @@ TEST_CASE("a 3x3 term's sources are its non-zero elements, labelled output then 
 }
 
 TEST_CASE("the datasheet's deterministic terms against the nonlinear equations: rel_diff < 1e-3", "[physics]") {
-  // The issue's bar, each element at its configured value (1 mrad, 1 deg/h/g,
+  // The bar, each element at its configured value (1 mrad, 1 deg/h/g,
   // 0.5 mrad, 50 ug/g^2) on the memo's vehicle. An element with no input
   // in this planar flight (a misalignment onto the roll or yaw rate, which
   // stay 0) has zero error both ways.
@@ -71,7 +71,7 @@ TEST_CASE("the datasheet's deterministic terms against the nonlinear equations: 
   REQUIRE(rows.size() == 24);
   int live = 0;
   for (const ValidationRow& r : rows) {
-    INFO(info(r.source.coefficient).group_name << "," << info(r.source.coefficient).name << " "
+    INFO(group_name(info(r.source.coefficient).group) << "," << info(r.source.coefficient).name << " "
                                               << io::axis_label(r.source) << " rel_diff " << r.rel_diff);
     if (r.linear_dr_m == 0) {
       CHECK(r.nonlinear_dr_m == 0);
@@ -99,7 +99,7 @@ TEST_CASE("a 3x3 term's row is the RSS over its elements; sensitivity and per-so
   for (std::size_t i = 0; i < 12; ++i) {
     const BudgetRowd& r = rows[i];
     if (std::size_t(r.term) < memo_coefficient_count) continue;
-    INFO(r.group << "," << r.coefficient);
+    INFO(group_name(r.group) << "," << r.coefficient);
     Vector3d dv2 = Vector3d::Zero(), dr2 = Vector3d::Zero();
     for (const SourceImpactd& s : each) {
       if (s.source.coefficient != r.term) continue;

@@ -239,7 +239,7 @@ std::vector<TrajectorySampled> j2_orbit(double every_s, double span_s) {
 }  // namespace
 
 TEST_CASE("sampling study: a J2 orbit every 10, 60 and 240 s gives one budget, or the coarse one is refused", "[physics]") {
-  // Issue 19: budgets within 1 % of each other, or the coarse one refused
+  // Budgets within 1 % of each other, or the coarse one refused
   // by trajectory.max_force_error_m_s2 (its default). The reference is the
   // 10 s sampling; a day of orbit, the memo's gyro and accelerometer terms.
   const double span_s = test::sanitized ? 6000 : 86400;
@@ -305,7 +305,7 @@ std::string burn_ephemeris(Vector3d& r_burn, Vector3d& dv_burn) {
 }  // namespace
 
 TEST_CASE("an impulsive burn: the instruments sense it, and the error after it follows the orbit's dynamics", "[physics]") {
-  // Issue 19. A coast, a 50 m/s burn at a segment boundary, a coast; the
+  // A coast, a 50 m/s burn at a segment boundary, a coast; the
   // velocity-frame attitude (body x along V). Expected values: right after
   // the burn an accelerometer scale factor s on x gives dV = s dV_burn
   // (the jump condition, docs/model.md section 5); from there to the end

@@ -111,7 +111,7 @@ TEST_CASE("the error matrix predicts the nonlinear navigation error", "[physics]
       Eigen::Matrix<double, 6, 1> nonlinear, linear;
       nonlinear << fl.indicated.r_i - fl.truth.r_i, fl.indicated.v_i - fl.truth.v_i;
       linear << lin.errors[k].dr_i, lin.errors[k].dv_i;
-      INFO(file << ": " << info(src[k].coefficient).group_name << "," << info(src[k].coefficient).name
+      INFO(file << ": " << group_name(info(src[k].coefficient).group) << "," << info(src[k].coefficient).name
                 << " axis " << src[k].axis << " |linear| " << linear.norm() << " |nonlinear| "
                 << nonlinear.norm());
       if (linear.norm() == 0.0) {

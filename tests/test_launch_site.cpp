@@ -1,4 +1,4 @@
-// A launch site (issue 13, first part): latitude, longitude, azimuth and
+// A launch site: latitude, longitude, azimuth and
 // the Earth's rotation, and the orbit's orientation at injection.
 
 #include "support.hpp"
@@ -42,7 +42,7 @@ TEST_CASE("the memo's frame is the site at 90 deg N, 90 deg W, due east", "[phys
 TEST_CASE("without the Earth's rotation every local-frame table is the same from any site", "[physics]") {
   // A point-mass Earth that does not turn has no preferred direction: the
   // flight from any latitude, longitude and azimuth is the memo's rotated,
-  // and the local-frame errors are the same (issue 13's bar 1e-9).
+  // and the local-frame errors are the same (bar 1e-9).
   const io::Config& cfg = test::nominal_config();
   const double step_s = test::sanitized ? 0.05 : 0.02;
   const Missiond& memo = cfg.mission;

@@ -46,7 +46,7 @@ void check_local(const BudgetRowd& got, const MemoRow& memo, double scale) {
 const BudgetRowd& row(const std::vector<BudgetRowd>& rows, const std::string& group,
                       const std::string& coefficient) {
   for (const BudgetRowd& r : rows)
-    if (r.group == group && r.coefficient == coefficient) return r;
+    if (group_name(r.group) == group && r.coefficient == coefficient) return r;
   FAIL("no row " << group << "," << coefficient);
   return rows.front();
 }

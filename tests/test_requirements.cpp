@@ -10,7 +10,7 @@ using namespace strapdown;
 
 namespace {
 
-// Memo-like tolerances (issue 4): dVv, dVh 5 m/s; dVc 10 m/s; dRv 2 km; dH 5 km.
+// Memo-like tolerances: dVv, dVh 5 m/s; dVc 10 m/s; dRv 2 km; dH 5 km.
 std::vector<Tolerance> memo_like() {
   return {{0, 5.0}, {1, 5.0}, {2, 10.0}, {3, 2.0e3}, {6, 5.0e3}};
 }

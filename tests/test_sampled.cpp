@@ -23,7 +23,7 @@ std::vector<TrajectorySampled> without_outputs(std::vector<TrajectorySampled> s)
 }  // namespace
 
 TEST_CASE("the built-in nominal flown back from its own samples gives its budget", "[physics]") {
-  // Issue 11's bars: samples every 0.1 s give every budget entry to 1e-6
+  // The bars of docs/config.md: samples every 0.1 s give every budget entry to 1e-6
   // relative, every 1 s to 1e-4; with f and w dropped (derived), 1e-3.
   for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"}) {
     INFO(file);
@@ -169,7 +169,7 @@ TEST_CASE("a circular orbit held in LVLH: Clohessy-Wiltshire (closed forms)", "[
 }
 
 TEST_CASE("an event off the step grid: the step to it is shortened", "[physics]") {
-  // Issue 11: a burn that ends at 54.004 s, stepped at 0.01 s, agrees with
+  // A burn that ends at 54.004 s, stepped at 0.01 s, agrees with
   // a 0.001 s run (where 54.004 is on the grid) to 1e-6.
   Missiond m = test::one_stage(80.0, 51.53, 21.13, 146.0, 54.004, 3.986004418e14);
   m.vehicle.stages[0].coast_s = 20.0;

@@ -18,11 +18,11 @@ Elements<double> injected_elements(const Missiond& m, double step_s) {
 }  // namespace
 
 TEST_CASE("the memo vehicle targeted to a circular 1000 km orbit", "[physics]") {
-  // The case: the memo aimed for a circular 1000 km orbit and its
+  // The memo's own case: it aimed for a circular 1000 km orbit and its
   // program reaches e = 0.0036. Freeing the last burn, the 252-752 s pitch
   // rate and the third stage's coast (three parameters for a, ex, ey), the
   // solved nominal must reach e < 1e-5 and an altitude within 0.01 km
-  // (the bars), measured by orbit_elements on a fresh flight.
+  // (the bars), measured by orbit_elements on a fresh flight.
   const io::Config cfg = test::load_config(test::source_path("configs/memo_circular.yaml"));
   REQUIRE(cfg.targeting);
   const double step_s = test::flight_step(cfg.step_s);
@@ -60,7 +60,7 @@ TEST_CASE("the memo vehicle targeted to a circular 1000 km orbit", "[physics]") 
 
 TEST_CASE("the example from a real site reaches its circular orbit", "[physics]") {
   // configs/cape_circular.yaml: 28.5 deg N due east, rotation and J2, the
-  // same three free parameters; the bars (e < 1e-5, 0.01 km).
+  // same three free parameters; the bars e < 1e-5, 0.01 km.
   const io::Config cfg = test::load_config(test::source_path("configs/cape_circular.yaml"));
   REQUIRE(cfg.targeting);
   const double step_s = test::flight_step(cfg.step_s);

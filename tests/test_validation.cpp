@@ -15,7 +15,7 @@ TEST_CASE("validation: linear within 1e-3 at the configured values, worse as the
   REQUIRE(rows.size() == 17 * 4);  // 17 sources x scales 1, 10, 100, 1000
   for (std::size_t i = 0; i < rows.size(); i += 4) {
     const ValidationRow& one = rows[i];
-    INFO(info(one.source.coefficient).group_name << "," << info(one.source.coefficient).name
+    INFO(group_name(info(one.source.coefficient).group) << "," << info(one.source.coefficient).name
                                                   << " axis " << one.source.axis << " rel_diff " << one.rel_diff);
     CHECK(one.scale == 1);
     if (one.linear_dr_m == 0) {  // scale factor on a gyro axis that never turns
@@ -35,9 +35,9 @@ TEST_CASE("validation: linear within 1e-3 at the configured values, worse as the
 
 TEST_CASE("Monte Carlo: 400 samples match the linear RSS within 15 %", "[physics]") {
   // Sample RMS of N = 400 has a statistical spread of about 1/sqrt(2N) =
-  // 3.5 %; 15 % is the issue's bar. dH and E come out near 0.92: the memo's
+  // 3.5 %; the bar is 15 %. dH and E come out near 0.92: the memo's
   // formula adds the row magnitudes of 2 dVh/V and dRv/r, which overstates
-  // the error when the two have opposite signs (README, Monte Carlo).
+  // the error when the two have opposite signs (docs/tables.md, monte-carlo).
   // Under the sanitizers (a 10x slower build) 50 samples at 0.05 s: spread
   // 10 %, bar 40 %, which still catches a wrong sign, axis or unit in the
   // sampling.

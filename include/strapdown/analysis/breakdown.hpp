@@ -78,12 +78,29 @@ struct HistoryRow : ErrorColumns<double> {
   Coefficient coefficient;
 };
 
-/// The local frame at any time of the flight. At launch V = 0, so the
-/// cross-track axis is the launch frame's Y (north) and the vertical R(0).
-inline Matrix3d local_frame_in_flight(const Vector3d& r, const Vector3d& v) {
+/// The cross-track direction of the launch plane, from the trajectory: at
+/// launch V may be zero, and the plane is then the one R(0) and the first
+/// acceleration's thrust C(0) f(0) span (the memo's frame: its Y, north);
+/// for a vertical launch (C f along R), the body pitch axis C(0) y.
+template <typename Trajectory>
+Vector3d launch_cross_track(const Trajectory& traj) {
+  const Interval<double> first = event_intervals(traj).front();
+  const NavStated x0 = traj.initial_state();
+  const Vector3d f_i = x0.C_ib * traj.outputs(traj.segment(first), first.begin_s).f_b;
+  const Vector3d u_v = x0.r_i.normalized();
+  Vector3d h = u_v.cross(f_i);
+  if (!(h.norm() > 1e-9 * f_i.norm())) h = x0.C_ib.col(1) - u_v * u_v.dot(x0.C_ib.col(1));
+  return h.normalized();
+}
+
+/// The local frame at any time of the flight. Where V = 0 (at launch), the
+/// vertical is R and the cross-track axis `cross_track` (from
+/// launch_cross_track), made normal to R.
+inline Matrix3d local_frame_in_flight(const Vector3d& r, const Vector3d& v, const Vector3d& cross_track) {
   const Vector3d h = r.cross(v);
   if (h.norm() > 1e-12 * r.norm() * std::max(v.norm(), 1e-300)) return local_frame(r, v);
-  const Vector3d u_v = r.normalized(), u_c = Vector3d::UnitY();
+  const Vector3d u_v = r.normalized();
+  const Vector3d u_c = (cross_track - u_v * u_v.dot(cross_track)).normalized();
   Matrix3d L;
   L.row(0) = u_v.transpose();
   L.row(1) = u_c.cross(u_v).transpose();
@@ -103,9 +120,11 @@ std::vector<HistoryRow> history(const Trajectory& mission, const InstrumentError
   const Lanes lanes = source_lanes(mission, src);
   const double end_s = injection_time_s(mission);
   std::vector<HistoryRow> rows;
+  const Vector3d cross_track = launch_cross_track(mission);
   const auto record = [&](const Eigen::VectorXd& x, double t) {
     const NavStated nav = layout::nav_state(x.data());
-    const Matrix3d L = frame == Frame::local ? local_frame_in_flight(nav.r_i, nav.v_i) : Matrix3d::Identity();
+    const Matrix3d L =
+        frame == Frame::local ? local_frame_in_flight(nav.r_i, nav.v_i, cross_track) : Matrix3d::Identity();
     for (Coefficient c : all_coefficients()) {
       if (is_random(c) || !errors.configured(c)) continue;
       HistoryRow row;

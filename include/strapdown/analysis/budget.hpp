@@ -52,7 +52,7 @@ std::vector<SourceImpact<T>> source_impacts(const Propagation<T>& p, const std::
 /// of its covariance) or a total.
 template <typename T>
 struct BudgetRow : ErrorColumns<T> {
-  std::string group;        ///< gyro | accelerometer | all
+  Group group = Group::all;  ///< gyro | accelerometer | alignment | all
   std::string coefficient;  ///< e0 ... scale_factor, or total
   bool total = false;
   Vector3<T> value = Vector3<T>::Zero();  ///< configured per axis (config units; a 3x3 term: row maxima)
@@ -68,7 +68,7 @@ using BudgetRowd = BudgetRow<double>;
 /// equatorial orbit).
 template <typename T>
 struct OrbitRow {
-  std::string group;
+  Group group = Group::all;
   std::string coefficient;
   bool total = false;
   Elements<T> change = Elements<T>::Zero();
@@ -102,14 +102,16 @@ template <typename T>
 void take_roots(OrbitRow<T>& acc) {
   acc.change = element_roots(acc.change);
 }
+/// The total of `group` over `rows`: of the rows of that group, or of all
+/// of them for Group::all.
 template <typename Row>
-Row rss_total(const std::vector<Row>& rows, const std::string& group, const std::string& of_group) {
+Row rss_total(const std::vector<Row>& rows, Group group) {
   Row t;
   t.group = group;
   t.coefficient = "total";
   t.total = true;
   for (const Row& r : rows)
-    if (of_group.empty() || r.group == of_group) accumulate_squares(t, r);
+    if (group == Group::all || r.group == group) accumulate_squares(t, r);
   take_roots(t);
   return t;
 }
@@ -135,7 +137,7 @@ std::vector<BudgetRow<T>> coefficient_rows(const InstrumentErrors<T>& values,
   for (Coefficient c : all_coefficients()) {
     if (!has_row(c, values)) continue;
     BudgetRow<T> row;
-    row.group = info(c).group_name;
+    row.group = info(c).group;
     row.coefficient = info(c).name;
     row.value = values.row_values(c);
     row.unit = info(c).unit;
@@ -166,10 +168,10 @@ std::vector<BudgetRow<T>> coefficient_rows(const InstrumentErrors<T>& values,
 template <typename Row>
 void append_totals(std::vector<Row>& rows) {
   std::vector<Row> totals;
-  for (const char* group : {"gyro", "accelerometer", "alignment"})
-    totals.push_back(detail::rss_total(rows, group, group));
+  for (const Group group : {Group::gyro, Group::accelerometer, Group::alignment})
+    totals.push_back(detail::rss_total(rows, group));
   rows.insert(rows.end(), totals.begin(), totals.end());
-  rows.push_back(detail::rss_total(totals, "all", ""));
+  rows.push_back(detail::rss_total(totals, Group::all));
 }
 
 /// Everything a budget is made of: the deterministic sources' propagation
@@ -256,7 +258,7 @@ OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>
   for (Coefficient c : all_coefficients()) {
     if (!has_row(c, errors)) continue;
     OrbitRow<T> row;
-    row.group = info(c).group_name;
+    row.group = info(c).group;
     row.coefficient = info(c).name;
     Elements<T> variance = undefined;
     if (is_random(c)) {

@@ -159,7 +159,7 @@ MonteCarlo monte_carlo(const Trajectory& mission, const InstrumentErrorsd& sigma
     mc.samples[i] = monte_carlo_sample(mission, sigma, seed, i, step_s, frame);
   }, progress);
   BudgetRowd& acc = mc.rms;
-  acc.group = "all";
+  acc.group = Group::all;
   acc.coefficient = "rms";
   acc.total = true;
   for (const MonteCarloSample& s : mc.samples)  // in sample order: bit-identical sums

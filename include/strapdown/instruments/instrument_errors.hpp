@@ -13,11 +13,24 @@
 
 namespace strapdown {
 
-enum class Group { gyro, accelerometer, alignment };
+/// The groups of the budget's rows: the instruments' and the alignment's
+/// terms, and `all` for the all-instruments total.
+enum class Group { gyro, accelerometer, alignment, all };
+
+/// A group's name, as the CSV `group` column writes it.
+inline const char* group_name(Group g) {
+  switch (g) {
+    case Group::gyro: return "gyro";
+    case Group::accelerometer: return "accelerometer";
+    case Group::alignment: return "alignment";
+    case Group::all: return "all";
+  }
+  return "all";
+}
 
 /// The error terms, in budget order within each group: the memo's seven
-/// coefficients and the initial misalignment (enum values 0-7, as before
-/// issue 12), then a datasheet's terms (docs/model.md section 4).
+/// coefficients and the initial misalignment (enum values 0-7, the memo's
+/// order), then a datasheet's terms (docs/model.md section 4).
 enum class Coefficient : int {
   drift = 0,           ///< e0, g-insensitive drift, deg/h
   g_drift,             ///< e1, g-sensitive (mass-unbalance) drift, deg/h/g
@@ -57,7 +70,6 @@ enum class Kind {
 /// Names and units of a coefficient, as they appear in YAML and CSV.
 struct CoefficientInfo {
   Group group;
-  const char* group_name;  ///< CSV `group`
   const char* name;        ///< CSV `coefficient`
   const char* key;         ///< YAML key of the base unit under instruments.<group> (alignment: instruments.<key>)
   const char* unit;        ///< CSV `unit` (config units; for a random term the PSD root or sigma)
@@ -69,29 +81,29 @@ struct CoefficientInfo {
 inline const CoefficientInfo& info(Coefficient c) {
   using units::rad_per_deg, units::rad_s_per_deg_h;
   static const std::array<CoefficientInfo, coefficient_count> table{{
-      {Group::gyro, "gyro", "e0", "drift_deg_h", "deg/h", rad_s_per_deg_h},
-      {Group::gyro, "gyro", "e1", "g_drift_deg_h_g", "deg/h/g", rad_s_per_deg_h},
-      {Group::gyro, "gyro", "e2", "g2_drift_deg_h_g2", "deg/h/g^2", rad_s_per_deg_h},
-      {Group::gyro, "gyro", "scale_factor", "scale_factor", "-", 1.0},
-      {Group::accelerometer, "accelerometer", "bias", "bias_g", "g", 1.0},
-      {Group::accelerometer, "accelerometer", "pulse_rebalance", "pulse_rebalance", "-", 1.0},
-      {Group::accelerometer, "accelerometer", "scale_factor", "scale_factor", "-", 1.0},
-      {Group::alignment, "alignment", "misalignment", "initial_misalignment_deg", "deg", rad_per_deg},
-      {Group::gyro, "gyro", "misalignment", "misalignment_rad", "rad", 1.0, Shape::matrix},
-      {Group::gyro, "gyro", "g_sensitivity", "g_sensitivity_deg_h_g", "deg/h/g", rad_s_per_deg_h, Shape::matrix},
+      {Group::gyro, "e0", "drift_deg_h", "deg/h", rad_s_per_deg_h},
+      {Group::gyro, "e1", "g_drift_deg_h_g", "deg/h/g", rad_s_per_deg_h},
+      {Group::gyro, "e2", "g2_drift_deg_h_g2", "deg/h/g^2", rad_s_per_deg_h},
+      {Group::gyro, "scale_factor", "scale_factor", "-", 1.0},
+      {Group::accelerometer, "bias", "bias_g", "g", 1.0},
+      {Group::accelerometer, "pulse_rebalance", "pulse_rebalance", "-", 1.0},
+      {Group::accelerometer, "scale_factor", "scale_factor", "-", 1.0},
+      {Group::alignment, "misalignment", "initial_misalignment_deg", "deg", rad_per_deg},
+      {Group::gyro, "misalignment", "misalignment_rad", "rad", 1.0, Shape::matrix},
+      {Group::gyro, "g_sensitivity", "g_sensitivity_deg_h_g", "deg/h/g", rad_s_per_deg_h, Shape::matrix},
       // N in rad/sqrt(s) = value x (pi/180) / 60
-      {Group::gyro, "gyro", "arw", "arw_deg_rt_h", "deg/sqrt(h)", rad_per_deg / 60.0, Shape::axes, Kind::white},
-      {Group::gyro, "gyro", "bias_instability", "bias_instability_deg_h", "deg/h", rad_s_per_deg_h, Shape::axes,
+      {Group::gyro, "arw", "arw_deg_rt_h", "deg/sqrt(h)", rad_per_deg / 60.0, Shape::axes, Kind::white},
+      {Group::gyro, "bias_instability", "bias_instability_deg_h", "deg/h", rad_s_per_deg_h, Shape::axes,
        Kind::gauss_markov},
       // K in rad/s/sqrt(s) = value x (pi/180)/3600 / 60
-      {Group::gyro, "gyro", "rate_random_walk", "rate_random_walk_deg_h_rt_h", "deg/h/sqrt(h)", rad_s_per_deg_h / 60.0,
+      {Group::gyro, "rate_random_walk", "rate_random_walk_deg_h_rt_h", "deg/h/sqrt(h)", rad_s_per_deg_h / 60.0,
        Shape::axes, Kind::random_walk},
-      {Group::accelerometer, "accelerometer", "misalignment", "misalignment_rad", "rad", 1.0, Shape::matrix},
-      {Group::accelerometer, "accelerometer", "second_order", "second_order_ug_g2", "ug/g^2", 1e-6},
+      {Group::accelerometer, "misalignment", "misalignment_rad", "rad", 1.0, Shape::matrix},
+      {Group::accelerometer, "second_order", "second_order_ug_g2", "ug/g^2", 1e-6},
       // m/s/sqrt(s) = value / 60
-      {Group::accelerometer, "accelerometer", "vrw", "vrw_m_s_rt_h", "m/s/sqrt(h)", 1.0 / 60.0, Shape::axes,
+      {Group::accelerometer, "vrw", "vrw_m_s_rt_h", "m/s/sqrt(h)", 1.0 / 60.0, Shape::axes,
        Kind::white},
-      {Group::accelerometer, "accelerometer", "bias_instability", "bias_instability_ug", "ug", 1e-6, Shape::axes,
+      {Group::accelerometer, "bias_instability", "bias_instability_ug", "ug", 1e-6, Shape::axes,
        Kind::gauss_markov},
   }};
   return table[static_cast<std::size_t>(c)];

@@ -639,7 +639,7 @@ inline void read_instruments(const Reader& config_reader, const YAML::Node& node
     rd.expect_map(g, where);
     std::vector<std::string> keys;
     for (Coefficient c : all_coefficients())
-      if (std::string(info(c).group_name) == group) {
+      if (std::string(group_name(info(c).group)) == group) {
         keys.push_back(info(c).key);
         for (const UnitVariant& u : unit_variants())
           if (u.coefficient == c) keys.push_back(u.key);
@@ -649,7 +649,7 @@ inline void read_instruments(const Reader& config_reader, const YAML::Node& node
     const Coefficient markov = std::string(group) == "gyro" ? Coefficient::gyro_bias_instability
                                                              : Coefficient::accel_bias_instability;
     for (Coefficient c : all_coefficients()) {
-      if (std::string(info(c).group_name) != group) continue;
+      if (std::string(group_name(info(c).group)) != group) continue;
       // The base key and every variant given for this coefficient.
       std::vector<UnitVariant> given;
       if (g[info(c).key]) given.push_back({c, info(c).key, info(c).unit, 1.0});

@@ -77,7 +77,7 @@ inline void error_cells(std::string& out, const ErrorColumns<double>& r, Frame f
 inline std::string budget_csv(const std::vector<BudgetRowd>& rows, Frame frame = Frame::local) {
   std::string out = budget_header(frame) + "\n";
   for (const BudgetRowd& r : rows) {
-    out += r.group + "," + r.coefficient;
+    out += std::string(group_name(r.group)) + "," + r.coefficient;
     if (r.total) {
       out += ",,,,";
     } else {
@@ -97,7 +97,7 @@ inline std::string orbit_csv(const std::vector<OrbitRowd>& rows) {
                                                  units::rad_per_deg, 1e3, 1e3};
   std::string out = std::string(orbit_header) + "\n";
   for (const OrbitRowd& r : rows) {
-    out += r.group + "," + r.coefficient;
+    out += std::string(group_name(r.group)) + "," + r.coefficient;
     for (int k = 0; k < element_count; ++k) {
       out += ',';
       if (!std::isnan(r.change(k))) out += format_number(r.change(k) / si_per_unit[k]);
@@ -132,7 +132,7 @@ inline std::string per_source_csv(const std::vector<SourceImpactd>& impacts, Fra
   std::string out = per_source_header(frame) + "\n";
   for (const SourceImpactd& s : impacts) {
     const CoefficientInfo& c = info(s.source.coefficient);
-    out += std::string(c.group_name) + "," + c.name + "," + axis_label(s.source) + "," + c.unit;
+    out += std::string(group_name(c.group)) + "," + c.name + "," + axis_label(s.source) + "," + c.unit;
     detail::error_cells(out, s, frame, ColumnSet::no_memo);
     out += '\n';
   }
@@ -160,7 +160,7 @@ inline std::string validation_csv(const std::vector<ValidationRow>& rows) {
   std::string out = std::string(validation_header) + "\n";
   for (const ValidationRow& r : rows) {
     const CoefficientInfo& c = info(r.source.coefficient);
-    out += std::string(c.group_name) + "," + c.name + "," + axis_label(r.source);
+    out += std::string(group_name(c.group)) + "," + c.name + "," + axis_label(r.source);
     detail::cells(out, {r.source.value, r.scale, r.linear_dr_m, r.linear_dv_m_s, r.nonlinear_dr_m,
                         r.nonlinear_dv_m_s, r.rel_diff});
     out += '\n';
@@ -187,7 +187,7 @@ inline std::string requirements_csv(const Requirements& req) {
   std::string out = std::string(requirements_header) + "\n";
   for (const RequirementRow& r : req.rows) {
     const CoefficientInfo& c = info(r.coefficient);
-    out += std::string(c.group_name) + "," + c.name + "," + c.unit;
+    out += std::string(group_name(c.group)) + "," + c.name + "," + c.unit;
     detail::cells(out, {r.configured, r.alone_max, r.balanced});
     out += std::string(",") + columns()[r.binding].name + "\n";
   }
@@ -200,7 +200,7 @@ inline std::string phases_csv(const std::vector<PhaseRow>& rows, Frame frame = F
   std::string out = phases_header(frame) + "\n";
   for (const PhaseRow& r : rows) {
     const CoefficientInfo& c = info(r.coefficient);
-    out += std::string(c.group_name) + "," + c.name + "," + csv_text(r.phase);
+    out += std::string(group_name(c.group)) + "," + c.name + "," + csv_text(r.phase);
     detail::cells(out, {r.value(0), r.value(1), r.value(2)});
     out += std::string(",") + c.unit;
     detail::error_cells(out, r, frame);
@@ -214,7 +214,7 @@ inline std::string history_csv(const std::vector<HistoryRow>& rows, Frame frame 
   std::string out = history_header(frame) + "\n";
   for (const HistoryRow& r : rows) {
     const CoefficientInfo& c = info(r.coefficient);
-    out += format_number(r.t_s) + "," + c.group_name + "," + c.name;
+    out += format_number(r.t_s) + "," + group_name(c.group) + "," + c.name;
     detail::error_cells(out, r, frame, ColumnSet::components);
     out += '\n';
   }

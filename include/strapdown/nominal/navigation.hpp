@@ -40,7 +40,7 @@ NavState<T> launch_state(T elevation_rad, T earth_radius_m) {
   return x;
 }
 
-/// Where and how the built-in vehicle leaves the ground (issue 13): the
+/// Where and how the built-in vehicle leaves the ground (docs/model.md section 2): the
 /// inertial frame is the Earth-fixed frame at t = 0, z along the polar axis
 /// and x through longitude 0.
 template <typename T>
