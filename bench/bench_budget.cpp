@@ -33,7 +33,7 @@ std::vector<Sourced> live_pairs() {
   for (Coefficient c : memo_coefficients())
     for (int axis = 0; axis < 3; ++axis) {
       const Sourced s{c, axis, 1.0};
-      if (source_lanes(nominal().mission, {s}).of[0] != Lanes::none) out.push_back(s);
+      if (source_lanes(nominal().mission(), {s}).of[0] != Lanes::none) out.push_back(s);
     }
   return out;
 }
@@ -53,7 +53,7 @@ std::vector<Sourced> n_sources(int n) {
 
 void set_counters(benchmark::State& state, double steps, const std::vector<Sourced>& src) {
   const double sources = double(src.size());
-  const double lanes = double(source_lanes(nominal().mission, src).total);
+  const double lanes = double(source_lanes(nominal().mission(), src).total);
   state.counters["steps"] = steps;
   state.counters["sources"] = sources;
   state.counters["lanes"] = lanes;
@@ -67,7 +67,7 @@ void set_counters(benchmark::State& state, double steps, const std::vector<Sourc
 }  // namespace
 
 static void nominal_trajectory(benchmark::State& state) {
-  const Missiond& m = nominal().mission;
+  const Missiond& m = nominal().mission();
   for (auto _ : state) benchmark::DoNotOptimize(propagate_nominal(m, default_step_s));
   set_counters(state, 81000, {});
 }
@@ -75,7 +75,7 @@ BENCHMARK(nominal_trajectory)->Unit(benchmark::kMillisecond);
 
 static void budget_rk4(benchmark::State& state) {
   const io::Config& cfg = nominal();
-  for (auto _ : state) benchmark::DoNotOptimize(budget(cfg.mission, cfg.instruments, default_step_s));
+  for (auto _ : state) benchmark::DoNotOptimize(budget(cfg.mission(), cfg.instruments, default_step_s));
   set_counters(state, 81000, sources(cfg.instruments));
 }
 BENCHMARK(budget_rk4)->Unit(benchmark::kMillisecond);
@@ -85,7 +85,7 @@ static void budget_imported(benchmark::State& state) {
   // 0.1 s (--table trajectory --every 0.1): interpolation in place of the
   // integrated nominal. The goal: within 1.5x of budget_rk4.
   const io::Config& cfg = nominal();
-  static const SampledTrajectoryd imported(sample_trajectory(cfg.mission, default_step_s, 0.1), cfg.mission.constants);
+  static const SampledTrajectoryd imported(sample_trajectory(cfg.mission(), default_step_s, 0.1), cfg.mission().constants);
   for (auto _ : state) benchmark::DoNotOptimize(budget(imported, cfg.instruments, default_step_s));
   set_counters(state, 81000, sources(cfg.instruments));
 }
@@ -111,7 +111,7 @@ static void covariance_random(benchmark::State& state) {
   // no more than budget_rk4 (the 17 deterministic sources).
   const io::Config& cfg = nominal();
   const InstrumentErrorsd e = every_random_term();
-  for (auto _ : state) benchmark::DoNotOptimize(random_covariance(cfg.mission, e, default_step_s));
+  for (auto _ : state) benchmark::DoNotOptimize(random_covariance(cfg.mission(), e, default_step_s));
   set_counters(state, 81000, {});
   state.counters["terms"] = double(random_terms(e).size());
 }
@@ -124,7 +124,7 @@ static void budget_rk4_random(benchmark::State& state) {
   const io::Config& cfg = nominal();
   InstrumentErrorsd e = every_random_term();
   for (Coefficient c : memo_coefficients()) e[c] = cfg.instruments[c];
-  for (auto _ : state) benchmark::DoNotOptimize(budget(cfg.mission, e, default_step_s));
+  for (auto _ : state) benchmark::DoNotOptimize(budget(cfg.mission(), e, default_step_s));
   set_counters(state, 81000, sources(e));
   state.counters["terms"] = double(random_terms(e).size());
 }
@@ -135,9 +135,9 @@ static void budget_cvode(benchmark::State& state) {
   const io::Config& cfg = nominal();
   long steps = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(budget(cfg.mission, cfg.instruments, CvodePropagator{1e-10, 1e-12}));
+    benchmark::DoNotOptimize(budget(cfg.mission(), cfg.instruments, CvodePropagator{1e-10, 1e-12}));
   }
-  steps = long(CvodePropagator{1e-10, 1e-12}(cfg.mission, sources(cfg.instruments)).steps);
+  steps = long(CvodePropagator{1e-10, 1e-12}(cfg.mission(), sources(cfg.instruments)).steps);
   set_counters(state, double(steps), sources(cfg.instruments));
 }
 BENCHMARK(budget_cvode)->Unit(benchmark::kMillisecond);
@@ -145,7 +145,7 @@ BENCHMARK(budget_cvode)->Unit(benchmark::kMillisecond);
 
 static void per_source_table(benchmark::State& state) {
   const io::Config& cfg = nominal();
-  for (auto _ : state) benchmark::DoNotOptimize(per_source(cfg.mission, default_step_s));
+  for (auto _ : state) benchmark::DoNotOptimize(per_source(cfg.mission(), default_step_s));
   set_counters(state, 81000, unit_sources<double>());
 }
 BENCHMARK(per_source_table)->Unit(benchmark::kMillisecond);
@@ -153,13 +153,13 @@ BENCHMARK(per_source_table)->Unit(benchmark::kMillisecond);
 static void monte_carlo_sample(benchmark::State& state) {
   // One sample: the nonlinear navigation equations with every coefficient.
   const io::Config& cfg = nominal();
-  for (auto _ : state) benchmark::DoNotOptimize(fly_indicated(cfg.mission, cfg.instruments, default_step_s));
+  for (auto _ : state) benchmark::DoNotOptimize(fly_indicated(cfg.mission(), cfg.instruments, default_step_s));
   set_counters(state, 81000, {});
 }
 BENCHMARK(monte_carlo_sample)->Unit(benchmark::kMillisecond);
 
 static void scaling_sources(benchmark::State& state) {
-  const Missiond& m = nominal().mission;
+  const Missiond& m = nominal().mission();
   const std::vector<Sourced> src = n_sources(int(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(propagate(m, src, default_step_s));
   set_counters(state, 81000, src);
@@ -172,7 +172,7 @@ static void scaling_step(benchmark::State& state) {
   const io::Config& cfg = nominal();
   const std::vector<Sourced> src = sources(cfg.instruments);
   const double h = double(state.range(0)) * 1e-6;
-  for (auto _ : state) benchmark::DoNotOptimize(propagate(cfg.mission, src, h));
+  for (auto _ : state) benchmark::DoNotOptimize(propagate(cfg.mission(), src, h));
   set_counters(state, 810.0 / h, src);
 }
 BENCHMARK(scaling_step)->Arg(40000)->Arg(20000)->Arg(10000)->Arg(5000)->Unit(benchmark::kMillisecond);

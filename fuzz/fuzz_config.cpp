@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const strapdown::io::Config cfg = strapdown::io::parse_config(text, "fuzz.yaml");
     // What a run does next without integrating: the event grid and sources.
-    (void)strapdown::make_timeline(cfg.mission, cfg.step_s).total_steps();
+    (void)strapdown::make_timeline(cfg.mission(), cfg.integration.step_s).total_steps();
     (void)strapdown::sources(cfg.instruments).size();
     (void)strapdown::random_terms(cfg.instruments).size();
   } catch (const strapdown::ConfigError&) {

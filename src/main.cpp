@@ -231,20 +231,20 @@ Options parse_args(int argc, char** argv) {
 /// `targeting` (solved with RK4 at the step).
 io::TableOutput run(const Options& o, const io::Config& loaded) {
   io::Config cfg = loaded;
-  const double step_s = o.step_s.value_or(cfg.step_s);
+  const double step_s = o.step_s.value_or(cfg.integration.step_s);
   if (cfg.targeting) {
     io::check_step(cfg, step_s);
-    const strapdown::TargetingResult t = strapdown::target(cfg.mission, *cfg.targeting, step_s);
+    const strapdown::TargetingResult t = strapdown::target(cfg.mission(), *cfg.targeting, step_s);
     if (o.table == "targeting") return {io::targeting_csv(t.rows), {}};
-    cfg.mission = t.mission;
+    cfg.mission() = t.mission;
   } else if (o.table == "targeting") {
     throw strapdown::ConfigError(cfg.path, 0, 0,
                                  "--table targeting needs a 'targeting' section, e.g. targeting: {orbit: "
                                  "{circular_altitude_km: 1000}, free: ['stages[3].burn_s', ...]}");
   }
-  const std::string method = o.integrator.value_or(cfg.method);
+  const std::string method = o.integrator.value_or(cfg.integration.method);
   if (method == "cvode" && !have_cvode)
-    throw strapdown::ConfigError(cfg.path, cfg.method_line, cfg.method_column,
+    throw strapdown::ConfigError(cfg.path, cfg.integration.method_line, cfg.integration.method_column,
                                  "integration.method 'cvode' is not available: this build has no SUNDIALS");
   const io::TableInfo table = *io::find_table(o.table);
   // The random terms' covariance is RK4 whatever the integrator.
@@ -262,12 +262,12 @@ io::TableOutput run(const Options& o, const io::Config& loaded) {
         throw;
       }
     };
-    return cfg.trajectory ? write(*cfg.trajectory) : write(cfg.mission);
+    return cfg.visit(write);
   };
   io::TableOutput out;
 #ifdef STRAPDOWN_HAVE_CVODE
   if (method == "cvode") {
-    strapdown::CvodePropagator cvode{cfg.rtol, cfg.atol};
+    strapdown::CvodePropagator cvode{cfg.integration.rtol, cfg.integration.atol};
     cvode.covariance_step_s = step_s;
     out = with(cvode);
   }
@@ -336,8 +336,8 @@ int main(int argc, char** argv) {
   try {
     const io::Config cfg = io::load_config(o.config);
     for (const auto& w : cfg.warnings) std::cerr << program << ": " << w.text << "\n";
-    out = o.check ? io::TableOutput{io::config_summary(cfg, o.integrator.value_or(cfg.method),
-                                                       o.step_s.value_or(cfg.step_s)),
+    out = o.check ? io::TableOutput{io::config_summary(cfg, o.integrator.value_or(cfg.integration.method),
+                                                       o.step_s.value_or(cfg.integration.step_s)),
                                     {}}
                   : run(o, cfg);
   } catch (const std::exception& e) {

@@ -10,9 +10,9 @@ using namespace strapdown;
 TEST_CASE("phase contributions of every source add up to its full-run error", "[physics]") {
   for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"}) {
     const io::Config cfg = test::load_config(test::source_path(file));
-    const PhaseBreakdown pb = phase_breakdown(cfg.mission, cfg.instruments, Rk4Propagatord{cfg.step_s});
+    const PhaseBreakdown pb = phase_breakdown(cfg.mission(), cfg.instruments, Rk4Propagatord{cfg.integration.step_s});
     const std::vector<Sourced> src = sources(cfg.instruments);
-    const Propagationd full = propagate(cfg.mission, src, cfg.step_s);
+    const Propagationd full = propagate(cfg.mission(), src, cfg.integration.step_s);
     const std::size_t np = pb.phases.size();
     REQUIRE(pb.sources.size() == src.size() * np);
     for (std::size_t k = 0; k < src.size(); ++k) {
@@ -30,7 +30,7 @@ TEST_CASE("phase contributions of every source add up to its full-run error", "[
 
 TEST_CASE("phases: names, and no thrust-proportional error while coasting", "[physics]") {
   const io::Config& cfg = test::nominal_config();
-  const PhaseBreakdown pb = phase_breakdown(cfg.mission, cfg.instruments, Rk4Propagatord{cfg.step_s});
+  const PhaseBreakdown pb = phase_breakdown(cfg.mission(), cfg.instruments, Rk4Propagatord{cfg.integration.step_s});
   // The memo's four stages: 4 burns and 3 coasts (stage 4 has none).
   REQUIRE(pb.phases.size() == 7);
   CHECK(pb.phases[0].name == "1 burn");
@@ -46,27 +46,27 @@ TEST_CASE("phases: names, and no thrust-proportional error while coasting", "[ph
 
 TEST_CASE("history: from launch to injection, ending on the budget", "[physics]") {
   const io::Config& cfg = test::nominal_config();
-  const std::vector<HistoryRow> rows = history(cfg.mission, cfg.instruments, cfg.step_s, 100.0);
+  const std::vector<HistoryRow> rows = history(cfg.mission(), cfg.instruments, cfg.integration.step_s, 100.0);
   // 7 configured coefficients at t = 0, 100, ..., 800 and at injection (810 s).
   REQUIRE(rows.size() == 7 * 10);
   CHECK(rows.front().t_s == 0.0);
   CHECK(rows.front().dr_m.norm() == 0.0);
   CHECK(rows[7].t_s == Approx(100.0));
   CHECK(rows.back().t_s == Approx(810.0));
-  const std::vector<BudgetRowd> b = budget(cfg.mission, cfg.instruments, cfg.step_s);
+  const std::vector<BudgetRowd> b = budget(cfg.mission(), cfg.instruments, cfg.integration.step_s);
   for (std::size_t i = rows.size() - 7; i < rows.size(); ++i) {
     const BudgetRowd& row = b[std::size_t(rows[i].coefficient)];
     INFO(row.coefficient);
     CHECK((rows[i].dv_m_s - row.dv_m_s).norm() <= 1e-12 * (1 + row.dv_m_s.norm()));
     CHECK((rows[i].dr_m - row.dr_m).norm() <= 1e-12 * (1 + row.dr_m.norm()));
   }
-  CHECK_THROWS_AS(history(cfg.mission, cfg.instruments, cfg.step_s, 0.015), TimelineError);
+  CHECK_THROWS_AS(history(cfg.mission(), cfg.instruments, cfg.integration.step_s, 0.015), TimelineError);
 }
 
 TEST_CASE("history at launch: the frame falls back to R(0) and the launch plane of the trajectory", "[physics]") {
   // The memo's vehicle: the launch plane is X-Z (docs/model.md section 2),
   // so the cross-track axis is Y and the horizontal one east (+X).
-  const Vector3d memo = launch_cross_track(test::nominal_config().mission);
+  const Vector3d memo = launch_cross_track(test::nominal_config().mission());
   CHECK((memo - Vector3d::UnitY()).norm() < 1e-15);
   const Matrix3d L = local_frame_in_flight(Vector3d(0, 0, 6.4e6), Vector3d::Zero().eval(), memo);
   CHECK((L.row(0).transpose() - Vector3d::UnitZ()).norm() == 0);
@@ -83,9 +83,9 @@ TEST_CASE("history at launch: the frame falls back to R(0) and the launch plane 
   REQUIRE(text.find(launch) != std::string::npos);
   text.replace(text.find(launch), launch.size(), launch + ", latitude_deg: 28.5, azimuth_deg: 45.0");
   const io::Config site = test::parse_config(text, test::source_path("configs/site_test.yaml"));
-  const Vector3d u = launch_cross_track(site.mission);
+  const Vector3d u = launch_cross_track(site.mission());
   NavStated one;
-  propagate(site.mission, {}, 0.01, [&](const Eigen::VectorXd& x, double t) {
+  propagate(site.mission(), {}, 0.01, [&](const Eigen::VectorXd& x, double t) {
     if (std::abs(t - 1.0) < 1e-9) one = layout::nav_state(x.data());
   });
   const Vector3d h = one.r_i.cross(one.v_i).normalized();

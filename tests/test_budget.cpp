@@ -29,8 +29,8 @@ TEST_CASE("doubling a coefficient doubles its row", "[physics]") {
     const io::Config cfg = test::load_config(test::source_path(file));
     InstrumentErrorsd twice = cfg.instruments;
     for (Vector3d& v : twice.values) v *= 2.0;
-    const std::vector<BudgetRowd> one = budget(cfg.mission, cfg.instruments, cfg.step_s);
-    const std::vector<BudgetRowd> two = budget(cfg.mission, twice, cfg.step_s);
+    const std::vector<BudgetRowd> one = budget(cfg.mission(), cfg.instruments, cfg.integration.step_s);
+    const std::vector<BudgetRowd> two = budget(cfg.mission(), twice, cfg.integration.step_s);
     for (std::size_t i = 0; i < one.size(); ++i) check_scaled(two[i], one[i], 2.0, 1e-12);
   }
 }
@@ -39,8 +39,8 @@ TEST_CASE("Table 5 is Table 3 times the coefficient (eqs. 30-35)", "[physics]") 
   // The memo's package has one value per coefficient on every axis it
   // applies, so each budget row is the unit row times that value.
   const io::Config& cfg = test::nominal_config();
-  const std::vector<BudgetRowd> unit = sensitivity(cfg.mission, cfg.instruments, cfg.step_s);
-  const std::vector<BudgetRowd> rows = budget(cfg.mission, cfg.instruments, cfg.step_s);
+  const std::vector<BudgetRowd> unit = sensitivity(cfg.mission(), cfg.instruments, cfg.integration.step_s);
+  const std::vector<BudgetRowd> rows = budget(cfg.mission(), cfg.instruments, cfg.integration.step_s);
   for (std::size_t i = 0; i < unit.size(); ++i) {
     const double value = rows[i].value.maxCoeff();
     if (value == 0) continue;  // misalignment: not in the memo's package
@@ -52,9 +52,9 @@ TEST_CASE("Table 5 is Table 3 times the coefficient (eqs. 30-35)", "[physics]") 
 TEST_CASE("rows are the RSS over axes of the signed per-source errors", "[physics]") {
   for (const char* file : config_files) {
     const io::Config cfg = test::load_config(test::source_path(file));
-    const std::vector<SourceImpactd> each = per_source(cfg.mission, cfg.step_s);
+    const std::vector<SourceImpactd> each = per_source(cfg.mission(), cfg.integration.step_s);
     REQUIRE(each.size() == 24);
-    const std::vector<BudgetRowd> rows = budget(cfg.mission, cfg.instruments, cfg.step_s);
+    const std::vector<BudgetRowd> rows = budget(cfg.mission(), cfg.instruments, cfg.integration.step_s);
     for (std::size_t c = 0; c < memo_coefficient_count; ++c) {
       Vector3d dv2 = Vector3d::Zero(), dr2 = Vector3d::Zero();
       for (const SourceImpactd& s : each) {
@@ -74,7 +74,7 @@ TEST_CASE("totals: each group RSS its rows, all RSS the groups", "[physics]") {
   const io::Config cfg = test::load_config(test::source_path("configs/three_stage_roll_yaw.yaml"));
   InstrumentErrorsd errors = cfg.instruments;
   errors[Coefficient::misalignment] << 0.01, 0.02, 0.0;  // so that every group has a row
-  const std::vector<BudgetRowd> rows = budget(cfg.mission, errors, cfg.step_s);
+  const std::vector<BudgetRowd> rows = budget(cfg.mission(), errors, cfg.integration.step_s);
   REQUIRE(rows.size() == 12);
   std::map<std::string, double> dH2, dVc2;
   for (std::size_t i = 0; i < 8; ++i) {
@@ -101,7 +101,7 @@ TEST_CASE("a coefficient that is not configured has a zero row", "[physics]") {
   const io::Config& cfg = test::nominal_config();
   InstrumentErrorsd only_bias;
   only_bias[Coefficient::bias] = cfg.instruments[Coefficient::bias];
-  const std::vector<BudgetRowd> rows = budget(cfg.mission, only_bias, cfg.step_s);
+  const std::vector<BudgetRowd> rows = budget(cfg.mission(), only_bias, cfg.integration.step_s);
   for (std::size_t i = 0; i < 8; ++i) {
     INFO(rows[i].coefficient);
     if (rows[i].coefficient == "bias") CHECK(rows[i].dH_m > 0);
@@ -116,9 +116,9 @@ TEST_CASE("the inertial frame holds the same errors on other axes", "[physics]")
   // row's sum of squared components (over sources and axes) is the same in
   // both frames. Rounding only: 1e-12 relative.
   const io::Config& cfg = test::nominal_config();
-  const std::vector<SourceImpactd> local = per_source(cfg.mission, cfg.step_s);
-  const std::vector<SourceImpactd> inertial = per_source(cfg.mission, cfg.step_s, Frame::inertial);
-  const Propagationd p = Rk4Propagator<double>{cfg.step_s}(cfg.mission, std::vector<Sourced>{});
+  const std::vector<SourceImpactd> local = per_source(cfg.mission(), cfg.integration.step_s);
+  const std::vector<SourceImpactd> inertial = per_source(cfg.mission(), cfg.integration.step_s, Frame::inertial);
+  const Propagationd p = Rk4Propagator<double>{cfg.integration.step_s}(cfg.mission(), std::vector<Sourced>{});
   const Matrix3d L = local_frame(p.nominal.r_i, p.nominal.v_i);
   REQUIRE(local.size() == inertial.size());
   for (std::size_t k = 0; k < local.size(); ++k) {
@@ -128,8 +128,8 @@ TEST_CASE("the inertial frame holds the same errors on other axes", "[physics]")
     CHECK(inertial[k].dH_m == 0);  // the orbit columns belong to the local frame
     CHECK(inertial[k].da_m == 0);
   }
-  const std::vector<BudgetRowd> a = budget(cfg.mission, cfg.instruments, cfg.step_s);
-  const std::vector<BudgetRowd> b = budget(cfg.mission, cfg.instruments, cfg.step_s, Frame::inertial);
+  const std::vector<BudgetRowd> a = budget(cfg.mission(), cfg.instruments, cfg.integration.step_s);
+  const std::vector<BudgetRowd> b = budget(cfg.mission(), cfg.instruments, cfg.integration.step_s, Frame::inertial);
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     INFO(group_name(a[i].group) << "," << a[i].coefficient);
@@ -168,9 +168,9 @@ TEST_CASE("orbit table: the budget's rows, and its da is the budget's", "[physic
   // the HG1700 preset adds random terms, whose da is 1 sigma both ways.
   for (const char* file : {"configs/memo_cape.yaml", "configs/memo_hg1700.yaml"}) {
     const io::Config cfg = test::load_config(test::source_path(file));
-    const double step_s = test::flight_step(cfg.step_s);
-    const std::vector<BudgetRowd> b = budget(cfg.mission, cfg.instruments, step_s);
-    const std::vector<OrbitRowd> o = orbit_budget(cfg.mission, cfg.instruments, step_s).rows;
+    const double step_s = test::flight_step(cfg.integration.step_s);
+    const std::vector<BudgetRowd> b = budget(cfg.mission(), cfg.instruments, step_s);
+    const std::vector<OrbitRowd> o = orbit_budget(cfg.mission(), cfg.instruments, step_s).rows;
     REQUIRE(o.size() == b.size());
     for (std::size_t i = 0; i < b.size(); ++i) {
       INFO(file << ": " << group_name(b[i].group) << "," << b[i].coefficient);
@@ -194,10 +194,10 @@ TEST_CASE("orbit-element errors against the nonlinear equations", "[physics]") {
   // geometry shows its quadratic term (gyro e1, 1 deg/h/g: da -22.6 m
   // linear, -38.3 m flown, the |dV|^2 a^2/mu term being some 14 m; docs/csv.md).
   const io::Config cfg = test::load_config(test::source_path("configs/memo_cape.yaml"));
-  const double step_s = test::flight_step(cfg.step_s);
-  const double mu = cfg.mission.constants.mu_m3_s2, re = cfg.mission.constants.earth_radius_m;
+  const double step_s = test::flight_step(cfg.integration.step_s);
+  const double mu = cfg.mission().constants.mu_m3_s2, re = cfg.mission().constants.earth_radius_m;
   const std::vector<Sourced> src = sources(cfg.instruments);
-  const Propagationd lin = propagate(cfg.mission, src, step_s);
+  const Propagationd lin = propagate(cfg.mission(), src, step_s);
   const Eigen::Matrix<double, element_count, 6> J = element_jacobian(lin.nominal.r_i, lin.nominal.v_i, mu);
   std::vector<Elements<double>> linear, nonlinear;
   for (std::size_t k = 0; k < src.size(); ++k) {
@@ -207,7 +207,7 @@ TEST_CASE("orbit-element errors against the nonlinear equations", "[physics]") {
     linear.push_back(fraction * J * y);
     InstrumentErrorsd one;
     one[src[k].coefficient](src[k].axis) = fraction * src[k].value;
-    const IndicatedFlight<double> fl = fly_indicated(cfg.mission, one, step_s);
+    const IndicatedFlight<double> fl = fly_indicated(cfg.mission(), one, step_s);
     Elements<double> d = orbit_elements(fl.indicated.r_i, fl.indicated.v_i, mu, re) -
                          orbit_elements(fl.truth.r_i, fl.truth.v_i, mu, re);
     for (int i = 3; i <= 5; ++i) d(i) = std::remainder(d(i), 2 * units::pi);

@@ -238,16 +238,16 @@ TEST_CASE("the memo's nominal through an OEM and an AEM flies back to its budget
   // 1e-3 relative (the derived-CSV bar). The expected budget is the
   // built-in nominal's; the files are written from its own samples.
   const io::Config& cfg = test::nominal_config();
-  const std::vector<BudgetRowd> builtin = budget(cfg.mission, cfg.instruments, cfg.step_s);
-  const std::vector<TrajectorySampled> s = sample_trajectory(cfg.mission, cfg.step_s, 0.1);
+  const std::vector<BudgetRowd> builtin = budget(cfg.mission(), cfg.instruments, cfg.integration.step_s);
+  const std::vector<TrajectorySampled> s = sample_trajectory(cfg.mission(), cfg.integration.step_s, 0.1);
   const Epoch t0 = epoch("2026-12-14T09:30:00");
   const io::OrbitEphemeris oem = io::parse_oem(io::ccsds_oem(s, t0), "m.oem");
   const io::AttitudeEphemeris att = io::parse_aem(io::ccsds_aem(s, t0), "m.aem");
   {
     const io::MergedEphemeris m = io::merge_ephemerides(oem, "m.oem", att, "m.aem");
     REQUIRE(m.file.samples.size() == s.size());  // the same epochs: nothing interpolated
-    const SampledTrajectoryd tr = SampledTrajectoryd::derived(m.file.samples, cfg.mission.constants);
-    const double d = test::budget_difference(budget(tr, cfg.instruments, cfg.step_s), builtin);
+    const SampledTrajectoryd tr = SampledTrajectoryd::derived(m.file.samples, cfg.mission().constants);
+    const double d = test::budget_difference(budget(tr, cfg.instruments, cfg.integration.step_s), builtin);
     INFO("same epochs: " << d);
     CHECK(d < 1e-3);
   }
@@ -269,8 +269,8 @@ TEST_CASE("the memo's nominal through an OEM and an AEM flies back to its budget
     const io::AttitudeEphemeris att2 = io::parse_aem(io::ccsds_aem(shifted, t0), "m2.aem");
     const io::MergedEphemeris m = io::merge_ephemerides(oem, "m.oem", att2, "m2.aem");
     CHECK(m.file.samples.size() > s.size());
-    const SampledTrajectoryd tr = SampledTrajectoryd::derived(m.file.samples, cfg.mission.constants);
-    const double d = test::budget_difference(budget(tr, cfg.instruments, cfg.step_s), builtin);
+    const SampledTrajectoryd tr = SampledTrajectoryd::derived(m.file.samples, cfg.mission().constants);
+    const double d = test::budget_difference(budget(tr, cfg.instruments, cfg.integration.step_s), builtin);
     INFO("attitude every 0.1 s between the orbit's epochs: " << d);
     CHECK(d < 1e-3);
   }
@@ -279,11 +279,11 @@ TEST_CASE("the memo's nominal through an OEM and an AEM flies back to its budget
     // the derived f equals the nominal's to the text's precision.
     std::vector<Vector3d> dvdt;
     for (const TrajectorySampled& x : s)
-      dvdt.push_back(x.q_ib * x.f_b + gravity(GravityModel::point_mass, cfg.mission.constants, x.r_i).g_i);
+      dvdt.push_back(x.q_ib * x.f_b + gravity(GravityModel::point_mass, cfg.mission().constants, x.r_i).g_i);
     const io::OrbitEphemeris with_a = io::parse_oem(io::ccsds_oem(s, t0, dvdt), "a.oem");
     const io::MergedEphemeris m = io::merge_ephemerides(with_a, "a.oem", att, "m.aem");
     std::vector<TrajectorySampled> d = m.file.samples;
-    derive_outputs(d, cfg.mission.constants, GravityModel::point_mass, m.dvdt);
+    derive_outputs(d, cfg.mission().constants, GravityModel::point_mass, m.dvdt);
     double worst = 0;
     for (std::size_t i = 0; i < s.size(); ++i) worst = std::max(worst, (d[i].f_b - s[i].f_b).norm());
     CHECK(worst < 1e-9);
@@ -292,7 +292,7 @@ TEST_CASE("the memo's nominal through an OEM and an AEM flies back to its budget
 
 TEST_CASE("an OEM and an AEM must cover the same span and share frame and time system", "[io]") {
   const io::Config& cfg = test::nominal_config();
-  const std::vector<TrajectorySampled> s = sample_trajectory(cfg.mission, cfg.step_s, 10.0);
+  const std::vector<TrajectorySampled> s = sample_trajectory(cfg.mission(), cfg.integration.step_s, 10.0);
   const Epoch t0 = epoch("2026-12-14T09:30:00");
   const io::OrbitEphemeris oem = io::parse_oem(io::ccsds_oem(s, t0), "m.oem");
   const std::vector<TrajectorySampled> shorter(s.begin(), s.end() - 3);

@@ -144,7 +144,7 @@ TEST_CASE("the default table is the budget, ending with the totals", "[cli]") {
   // Same numbers as the library computes, to rounding: the compiler may
   // contract a multiply-add into an FMA differently in the two programs.
   const strapdown::io::Config& cfg = test::nominal_config();
-  const std::vector<std::string> lib = lines(strapdown::io::budget_csv(strapdown::budget(cfg.mission, cfg.instruments, cfg.step_s)));
+  const std::vector<std::string> lib = lines(strapdown::io::budget_csv(strapdown::budget(cfg.mission(), cfg.instruments, cfg.integration.step_s)));
   REQUIRE(lib.size() == ls.size());
   for (std::size_t i = 1; i < ls.size(); ++i) {
     const std::vector<std::string> a = cells(ls[i]), b = cells(lib[i]);
@@ -513,7 +513,7 @@ TEST_CASE("a trajectory from a CCSDS OEM and AEM runs, and their bad input is re
   // the default threshold 1e-5: test_ephemeris has the study).
   namespace io = strapdown::io;
   const io::Config& nom = test::nominal_config();
-  const std::vector<strapdown::TrajectorySampled> s = strapdown::sample_trajectory(nom.mission, nom.step_s, 0.1);
+  const std::vector<strapdown::TrajectorySampled> s = strapdown::sample_trajectory(nom.mission(), nom.integration.step_s, 0.1);
   const io::Epoch t0 = *io::parse_epoch("2026-12-14T09:30:00");
   const std::string oem = io::ccsds_oem(s, t0), aem = io::ccsds_aem(s, t0);
   write_config("memo.oem", oem);

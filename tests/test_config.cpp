@@ -54,13 +54,13 @@ void expect_error(const std::string& text, int line, const std::string& needle) 
 TEST_CASE("the memo's config loads as docs/config.md says", "[config]") {
   const io::Config& cfg = test::nominal_config();
   CHECK(cfg.title == "TM-225 nominal case");
-  CHECK(cfg.step_s == 0.01);
-  CHECK(cfg.mission.elevation_rad == Approx(80.0 * units::rad_per_deg));
-  REQUIRE(cfg.mission.vehicle.stages.size() == 4);
-  CHECK(cfg.mission.vehicle.stages[2].coast_s == 524.0);
-  CHECK(cfg.mission.vehicle.injection_time_s() == 810.0);
-  REQUIRE(cfg.mission.program.segments.size() == 10);
-  CHECK(cfg.mission.program.segments[7].w_b(1) == Approx(0.1006 * units::rad_per_deg));
+  CHECK(cfg.integration.step_s == 0.01);
+  CHECK(cfg.mission().elevation_rad == Approx(80.0 * units::rad_per_deg));
+  REQUIRE(cfg.mission().vehicle.stages.size() == 4);
+  CHECK(cfg.mission().vehicle.stages[2].coast_s == 524.0);
+  CHECK(cfg.mission().vehicle.injection_time_s() == 810.0);
+  REQUIRE(cfg.mission().program.segments.size() == 10);
+  CHECK(cfg.mission().program.segments[7].w_b(1) == Approx(0.1006 * units::rad_per_deg));
   CHECK(cfg.instruments[Coefficient::g_drift] == Vector3d(1.0, 0, 0));
   CHECK(cfg.instruments[Coefficient::bias] == Vector3d(1e-4, 1e-4, 1e-4));
   CHECK(cfg.warnings.empty());  // every stage's Isp agrees with its masses within 2 %
@@ -68,7 +68,7 @@ TEST_CASE("the memo's config loads as docs/config.md says", "[config]") {
 
 TEST_CASE("the minimal config is valid", "[config]") {
   const io::Config cfg = test::parse_config(good, "good.yaml");
-  CHECK(cfg.mission.vehicle.stages.size() == 1);
+  CHECK(cfg.mission().vehicle.stages.size() == 1);
   CHECK(cfg.instruments[Coefficient::drift](2) == 0.1);
   CHECK(cfg.instruments[Coefficient::bias].isZero(0));  // omitted keys are zero
 }
@@ -134,7 +134,7 @@ TEST_CASE("bad configs name the line and the key", "[config]") {
 TEST_CASE("an event off the step grid is accepted: the step to it is shortened", "[config]") {
   const io::Config cfg = test::parse_config(with_line(6, "  - {from_s: 10.005, to_s: 20, pitch_deg_s: 1.0}"), "off.yaml");
   CHECK_NOTHROW(io::check_step(cfg, 0.01));
-  const Timeline<double> grid = make_timeline(cfg.mission, 0.01);
+  const Timeline<double> grid = make_timeline(cfg.mission(), 0.01);
   // [0, 10.005): 1000 full steps and a 0.005 s tail; [10.005, 20): a 0.005 s lead, then 999.
   CHECK(grid.intervals[0].steps == 1000);
   CHECK(grid.intervals[0].tail);
@@ -172,7 +172,7 @@ TEST_CASE("datasheet units: ppm, mg and ug give the base unit's values; two unit
     const io::Config b = test::parse_config(with_line(8, variant), "b.yaml");
     for (Coefficient c : all_coefficients())
       CHECK((b.instruments[c] - a.instruments[c]).norm() <= 1e-15 * a.instruments[c].norm());
-    CHECK(test::budget_difference(budget(b.mission, b.instruments, 0.1), budget(a.mission, a.instruments, 0.1)) < 1e-12);
+    CHECK(test::budget_difference(budget(b.mission(), b.instruments, 0.1), budget(a.mission(), a.instruments, 0.1)) < 1e-12);
   }
   expect_error(with_line(8, "  accelerometer: {bias_g: [1e-4, 0, 0], bias_ug: [100, 0, 0]}"), 8,
                "'instruments.accelerometer.bias_ug' and 'instruments.accelerometer.bias_g' give the same term "
@@ -206,7 +206,7 @@ TEST_CASE("a datasheet's terms in every unit give the same budget to 1e-12", "[c
     const io::Config b = test::parse_config(with_line(8, variant), "b.yaml");
     CHECK((b.instruments.matrix(Coefficient::gyro_misalignment) - a.instruments.matrix(Coefficient::gyro_misalignment))
               .norm() <= 1e-15);
-    CHECK(test::budget_difference(budget(b.mission, b.instruments, 0.1), budget(a.mission, a.instruments, 0.1)) < 1e-12);
+    CHECK(test::budget_difference(budget(b.mission(), b.instruments, 0.1), budget(a.mission(), a.instruments, 0.1)) < 1e-12);
   }
 }
 

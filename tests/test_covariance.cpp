@@ -144,10 +144,10 @@ TEST_CASE("a Gauss-Markov bias of endless correlation is the memo's constant bia
   for (const Pair p : {Pair{Coefficient::gyro_bias_instability, Coefficient::drift, 0.1, 0.1},
                        Pair{Coefficient::accel_bias_instability, Coefficient::bias, 100.0, 1e-4}}) {
     for (int axis = 0; axis < 3; ++axis) {
-      const Propagationd prop = propagate(cfg.mission, {Sourced{p.constant, axis, p.constant_value}}, step_s);
+      const Propagationd prop = propagate(cfg.mission(), {Sourced{p.constant, axis, p.constant_value}}, step_s);
       const Matrix6<double> expected = outer_covariance(prop.errors[0].dr_i, prop.errors[0].dv_i);
       const RandomCovariance<double> rc =
-          random_covariance(cfg.mission, one_term(p.random, axis, p.random_value, tau), step_s);
+          random_covariance(cfg.mission(), one_term(p.random, axis, p.random_value, tau), step_s);
       INFO(group_name(info(p.random).group) << " axis " << axis);
       CHECK((rc.terms.at(0).covariance - expected).norm() < 1e-5 * expected.norm());
     }
@@ -167,8 +167,8 @@ TEST_CASE("the quadrature nodes 0.05 s apart agree with nodes at every RK4 step 
   e[Coefficient::accel_bias_instability].setConstant(50.0);
   e.tau(Coefficient::accel_bias_instability).setConstant(300.0);
   const double step_s = test::sanitized ? 0.02 : 0.01;
-  const RandomCovariance<double> coarse = random_covariance(cfg.mission, e, step_s);
-  const RandomCovariance<double> fine = random_covariance(cfg.mission, e, step_s, step_s);
+  const RandomCovariance<double> coarse = random_covariance(cfg.mission(), e, step_s);
+  const RandomCovariance<double> fine = random_covariance(cfg.mission(), e, step_s, step_s);
   REQUIRE(coarse.terms.size() == 15);
   for (std::size_t i = 0; i < 15; ++i) {
     INFO(group_name(info(coarse.terms[i].coefficient).group) << "," << info(coarse.terms[i].coefficient).name << " axis "
@@ -191,7 +191,7 @@ TEST_CASE("with RK4 the random terms ride in the sources' pass, changing nothing
   e[Coefficient::accel_bias_instability].setConstant(50.0);
   e.tau(Coefficient::accel_bias_instability).setConstant(300.0);
   const double step_s = 0.05;
-  const std::vector<BudgetRowd> with = budget(cfg.mission, e, step_s), without = budget(cfg.mission, cfg.instruments, step_s);
+  const std::vector<BudgetRowd> with = budget(cfg.mission(), e, step_s), without = budget(cfg.mission(), cfg.instruments, step_s);
   REQUIRE(with.size() == without.size() + 2);
   for (std::size_t i = 0; i < 8; ++i) {  // gyro arw after row 3, accelerometer bias_instability after row 6
     const BudgetRowd& w = with[i < 4 ? i : i < 7 ? i + 1 : i + 2];
@@ -201,8 +201,8 @@ TEST_CASE("with RK4 the random terms ride in the sources' pass, changing nothing
     CHECK(w.dr_m == without[i].dr_m);
     CHECK(w.da_m == without[i].da_m);
   }
-  const RandomCovariance<double> alone = random_covariance(cfg.mission, e, step_s);
-  const auto [prop, random] = propagate_with_covariance(cfg.mission, sources(e), e, step_s);
+  const RandomCovariance<double> alone = random_covariance(cfg.mission(), e, step_s);
+  const auto [prop, random] = propagate_with_covariance(cfg.mission(), sources(e), e, step_s);
   REQUIRE(random.terms.size() == alone.terms.size());
   for (std::size_t i = 0; i < alone.terms.size(); ++i)
     CHECK((random.terms[i].covariance - alone.terms[i].covariance).norm() <= 1e-14 * alone.terms[i].covariance.norm());
@@ -216,8 +216,8 @@ TEST_CASE("random rows: 1 sigma of the covariance, dH by the memo's formula, in 
       "  accelerometer: {vrw_m_s_rt_h: [0.02, 0.02, 0.02], bias_instability_ug: [50, 50, 50],"
       " bias_correlation_s: [300, 300, 300]}\n");
   const double step_s = 0.05;
-  const std::vector<BudgetRowd> rows = budget(cfg.mission, cfg.instruments, step_s);
-  const RandomCovariance<double> rc = random_covariance(cfg.mission, cfg.instruments, step_s);
+  const std::vector<BudgetRowd> rows = budget(cfg.mission(), cfg.instruments, step_s);
+  const RandomCovariance<double> rc = random_covariance(cfg.mission(), cfg.instruments, step_s);
   REQUIRE(rc.terms.size() == 9);
   const auto row = [&](const std::string& group, const std::string& name) {
     for (const BudgetRowd& r : rows)
@@ -245,7 +245,7 @@ TEST_CASE("random rows: 1 sigma of the covariance, dH by the memo's formula, in 
   CHECK(gyro.dv_m_s(0) == Approx(std::hypot(e0.dv_m_s(0), arw.dv_m_s(0))).epsilon(1e-12));
   // The total covariance: its diagonal's roots are the all,total components
   // (every deterministic source as y y', every random term's P).
-  const Matrix6<double> total = injection_covariance(cfg.mission, cfg.instruments, Rk4Propagatord{step_s});
+  const Matrix6<double> total = injection_covariance(cfg.mission(), cfg.instruments, Rk4Propagatord{step_s});
   const BudgetRowd all = rows.back();
   for (int i = 0; i < 3; ++i) {
     CHECK(std::sqrt(total(i, i)) == Approx(all.dr_m(i)).epsilon(1e-9));
@@ -280,9 +280,9 @@ TEST_CASE("Monte Carlo with noise sequences matches the linear covariance (tacti
       cfg.instruments = InstrumentErrorsd{};
       if (with_arw) cfg.instruments[Coefficient::arw] = preset.instruments[Coefficient::arw];
       if (with_vrw) cfg.instruments[Coefficient::vrw] = preset.instruments[Coefficient::vrw];
-      const MonteCarlo mc = monte_carlo(cfg.mission, cfg.instruments, n, 20261214, step_s);
-      const BudgetRowd linear = budget(cfg.mission, cfg.instruments, step_s).back();
-      const RandomCovariance<double> rc = random_covariance(cfg.mission, cfg.instruments, step_s);
+      const MonteCarlo mc = monte_carlo(cfg.mission(), cfg.instruments, n, 20261214, step_s);
+      const BudgetRowd linear = budget(cfg.mission(), cfg.instruments, step_s).back();
+      const RandomCovariance<double> rc = random_covariance(cfg.mission(), cfg.instruments, step_s);
       BudgetRowd expected = linear;
       {  // E of the signed components: (dVv/V, 2 dVh/V + dRv/r) is linear in (dR, dV)
         const Matrix3d L = local_frame(rc.nominal.r_i, rc.nominal.v_i);
@@ -314,13 +314,13 @@ TEST_CASE("Monte Carlo with noise is bit-identical for a seed whatever the threa
       " bias_instability_deg_h: [1, 1, 1], bias_correlation_s: [100, 100, 100]}\n"
       "  accelerometer: {vrw_m_s_rt_h: [0.02, 0.02, 0.02], bias_instability_ug: [50, 50, 50],"
       " bias_correlation_s: [300, 300, 300]}\n");
-  const MonteCarlo one = monte_carlo(cfg.mission, cfg.instruments, 4, 7, 0.1, 1);
-  const MonteCarlo two = monte_carlo(cfg.mission, cfg.instruments, 4, 7, 0.1, 2);
+  const MonteCarlo one = monte_carlo(cfg.mission(), cfg.instruments, 4, 7, 0.1, 1);
+  const MonteCarlo two = monte_carlo(cfg.mission(), cfg.instruments, 4, 7, 0.1, 2);
   for (std::size_t i = 0; i < 4; ++i) {
     CHECK(one.samples[i].dr_m == two.samples[i].dr_m);
     CHECK(one.samples[i].dv_m_s == two.samples[i].dv_m_s);
   }
   CHECK(one.samples[0].dr_m != one.samples[1].dr_m);  // each sample its own noise
   // Without a stream a package with random terms is not flown.
-  CHECK_THROWS_AS(fly_indicated(cfg.mission, cfg.instruments, 0.1), std::invalid_argument);
+  CHECK_THROWS_AS(fly_indicated(cfg.mission(), cfg.instruments, 0.1), std::invalid_argument);
 }

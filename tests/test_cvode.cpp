@@ -15,8 +15,8 @@ bool close(double a, double b) { return std::abs(a - b) <= std::max(1e-6 * std::
 TEST_CASE("CVODE at rtol 1e-10 reproduces the RK4 budget to 1e-6", "[physics]") {
   for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"}) {
     const io::Config cfg = test::load_config(test::source_path(file));
-    const std::vector<BudgetRowd> rk4 = budget(cfg.mission, cfg.instruments, 0.01);
-    const std::vector<BudgetRowd> cv = budget(cfg.mission, cfg.instruments, CvodePropagator{1e-10, 1e-12});
+    const std::vector<BudgetRowd> rk4 = budget(cfg.mission(), cfg.instruments, 0.01);
+    const std::vector<BudgetRowd> cv = budget(cfg.mission(), cfg.instruments, CvodePropagator{1e-10, 1e-12});
     REQUIRE(cv.size() == rk4.size());
     double worst = 0;
     for (std::size_t i = 0; i < rk4.size(); ++i) {
@@ -36,13 +36,13 @@ TEST_CASE("CVODE at rtol 1e-10 reproduces the RK4 budget to 1e-6", "[physics]") 
 
 TEST_CASE("CVODE counts its steps and stops on every event", "[physics]") {
   const io::Config& cfg = test::nominal_config();
-  const Propagationd p = CvodePropagator{1e-10, 1e-12}(cfg.mission, sources(cfg.instruments));
+  const Propagationd p = CvodePropagator{1e-10, 1e-12}(cfg.mission(), sources(cfg.instruments));
   CHECK(std::string(p.integrator) == "cvode");
   CHECK(p.steps > 0);
   CHECK(p.steps < 81000);  // adaptive: far fewer than RK4's grid
   CHECK(p.time_s == 810.0);
   // Tighter tolerances take more steps.
-  const Propagationd tight = CvodePropagator{1e-12, 1e-14}(cfg.mission, sources(cfg.instruments));
+  const Propagationd tight = CvodePropagator{1e-12, 1e-14}(cfg.mission(), sources(cfg.instruments));
   CHECK(tight.steps > p.steps);
 }
 

@@ -65,9 +65,9 @@ TEST_CASE("the datasheet's deterministic terms against the nonlinear equations: 
   // in this planar flight (a misalignment onto the roll or yaw rate, which
   // stay 0) has zero error both ways.
   const io::Config cfg = test::memo_with(datasheet_package);
-  const double step_s = test::flight_step(cfg.step_s);
+  const double step_s = test::flight_step(cfg.integration.step_s);
   const std::vector<ValidationRow> rows =
-      validation(cfg.mission, cfg.instruments, Rk4Propagatord{step_s}, step_s, {1.0});
+      validation(cfg.mission(), cfg.instruments, Rk4Propagatord{step_s}, step_s, {1.0});
   REQUIRE(rows.size() == 24);
   int live = 0;
   for (const ValidationRow& r : rows) {
@@ -90,11 +90,11 @@ TEST_CASE("the datasheet's deterministic terms against the nonlinear equations: 
 TEST_CASE("a 3x3 term's row is the RSS over its elements; sensitivity and per-source per unit", "[physics]") {
   const io::Config cfg = test::memo_with(datasheet_package);
   const double step_s = 0.05;
-  const std::vector<BudgetRowd> rows = budget(cfg.mission, cfg.instruments, step_s);
+  const std::vector<BudgetRowd> rows = budget(cfg.mission(), cfg.instruments, step_s);
   REQUIRE(rows.size() == 8 + 4 + 4);  // the memo's rows, four new ones, the totals
-  const std::vector<SourceImpactd> each = per_source(cfg.mission, cfg.instruments, Rk4Propagatord{step_s});
+  const std::vector<SourceImpactd> each = per_source(cfg.mission(), cfg.instruments, Rk4Propagatord{step_s});
   REQUIRE(each.size() == 24 + 6 + 9 + 6 + 3);
-  const std::vector<BudgetRowd> unit = sensitivity(cfg.mission, cfg.instruments, step_s);
+  const std::vector<BudgetRowd> unit = sensitivity(cfg.mission(), cfg.instruments, step_s);
   REQUIRE(unit.size() == 12);
   for (std::size_t i = 0; i < 12; ++i) {
     const BudgetRowd& r = rows[i];
@@ -122,7 +122,7 @@ TEST_CASE("a 3x3 term's row is the RSS over its elements; sensitivity and per-so
 TEST_CASE("requirements: a datasheet's terms take part, each scaled as a whole", "[physics]") {
   io::Config cfg = test::memo_with(datasheet_package);
   cfg.instruments[Coefficient::arw].setConstant(0.1);
-  const std::vector<BudgetRowd> rows = budget(cfg.mission, cfg.instruments, 0.05);
+  const std::vector<BudgetRowd> rows = budget(cfg.mission(), cfg.instruments, 0.05);
   // dRv, dVv and the cross-track dRc, dVc: the misalignments of this planar
   // flight reach only the cross-track ones.
   const std::vector<Tolerance> tol = {{3, 1000.0}, {0, 1.0}, {5, 1000.0}, {2, 1.0}};
@@ -136,7 +136,7 @@ TEST_CASE("requirements: a datasheet's terms take part, each scaled as a whole",
     const double s = r.alone_max / r.configured;
     alone.matrix(r.coefficient) = s * cfg.instruments.matrix(r.coefficient);
     alone[r.coefficient] = s * cfg.instruments[r.coefficient];
-    const BudgetRowd total = budget(cfg.mission, alone, 0.05).back();
+    const BudgetRowd total = budget(cfg.mission(), alone, 0.05).back();
     double worst = 0;
     for (const Tolerance& t : tol) worst = std::max(worst, column_value(total, t.column) / t.value_si);
     CHECK(worst == Approx(1.0).epsilon(1e-9));

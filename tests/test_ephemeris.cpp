@@ -172,15 +172,15 @@ TEST_CASE("STK .e and .a: units, frames, segment boundaries, and STK's attitude 
 
 TEST_CASE("an ephemeris with an attitude rule: the velocity frame, or a constant attitude", "[io]") {
   const io::Config v = config_for(data_file("bradsease_LEO_10s.oem"), "velocity");
-  REQUIRE(v.trajectory);
-  for (const TrajectorySampled& s : v.trajectory->samples()) {
+  REQUIRE(v.trajectory());
+  for (const TrajectorySampled& s : v.trajectory()->samples()) {
     const Matrix3d C = s.q_ib.toRotationMatrix();
     CHECK((C.col(0) - s.v_i.normalized()).norm() < 1e-12);
     CHECK((C.col(1) - s.r_i.cross(s.v_i).normalized()).norm() < 1e-12);
   }
   const io::Config c = config_for(data_file("bradsease_LEO_10s.oem"), "{constant: [0.5, 0.5, 0.5, 0.5]}");
-  CHECK((c.trajectory->samples()[7].q_ib.coeffs() - Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5).coeffs()).norm() < 1e-15);
-  CHECK(c.trajectory->samples()[7].w_b.norm() < 1e-12);  // a constant attitude does not turn
+  CHECK((c.trajectory()->samples()[7].q_ib.coeffs() - Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5).coeffs()).norm() < 1e-15);
+  CHECK(c.trajectory()->samples()[7].w_b.norm() < 1e-12);  // a constant attitude does not turn
   CHECK_THROWS_WITH(config_for(data_file("bradsease_LEO_10s.oem"), "{constant: [1, 1, 0, 0]}"),
                     Catch::Contains("'trajectory.attitude.constant' has norm 1.4142135623730951, not 1"));
   CHECK_THROWS_WITH(test::parse_config("trajectory: {ephemeris: " + data_file("bradsease_LEO_10s.oem") + "}\n", "/tmp/c.yaml"),

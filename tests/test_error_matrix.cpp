@@ -102,12 +102,12 @@ TEST_CASE("the error matrix predicts the nonlinear navigation error", "[physics]
   for (const char* file : files) {
     const io::Config cfg = test::load_config(test::source_path(file));
     const std::vector<Sourced> src = sources(cfg.instruments);
-    const double step_s = test::flight_step(cfg.step_s);
-    const Propagationd lin = propagate(cfg.mission, src, step_s);
+    const double step_s = test::flight_step(cfg.integration.step_s);
+    const Propagationd lin = propagate(cfg.mission(), src, step_s);
     for (std::size_t k = 0; k < src.size(); ++k) {
       InstrumentErrorsd one;
       one[src[k].coefficient](src[k].axis) = src[k].value;
-      const IndicatedFlight<double> fl = fly_indicated(cfg.mission, one, step_s);
+      const IndicatedFlight<double> fl = fly_indicated(cfg.mission(), one, step_s);
       Eigen::Matrix<double, 6, 1> nonlinear, linear;
       nonlinear << fl.indicated.r_i - fl.truth.r_i, fl.indicated.v_i - fl.truth.v_i;
       linear << lin.errors[k].dr_i, lin.errors[k].dv_i;
@@ -138,9 +138,9 @@ TEST_CASE("the optimised propagation equals the memo's equations as printed", "[
   for (const char* file : files) {
     const io::Config cfg = test::load_config(test::source_path(file));
     const std::vector<Sourced> src = sources(cfg.instruments);
-    const double step_s = test::sanitized ? 0.02 : cfg.step_s;
-    const Propagationd fast = propagate(cfg.mission, src, step_s);
-    const reference::Result ref = reference::propagate(cfg.mission, src, step_s);
+    const double step_s = test::sanitized ? 0.02 : cfg.integration.step_s;
+    const Propagationd fast = propagate(cfg.mission(), src, step_s);
+    const reference::Result ref = reference::propagate(cfg.mission(), src, step_s);
     CHECK((fast.nominal.r_i - ref.nominal.r_i).norm() <= 1e-12 * ref.nominal.r_i.norm());
     for (std::size_t k = 0; k < src.size(); ++k) {
       INFO(file << ": source " << k << " (" << info(src[k].coefficient).name << ", axis " << src[k].axis << ")");

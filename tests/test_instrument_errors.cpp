@@ -52,7 +52,7 @@ TEST_CASE("a package's channel map gives the sum of its sources' output errors",
   // ChannelMap (the nonlinear flight's form of a package) against
   // output_errors source by source, at a general f_b and w_b: 1e-15.
   const io::Config& cfg = test::nominal_config();
-  const double g0 = cfg.mission.constants.g0_m_s2;
+  const double g0 = cfg.mission().constants.g0_m_s2;
   const Vector3d w(0.01, -0.02, 0.03), f(31.0, -2.5, 4.0);
   ChannelMap<double> map;
   for (const Sourced& s : sources(cfg.instruments)) {

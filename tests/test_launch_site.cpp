@@ -12,7 +12,7 @@ using namespace strapdown;
 namespace {
 
 Missiond at_site(double lat_deg, double lon_deg, double az_deg, bool rotation) {
-  Missiond m = test::nominal_config().mission;
+  Missiond m = test::nominal_config().mission();
   LaunchSite<double> s;
   s.latitude_rad = lat_deg * units::rad_per_deg;
   s.longitude_rad = lon_deg * units::rad_per_deg;
@@ -30,7 +30,7 @@ InjectionSummary<double> injection(const Missiond& m, double step_s) {
 }  // namespace
 
 TEST_CASE("the memo's frame is the site at 90 deg N, 90 deg W, due east", "[physics]") {
-  const Missiond& memo = test::nominal_config().mission;
+  const Missiond& memo = test::nominal_config().mission();
   const NavStated a = memo.launch(), b = at_site(90, -90, 90, false).launch();
   CHECK((a.C_ib - b.C_ib).norm() < 1e-15);
   CHECK((a.r_i - b.r_i).norm() < 1e-15 * a.r_i.norm());
@@ -45,7 +45,7 @@ TEST_CASE("without the Earth's rotation every local-frame table is the same from
   // and the local-frame errors are the same (bar 1e-9).
   const io::Config& cfg = test::nominal_config();
   const double step_s = test::sanitized ? 0.05 : 0.02;
-  const Missiond& memo = cfg.mission;
+  const Missiond& memo = cfg.mission();
   const std::vector<BudgetRowd> ref = budget(memo, cfg.instruments, step_s);
   const std::vector<SourceImpactd> ref_each = per_source(memo, step_s);
   for (const auto& [lat, lon, az] : std::vector<std::tuple<double, double, double>>{
@@ -114,7 +114,7 @@ TEST_CASE("a due-east launch carries the site's eastward speed w R cos(lat)", "[
 }
 
 TEST_CASE("perigee and apogee altitudes, and the argument of latitude, from the elements", "[physics]") {
-  const Missiond& memo = test::nominal_config().mission;
+  const Missiond& memo = test::nominal_config().mission();
   const InjectionSummary<double> s = injection(memo, 0.02);
   const double Re = memo.constants.earth_radius_m;
   CHECK(s.perigee_altitude_m == Approx(s.semi_major_axis_m * (1 - s.eccentricity) - Re).epsilon(1e-12));
@@ -134,12 +134,12 @@ TEST_CASE("launch site keys: read, and refused out of range at their key", "[con
   const io::Config cfg = test::parse_config(
       "launch: {elevation_deg: 80.0, latitude_deg: 28.5, longitude_deg: -80.6, azimuth_deg: 90, earth_rotation: true}\n"
       "constants: {earth_rate_rad_s: 7.2921159e-5}\n" + vehicle, "site.yaml");
-  REQUIRE(cfg.mission.site);
-  CHECK(cfg.mission.site->latitude_rad == Approx(28.5 * units::rad_per_deg));
-  CHECK(cfg.mission.site->longitude_rad == Approx(-80.6 * units::rad_per_deg));
-  CHECK(cfg.mission.site->earth_rotation);
-  CHECK(cfg.mission.constants.earth_rate_rad_s == 7.2921159e-5);
-  CHECK_FALSE(test::parse_config("launch: {elevation_deg: 80.0}\n" + vehicle, "memo.yaml").mission.site);
+  REQUIRE(cfg.mission().site);
+  CHECK(cfg.mission().site->latitude_rad == Approx(28.5 * units::rad_per_deg));
+  CHECK(cfg.mission().site->longitude_rad == Approx(-80.6 * units::rad_per_deg));
+  CHECK(cfg.mission().site->earth_rotation);
+  CHECK(cfg.mission().constants.earth_rate_rad_s == 7.2921159e-5);
+  CHECK_FALSE(test::parse_config("launch: {elevation_deg: 80.0}\n" + vehicle, "memo.yaml").mission().site);
   const auto refused = [&](const std::string& launch, const std::string& needle) {
     try {
       test::parse_config(launch + vehicle, "bad.yaml");

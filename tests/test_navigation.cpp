@@ -28,7 +28,7 @@ TEST_CASE("a positive pitch rate lowers the nose toward downrange", "[physics]")
 }
 
 TEST_CASE("C stays orthonormal over the memo's flight", "[physics]") {
-  const Missiond& m = test::nominal_config().mission;
+  const Missiond& m = test::nominal_config().mission();
   double worst = 0;
   propagate(m, std::vector<Sourced>{}, 0.01, [&](const Eigen::VectorXd& x, double) {
     const Matrix3d C = layout::nav_state(x.data()).C_ib;

@@ -55,8 +55,8 @@ const BudgetRowd& row(const std::vector<BudgetRowd>& rows, const std::string& gr
 
 TEST_CASE("injection conditions of the nominal trajectory (memo section 4.2)", "[paper]") {
   const io::Config& cfg = test::nominal_config();
-  const Missiond& m = cfg.mission;
-  const Propagationd p = propagate(m, std::vector<Sourced>{}, cfg.step_s);
+  const Missiond& m = cfg.mission();
+  const Propagationd p = propagate(m, std::vector<Sourced>{}, cfg.integration.step_s);
   const InjectionSummary<double> s =
       summarize_injection(m.launch(), p.nominal, p.time_s, m.constants.mu_m3_s2, m.constants.earth_radius_m);
   CHECK(p.time_s == Approx(810.0));
@@ -86,7 +86,7 @@ TEST_CASE("Table 3: injection-error gradients per unit coefficient", "[paper]") 
       {"accelerometer", "scale_factor", {9.374, 4.120, 0, 5.080, 1.541, 0}, 0, 0},
   }};
   const io::Config& cfg = test::nominal_config();
-  const std::vector<BudgetRowd> rows = sensitivity(cfg.mission, cfg.instruments, cfg.step_s);
+  const std::vector<BudgetRowd> rows = sensitivity(cfg.mission(), cfg.instruments, cfg.integration.step_s);
   REQUIRE(rows.size() == 8);  // the memo's seven and the (unconfigured) misalignment
   for (std::size_t i = 0; i < table3.size(); ++i) {
     const BudgetRowd& r = row(rows, table3[i].group, table3[i].coefficient);
@@ -111,7 +111,7 @@ TEST_CASE("Table 5: the budget of the GG87 gyro and GG116 accelerometer", "[pape
       {"all", "total", {6.849, 3.006, 11.763, 2.854, 1.731, 2.273}, 11.153, 1.510},
   }};
   const io::Config& cfg = test::nominal_config();
-  const std::vector<BudgetRowd> rows = budget(cfg.mission, cfg.instruments, cfg.step_s);
+  const std::vector<BudgetRowd> rows = budget(cfg.mission(), cfg.instruments, cfg.integration.step_s);
   REQUIRE(rows.size() == 12);  // with the misalignment row and alignment,total, both zero here
   for (const MemoRow& memo : table5) {
     const BudgetRowd& r = row(rows, memo.group, memo.coefficient);

@@ -10,7 +10,7 @@
 using namespace strapdown;
 
 TEST_CASE("event intervals carry the phase and rates of their segment", "[physics]") {
-  const Missiond& m = test::nominal_config().mission;
+  const Missiond& m = test::nominal_config().mission();
   const std::vector<Interval<double>> iv = event_intervals(m);
   const auto seg = [&](std::size_t k) { return m.segment(iv[k]); };
   // Distinct events of the memo's case: 0, 10, 20, 40, 54, 55, 75, 109, 110,
@@ -26,7 +26,7 @@ TEST_CASE("event intervals carry the phase and rates of their segment", "[physic
 }
 
 TEST_CASE("the step grid lands on every event of the memo's case with whole steps", "[physics]") {
-  const Missiond& m = test::nominal_config().mission;
+  const Missiond& m = test::nominal_config().mission();
   const Timeline<double> grid = make_timeline(m, 0.01);
   CHECK(grid.total_steps() == 81000);
   for (const Interval<double>& iv : grid.intervals) {
@@ -62,7 +62,7 @@ TEST_CASE("sources take lanes by kind; a source with no input anywhere takes non
   const io::Config& cfg = test::nominal_config();
   const std::vector<Sourced> src = sources(cfg.instruments);
   REQUIRE(src.size() == 17);
-  const Lanes lanes = source_lanes(cfg.mission, src);
+  const Lanes lanes = source_lanes(cfg.mission(), src);
   CHECK(lanes.attitude == lane_width);
   CHECK(lanes.total == 2 * lane_width);
   std::size_t none = 0;
@@ -81,7 +81,7 @@ TEST_CASE("sources take lanes by kind; a source with no input anywhere takes non
   // Their errors come out exactly zero. (The full equations give exactly
   // zero too: the reference propagation in test_error_matrix integrates
   // every source, and a zero reference leaves no tolerance there.)
-  const Propagationd p = propagate(cfg.mission, src, cfg.step_s);
+  const Propagationd p = propagate(cfg.mission(), src, cfg.integration.step_s);
   for (std::size_t k = 0; k < src.size(); ++k)
     if (lanes.of[k] == Lanes::none) {
       CHECK(p.errors[k].dr_i.norm() == 0.0);
@@ -92,14 +92,14 @@ TEST_CASE("sources take lanes by kind; a source with no input anywhere takes non
   // An alignment error has no input but an initial error: it takes a lane,
   // unless its window leaves out the launch.
   Sourced phi{Coefficient::misalignment, 1, 0.01};
-  CHECK(source_lanes(cfg.mission, {phi}).of[0] == 0);
+  CHECK(source_lanes(cfg.mission(), {phi}).of[0] == 0);
   phi.window_begin_s = 100.0;
-  CHECK(source_lanes(cfg.mission, {phi}).of[0] == Lanes::none);
+  CHECK(source_lanes(cfg.mission(), {phi}).of[0] == Lanes::none);
   // A bias confined to a window still has input there; a zero value has none.
   Sourced bias{Coefficient::bias, 2, 1e-4};
   bias.window_begin_s = 252.0;
-  CHECK(source_lanes(cfg.mission, {bias}).of[0] == 0);
-  CHECK(source_lanes(cfg.mission, {Sourced{Coefficient::drift, 0, 0.0}}).of[0] == Lanes::none);
+  CHECK(source_lanes(cfg.mission(), {bias}).of[0] == 0);
+  CHECK(source_lanes(cfg.mission(), {Sourced{Coefficient::drift, 0, 0.0}}).of[0] == Lanes::none);
 }
 
 TEST_CASE("the fused RK4 step is RK4 on the system's right-hand side", "[physics]") {
@@ -110,13 +110,13 @@ TEST_CASE("the fused RK4 step is RK4 on the system's right-hand side", "[physics
   for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"}) {
     const io::Config cfg = test::load_config(test::source_path(file));
     const std::vector<Sourced> src = sources(cfg.instruments);
-    const Timeline<double> grid = make_timeline(cfg.mission, cfg.step_s);
-    ErrorMatrixSystem<Missiond> sys(cfg.mission, src);
-    Eigen::VectorXd fused = initial_packed(cfg.mission, src, sys.lanes());
+    const Timeline<double> grid = make_timeline(cfg.mission(), cfg.integration.step_s);
+    ErrorMatrixSystem<Missiond> sys(cfg.mission(), src);
+    Eigen::VectorXd fused = initial_packed(cfg.mission(), src, sys.lanes());
     Eigen::VectorXd plain = fused;
     FusedRk4 fused_stepper;
     Rk4<Eigen::VectorXd> plain_stepper;
-    const double r_e = cfg.mission.constants.earth_radius_m;
+    const double r_e = cfg.mission().constants.earth_radius_m;
     integrate_timeline(grid, fused_stepper, sys, fused, FlightCheck<double>(r_e));
     integrate_timeline(grid, plain_stepper, sys, plain, FlightCheck<double>(r_e));
     INFO(file);
@@ -141,9 +141,9 @@ TEST_CASE("the right-hand side writes every number of the packed derivative", "[
   // whatever was there.
   const io::Config& cfg = test::nominal_config();
   const std::vector<Sourced> src = sources(cfg.instruments);
-  const Timeline<double> grid = make_timeline(cfg.mission, cfg.step_s);
-  ErrorMatrixSystem<Missiond> sys(cfg.mission, src);
-  const Eigen::VectorXd x = initial_packed(cfg.mission, src, sys.lanes());
+  const Timeline<double> grid = make_timeline(cfg.mission(), cfg.integration.step_s);
+  ErrorMatrixSystem<Missiond> sys(cfg.mission(), src);
+  const Eigen::VectorXd x = initial_packed(cfg.mission(), src, sys.lanes());
   Eigen::VectorXd dx = Eigen::VectorXd::Constant(x.size(), std::numeric_limits<double>::quiet_NaN());
   sys.set_interval(grid.intervals[1]);
   sys(x, dx, 15.0);
@@ -179,17 +179,17 @@ TEST_CASE("the budget in long double agrees with double: rounding does not reach
   // vectors. Bar 1e-11 per entry (entries zero in the model against their
   // column's largest).
   const io::Config& cfg = test::nominal_config();
-  const Mission<long double> m = mission_as<long double>(cfg.mission);
+  const Mission<long double> m = mission_as<long double>(cfg.mission());
   InstrumentErrors<long double> e;
   for (Coefficient c : all_coefficients()) e[c] = cfg.instruments[c].cast<long double>();
-  const double step_s = test::flight_step(cfg.step_s);
+  const double step_s = test::flight_step(cfg.integration.step_s);
   const std::vector<BudgetRow<long double>> wide = budget(m, e, static_cast<long double>(step_s));
   std::vector<BudgetRowd> narrowed(wide.size());
   for (std::size_t i = 0; i < wide.size(); ++i)
     for_each_column(narrowed[i], ErrorColumns<double>{}, [&, c = std::size_t(0)](double& x, double) mutable {
       x = double(column_value(wide[i], c++));
     });
-  const double d = test::budget_difference(narrowed, budget(cfg.mission, cfg.instruments, step_s));
+  const double d = test::budget_difference(narrowed, budget(cfg.mission(), cfg.instruments, step_s));
   INFO("long double against double: " << d);
   CHECK(d < 1e-11);
   CHECK(d > 0);  // the two really were computed apart
@@ -272,15 +272,15 @@ TEST_CASE("a propagator that is not RK4 takes the generic way to the same budget
   const io::Config cfg = test::load_config(test::source_path("configs/memo_hg1700.yaml"));
   REQUIRE(!random_terms(cfg.instruments).empty());
   const double step = test::flight_step(0.05);
-  const std::vector<BudgetRowd> a = budget(cfg.mission, cfg.instruments, Rk4Propagatord{step});
-  const std::vector<BudgetRowd> b = budget(cfg.mission, cfg.instruments, OpaqueRk4{step});
-  const std::vector<BudgetRowd> c = budget(cfg.mission, cfg.instruments, step);  // a number: RK4 at it
+  const std::vector<BudgetRowd> a = budget(cfg.mission(), cfg.instruments, Rk4Propagatord{step});
+  const std::vector<BudgetRowd> b = budget(cfg.mission(), cfg.instruments, OpaqueRk4{step});
+  const std::vector<BudgetRowd> c = budget(cfg.mission(), cfg.instruments, step);  // a number: RK4 at it
   CHECK(test::budget_difference(a, b) <= 1e-12);
   CHECK(test::budget_difference(a, c) == 0.0);
 }
 
 TEST_CASE("the driver calls every observer's hooks once per interval and step, in order", "[physics]") {
-  const Missiond& m = test::nominal_config().mission;
+  const Missiond& m = test::nominal_config().mission();
   const Timeline<double> grid = make_timeline(m, 0.1);
   const std::vector<Sourced> none;
   ErrorMatrixSystem<Missiond> sys(m, none);

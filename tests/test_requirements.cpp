@@ -39,9 +39,9 @@ double worst_use(const BudgetRowd& total, const std::vector<Tolerance>& tol, std
 
 TEST_CASE("requirements: balanced, alone and spec-scale allocations meet the tolerances", "[physics]") {
   const io::Config& cfg = test::nominal_config();
-  const Missiond& m = cfg.mission;
+  const Missiond& m = cfg.mission();
   const std::vector<Tolerance> tol = memo_like();
-  const Requirements req = requirements(m, cfg.instruments, tol, Rk4Propagatord{cfg.step_s});
+  const Requirements req = requirements(m, cfg.instruments, tol, Rk4Propagatord{cfg.integration.step_s});
   REQUIRE(req.rows.size() == 7);  // the memo's seven configured coefficients
 
   // The balanced allocation: every tolerance met, the tightest exactly.
@@ -50,7 +50,7 @@ TEST_CASE("requirements: balanced, alone and spec-scale allocations meet the tol
       if (r.coefficient == c) return r.balanced / r.configured;
     return 0.0;
   });
-  const BudgetRowd total = budget(m, balanced, cfg.step_s).back();
+  const BudgetRowd total = budget(m, balanced, cfg.integration.step_s).back();
   CHECK(worst_use(total, tol) == Approx(1.0).epsilon(1e-9));
 
   // Each coefficient alone at alone_max meets its binding tolerance exactly.
@@ -61,14 +61,14 @@ TEST_CASE("requirements: balanced, alone and spec-scale allocations meet the tol
       return c == r.coefficient ? r.alone_max / r.configured : 0.0;
     });
     std::size_t which = 99;
-    CHECK(worst_use(budget(m, alone, cfg.step_s).back(), tol, &which) == Approx(1.0).epsilon(1e-9));
+    CHECK(worst_use(budget(m, alone, cfg.integration.step_s).back(), tol, &which) == Approx(1.0).epsilon(1e-9));
     CHECK(which == r.binding);
   }
 
   // The whole spec times F meets the binding tolerance exactly.
   std::size_t which = 99;
   const auto spec = scaled(cfg.instruments, [&](Coefficient) { return req.spec_scale; });
-  CHECK(worst_use(budget(m, spec, cfg.step_s).back(), tol, &which) == Approx(1.0).epsilon(1e-9));
+  CHECK(worst_use(budget(m, spec, cfg.integration.step_s).back(), tol, &which) == Approx(1.0).epsilon(1e-9));
   CHECK(which == req.spec_binding);
   // The memo's all-instruments dH is 11.1 km against 5 km allowed: F < 1.
   CHECK(req.spec_scale < 1.0);

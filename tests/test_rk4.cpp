@@ -47,9 +47,9 @@ TEST_CASE("the nominal and error states converge at fourth order in the step", "
   // every event of the memo's case is a whole number of 0.25 s.)
   const io::Config& cfg = test::nominal_config();
   const std::vector<Sourced> src = sources(cfg.instruments);
-  const Propagationd ref = propagate(cfg.mission, src, 1.0 / 64);
+  const Propagationd ref = propagate(cfg.mission(), src, 1.0 / 64);
   const auto err = [&](double h) {
-    const Propagationd p = propagate(cfg.mission, src, h);
+    const Propagationd p = propagate(cfg.mission(), src, h);
     return std::make_pair((p.nominal.r_i - ref.nominal.r_i).norm(),
                           (p.errors[0].dr_i - ref.errors[0].dr_i).norm());
   };

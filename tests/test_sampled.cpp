@@ -28,16 +28,16 @@ TEST_CASE("the built-in nominal flown back from its own samples gives its budget
   for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml"}) {
     INFO(file);
     const io::Config cfg = test::load_config(test::source_path(file));
-    const std::vector<BudgetRowd> builtin = budget(cfg.mission, cfg.instruments, cfg.step_s);
+    const std::vector<BudgetRowd> builtin = budget(cfg.mission(), cfg.instruments, cfg.integration.step_s);
     for (const auto& [every, bar] : {std::pair{0.1, 1e-6}, std::pair{1.0, 1e-4}}) {
-      const std::vector<TrajectorySampled> s = sample_trajectory(cfg.mission, cfg.step_s, every);
-      const SampledTrajectoryd imported(s, cfg.mission.constants);
-      const double d = test::budget_difference(budget(imported, cfg.instruments, cfg.step_s), builtin);
+      const std::vector<TrajectorySampled> s = sample_trajectory(cfg.mission(), cfg.integration.step_s, every);
+      const SampledTrajectoryd imported(s, cfg.mission().constants);
+      const double d = test::budget_difference(budget(imported, cfg.instruments, cfg.integration.step_s), builtin);
       INFO("every " << every << " s: " << d);
       CHECK(d < bar);
       if (every == 0.1) {
-        const SampledTrajectoryd derived = SampledTrajectoryd::derived(without_outputs(s), cfg.mission.constants);
-        const double dd = test::budget_difference(budget(derived, cfg.instruments, cfg.step_s), builtin);
+        const SampledTrajectoryd derived = SampledTrajectoryd::derived(without_outputs(s), cfg.mission().constants);
+        const double dd = test::budget_difference(budget(derived, cfg.instruments, cfg.integration.step_s), builtin);
         INFO("derived: " << dd);
         CHECK(dd < 1e-3);
       }
@@ -47,7 +47,7 @@ TEST_CASE("the built-in nominal flown back from its own samples gives its budget
 
 TEST_CASE("samples carry each event as a repeated time with the values either side", "[physics]") {
   const io::Config& cfg = test::nominal_config();
-  const std::vector<TrajectorySampled> s = sample_trajectory(cfg.mission, cfg.step_s, 1.0);
+  const std::vector<TrajectorySampled> s = sample_trajectory(cfg.mission(), cfg.integration.step_s, 1.0);
   // 811 grid samples, and one more for each of the 11 events inside the flight.
   CHECK(s.size() == 811 + 11);
   std::size_t pairs = 0;

@@ -25,12 +25,12 @@ TEST_CASE("the memo vehicle targeted to a circular 1000 km orbit", "[physics]") 
   // (the bars), measured by orbit_elements on a fresh flight.
   const io::Config cfg = test::load_config(test::source_path("configs/memo_circular.yaml"));
   REQUIRE(cfg.targeting);
-  const double step_s = test::flight_step(cfg.step_s);
-  const Elements<double> before = injected_elements(cfg.mission, step_s);
+  const double step_s = test::flight_step(cfg.integration.step_s);
+  const Elements<double> before = injected_elements(cfg.mission(), step_s);
   CHECK(std::hypot(before(1), before(2)) > 1e-3);  // untargeted: e = 0.0036
-  const TargetingResult t = target(cfg.mission, *cfg.targeting, step_s);
+  const TargetingResult t = target(cfg.mission(), *cfg.targeting, step_s);
   const Elements<double> after = injected_elements(t.mission, step_s);
-  const double re = cfg.mission.constants.earth_radius_m;
+  const double re = cfg.mission().constants.earth_radius_m;
   INFO("iterations " << t.iterations << ", e " << std::hypot(after(1), after(2)) << ", a - Re "
                      << (after(0) - re) / 1e3 << " km");
   CHECK(std::hypot(after(1), after(2)) < 1e-5);
@@ -55,7 +55,7 @@ TEST_CASE("the memo vehicle targeted to a circular 1000 km orbit", "[physics]") 
   // Only the free parameters moved.
   CHECK(t.mission.vehicle.stages[0].burn_s == 54.0);
   CHECK(t.mission.vehicle.stages[2].burn_s == 142.0);
-  CHECK(t.mission.elevation_rad == cfg.mission.elevation_rad);
+  CHECK(t.mission.elevation_rad == cfg.mission().elevation_rad);
 }
 
 TEST_CASE("the example from a real site reaches its circular orbit", "[physics]") {
@@ -63,12 +63,12 @@ TEST_CASE("the example from a real site reaches its circular orbit", "[physics]"
   // same three free parameters; the bars e < 1e-5, 0.01 km.
   const io::Config cfg = test::load_config(test::source_path("configs/cape_circular.yaml"));
   REQUIRE(cfg.targeting);
-  const double step_s = test::flight_step(cfg.step_s);
-  const TargetingResult t = target(cfg.mission, *cfg.targeting, step_s);
+  const double step_s = test::flight_step(cfg.integration.step_s);
+  const TargetingResult t = target(cfg.mission(), *cfg.targeting, step_s);
   const Elements<double> el = injected_elements(t.mission, step_s);
   INFO("iterations " << t.iterations);
   CHECK(std::hypot(el(1), el(2)) < 1e-5);
-  CHECK(std::abs(el(0) - cfg.mission.constants.earth_radius_m - 1000e3) < 10.0);
+  CHECK(std::abs(el(0) - cfg.mission().constants.earth_radius_m - 1000e3) < 10.0);
   CHECK(el(3) * units::deg_per_rad == Approx(28.5).margin(0.05));  // due east from 28.5 deg N
 }
 
@@ -78,8 +78,8 @@ TEST_CASE("perigee, apogee and inclination from a launch site, and more paramete
   // with four free parameters for three conditions (the least-squares step
   // of least scaled length). Bars: the tolerances (1 m, 1e-7 deg).
   const io::Config cape = test::load_config(test::source_path("configs/memo_cape.yaml"));
-  const double step_s = test::flight_step(cape.step_s);
-  const double re = cape.mission.constants.earth_radius_m;
+  const double step_s = test::flight_step(cape.integration.step_s);
+  const double re = cape.mission().constants.earth_radius_m;
   {
     Targeting t;
     t.orbit.perigee_altitude_m = 400e3;
@@ -88,7 +88,7 @@ TEST_CASE("perigee, apogee and inclination from a launch site, and more paramete
     t.free = {{"stages[3].burn_s", FreeKind::burn_s, 3},
               {"stages[2].coast_s", FreeKind::coast_s, 2},
               {"launch.azimuth_deg", FreeKind::azimuth, 0}};
-    const TargetingResult r = target(cape.mission, t, step_s);
+    const TargetingResult r = target(cape.mission(), t, step_s);
     const Elements<double> el = injected_elements(r.mission, step_s);
     INFO("iterations " << r.iterations << ": perigee " << el(6) / 1e3 << " km, apogee " << el(7) / 1e3
                        << " km, i " << el(3) * units::deg_per_rad << " deg");
@@ -105,7 +105,7 @@ TEST_CASE("perigee, apogee and inclination from a launch site, and more paramete
               {"attitude_program[7].pitch_deg_s", FreeKind::pitch_rate, 7},
               {"stages[2].coast_s", FreeKind::coast_s, 2},
               {"launch.elevation_deg", FreeKind::elevation, 0}};
-    const TargetingResult r = target(cape.mission, t, step_s);
+    const TargetingResult r = target(cape.mission(), t, step_s);
     const Elements<double> el = injected_elements(r.mission, step_s);
     INFO("iterations " << r.iterations);
     CHECK(std::abs(el(0) - re - 800e3) <= 1.0);
@@ -122,7 +122,7 @@ TEST_CASE("an unreachable orbit fails with the residual and the iteration count"
   t.orbit.circular_altitude_m = 20000e3;
   t.max_iterations = test::sanitized ? 2 : 8;  // under the sanitizers two suffice to show the failure
   try {
-    target(cfg.mission, t, test::flight_step(cfg.step_s));
+    target(cfg.mission(), t, test::flight_step(cfg.integration.step_s));
     FAIL("an unreachable orbit was reached");
   } catch (const TargetingError& e) {
     const std::string what = e.what();
@@ -139,30 +139,30 @@ TEST_CASE("moved events: the program keeps its absolute times and is cut at inje
   // stage's coast by 30 s moves it to 840 s and keeps every segment as given.
   const io::Config& cfg = test::nominal_config();
   const std::vector<FreeParameter> burn = {{"stages[3].burn_s", FreeKind::burn_s, 3}};
-  const Missiond short_burn = with_free_values(cfg.mission, burn, Eigen::VectorXd::Constant(1, 20.0));
+  const Missiond short_burn = with_free_values(cfg.mission(), burn, Eigen::VectorXd::Constant(1, 20.0));
   CHECK(short_burn.vehicle.injection_time_s() == 796.0);
-  REQUIRE(short_burn.program.segments.size() == cfg.mission.program.segments.size());
+  REQUIRE(short_burn.program.segments.size() == cfg.mission().program.segments.size());
   CHECK(short_burn.program.segments.back().from_s == 776.0);
   CHECK(short_burn.program.segments.back().to_s == 796.0);
-  const Missiond early = with_free_values(cfg.mission, burn, Eigen::VectorXd::Constant(1, 1e-3));
+  const Missiond early = with_free_values(cfg.mission(), burn, Eigen::VectorXd::Constant(1, 1e-3));
   // Injection at 776.001 s: the last segment starts before it and is cut.
   CHECK(early.program.segments.back().to_s == Approx(776.001).epsilon(1e-15));
   const std::vector<FreeParameter> coast = {{"stages[2].coast_s", FreeKind::coast_s, 2}};
-  const Missiond long_coast = with_free_values(cfg.mission, coast, Eigen::VectorXd::Constant(1, 554.0));
+  const Missiond long_coast = with_free_values(cfg.mission(), coast, Eigen::VectorXd::Constant(1, 554.0));
   CHECK(long_coast.vehicle.injection_time_s() == 840.0);
-  for (std::size_t k = 0; k < cfg.mission.program.segments.size(); ++k) {
-    CHECK(long_coast.program.segments[k].from_s == cfg.mission.program.segments[k].from_s);
-    CHECK(long_coast.program.segments[k].to_s == cfg.mission.program.segments[k].to_s);
+  for (std::size_t k = 0; k < cfg.mission().program.segments.size(); ++k) {
+    CHECK(long_coast.program.segments[k].from_s == cfg.mission().program.segments[k].from_s);
+    CHECK(long_coast.program.segments[k].to_s == cfg.mission().program.segments[k].to_s);
   }
   // A shorter coast: the segments after the new injection (755 s) go, the
   // one across it ([752, 776)) is cut.
-  const Missiond short_coast = with_free_values(cfg.mission, coast, Eigen::VectorXd::Constant(1, 469.0));
+  const Missiond short_coast = with_free_values(cfg.mission(), coast, Eigen::VectorXd::Constant(1, 469.0));
   CHECK(short_coast.vehicle.injection_time_s() == 755.0);
   CHECK(short_coast.program.segments.back().from_s == 752.0);
   CHECK(short_coast.program.segments.back().to_s == 755.0);
-  CHECK(short_coast.program.segments.size() == cfg.mission.program.segments.size() - 1);
+  CHECK(short_coast.program.segments.size() == cfg.mission().program.segments.size() - 1);
   // And the flight still runs (every event inside it).
-  CHECK(propagate_nominal(short_coast, test::flight_step(cfg.step_s)).r_i.norm() > 0);
+  CHECK(propagate_nominal(short_coast, test::flight_step(cfg.integration.step_s)).r_i.norm() > 0);
 }
 
 TEST_CASE("targeting keys: read, and refused at their key", "[config]") {
@@ -190,7 +190,7 @@ TEST_CASE("targeting keys: read, and refused at their key", "[config]") {
   CHECK(t.free[0].index == 1);
   // attitude_program[0] in file order is the [50, 100) segment, second in time.
   CHECK(t.free[1].kind == FreeKind::pitch_rate);
-  CHECK(free_value(cfg.mission, t.free[1]) == Approx(0.2));
+  CHECK(free_value(cfg.mission(), t.free[1]) == Approx(0.2));
   CHECK(t.free[2].kind == FreeKind::elevation);
   CHECK(t.tolerance_m == 0.5);
   CHECK(t.tolerance_deg == 1e-7);  // default

@@ -10,8 +10,8 @@ using namespace strapdown;
 
 TEST_CASE("validation: linear within 1e-3 at the configured values, worse as they grow", "[physics]") {
   const io::Config& cfg = test::nominal_config();
-  const double step_s = test::flight_step(cfg.step_s);
-  const std::vector<ValidationRow> rows = validation(cfg.mission, cfg.instruments, Rk4Propagatord{step_s}, step_s);
+  const double step_s = test::flight_step(cfg.integration.step_s);
+  const std::vector<ValidationRow> rows = validation(cfg.mission(), cfg.instruments, Rk4Propagatord{step_s}, step_s);
   REQUIRE(rows.size() == 17 * 4);  // 17 sources x scales 1, 10, 100, 1000
   for (std::size_t i = 0; i < rows.size(); i += 4) {
     const ValidationRow& one = rows[i];
@@ -44,9 +44,9 @@ TEST_CASE("Monte Carlo: 400 samples match the linear RSS within 15 %", "[physics
   const std::size_t n = test::sanitized ? 50 : 400;
   const double bar = test::sanitized ? 0.40 : 0.15;
   const io::Config& cfg = test::nominal_config();
-  const double step_s = test::flight_step(cfg.step_s);
-  const MonteCarlo mc = monte_carlo(cfg.mission, cfg.instruments, n, 20261213, step_s);
-  const BudgetRowd linear = budget(cfg.mission, cfg.instruments, step_s).back();
+  const double step_s = test::flight_step(cfg.integration.step_s);
+  const MonteCarlo mc = monte_carlo(cfg.mission(), cfg.instruments, n, 20261213, step_s);
+  const BudgetRowd linear = budget(cfg.mission(), cfg.instruments, step_s).back();
   ErrorColumns<double> ratio = column_ratio(mc.rms, linear);
   int checked = 0;
   for_each_column(ratio, linear, [&](double& r, double lin) {
@@ -60,14 +60,14 @@ TEST_CASE("Monte Carlo: 400 samples match the linear RSS within 15 %", "[physics
 
 TEST_CASE("Monte Carlo is bit-identical for a seed whatever the thread count", "[physics]") {
   const io::Config& cfg = test::nominal_config();
-  const MonteCarlo one = monte_carlo(cfg.mission, cfg.instruments, 6, 42, 0.02, 1);
-  const MonteCarlo two = monte_carlo(cfg.mission, cfg.instruments, 6, 42, 0.02, 2);
+  const MonteCarlo one = monte_carlo(cfg.mission(), cfg.instruments, 6, 42, 0.02, 1);
+  const MonteCarlo two = monte_carlo(cfg.mission(), cfg.instruments, 6, 42, 0.02, 2);
   for (std::size_t i = 0; i < 6; ++i) {
     CHECK(one.samples[i].dr_m == two.samples[i].dr_m);
     CHECK(one.samples[i].dv_m_s == two.samples[i].dv_m_s);
   }
   CHECK(one.rms.dH_m == two.rms.dH_m);
-  const MonteCarlo other = monte_carlo(cfg.mission, cfg.instruments, 6, 43, 0.02, 2);
+  const MonteCarlo other = monte_carlo(cfg.mission(), cfg.instruments, 6, 43, 0.02, 2);
   CHECK(other.rms.dH_m != one.rms.dH_m);
 }
 

@@ -7,7 +7,7 @@
 using namespace strapdown;
 
 TEST_CASE("the memo's timeline: four burns, three coasts, injection at 810 s", "[physics]") {
-  const Vehicled& v = test::nominal_config().mission.vehicle;
+  const Vehicled& v = test::nominal_config().mission().vehicle;
   const std::vector<Phase<double>> p = v.phases();
   REQUIRE(p.size() == 7);  // stage 4 has no coast
   CHECK(p[0].burning());
@@ -22,7 +22,7 @@ TEST_CASE("the memo's timeline: four burns, three coasts, injection at 810 s", "
 }
 
 TEST_CASE("thrust acceleration: T g0 / m with the mass falling linearly", "[physics]") {
-  const Vehicled& v = test::nominal_config().mission.vehicle;
+  const Vehicled& v = test::nominal_config().mission().vehicle;
   const std::vector<Phase<double>> p = v.phases();
   const double g0 = 9.80665;
   // Stage 1: 146 tf on 51.53 t at ignition, on 21.13 t at burnout (Table 1).

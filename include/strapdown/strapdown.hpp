@@ -43,5 +43,6 @@
 #include "strapdown/analysis/breakdown.hpp"
 #include "strapdown/analysis/requirements.hpp"
 #include "strapdown/analysis/validation.hpp"
+#include "strapdown/analysis/target.hpp"
 #include "strapdown/analysis/targeting.hpp"
 #include "strapdown/analysis/export.hpp"

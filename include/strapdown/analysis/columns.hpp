@@ -162,4 +162,10 @@ ErrorColumns<T> error_columns(const Vector3<T>& r, const Vector3<T>& v, const Ve
   return out;
 }
 
+/// An allowed 1-sigma injection error on one budget column (SI).
+struct Tolerance {
+  std::size_t column;  ///< index into columns()
+  double value_si;
+};
+
 }  // namespace strapdown

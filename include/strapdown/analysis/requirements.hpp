@@ -14,12 +14,6 @@
 
 namespace strapdown {
 
-/// An allowed 1-sigma injection error on one budget column (SI).
-struct Tolerance {
-  std::size_t column;  ///< index into columns()
-  double value_si;
-};
-
 /// Allocation for one configured coefficient, in config units. Allocated
 /// values scale all axes (elements) of the coefficient together (the
 /// configured ratios are kept); `configured` is its largest configured

@@ -4,19 +4,18 @@
 /// instrument package, with errors that name the file, line, column and key.
 /// This is the only header that depends on yaml-cpp.
 
-#include "strapdown/analysis/budget.hpp"
+#include "strapdown/analysis/columns.hpp"
+#include "strapdown/analysis/target.hpp"
 #include "strapdown/errors.hpp"
-#include "strapdown/io/format.hpp"
-#include "strapdown/io/text_file.hpp"
+#include "strapdown/instruments/instrument_errors.hpp"
 #include "strapdown/io/ccsds.hpp"
 #include "strapdown/io/ephemeris.hpp"
+#include "strapdown/io/format.hpp"
+#include "strapdown/io/text_file.hpp"
 #include "strapdown/io/trajectory_csv.hpp"
-#include "strapdown/instruments/instrument_errors.hpp"
 #include "strapdown/nominal/mission.hpp"
-#include "strapdown/propagation/propagate.hpp"
 #include "strapdown/nominal/sampled.hpp"
-#include "strapdown/analysis/requirements.hpp"
-#include "strapdown/analysis/targeting.hpp"
+#include "strapdown/propagation/timeline.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -28,6 +27,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 namespace strapdown::io {
@@ -46,41 +47,56 @@ struct EventKey {
   std::string key;
 };
 
-/// Everything a config file defines.
-struct Config {
-  std::string path;
-  std::string title;
-  Missiond mission;
-  InstrumentErrorsd instruments;
+/// The integrator a config asks for (`integration:`).
+struct Integration {
   std::string method = "rk4";     ///< rk4 | cvode
   int method_line = 0;            ///< where `integration.method` was given (0: default)
   int method_column = 0;
   double step_s = default_step_s; ///< RK4 step
   double rtol = 1e-10;            ///< CVODE relative tolerance
   double atol = 1e-12;            ///< CVODE absolute tolerance
+};
+
+/// Everything a config file defines.
+struct Config {
+  std::string path;
+  std::string title;
+  /// The nominal flown: the built-in vehicle, or an imported trajectory
+  /// (`trajectory:`).
+  std::variant<Missiond, SampledTrajectoryd> nominal;
+  InstrumentErrorsd instruments;
+  Integration integration;
   std::vector<Tolerance> requirements;  ///< `requirements:`, SI; empty when absent
-  /// `targeting:`, solved before any table (the CLI) and not by the reader.
+  /// `targeting:`, solved before any table (the front end) and not by the reader.
   std::optional<Targeting> targeting;
   std::vector<EventKey> event_keys;
   std::vector<ConfigWarning> warnings;
 
-  /// `trajectory:` an imported nominal, flown instead of `mission`.
-  std::optional<SampledTrajectoryd> trajectory;
+  // What the config says of an imported trajectory.
   std::string trajectory_path;     ///< the CSV or OEM, as resolved (relative to the config's folder)
   std::string attitude_path;       ///< the attitude file, or "velocity"/"constant", for an ephemeris
   bool trajectory_derived = false; ///< f and w were derived from the samples
   bool trajectory_velocity_derived = false;  ///< the ephemeris gave positions only
   /// Leave-one-out estimate of the samples flown, when f and w were derived
-  /// (the threshold needs it); --check computes it otherwise.
+  /// (the threshold needs it); config_summary computes it otherwise.
   std::optional<InterpolationEstimate<double>> trajectory_estimate;
   double max_force_error_m_s2 = 0;
   int trajectory_line = 0, trajectory_column = 0;
 
-  /// The time of injection of whichever nominal the config flies.
-  double injection_time_s() const {
-    return trajectory ? trajectory->end_s() : mission.vehicle.injection_time_s();
+  /// The built-in vehicle (std::bad_variant_access for an imported nominal).
+  const Missiond& mission() const { return std::get<Missiond>(nominal); }
+  Missiond& mission() { return std::get<Missiond>(nominal); }
+  /// The imported trajectory, or null for the built-in vehicle.
+  const SampledTrajectoryd* trajectory() const { return std::get_if<SampledTrajectoryd>(&nominal); }
+  /// f(nominal) for whichever trajectory the config flies.
+  template <typename F>
+  decltype(auto) visit(F&& f) const { return std::visit(std::forward<F>(f), nominal); }
+  const Constantsd& constants() const {
+    return visit([](const auto& traj) -> const Constantsd& { return traj.constants; });
   }
-  double start_time_s() const { return trajectory ? trajectory->samples().front().t_s : 0.0; }
+  /// The time of injection of whichever nominal the config flies.
+  double injection_time_s() const { return visit([](const auto& traj) { return strapdown::injection_time_s(traj); }); }
+  double start_time_s() const { return trajectory() ? trajectory()->samples().front().t_s : 0.0; }
 };
 
 /// Most RK4 steps a config may ask for (about a minute of budget time).
@@ -288,8 +304,8 @@ inline void check_step(const Config& config, double step_s) {
   const double span = config.injection_time_s() - config.start_time_s();
   const double steps = span / step_s;
   if (steps > max_rk4_steps) {
-    const int line = config.trajectory ? config.trajectory_line : config.event_keys.back().line;
-    const int column = config.trajectory ? config.trajectory_column : config.event_keys.back().column;
+    const int line = config.trajectory() ? config.trajectory_line : config.event_keys.back().line;
+    const int column = config.trajectory() ? config.trajectory_column : config.event_keys.back().column;
     throw ConfigError(config.path, line, column,
                       "the flight (" + format_number(span) + " s) would take " + format_number(std::round(steps)) +
                           " RK4 steps of " + format_number(step_s) + " s; the limit is " +
@@ -426,10 +442,11 @@ inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg)
   }
   cfg.trajectory_derived = !f.has_outputs;
   try {
-    if (f.has_outputs) cfg.trajectory.emplace(std::move(f.samples), cfg.mission.constants, model, end_s);
+    const Constantsd k = cfg.constants();
+    if (f.has_outputs) cfg.nominal.emplace<SampledTrajectoryd>(std::move(f.samples), k, model, end_s);
     else
-      cfg.trajectory.emplace(
-          SampledTrajectoryd::derived(std::move(f.samples), cfg.mission.constants, model, end_s, dvdt, w_given));
+      cfg.nominal.emplace<SampledTrajectoryd>(
+          SampledTrajectoryd::derived(std::move(f.samples), k, model, end_s, dvdt, w_given));
   } catch (const TrajectoryError& e) {
     throw ConfigError(cfg.trajectory_path, e.sample < f.lines.size() ? f.lines[e.sample] : 0, 1, e.text);
   } catch (const InputError& e) {
@@ -439,7 +456,7 @@ inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg)
   // threshold is refused (docs/config.md).
   cfg.max_force_error_m_s2 = max_force_error;
   if (!cfg.trajectory_derived) return;
-  cfg.trajectory_estimate = interpolation_estimate(cfg.trajectory->samples());
+  cfg.trajectory_estimate = interpolation_estimate(cfg.trajectory()->samples());
   const InterpolationEstimate<double>& est = *cfg.trajectory_estimate;
   if (est.force_m_s2 > max_force_error) {
     const std::size_t j = est.force_sample;
@@ -487,7 +504,7 @@ inline FreeParameter free_parameter(const Reader& rd, const YAML::Node& n, const
     return p;
   }
   if (name == "launch.azimuth_deg") {
-    if (!cfg.mission.site)
+    if (!cfg.mission().site)
       rd.fail(n, "'" + key + "' frees launch.azimuth_deg, but the launch has no site: give launch.latitude_deg, "
                  "longitude_deg and azimuth_deg");
     p.kind = FreeKind::azimuth;
@@ -502,7 +519,7 @@ inline FreeParameter free_parameter(const Reader& rd, const YAML::Node& n, const
     rd.fail(n, "'" + key + "' = '" + name + "': the index must be a whole number from 0");
   const std::size_t k = std::stoul(index);
   if (list == "stages") {
-    const std::size_t count = cfg.mission.vehicle.stages.size();
+    const std::size_t count = cfg.mission().vehicle.stages.size();
     if (k >= count)
       rd.fail(n, "'" + key + "' = '" + name + "': the config has " + std::to_string(count) + " stages (0 to " +
                      std::to_string(count - 1) + ")");
@@ -695,6 +712,194 @@ inline void read_instruments(const Reader& config_reader, const YAML::Node& node
 }
 }  // namespace detail
 
+namespace detail {
+
+/// `constants:` (docs/config.md), SI.
+inline Constantsd read_constants(const Reader& rd, const YAML::Node& c) {
+  Constantsd k;
+  rd.expect_map(c, "constants");
+  rd.only_keys(c, "constants", {"mu_m3_s2", "earth_radius_m", "g0_m_s2", "j2", "earth_rate_rad_s"});
+  if (c["earth_rate_rad_s"]) k.earth_rate_rad_s = rd.magnitude(c["earth_rate_rad_s"], "constants.earth_rate_rad_s", 1e-2, "rad/s");
+  if (c["j2"]) k.j2 = rd.magnitude(c["j2"], "constants.j2", 1.0, "");
+  if (c["mu_m3_s2"]) k.mu_m3_s2 = rd.positive(c["mu_m3_s2"], "constants.mu_m3_s2", 1e22, "m^3/s^2");
+  if (c["earth_radius_m"])
+    k.earth_radius_m = rd.positive(c["earth_radius_m"], "constants.earth_radius_m", 1e9, "m");
+  if (c["g0_m_s2"]) k.g0_m_s2 = rd.positive(c["g0_m_s2"], "constants.g0_m_s2", 1e3, "m/s^2");
+  return k;
+}
+
+/// `integration:` (docs/config.md).
+inline Integration read_integration(const Reader& rd, const YAML::Node& in) {
+  Integration integration;
+  rd.expect_map(in, "integration");
+  rd.only_keys(in, "integration", {"method", "step_s", "rtol", "atol"});
+  if (const YAML::Node m = in["method"]) {
+    integration.method = rd.text(m, "integration.method");
+    if (integration.method != "rk4" && integration.method != "cvode")
+      rd.fail(m, "unknown integration.method '" + integration.method + "' (valid: rk4, cvode)");
+    integration.method_line = line_of(m);
+    integration.method_column = column_of(m);
+  }
+  if (in["step_s"]) integration.step_s = rd.positive(in["step_s"], "integration.step_s", 100.0, "s");
+  if (in["rtol"]) integration.rtol = rd.positive(in["rtol"], "integration.rtol", 1e-2);
+  if (in["atol"]) integration.atol = rd.positive(in["atol"], "integration.atol", 1.0);
+  return integration;
+}
+
+/// `launch:` of the built-in vehicle: gravity, site, elevation.
+inline void read_launch(const Reader& rd, const YAML::Node& launch, Missiond& mission) {
+  rd.expect_map(launch, "launch");
+  rd.only_keys(launch, "launch",
+               {"elevation_deg", "gravity", "latitude_deg", "longitude_deg", "azimuth_deg", "earth_rotation"});
+  if (launch["gravity"]) mission.gravity = gravity_model(rd, launch["gravity"], "launch.gravity");
+  if (launch["latitude_deg"] || launch["longitude_deg"] || launch["azimuth_deg"] || launch["earth_rotation"]) {
+    LaunchSite<double> site;
+    const auto angle = [&](const char* key, double lo, double hi) {
+      const YAML::Node n = launch[key];
+      const double deg = rd.number(n, std::string("launch.") + key);
+      if (deg < lo || deg > hi)
+        rd.fail(n, "'launch." + std::string(key) + "' must lie in [" + format_number(lo) + ", " + format_number(hi) +
+                       "] degrees, not " + format_number(deg));
+      return deg * units::rad_per_deg;
+    };
+    if (launch["latitude_deg"]) site.latitude_rad = angle("latitude_deg", -90.0, 90.0);
+    if (launch["longitude_deg"]) site.longitude_rad = angle("longitude_deg", -360.0, 360.0);
+    if (launch["azimuth_deg"]) site.azimuth_rad = angle("azimuth_deg", -360.0, 360.0);
+    if (const YAML::Node r = launch["earth_rotation"]) {
+      const std::string v = rd.text(r, "launch.earth_rotation");
+      if (v != "true" && v != "false")
+        rd.fail(r, "'launch.earth_rotation' must be true or false, not '" + v + "'");
+      site.earth_rotation = v == "true";
+    }
+    mission.site = site;
+  }
+  const YAML::Node el = rd.require(launch, "elevation_deg", "launch");
+  const double deg = rd.number(el, "launch.elevation_deg");
+  if (!(deg > 0 && deg < 180))
+    rd.fail(el, "'launch.elevation_deg' must lie in (0, 180) degrees above the launch horizontal, not " +
+                    format_number(deg));
+  mission.elevation_rad = deg * units::rad_per_deg;
+}
+
+/// `stages:` of the built-in vehicle, each burn end and coast end noted as
+/// an event key.
+inline void read_stages(const Reader& rd, const YAML::Node& stages, Missiond& mission, Config& cfg) {
+  rd.expect_list(stages, "stages");
+  if (stages.size() == 0) rd.fail(stages, "'stages' must list at least one stage");
+  double t = 0;
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    const YAML::Node s = stages[i];
+    const std::string where = "stages[" + std::to_string(i) + "]";
+    rd.expect_map(s, where);
+    rd.only_keys(s, where, {"name", "total_mass_t", "burnout_mass_t", "thrust_tf", "isp_s", "burn_s", "coast_s"});
+    Staged st;
+    st.name = s["name"] ? rd.text(s["name"], where + ".name") : std::to_string(i + 1);
+    st.total_mass_t = rd.positive(rd.require(s, "total_mass_t", where), where + ".total_mass_t", 1e4, "t");
+    const YAML::Node bo = rd.require(s, "burnout_mass_t", where);
+    st.burnout_mass_t = rd.positive(bo, where + ".burnout_mass_t", 1e4, "t");
+    if (st.burnout_mass_t >= st.total_mass_t)
+      rd.fail(bo, "'" + where + ".burnout_mass_t' (" + format_number(st.burnout_mass_t) +
+                      " t) must be less than total_mass_t (" + format_number(st.total_mass_t) + " t)");
+    const YAML::Node thrust = rd.require(s, "thrust_tf", where);
+    st.thrust_tf = rd.positive(thrust, where + ".thrust_tf", 1e5, "tf");
+    const YAML::Node isp = rd.require(s, "isp_s", where);
+    st.isp_s = rd.positive(isp, where + ".isp_s", 1e5, "s");
+    const YAML::Node burn = rd.require(s, "burn_s", where);
+    st.burn_s = rd.positive(burn, where + ".burn_s", 1e6, "s");
+    if (s["coast_s"]) st.coast_s = rd.non_negative(s["coast_s"], where + ".coast_s", 1e6, "s");
+
+    if (i == 0 && st.thrust_tf <= st.total_mass_t)
+      rd.fail(thrust, "'" + where + ".thrust_tf' (" + format_number(st.thrust_tf) +
+                          " tf) cannot lift the stage's " + format_number(st.total_mass_t) +
+                          " t at launch (thrust-to-weight must exceed 1)");
+    const double propellant = st.total_mass_t - st.burnout_mass_t;
+    const double from_isp = st.propellant_from_isp_t();
+    const double mismatch = std::abs(from_isp - propellant) / propellant;
+    if (mismatch > 0.02) {
+      std::ostringstream w;
+      w.precision(4);
+      w << rd.position(isp) << "warning: '" << where << ".isp_s': thrust x burn / isp gives "
+        << from_isp << " t of propellant, the masses give " << propellant << " t ("
+        << 100 * mismatch << " % apart); the masses are used";
+      cfg.warnings.push_back({w.str()});
+    }
+    cfg.event_keys.push_back({t + st.burn_s, line_of(burn), column_of(burn), where + ".burn_s"});
+    t += st.burn_s;
+    if (st.coast_s > 0) {
+      const YAML::Node c = s["coast_s"];
+      cfg.event_keys.push_back({t + st.coast_s, line_of(c), column_of(c), where + ".coast_s"});
+    }
+    t += st.coast_s;
+    mission.vehicle.stages.push_back(st);
+  }
+}
+
+/// `attitude_program:`, sorted by start time into mission.program. Returns
+/// each segment's place in the program, by its file index.
+inline std::vector<std::size_t> read_program(const Reader& rd, const YAML::Node& prog, Missiond& mission, Config& cfg) {
+  const double end_s = mission.vehicle.injection_time_s();
+  rd.expect_list(prog, "attitude_program");
+  std::vector<std::pair<RateSegment<double>, YAML::Node>> segs;
+  for (std::size_t i = 0; i < prog.size(); ++i) {
+    const YAML::Node s = prog[i];
+    const std::string where = "attitude_program[" + std::to_string(i) + "]";
+    rd.expect_map(s, where);
+    rd.only_keys(s, where, {"from_s", "to_s", "roll_deg_s", "pitch_deg_s", "yaw_deg_s"});
+    RateSegment<double> seg;
+    const YAML::Node from = rd.require(s, "from_s", where);
+    const YAML::Node to = rd.require(s, "to_s", where);
+    seg.from_s = rd.non_negative(from, where + ".from_s", 1e7, "s");
+    seg.to_s = rd.number(to, where + ".to_s");
+    if (!(seg.to_s > seg.from_s))
+      rd.fail(to, "'" + where + ".to_s' (" + format_number(seg.to_s) +
+                      " s) must be later than from_s (" + format_number(seg.from_s) + " s)");
+    if (seg.to_s > end_s * (1 + 1e-12))
+      rd.fail(to, "'" + where + ".to_s' (" + format_number(seg.to_s) +
+                      " s) extends past injection at " + format_number(end_s) + " s");
+    const char* names[3] = {"roll_deg_s", "pitch_deg_s", "yaw_deg_s"};
+    for (int a = 0; a < 3; ++a)
+      if (s[names[a]])
+        seg.w_b(a) = rd.magnitude(s[names[a]], where + "." + names[a], 360.0, "deg/s") * units::rad_per_deg;
+    cfg.event_keys.push_back({seg.from_s, line_of(from), column_of(from), where + ".from_s"});
+    cfg.event_keys.push_back({seg.to_s, line_of(to), column_of(to), where + ".to_s"});
+    segs.push_back({seg, s});
+  }
+  std::vector<std::size_t> order(segs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return segs[a].first.from_s < segs[b].first.from_s;
+  });
+  for (std::size_t j = 1; j < order.size(); ++j) {
+    const auto& prev = segs[order[j - 1]];
+    const auto& cur = segs[order[j]];
+    if (cur.first.from_s < prev.first.to_s)
+      rd.fail(cur.second, "attitude_program[" + std::to_string(order[j]) + "] [" +
+                              format_number(cur.first.from_s) + ", " + format_number(cur.first.to_s) +
+                              ") s overlaps attitude_program[" + std::to_string(order[j - 1]) + "] [" +
+                              format_number(prev.first.from_s) + ", " + format_number(prev.first.to_s) + ") s");
+  }
+  for (std::size_t j : order) mission.program.segments.push_back(segs[j].first);
+  std::vector<std::size_t> program_at(order.size());
+  for (std::size_t j = 0; j < order.size(); ++j) program_at[order[j]] = j;
+  return program_at;
+}
+
+/// `requirements:`, each tolerance in SI.
+inline std::vector<Tolerance> read_requirements(const Reader& rd, const YAML::Node& req) {
+  rd.expect_map(req, "requirements");
+  std::vector<std::string> names;
+  for (const ColumnInfo& c : columns()) names.push_back(c.name);
+  rd.only_keys(req, "requirements", names);
+  std::vector<Tolerance> requirements;
+  for (std::size_t c = 0; c < columns().size(); ++c)
+    if (const YAML::Node v = req[columns()[c].name])
+      requirements.push_back(
+          {c, rd.positive(v, std::string("requirements.") + columns()[c].name, 1e12) * columns()[c].si_per_unit});
+  if (requirements.empty()) rd.fail(req, "'requirements' must give at least one tolerance");
+  return requirements;
+}
+}  // namespace detail
+
 /// Parses a configuration from YAML text; `name` is used in messages.
 inline Config parse_config(const std::string& yaml_text, const std::string& name) {
   detail::Reader rd(name);
@@ -708,193 +913,32 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
                 "instruments", "requirements", "trajectory", "targeting"});
 
   if (root["title"]) cfg.title = rd.text(root["title"], "title");
+  Missiond mission;
+  if (const YAML::Node c = root["constants"]) mission.constants = detail::read_constants(rd, c);
+  if (const YAML::Node in = root["integration"]) cfg.integration = detail::read_integration(rd, in);
 
-  Constantsd& k = cfg.mission.constants;
-  if (const YAML::Node c = root["constants"]) {
-    rd.expect_map(c, "constants");
-    rd.only_keys(c, "constants", {"mu_m3_s2", "earth_radius_m", "g0_m_s2", "j2", "earth_rate_rad_s"});
-    if (c["earth_rate_rad_s"]) k.earth_rate_rad_s = rd.magnitude(c["earth_rate_rad_s"], "constants.earth_rate_rad_s", 1e-2, "rad/s");
-    if (c["j2"]) k.j2 = rd.magnitude(c["j2"], "constants.j2", 1.0, "");
-    if (c["mu_m3_s2"]) k.mu_m3_s2 = rd.positive(c["mu_m3_s2"], "constants.mu_m3_s2", 1e22, "m^3/s^2");
-    if (c["earth_radius_m"])
-      k.earth_radius_m = rd.positive(c["earth_radius_m"], "constants.earth_radius_m", 1e9, "m");
-    if (c["g0_m_s2"]) k.g0_m_s2 = rd.positive(c["g0_m_s2"], "constants.g0_m_s2", 1e3, "m/s^2");
-  }
-
-  if (const YAML::Node in = root["integration"]) {
-    rd.expect_map(in, "integration");
-    rd.only_keys(in, "integration", {"method", "step_s", "rtol", "atol"});
-    if (const YAML::Node m = in["method"]) {
-      cfg.method = rd.text(m, "integration.method");
-      if (cfg.method != "rk4" && cfg.method != "cvode")
-        rd.fail(m, "unknown integration.method '" + cfg.method + "' (valid: rk4, cvode)");
-      cfg.method_line = detail::line_of(m);
-      cfg.method_column = detail::column_of(m);
-    }
-    if (in["step_s"]) cfg.step_s = rd.positive(in["step_s"], "integration.step_s", 100.0, "s");
-    if (in["rtol"]) cfg.rtol = rd.positive(in["rtol"], "integration.rtol", 1e-2);
-    if (in["atol"]) cfg.atol = rd.positive(in["atol"], "integration.atol", 1.0);
-  }
-
-  std::vector<std::size_t> program_at;  // attitude_program's file index -> Mission::program's
   if (const YAML::Node tr = root["trajectory"]) {
     for (const char* vehicle_key : {"launch", "stages", "attitude_program", "targeting"})
       if (root[vehicle_key])
         rd.fail(root[vehicle_key], std::string("'") + vehicle_key +
                                        "' describes the built-in vehicle; a config with 'trajectory' flies the "
                                        "imported nominal and must not have it");
+    cfg.nominal = std::move(mission);  // read_trajectory takes the constants from it
     detail::read_trajectory(rd, tr, cfg);
   } else {
-    const YAML::Node launch = rd.require(root, "launch", "top level");
-    rd.expect_map(launch, "launch");
-    rd.only_keys(launch, "launch",
-                 {"elevation_deg", "gravity", "latitude_deg", "longitude_deg", "azimuth_deg", "earth_rotation"});
-    if (launch["gravity"]) cfg.mission.gravity = detail::gravity_model(rd, launch["gravity"], "launch.gravity");
-    if (launch["latitude_deg"] || launch["longitude_deg"] || launch["azimuth_deg"] || launch["earth_rotation"]) {
-      LaunchSite<double> site;
-      const auto angle = [&](const char* key, double lo, double hi) {
-        const YAML::Node n = launch[key];
-        const double deg = rd.number(n, std::string("launch.") + key);
-        if (deg < lo || deg > hi)
-          rd.fail(n, "'launch." + std::string(key) + "' must lie in [" + format_number(lo) + ", " + format_number(hi) +
-                         "] degrees, not " + format_number(deg));
-        return deg * units::rad_per_deg;
-      };
-      if (launch["latitude_deg"]) site.latitude_rad = angle("latitude_deg", -90.0, 90.0);
-      if (launch["longitude_deg"]) site.longitude_rad = angle("longitude_deg", -360.0, 360.0);
-      if (launch["azimuth_deg"]) site.azimuth_rad = angle("azimuth_deg", -360.0, 360.0);
-      if (const YAML::Node r = launch["earth_rotation"]) {
-        const std::string v = rd.text(r, "launch.earth_rotation");
-        if (v != "true" && v != "false")
-          rd.fail(r, "'launch.earth_rotation' must be true or false, not '" + v + "'");
-        site.earth_rotation = v == "true";
-      }
-      cfg.mission.site = site;
-    }
-    {
-      const YAML::Node el = rd.require(launch, "elevation_deg", "launch");
-      const double deg = rd.number(el, "launch.elevation_deg");
-      if (!(deg > 0 && deg < 180))
-        rd.fail(el, "'launch.elevation_deg' must lie in (0, 180) degrees above the launch horizontal, not " +
-                        format_number(deg));
-      cfg.mission.elevation_rad = deg * units::rad_per_deg;
-    }
-
-    const YAML::Node stages = rd.require(root, "stages", "top level");
-    rd.expect_list(stages, "stages");
-    if (stages.size() == 0) rd.fail(stages, "'stages' must list at least one stage");
-    double t = 0;
-    for (std::size_t i = 0; i < stages.size(); ++i) {
-      const YAML::Node s = stages[i];
-      const std::string where = "stages[" + std::to_string(i) + "]";
-      rd.expect_map(s, where);
-      rd.only_keys(s, where, {"name", "total_mass_t", "burnout_mass_t", "thrust_tf", "isp_s", "burn_s", "coast_s"});
-      Staged st;
-      st.name = s["name"] ? rd.text(s["name"], where + ".name") : std::to_string(i + 1);
-      st.total_mass_t = rd.positive(rd.require(s, "total_mass_t", where), where + ".total_mass_t", 1e4, "t");
-      const YAML::Node bo = rd.require(s, "burnout_mass_t", where);
-      st.burnout_mass_t = rd.positive(bo, where + ".burnout_mass_t", 1e4, "t");
-      if (st.burnout_mass_t >= st.total_mass_t)
-        rd.fail(bo, "'" + where + ".burnout_mass_t' (" + format_number(st.burnout_mass_t) +
-                        " t) must be less than total_mass_t (" + format_number(st.total_mass_t) + " t)");
-      const YAML::Node thrust = rd.require(s, "thrust_tf", where);
-      st.thrust_tf = rd.positive(thrust, where + ".thrust_tf", 1e5, "tf");
-      const YAML::Node isp = rd.require(s, "isp_s", where);
-      st.isp_s = rd.positive(isp, where + ".isp_s", 1e5, "s");
-      const YAML::Node burn = rd.require(s, "burn_s", where);
-      st.burn_s = rd.positive(burn, where + ".burn_s", 1e6, "s");
-      if (s["coast_s"]) st.coast_s = rd.non_negative(s["coast_s"], where + ".coast_s", 1e6, "s");
-
-      if (i == 0 && st.thrust_tf <= st.total_mass_t)
-        rd.fail(thrust, "'" + where + ".thrust_tf' (" + format_number(st.thrust_tf) +
-                            " tf) cannot lift the stage's " + format_number(st.total_mass_t) +
-                            " t at launch (thrust-to-weight must exceed 1)");
-      const double propellant = st.total_mass_t - st.burnout_mass_t;
-      const double from_isp = st.propellant_from_isp_t();
-      const double mismatch = std::abs(from_isp - propellant) / propellant;
-      if (mismatch > 0.02) {
-        std::ostringstream w;
-        w.precision(4);
-        w << rd.position(isp) << "warning: '" << where << ".isp_s': thrust x burn / isp gives "
-          << from_isp << " t of propellant, the masses give " << propellant << " t ("
-          << 100 * mismatch << " % apart); the masses are used";
-        cfg.warnings.push_back({w.str()});
-      }
-      cfg.event_keys.push_back({t + st.burn_s, detail::line_of(burn), detail::column_of(burn), where + ".burn_s"});
-      t += st.burn_s;
-      if (st.coast_s > 0) {
-        const YAML::Node c = s["coast_s"];
-        cfg.event_keys.push_back({t + st.coast_s, detail::line_of(c), detail::column_of(c), where + ".coast_s"});
-      }
-      t += st.coast_s;
-      cfg.mission.vehicle.stages.push_back(st);
-    }
-    const double end_s = cfg.mission.vehicle.injection_time_s();
-
-    if (const YAML::Node prog = root["attitude_program"]) {
-      rd.expect_list(prog, "attitude_program");
-      std::vector<std::pair<RateSegment<double>, YAML::Node>> segs;
-      for (std::size_t i = 0; i < prog.size(); ++i) {
-        const YAML::Node s = prog[i];
-        const std::string where = "attitude_program[" + std::to_string(i) + "]";
-        rd.expect_map(s, where);
-        rd.only_keys(s, where, {"from_s", "to_s", "roll_deg_s", "pitch_deg_s", "yaw_deg_s"});
-        RateSegment<double> seg;
-        const YAML::Node from = rd.require(s, "from_s", where);
-        const YAML::Node to = rd.require(s, "to_s", where);
-        seg.from_s = rd.non_negative(from, where + ".from_s", 1e7, "s");
-        seg.to_s = rd.number(to, where + ".to_s");
-        if (!(seg.to_s > seg.from_s))
-          rd.fail(to, "'" + where + ".to_s' (" + format_number(seg.to_s) +
-                          " s) must be later than from_s (" + format_number(seg.from_s) + " s)");
-        if (seg.to_s > end_s * (1 + 1e-12))
-          rd.fail(to, "'" + where + ".to_s' (" + format_number(seg.to_s) +
-                          " s) extends past injection at " + format_number(end_s) + " s");
-        const char* names[3] = {"roll_deg_s", "pitch_deg_s", "yaw_deg_s"};
-        for (int a = 0; a < 3; ++a)
-          if (s[names[a]])
-            seg.w_b(a) = rd.magnitude(s[names[a]], where + "." + names[a], 360.0, "deg/s") * units::rad_per_deg;
-        cfg.event_keys.push_back({seg.from_s, detail::line_of(from), detail::column_of(from), where + ".from_s"});
-        cfg.event_keys.push_back({seg.to_s, detail::line_of(to), detail::column_of(to), where + ".to_s"});
-        segs.push_back({seg, s});
-      }
-      std::vector<std::size_t> order(segs.size());
-      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return segs[a].first.from_s < segs[b].first.from_s;
-      });
-      for (std::size_t j = 1; j < order.size(); ++j) {
-        const auto& prev = segs[order[j - 1]];
-        const auto& cur = segs[order[j]];
-        if (cur.first.from_s < prev.first.to_s)
-          rd.fail(cur.second, "attitude_program[" + std::to_string(order[j]) + "] [" +
-                                  format_number(cur.first.from_s) + ", " + format_number(cur.first.to_s) +
-                                  ") s overlaps attitude_program[" + std::to_string(order[j - 1]) + "] [" +
-                                  format_number(prev.first.from_s) + ", " + format_number(prev.first.to_s) + ") s");
-      }
-      for (std::size_t j : order) cfg.mission.program.segments.push_back(segs[j].first);
-      program_at.resize(order.size());
-      for (std::size_t j = 0; j < order.size(); ++j) program_at[order[j]] = j;
-    }
+    detail::read_launch(rd, rd.require(root, "launch", "top level"), mission);
+    detail::read_stages(rd, rd.require(root, "stages", "top level"), mission, cfg);
+    std::vector<std::size_t> program_at;  // attitude_program's file index -> Mission::program's
+    if (const YAML::Node prog = root["attitude_program"]) program_at = detail::read_program(rd, prog, mission, cfg);
+    cfg.nominal = std::move(mission);
     if (const YAML::Node tg = root["targeting"]) cfg.targeting = detail::read_targeting(rd, tg, cfg, program_at);
   }
 
   if (const YAML::Node ins = root["instruments"]) detail::read_instruments(rd, ins, cfg);
-
-  if (const YAML::Node req = root["requirements"]) {
-    rd.expect_map(req, "requirements");
-    std::vector<std::string> names;
-    for (const ColumnInfo& c : columns()) names.push_back(c.name);
-    rd.only_keys(req, "requirements", names);
-    for (std::size_t c = 0; c < columns().size(); ++c)
-      if (const YAML::Node v = req[columns()[c].name])
-        cfg.requirements.push_back(
-            {c, rd.positive(v, std::string("requirements.") + columns()[c].name, 1e12) * columns()[c].si_per_unit});
-    if (cfg.requirements.empty()) rd.fail(req, "'requirements' must give at least one tolerance");
-  }
+  if (const YAML::Node req = root["requirements"]) cfg.requirements = detail::read_requirements(rd, req);
 
   check_events(cfg);
-  if (cfg.method == "rk4") check_step(cfg, cfg.step_s);
+  if (cfg.integration.method == "rk4") check_step(cfg, cfg.integration.step_s);
   return cfg;
 }
 

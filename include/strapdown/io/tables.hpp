@@ -259,31 +259,30 @@ inline std::string config_summary(const Config& cfg, const std::string& method, 
   const std::size_t random = random_terms(cfg.instruments).size();
   const std::string random_text = random ? std::to_string(random) + " random terms, " : "";
   std::ostringstream s;
-  if (cfg.trajectory) {
-    const SampledTrajectoryd& tr = *cfg.trajectory;
+  if (cfg.trajectory()) {
+    const SampledTrajectoryd& tr = *cfg.trajectory();
     s << cfg.path << ": ok: trajectory " << cfg.trajectory_path
       << (cfg.attitude_path.empty() ? "" : " with " + cfg.attitude_path) << ", " << tr.samples().size() << " samples, "
       << format_number(tr.samples().front().t_s) << " to " << format_number(tr.samples().back().t_s)
       << " s, " << event_intervals(tr).size() + 1 << " events, " << (cfg.trajectory_derived ? "f and w derived, " : "")
       << name(tr.gravity) << " gravity, " << sources(cfg.instruments).size() << " sources, " << random_text << method;
   } else {
-    s << cfg.path << ": ok: " << cfg.mission.vehicle.stages.size() << " stages, "
-      << event_intervals(cfg.mission).size() + 1 << " events, " << cfg.mission.program.segments.size()
+    s << cfg.path << ": ok: " << cfg.mission().vehicle.stages.size() << " stages, "
+      << event_intervals(cfg.mission()).size() + 1 << " events, " << cfg.mission().program.segments.size()
       << " rate segments, " << sources(cfg.instruments).size() << " sources, " << random_text << method;
   }
   if (method == "rk4") {
     check_step(cfg, step_s);
-    const std::int64_t steps = cfg.trajectory ? make_timeline(*cfg.trajectory, step_s).total_steps()
-                                              : make_timeline(cfg.mission, step_s).total_steps();
+    const std::int64_t steps = cfg.visit([&](const auto& traj) { return make_timeline(traj, step_s).total_steps(); });
     s << " " << format_number(step_s) << " s (" << steps << " steps)";
   }
   s << ", injection at " << format_number(cfg.injection_time_s()) << " s";
-  if (cfg.trajectory) {
+  if (cfg.trajectory()) {
     // Leave-one-out estimates of the interpolation (docs/config.md); with
     // f given, also how well it agrees with the velocities (with f derived
     // that agreement holds by construction and says nothing).
     const InterpolationEstimate<double> e =
-        cfg.trajectory_estimate ? *cfg.trajectory_estimate : interpolation_estimate(cfg.trajectory->samples());
+        cfg.trajectory_estimate ? *cfg.trajectory_estimate : interpolation_estimate(cfg.trajectory()->samples());
     const auto g3 = [](double x) {
       char b[32];
       std::snprintf(b, sizeof b, "%.3g", x);
@@ -296,7 +295,7 @@ inline std::string config_summary(const Config& cfg, const std::string& method, 
       << " s, body rate " << g3(e.rate_rad_s) << " rad/s";
     if (cfg.trajectory_derived) s << " (force threshold " << g3(cfg.max_force_error_m_s2) << " m/s^2)";
     else {
-      const AccelerationCheck<double> a = acceleration_check(*cfg.trajectory);
+      const AccelerationCheck<double> a = acceleration_check(*cfg.trajectory());
       s << "; largest |dV/dt - (C f + g)| " << format_number(a.largest_m_s2) << " m/s^2 at t = "
         << format_number(a.at_s) << " s";
     }

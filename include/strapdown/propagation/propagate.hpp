@@ -26,9 +26,6 @@
 
 namespace strapdown {
 
-/// Default RK4 step of the memo's program (Appendix 3), s.
-constexpr double default_step_s = 0.01;
-
 /// Throws NumericalError unless the packed state x (its first block a
 /// navigation state) is finite and its R above the Earth's surface, at t.
 /// The one check that RK4 (after every step) and CVODE (at every event) use.

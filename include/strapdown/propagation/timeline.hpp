@@ -16,6 +16,9 @@
 
 namespace strapdown {
 
+/// Default RK4 step of the memo's program (Appendix 3), s.
+constexpr double default_step_s = 0.01;
+
 /// An event closer to a grid point than this fraction of a step is taken
 /// as on it.
 constexpr double grid_tolerance = 1e-6;
