@@ -102,7 +102,7 @@ InstrumentErrorsd every_random_term() {
   e[Coefficient::vrw].setConstant(0.02);
   e[Coefficient::accel_bias_instability].setConstant(50.0);
   e.tau(Coefficient::accel_bias_instability).setConstant(300.0);
-  return e;
+  return from_config_units(e, Constantsd{}.g0_m_s2);  // given in deg/sqrt(h), deg/h, ug, ...
 }
 
 static void covariance_random(benchmark::State& state) {
@@ -146,7 +146,7 @@ BENCHMARK(budget_cvode)->Unit(benchmark::kMillisecond);
 static void per_source_table(benchmark::State& state) {
   const io::Config& cfg = nominal();
   for (auto _ : state) benchmark::DoNotOptimize(per_source(cfg.mission(), default_step_s));
-  set_counters(state, 81000, unit_sources<double>());
+  set_counters(state, 81000, unit_sources(Constantsd{}.g0_m_s2));
 }
 BENCHMARK(per_source_table)->Unit(benchmark::kMillisecond);
 

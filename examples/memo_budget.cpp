@@ -21,7 +21,9 @@ int main() {
   for (const auto& p : pitch)
     mission.program.segments.push_back({p[0], p[1], Vector3d(0.0, p[2] * deg, 0.0)});
 
-  InstrumentErrorsd package;  // per axis (x, y, z), in deg/h, g or dimensionless
+  // Per axis (x, y, z), written in the memo's units (deg/h, deg/h/g, g or
+  // dimensionless) and taken to SI, which the library holds.
+  InstrumentErrorsd package;
   package[Coefficient::drift] << 0.1, 0.1, 0.1;
   package[Coefficient::g_drift] << 1.0, 0.0, 0.0;
   package[Coefficient::g2_drift] << 0.15, 0.0, 0.0;
@@ -29,6 +31,7 @@ int main() {
   package[Coefficient::bias] << 1e-4, 1e-4, 1e-4;
   package[Coefficient::pulse_rebalance] << 1e-4, 1e-4, 1e-4;
   package[Coefficient::accel_scale_factor] << 5e-4, 5e-4, 5e-4;
+  package = from_config_units(package, mission.constants.g0_m_s2);
 
   const std::vector<BudgetRowd> rows = budget(mission, package);  // RK4, 0.01 s
   const BudgetRowd& all = rows.back();                            // all,total

@@ -35,7 +35,7 @@ int main() {
   const SampledTrajectoryd coast(samples, k);
 
   InstrumentErrorsd package;
-  package[Coefficient::bias] << 1e-6, 0, 0;  // g
+  package[Coefficient::bias] << 1e-6 * k.g0_m_s2, 0, 0;  // 1e-6 g, in m/s^2 (the library holds SI)
   const Propagationd p = propagate(coast, sources(package), 1.0);
 
   const double a = 1e-6 * k.g0_m_s2;

@@ -2,6 +2,8 @@
 // ConfigError, never a crash, a hang or a sanitizer report. Build with
 // -DSTRAPDOWN_FUZZ=ON and clang (README, "Fuzzing").
 
+#include "strapdown/analysis/covariance.hpp"
+#include "strapdown/instruments/sources.hpp"
 #include "strapdown/io/config.hpp"
 
 #include <cstddef>
@@ -13,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const strapdown::io::Config cfg = strapdown::io::parse_config(text, "fuzz.yaml");
     // What a run does next without integrating: the event grid and sources.
-    (void)strapdown::make_timeline(cfg.mission(), cfg.integration.step_s).total_steps();
+    cfg.visit([&](const auto& traj) { (void)strapdown::make_timeline(traj, cfg.integration.step_s).total_steps(); });
     (void)strapdown::sources(cfg.instruments).size();
     (void)strapdown::random_terms(cfg.instruments).size();
   } catch (const strapdown::ConfigError&) {

@@ -41,7 +41,7 @@ inline Result propagate(const Missiond& m, const std::vector<Sourced>& src, doub
   for (std::size_t k = 0; k < src.size(); ++k) {  // an alignment error: dC(0) = C0 [phi]
     if (src[k].coefficient != Coefficient::misalignment) continue;
     Vector3d phi = Vector3d::Zero();
-    phi(src[k].axis) = src[k].value * units::rad_per_deg;
+    phi(src[k].axis) = src[k].value;  // rad
     Eigen::Map<Matrix3d>{x.data() + nb * Eigen::Index(k + 1)} = m.launch().C_ib * skew(phi);
   }
   Missiond::Segment seg;
@@ -54,7 +54,7 @@ inline Result propagate(const Missiond& m, const std::vector<Sourced>& src, doub
     for (std::size_t k = 0; k < src.size(); ++k) {
       const Eigen::Index o = nb * Eigen::Index(k + 1);
       const NavStated e = layout::nav_state(s.data() + o);  // same shape: dC, dR, dV
-      const OutputErrors<double> out = output_errors(src[k], in.w_b, in.f_b, m.constants.g0_m_s2);
+      const OutputErrors<double> out = output_errors(src[k], in.w_b, in.f_b, m.g_sensitive_axis);
       NavStated de;
       memo_error_derivative(nav.C_ib, nav.r_i, in.w_b, in.f_b, m.constants.mu_m3_s2, e.C_ib, e.r_i, e.v_i,
                             out.dw_b, out.df_b, de.C_ib, de.r_i, de.v_i);

@@ -51,6 +51,19 @@ strapdown::io::Config parse_config(const std::string& yaml_text, const std::stri
 /// The memo's case, exactly as the CLI reads it (loaded once).
 const strapdown::io::Config& nominal_config();
 
+/// A source of `value` in its config unit (deg/h, g, ...: CoefficientInfo::unit),
+/// taken to SI as the config reader takes it.
+inline strapdown::Sourced source(strapdown::Coefficient c, int axis, double value,
+                                 double g0 = strapdown::Constantsd{}.g0_m_s2) {
+  return {c, axis, value * strapdown::si_per_unit(c, g0)};
+}
+
+/// A package given in config units, in SI (strapdown::from_config_units).
+inline strapdown::InstrumentErrorsd in_si(const strapdown::InstrumentErrorsd& config_units,
+                                          double g0 = strapdown::Constantsd{}.g0_m_s2) {
+  return strapdown::from_config_units(config_units, g0);
+}
+
 /// One stage, no rotation, optionally no gravity: the closed-form test bed.
 /// Burns `burn_s` seconds from total to burnout mass at thrust `thrust_tf`.
 inline strapdown::Missiond one_stage(double elevation_deg, double total_t, double burnout_t,

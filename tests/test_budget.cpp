@@ -42,10 +42,10 @@ TEST_CASE("Table 5 is Table 3 times the coefficient (eqs. 30-35)", "[physics]") 
   const std::vector<BudgetRowd> unit = sensitivity(cfg.mission(), cfg.instruments, cfg.integration.step_s);
   const std::vector<BudgetRowd> rows = budget(cfg.mission(), cfg.instruments, cfg.integration.step_s);
   for (std::size_t i = 0; i < unit.size(); ++i) {
-    const double value = rows[i].value.maxCoeff();
+    const double value = rows[i].value.maxCoeff() / rows[i].si_per_unit;  // in the row's unit
     if (value == 0) continue;  // misalignment: not in the memo's package
     check_scaled(rows[i], unit[i], value, 1e-9);
-    CHECK(unit[i].value.maxCoeff() == 1.0);
+    CHECK(unit[i].value.maxCoeff() == unit[i].si_per_unit);  // one unit
   }
 }
 
@@ -59,7 +59,7 @@ TEST_CASE("rows are the RSS over axes of the signed per-source errors", "[physic
       Vector3d dv2 = Vector3d::Zero(), dr2 = Vector3d::Zero();
       for (const SourceImpactd& s : each) {
         if (static_cast<std::size_t>(s.source.coefficient) != c) continue;
-        const double v = cfg.instruments.values[c](s.source.axis);
+        const double v = cfg.instruments.values[c](s.source.axis) / s.source.value;  // units of the source's one
         dv2 += (v * s.dv_m_s).cwiseAbs2();
         dr2 += (v * s.dr_m).cwiseAbs2();
       }
@@ -73,7 +73,7 @@ TEST_CASE("rows are the RSS over axes of the signed per-source errors", "[physic
 TEST_CASE("totals: each group RSS its rows, all RSS the groups", "[physics]") {
   const io::Config cfg = test::load_config(test::source_path("configs/three_stage_roll_yaw.yaml"));
   InstrumentErrorsd errors = cfg.instruments;
-  errors[Coefficient::misalignment] << 0.01, 0.02, 0.0;  // so that every group has a row
+  errors[Coefficient::misalignment] << 0.01 * units::rad_per_deg, 0.02 * units::rad_per_deg, 0.0;  // every group has a row
   const std::vector<BudgetRowd> rows = budget(cfg.mission(), errors, cfg.integration.step_s);
   REQUIRE(rows.size() == 12);
   std::map<std::string, double> dH2, dVc2;
@@ -148,7 +148,7 @@ TEST_CASE("a final velocity along R has no local frame: the error names the iner
   }
   const SampledTrajectoryd still(s);
   InstrumentErrorsd e;
-  e[Coefficient::bias] << 1e-4, 0, 0;
+  e[Coefficient::bias] << 1e-4 * Constants<double>{}.g0_m_s2, 0, 0;  // 1e-4 g
   // The library names its own API, not a CLI flag (the CLI adds "use
   // --frame inertial", test_cli).
   CHECK_THROWS_AS(budget(still, e, 0.1), FrameError);

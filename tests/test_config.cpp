@@ -61,15 +61,20 @@ TEST_CASE("the memo's config loads as docs/config.md says", "[config]") {
   CHECK(cfg.mission().vehicle.injection_time_s() == 810.0);
   REQUIRE(cfg.mission().program.segments.size() == 10);
   CHECK(cfg.mission().program.segments[7].w_b(1) == Approx(0.1006 * units::rad_per_deg));
-  CHECK(cfg.instruments[Coefficient::g_drift] == Vector3d(1.0, 0, 0));
-  CHECK(cfg.instruments[Coefficient::bias] == Vector3d(1e-4, 1e-4, 1e-4));
+  // In SI, as the library holds them: the file's 1 deg/h/g and 1e-4 g
+  // times si_per_unit (the same product the reader forms, so exactly).
+  const double g0 = cfg.constants().g0_m_s2;
+  CHECK(cfg.instruments[Coefficient::g_drift] == Vector3d(1.0, 0, 0) * si_per_unit(Coefficient::g_drift, g0));
+  CHECK(cfg.instruments[Coefficient::bias] == Vector3d(1e-4, 1e-4, 1e-4) * si_per_unit(Coefficient::bias, g0));
+  CHECK(si_per_unit(Coefficient::g_drift, g0) == units::rad_s_per_deg_h * (1 / g0));
+  CHECK(si_per_unit(Coefficient::bias, g0) == g0);
   CHECK(cfg.warnings.empty());  // every stage's Isp agrees with its masses within 2 %
 }
 
 TEST_CASE("the minimal config is valid", "[config]") {
   const io::Config cfg = test::parse_config(good, "good.yaml");
   CHECK(cfg.mission().vehicle.stages.size() == 1);
-  CHECK(cfg.instruments[Coefficient::drift](2) == 0.1);
+  CHECK(cfg.instruments[Coefficient::drift](2) == 0.1 * units::rad_s_per_deg_h);  // 0.1 deg/h, SI
   CHECK(cfg.instruments[Coefficient::bias].isZero(0));  // omitted keys are zero
 }
 

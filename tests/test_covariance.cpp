@@ -29,7 +29,7 @@ Eigen::Matrix<double, 6, 6> expm(const Eigen::Matrix<double, 6, 6>& A) {
 /// A package with one random term on one axis.
 InstrumentErrorsd one_term(Coefficient c, int axis, double value, double tau_s = 0) {
   InstrumentErrorsd e;
-  e[c](axis) = value;
+  e[c](axis) = value * si_per_unit(c, Constantsd{}.g0_m_s2);  // value in its config unit
   e.tau(c).setConstant(tau_s);
   return e;
 }
@@ -144,7 +144,7 @@ TEST_CASE("a Gauss-Markov bias of endless correlation is the memo's constant bia
   for (const Pair p : {Pair{Coefficient::gyro_bias_instability, Coefficient::drift, 0.1, 0.1},
                        Pair{Coefficient::accel_bias_instability, Coefficient::bias, 100.0, 1e-4}}) {
     for (int axis = 0; axis < 3; ++axis) {
-      const Propagationd prop = propagate(cfg.mission(), {Sourced{p.constant, axis, p.constant_value}}, step_s);
+      const Propagationd prop = propagate(cfg.mission(), {test::source(p.constant, axis, p.constant_value)}, step_s);
       const Matrix6<double> expected = outer_covariance(prop.errors[0].dr_i, prop.errors[0].dv_i);
       const RandomCovariance<double> rc =
           random_covariance(cfg.mission(), one_term(p.random, axis, p.random_value, tau), step_s);
@@ -166,6 +166,7 @@ TEST_CASE("the quadrature nodes 0.05 s apart agree with nodes at every RK4 step 
   e[Coefficient::vrw].setConstant(0.02);
   e[Coefficient::accel_bias_instability].setConstant(50.0);
   e.tau(Coefficient::accel_bias_instability).setConstant(300.0);
+  e = test::in_si(e);
   const double step_s = test::sanitized ? 0.02 : 0.01;
   const RandomCovariance<double> coarse = random_covariance(cfg.mission(), e, step_s);
   const RandomCovariance<double> fine = random_covariance(cfg.mission(), e, step_s, step_s);
@@ -187,8 +188,9 @@ TEST_CASE("with RK4 the random terms ride in the sources' pass, changing nothing
   // rows those of random_covariance alone.
   const io::Config& cfg = test::nominal_config();
   InstrumentErrorsd e = cfg.instruments;
-  e[Coefficient::arw].setConstant(0.1);
-  e[Coefficient::accel_bias_instability].setConstant(50.0);
+  const double g0 = cfg.constants().g0_m_s2;
+  e[Coefficient::arw].setConstant(0.1 * si_per_unit(Coefficient::arw, g0));  // deg/sqrt(h)
+  e[Coefficient::accel_bias_instability].setConstant(50.0 * si_per_unit(Coefficient::accel_bias_instability, g0));  // ug
   e.tau(Coefficient::accel_bias_instability).setConstant(300.0);
   const double step_s = 0.05;
   const std::vector<BudgetRowd> with = budget(cfg.mission(), e, step_s), without = budget(cfg.mission(), cfg.instruments, step_s);
@@ -237,7 +239,8 @@ TEST_CASE("random rows: 1 sigma of the covariance, dH by the memo's formula, in 
   const double V = rc.nominal.v_i.norm(), r = rc.nominal.r_i.norm();
   CHECK(arw.E == Approx(std::hypot(arw.dv_m_s(0) / V, 2 * arw.dv_m_s(1) / V + arw.dr_m(0) / r)).epsilon(1e-12));
   CHECK(arw.dH_m == Approx(r * arw.E).epsilon(1e-12));
-  CHECK(arw.value == Vector3d(0.1, 0.1, 0.1));
+  CHECK(arw.value == Vector3d::Constant(0.1 * si_per_unit(Coefficient::arw, cfg.constants().g0_m_s2)));  // SI
+  CHECK(io::format_in_unit(arw.value(0), arw.si_per_unit) == "0.1");  // as the CSV writes it
   CHECK(arw.unit == "deg/sqrt(h)");
   // Rows for the configured terms only; the memo's rows stay.
   CHECK(rows.size() == 8 + 3 + 4);

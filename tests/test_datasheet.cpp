@@ -29,9 +29,9 @@ TEST_CASE("a datasheet's terms enter as their equations say", "[physics]") {
   const double g0 = 9.80665;
   const Vector3d w(0.01, 0.02, 0.03), f(2.5 * g0, 0.1, -0.2);
   const auto one = [&](Coefficient c, int axis, int input, double v) {
-    Sourced s{c, axis, v};
+    Sourced s = test::source(c, axis, v, g0);
     s.input = input;
-    return output_errors(s, w, f, g0);
+    return output_errors(s, w, f, thrust_axis);
   };
   CHECK(one(Coefficient::gyro_misalignment, 0, 1, 1e-3).dw_b.isApprox(Vector3d(1e-3 * 0.02, 0, 0)));
   CHECK(one(Coefficient::gyro_misalignment, 2, 0, 1e-3).dw_b.isApprox(Vector3d(0, 0, 1e-3 * 0.01)));

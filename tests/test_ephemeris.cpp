@@ -248,6 +248,7 @@ TEST_CASE("sampling study: a J2 orbit every 10, 60 and 240 s gives one budget, o
   ins[Coefficient::gyro_scale_factor] << 5e-4, 5e-4, 5e-4;
   ins[Coefficient::bias] << 1e-4, 1e-4, 1e-4;
   ins[Coefficient::accel_scale_factor] << 5e-4, 5e-4, 5e-4;
+  ins = test::in_si(ins);  // given in deg/h and g
   const Constantsd k;
   std::vector<BudgetRowd> reference;
   for (double every : {10.0, 60.0, 240.0}) {
@@ -319,7 +320,7 @@ TEST_CASE("an impulsive burn: the instruments sense it, and the error after it f
   REQUIRE(tr.impulses().size() == 1);
   CHECK((tr.impulses()[0].C_ib * tr.impulses()[0].dv_b - dv_burn).norm() < 1e-9);
   const double s = 5e-4;
-  const std::vector<Sourced> src = {{Coefficient::accel_scale_factor, 0, s}};
+  const std::vector<Sourced> src = {test::source(Coefficient::accel_scale_factor, 0, s)};
   Vector3d dv_after = Vector3d::Zero();
   bool seen = false;
   const Propagationd p = propagate(tr, src, 1.0, [&](const Eigen::VectorXd& x, double t) {
@@ -346,12 +347,16 @@ TEST_CASE("an impulsive burn: the instruments sense it, and the error after it f
   // A gyro's force term integrates the impulse: e1 (1 deg/h/g on y, of the
   // thrust-axis force) turns theta_y by e1 dv_x / g0, and the impulse,
   // sensed while theta grows, gives dV = C (theta / 2 x dv_b).
-  const std::vector<Sourced> gyro = {{Coefficient::g_drift, 1, 1.0}};
+  // The burn is along body x, so x is its thrust axis: the drift is loaded
+  // along x (g_sensitive_axis), not along the y gyro's own axis.
+  const std::vector<Sourced> gyro = {test::source(Coefficient::g_drift, 1, 1.0)};
+  SampledTrajectoryd thrust_x = tr;
+  thrust_x.g_sensitive_axis = thrust_axis;
   seen = false;
   Vector3d theta = Vector3d::Zero(), dv_gyro = Vector3d::Zero();
-  propagate(tr, gyro, 1.0, [&](const Eigen::VectorXd& x, double t) {
+  propagate(thrust_x, gyro, 1.0, [&](const Eigen::VectorXd& x, double t) {
     if (!seen && t > 1000.0) {
-      const ErrorStated e = layout::error_state(x.data(), source_lanes(tr, gyro), 0);
+      const ErrorStated e = layout::error_state(x.data(), source_lanes(thrust_x, gyro), 0);
       theta = e.theta_b, dv_gyro = e.dv_i, seen = true;
     }
   });
@@ -369,11 +374,11 @@ TEST_CASE("an impulsive burn: the instruments sense it, and the error after it f
   // constant drift of one sigma (test_covariance's check, across a burn;
   // bar 1e-5). About body z, the burn's attitude error turns dv_b.
   for (int axis : {1, 2}) {
-    const Propagationd drift = propagate(tr, {{Coefficient::drift, axis, 0.1}}, 1.0);
+    const Propagationd drift = propagate(tr, {test::source(Coefficient::drift, axis, 0.1)}, 1.0);
     Vector6<double> y;
     y << drift.errors[0].dr_i, drift.errors[0].dv_i;
     InstrumentErrorsd gm;
-    gm[Coefficient::gyro_bias_instability](axis) = 0.1;
+    gm[Coefficient::gyro_bias_instability](axis) = 0.1 * units::rad_s_per_deg_h;
     gm.tau(Coefficient::gyro_bias_instability).setConstant(1e13);
     const RandomCovariance<double> rc = random_covariance(tr, gm, 1.0);
     const Matrix6<double> expected = y * y.transpose();
@@ -387,7 +392,7 @@ TEST_CASE("an impulsive burn: the instruments sense it, and the error after it f
   InstrumentErrorsd ins;
   ins[Coefficient::accel_scale_factor] << 1e-6, 0, 0;
   const IndicatedFlight<double> f = fly_indicated(tr, ins, 1.0);
-  const Propagationd lin = propagate(tr, {{Coefficient::accel_scale_factor, 0, 1e-6}}, 1.0);
+  const Propagationd lin = propagate(tr, {test::source(Coefficient::accel_scale_factor, 0, 1e-6)}, 1.0);
   const Vector3d ndr = f.indicated.r_i - f.truth.r_i;
   CHECK((ndr - lin.errors[0].dr_i).norm() < 1e-3 * lin.errors[0].dr_i.norm());
 }

@@ -12,8 +12,9 @@ using namespace strapdown;
 
 namespace {
 
+/// The error of one source of `value` in its config unit (deg/h, g, ...).
 ErrorStated single_source(const Missiond& m, Coefficient c, int axis, double value, double step = 0.01) {
-  return propagate(m, std::vector<Sourced>{{c, axis, value}}, step).errors.at(0);
+  return propagate(m, std::vector<Sourced>{test::source(c, axis, value, m.constants.g0_m_s2)}, step).errors.at(0);
 }
 
 }  // namespace
@@ -87,7 +88,7 @@ TEST_CASE("gyro scale factor at a constant rate: dC = C [kg w t] (eq. 15)", "[ph
   seg.w_b << 0, 0.5 * units::rad_per_deg, 0;
   m.program.segments.push_back(seg);
   const double kg = 1e-3;
-  const Propagationd p = propagate(m, std::vector<Sourced>{{Coefficient::gyro_scale_factor, 1, kg}}, 0.01);
+  const Propagationd p = propagate(m, std::vector<Sourced>{test::source(Coefficient::gyro_scale_factor, 1, kg)}, 0.01);
   const Matrix3d expected = p.nominal.C_ib * skew(Vector3d(0, kg * seg.w_b(1) * 60.0, 0));
   CHECK((p.errors[0].dC - expected).norm() < 1e-12);
 }

@@ -39,14 +39,14 @@ TEST_CASE("the step grid lands on every event of the memo's case with whole step
 
 TEST_CASE("a source acts only inside its window", "[physics]") {
   const Missiond m = test::one_stage(90.0, 10.0, 4.0, 30.0, 60.0, 0.0);
-  Sourced early{Coefficient::bias, 0, 1e-4};
+  Sourced early = test::source(Coefficient::bias, 0, 1e-4);
   early.window_end_s = 30.0;
-  Sourced late{Coefficient::bias, 0, 1e-4};
+  Sourced late = test::source(Coefficient::bias, 0, 1e-4);
   late.window_begin_s = 30.0;
   // The window splits the burn at an event: add a rate change at 30 s.
   Missiond split = m;
   split.program.segments.push_back({30.0, 60.0, Vector3d::Zero()});
-  const Propagationd p = propagate(split, {early, late, Sourced{Coefficient::bias, 0, 1e-4}}, 0.01);
+  const Propagationd p = propagate(split, {early, late, test::source(Coefficient::bias, 0, 1e-4)}, 0.01);
   // Gravity off, no rotation: dV = b g0 (time the source was on).
   const double bg = 1e-4 * m.constants.g0_m_s2;
   CHECK(p.errors[0].dv_i.norm() == Approx(bg * 30.0).epsilon(1e-12));
@@ -91,15 +91,15 @@ TEST_CASE("sources take lanes by kind; a source with no input anywhere takes non
 
   // An alignment error has no input but an initial error: it takes a lane,
   // unless its window leaves out the launch.
-  Sourced phi{Coefficient::misalignment, 1, 0.01};
+  Sourced phi = test::source(Coefficient::misalignment, 1, 0.01);
   CHECK(source_lanes(cfg.mission(), {phi}).of[0] == 0);
   phi.window_begin_s = 100.0;
   CHECK(source_lanes(cfg.mission(), {phi}).of[0] == Lanes::none);
   // A bias confined to a window still has input there; a zero value has none.
-  Sourced bias{Coefficient::bias, 2, 1e-4};
+  Sourced bias = test::source(Coefficient::bias, 2, 1e-4);
   bias.window_begin_s = 252.0;
   CHECK(source_lanes(cfg.mission(), {bias}).of[0] == 0);
-  CHECK(source_lanes(cfg.mission(), {Sourced{Coefficient::drift, 0, 0.0}}).of[0] == Lanes::none);
+  CHECK(source_lanes(cfg.mission(), {test::source(Coefficient::drift, 0, 0.0)}).of[0] == Lanes::none);
 }
 
 TEST_CASE("the fused RK4 step is RK4 on the system's right-hand side", "[physics]") {

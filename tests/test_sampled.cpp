@@ -31,12 +31,14 @@ TEST_CASE("the built-in nominal flown back from its own samples gives its budget
     const std::vector<BudgetRowd> builtin = budget(cfg.mission(), cfg.instruments, cfg.integration.step_s);
     for (const auto& [every, bar] : {std::pair{0.1, 1e-6}, std::pair{1.0, 1e-4}}) {
       const std::vector<TrajectorySampled> s = sample_trajectory(cfg.mission(), cfg.integration.step_s, every);
-      const SampledTrajectoryd imported(s, cfg.mission().constants);
+      SampledTrajectoryd imported(s, cfg.mission().constants);
+      imported.g_sensitive_axis = cfg.mission().g_sensitive_axis;  // the samples do not carry the thrust axis
       const double d = test::budget_difference(budget(imported, cfg.instruments, cfg.integration.step_s), builtin);
       INFO("every " << every << " s: " << d);
       CHECK(d < bar);
       if (every == 0.1) {
-        const SampledTrajectoryd derived = SampledTrajectoryd::derived(without_outputs(s), cfg.mission().constants);
+        SampledTrajectoryd derived = SampledTrajectoryd::derived(without_outputs(s), cfg.mission().constants);
+        derived.g_sensitive_axis = cfg.mission().g_sensitive_axis;
         const double dd = test::budget_difference(budget(derived, cfg.instruments, cfg.integration.step_s), builtin);
         INFO("derived: " << dd);
         CHECK(dd < 1e-3);
@@ -105,7 +107,7 @@ TEST_CASE("standing still for an hour: Schuler and the vertical channel (closed 
   const Constantsd& k = still.constants;
   const double ws = std::sqrt(k.mu_m3_s2 / std::pow(k.earth_radius_m, 3)), g = ws * ws * k.earth_radius_m;
   const double b = 1e-4 * k.g0_m_s2, e = 0.01 * units::rad_s_per_deg_h;
-  const std::vector<Sourced> src = {{Coefficient::bias, 0, 1e-4}, {Coefficient::bias, 2, 1e-4}, {Coefficient::drift, 0, 0.01}};
+  const std::vector<Sourced> src = {test::source(Coefficient::bias, 0, 1e-4), test::source(Coefficient::bias, 2, 1e-4), test::source(Coefficient::drift, 0, 0.01)};
   const Propagationd p = propagate(still, src, 1.0);
   CHECK(p.errors[0].dr_i(0) == Approx(b / (ws * ws) * (1 - std::cos(ws * T))).epsilon(1e-6));
   CHECK(p.errors[0].dv_i(0) == Approx(b / ws * std::sin(ws * T)).epsilon(1e-6));
@@ -144,8 +146,8 @@ TEST_CASE("a circular orbit held in LVLH: Clohessy-Wiltshire (closed forms)", "[
     s.push_back(x);
   }
   const SampledTrajectoryd orbit(s, k);
-  const std::vector<Sourced> src = {{Coefficient::bias, 0, 1e-6}, {Coefficient::bias, 1, 1e-6},
-                                    {Coefficient::bias, 2, 1e-6}, {Coefficient::drift, 1, 0.1}};
+  const std::vector<Sourced> src = {test::source(Coefficient::bias, 0, 1e-6), test::source(Coefficient::bias, 1, 1e-6),
+                                    test::source(Coefficient::bias, 2, 1e-6), test::source(Coefficient::drift, 1, 0.1)};
   const Propagationd p = propagate(orbit, src, 1.0);
   const double b = 1e-6 * k.g0_m_s2, c = std::cos(n * T), sn = std::sin(n * T);
   Matrix3d L;  // rows: x, y, z of the rotating frame at T

@@ -23,7 +23,8 @@ namespace strapdown {
 struct PhaseRow : ErrorColumns<double> {
   Coefficient coefficient;
   std::string phase;
-  Vector3d value;  ///< configured per axis (config units)
+  Vector3d value;  ///< configured per axis, SI
+  double si_per_unit = 1;  ///< one config unit of the coefficient in SI (BudgetRow::si_per_unit)
 };
 
 /// The phase breakdown and the windowed sources behind it.
@@ -64,6 +65,7 @@ PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrors
       row.coefficient = c;
       row.phase = out.phases[p].name;
       row.value = errors.row_values(c);
+      row.si_per_unit = si_per_unit(c, mission.constants.g0_m_s2);
       out.rows.push_back(row);
     }
   }

@@ -55,8 +55,9 @@ struct BudgetRow : ErrorColumns<T> {
   Group group = Group::all;  ///< gyro | accelerometer | alignment | all
   std::string coefficient;  ///< e0 ... scale_factor, or total
   bool total = false;
-  Vector3<T> value = Vector3<T>::Zero();  ///< configured per axis (config units; a 3x3 term: row maxima)
-  std::string unit;
+  Vector3<T> value = Vector3<T>::Zero();  ///< configured per axis, SI (a 3x3 term: row maxima)
+  std::string unit;          ///< the unit the CSV writes `value` in (CoefficientInfo::unit)
+  T si_per_unit = T(1);      ///< one `unit` in SI: the CSV writes value / si_per_unit
   Coefficient term = Coefficient::drift;  ///< the coefficient of a non-total row
 };
 using BudgetRowd = BudgetRow<double>;
@@ -127,12 +128,14 @@ bool has_row(Coefficient c, const InstrumentErrors<T>& values) {
 /// One row per coefficient (RSS over its sources, eq. 27), in budget order;
 /// in the local frame dH and E from each row's magnitudes. A random term's
 /// row holds the 1-sigma of its covariance in `random` (covariance_columns).
-/// `values` fills the value cells.
+/// `values` fills the value cells; `k` gives g0 for their unit and mu for
+/// a random term's orbit error.
 template <typename T>
 std::vector<BudgetRow<T>> coefficient_rows(const InstrumentErrors<T>& values,
                                            const std::vector<SourceImpact<T>>& impacts,
-                                           T speed_m_s, T radius_m, Frame frame = Frame::local,
-                                           const RandomCovariance<T>& random = {}, T mu = T(0)) {
+                                           T speed_m_s, T radius_m, const Constants<T>& k, Frame frame = Frame::local,
+                                           const RandomCovariance<T>& random = {}) {
+  const T mu = k.mu_m3_s2;
   std::vector<BudgetRow<T>> rows;
   for (Coefficient c : all_coefficients()) {
     if (!has_row(c, values)) continue;
@@ -141,6 +144,7 @@ std::vector<BudgetRow<T>> coefficient_rows(const InstrumentErrors<T>& values,
     row.coefficient = info(c).name;
     row.value = values.row_values(c);
     row.unit = info(c).unit;
+    row.si_per_unit = si_per_unit(c, k.g0_m_s2);
     row.term = c;
     if (is_random(c)) {
       static_cast<ErrorColumns<T>&>(row) =
@@ -223,7 +227,7 @@ std::vector<BudgetRow<T>> budget(const Trajectory& mission, const InstrumentErro
   const BudgetParts<T> b = budget_parts(mission, errors, propagator, frame);
   const Propagation<T>& p = b.propagation;
   std::vector<BudgetRow<T>> rows = coefficient_rows(errors, b.impacts, p.nominal.v_i.norm(), p.nominal.r_i.norm(),
-                                                    frame, b.random, mission.constants.mu_m3_s2);
+                                                    mission.constants, frame, b.random);
   append_totals(rows);
   return rows;
 }
@@ -292,16 +296,17 @@ Matrix6<T> injection_covariance(const Trajectory& mission, const InstrumentError
   return local_covariance(P, b.propagation.nominal.r_i, b.propagation.nominal.v_i);
 }
 
-/// Unit coefficients on the axes (elements) where `errors` applies each
-/// coefficient (the memo's Table 3 convention); a Gauss-Markov term keeps
-/// its correlation times.
+/// One config unit of each coefficient (si_per_unit, in SI) on the axes
+/// (elements) where `errors` applies it (the memo's Table 3 convention); a
+/// Gauss-Markov term keeps its correlation times.
 template <typename T>
-InstrumentErrors<T> unit_errors(const InstrumentErrors<T>& errors) {
+InstrumentErrors<T> unit_errors(const InstrumentErrors<T>& errors, T g0) {
   InstrumentErrors<T> unit;
   for (Coefficient c : all_coefficients()) {
+    const T one = si_per_unit(c, g0);
     for (int axis = 0; axis < 3; ++axis)
-      unit[c](axis) = errors[c](axis) != T(0) ? T(1) : T(0);
-    unit.matrix(c) = (errors.matrix(c).array() != T(0)).template cast<T>().matrix();
+      unit[c](axis) = errors[c](axis) != T(0) ? one : T(0);
+    unit.matrix(c) = (errors.matrix(c).array() != T(0)).template cast<T>().matrix() * one;
   }
   unit.correlation_s = errors.correlation_s;
   return unit;
@@ -312,40 +317,47 @@ InstrumentErrors<T> unit_errors(const InstrumentErrors<T>& errors) {
 template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 std::vector<BudgetRow<T>> sensitivity(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                       const Propagator& propagator = {}, Frame frame = Frame::local) {
-  std::vector<BudgetRow<T>> rows = budget(mission, unit_errors(errors), propagator, frame);
+  std::vector<BudgetRow<T>> rows = budget(mission, unit_errors(errors, mission.constants.g0_m_s2), propagator, frame);
   rows.erase(std::remove_if(rows.begin(), rows.end(), [](const BudgetRow<T>& r) { return r.total; }), rows.end());
   return rows;
 }
 
-/// Every (coefficient, axis) of the memo's terms at one unit, in budget order.
+/// Every (coefficient, axis) of the memo's terms at one config unit (in
+/// SI), in budget order.
 template <typename T>
-std::vector<Source<T>> unit_sources() {
+std::vector<Source<T>> unit_sources(T g0) {
   std::vector<Source<T>> src;
   for (Coefficient c : memo_coefficients())
-    for (int axis = 0; axis < 3; ++axis) src.push_back({c, axis, T(1)});
+    for (int axis = 0; axis < 3; ++axis) src.push_back({c, axis, si_per_unit(c, g0)});
   return src;
 }
 
 /// Every axis or element of the datasheet terms configured in `errors`, at
-/// one unit: a misalignment's off-diagonal elements, a g-sensitivity's nine,
-/// the other terms' three axes (Gauss-Markov terms with their correlation times).
+/// one config unit (in SI): a misalignment's off-diagonal elements, a
+/// g-sensitivity's nine, the other terms' three axes (Gauss-Markov terms
+/// with their correlation times).
 template <typename T>
-InstrumentErrors<T> unit_datasheet_terms(const InstrumentErrors<T>& errors) {
+InstrumentErrors<T> unit_datasheet_terms(const InstrumentErrors<T>& errors, T g0) {
   InstrumentErrors<T> unit;
   for (Coefficient c : all_coefficients()) {
     if (std::size_t(c) < memo_coefficient_count || !errors.configured(c)) continue;
-    if (info(c).shape == Shape::axes) unit[c].setOnes();
-    else unit.matrix(c) = c == Coefficient::g_sensitivity ? Matrix3<T>::Ones() : Matrix3<T>(Matrix3<T>::Ones() - Matrix3<T>::Identity());
+    const T one = si_per_unit(c, g0);
+    if (info(c).shape == Shape::axes) unit[c].setConstant(one);
+    else
+      unit.matrix(c) = (c == Coefficient::g_sensitivity ? Matrix3<T>::Ones()
+                                                        : Matrix3<T>(Matrix3<T>::Ones() - Matrix3<T>::Identity())) *
+                       one;
   }
   unit.correlation_s = errors.correlation_s;
   return unit;
 }
 
-/// Signed injection errors of every (coefficient, axis) of the memo's terms at one unit.
+/// Signed injection errors of every (coefficient, axis) of the memo's terms
+/// at one config unit (per deg/h, per g, ...).
 template <typename Trajectory, typename T = typename Trajectory::Scalar, STRAPDOWN_PROPAGATOR_ARG(T)>
 std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Propagator& propagator = {},
                                         Frame frame = Frame::local) {
-  const std::vector<Source<T>> src = unit_sources<T>();
+  const std::vector<Source<T>> src = unit_sources(mission.constants.g0_m_s2);
   return source_impacts(as_propagator<T>(propagator)(mission, src), src, mission.constants.mu_m3_s2, frame);
 }
 
@@ -356,8 +368,9 @@ template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                         const Propagator& step_or_propagator = {}, Frame frame = Frame::local) {
   const auto propagator = as_propagator<T>(step_or_propagator);
-  const InstrumentErrors<T> unit = unit_datasheet_terms(errors);
-  std::vector<Source<T>> src = unit_sources<T>();
+  const T g0 = mission.constants.g0_m_s2;
+  const InstrumentErrors<T> unit = unit_datasheet_terms(errors, g0);
+  std::vector<Source<T>> src = unit_sources(g0);
   for (const Source<T>& s : sources(unit)) src.push_back(s);
   std::vector<SourceImpact<T>> out = source_impacts(propagator(mission, src), src, mission.constants.mu_m3_s2, frame);
   const RandomCovariance<T> random = random_covariance(mission, unit, T(propagator.random_step_s()));
@@ -365,7 +378,7 @@ std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Instrum
     SourceImpact<T> s;
     static_cast<ErrorColumns<T>&>(s) =
         covariance_columns(t.covariance, random.nominal.r_i, random.nominal.v_i, mission.constants.mu_m3_s2, frame);
-    s.source = Source<T>{t.coefficient, t.axis, T(1)};
+    s.source = Source<T>{t.coefficient, t.axis, t.value};
     out.push_back(s);
   }
   return out;

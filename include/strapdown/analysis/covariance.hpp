@@ -139,7 +139,7 @@ namespace detail {
 /// The backward sweep of random_covariance over the forward pass's nodes:
 /// each term's M, and its covariance Phi(tf, 0) M Phi(tf, 0)'.
 template <typename T>
-void covariance_sweep(const std::vector<CovarianceNode<T>>& nodes, const Matrix6<T>& phi, T g0,
+void covariance_sweep(const std::vector<CovarianceNode<T>>& nodes, const Matrix6<T>& phi,
                       std::vector<RandomTerm<T>>& terms) {
   using Node = CovarianceNode<T>;
   using M63 = Eigen::Matrix<T, 6, 3>;
@@ -158,8 +158,8 @@ void covariance_sweep(const std::vector<CovarianceNode<T>>& nodes, const Matrix6
   };
   std::vector<Acc> acc;
   for (const RandomTerm<T>& t : terms) {
-    const SourceInput<T> in = source_input(t.coefficient, t.axis, g0);
-    const T s = t.value * in.scale;
+    const SourceInput in = source_input(t.coefficient, t.axis, own_axis);
+    const T s = t.value;
     acc.push_back(Acc{info(t.coefficient).kind, in.channel < 3, Eigen::Index(t.axis), s * s, t.tau_s});
   }
   // M += a (x y' + y x'), column by column (vectorised by the compiler).
@@ -295,7 +295,7 @@ propagate_with_covariance(const Trajectory& traj, const std::vector<Source<typen
   Matrix6<T> phi;
   for (std::size_t l = 0; l < 6; ++l)
     for (std::size_t c = 0; c < 6; ++c) phi(Eigen::Index(c), Eigen::Index(l)) = lane(x, l, 3 + c);
-  detail::covariance_sweep(nodes, phi, traj.constants.g0_m_s2, random.terms);
+  detail::covariance_sweep(nodes, phi, random.terms);
   return {std::move(prop), std::move(random)};
 }
 

@@ -14,7 +14,8 @@
 
 namespace strapdown {
 
-/// Allocation for one configured coefficient, in config units. Allocated
+/// Allocation for one configured coefficient, SI (si_per_unit gives its
+/// config unit, as budget rows do). Allocated
 /// values scale all axes (elements) of the coefficient together (the
 /// configured ratios are kept); `configured` is its largest configured
 /// axis value. A random term's row is linear in its PSD root (or sigma)
@@ -25,6 +26,7 @@ struct RequirementRow {
   double alone_max = 0;  ///< largest value meeting every tolerance alone
   double balanced = 0;   ///< simultaneous allocation, all coefficients present
   std::size_t binding = 0;  ///< the column that limits this coefficient
+  double si_per_unit = 1;   ///< one config unit of the coefficient in SI
 };
 
 struct Requirements {
@@ -52,6 +54,7 @@ inline Requirements requirements(const InstrumentErrorsd& errors, const std::vec
     Term t;
     t.row.coefficient = c;
     t.row.configured = configured;
+    t.row.si_per_unit = r.si_per_unit;
     t.row.alone_max = inf;
     for (std::size_t j = 0; j < tolerances.size(); ++j) {
       t.s.push_back(column_value(r, tolerances[j].column) / configured);

@@ -21,7 +21,8 @@ namespace strapdown {
 /// One source at `scale` times its configured value: the magnitudes of the
 /// inertial errors at injection, linear and nonlinear.
 struct ValidationRow {
-  Sourced source;  ///< at its configured value
+  Sourced source;  ///< at its configured value (SI)
+  double si_per_unit = 1;  ///< one config unit of the source's coefficient in SI
   double scale = 1;
   double linear_dr_m = 0, linear_dv_m_s = 0;
   double nonlinear_dr_m = 0, nonlinear_dv_m_s = 0;
@@ -61,6 +62,7 @@ std::vector<ValidationRow> validation(const Trajectory& mission, const Instrumen
     const Eigen::Matrix<double, 6, 1> nl = nonlinear_error(mission, one, step_s);
     ValidationRow& r = rows[i];
     r.source = src[k];
+    r.si_per_unit = si_per_unit(src[k].coefficient, mission.constants.g0_m_s2);
     r.scale = scale;
     r.linear_dr_m = l.head<3>().norm();
     r.linear_dv_m_s = l.tail<3>().norm();

@@ -73,7 +73,7 @@ struct CoefficientInfo {
   const char* name;        ///< CSV `coefficient`
   const char* key;         ///< YAML key of the base unit under instruments.<group> (alignment: instruments.<key>)
   const char* unit;        ///< CSV `unit` (config units; for a random term the PSD root or sigma)
-  double si_per_unit;      ///< factor from config units to SI (rad/s, m/s^2, rad; with g0 where `unit` has g)
+  double si_factor;        ///< one `unit` in SI but for g0, which si_per_unit(c, g0) adds where `unit` has g
   Shape shape = Shape::axes;
   Kind kind = Kind::deterministic;
 };
@@ -111,6 +111,24 @@ inline const CoefficientInfo& info(Coefficient c) {
 
 inline bool is_random(Coefficient c) { return info(c).kind != Kind::deterministic; }
 
+/// One config unit of c (info(c).unit) in SI: rad/s, m/s^2 and rad, per
+/// m/s^2 (or its square) for a g-sensitive term, with the unit "g" = g0.
+/// The library holds every coefficient in SI; the config reader multiplies
+/// by this factor and the CSV writers divide by it.
+template <typename T>
+T si_per_unit(Coefficient c, T g0) {
+  const T si = T(info(c).si_factor);
+  switch (c) {
+    case Coefficient::g_drift:
+    case Coefficient::g_sensitivity:
+    case Coefficient::second_order: return si * (T(1) / g0);  // per g; K2 1e-6 g0 (f/g0)^2 = K2 1e-6 f^2 / g0
+    case Coefficient::g2_drift: return si * (T(1) / (g0 * g0));
+    case Coefficient::bias:
+    case Coefficient::accel_bias_instability: return si * g0;
+    default: return si;
+  }
+}
+
 /// Every term in budget order: by group (gyro, accelerometer, alignment),
 /// the memo's first, so that the memo's rows keep their order.
 inline constexpr std::array<Coefficient, coefficient_count> all_coefficients() {
@@ -133,8 +151,9 @@ inline constexpr std::array<Coefficient, memo_coefficient_count> memo_coefficien
           Coefficient::accel_scale_factor, Coefficient::misalignment};
 }
 
-/// Error coefficients per body axis (x, y, z) or per element, in config
-/// units.
+/// Error coefficients per body axis (x, y, z) or per element, SI: rad/s,
+/// m/s^2, rad, per m/s^2 for the g-sensitive terms, the PSD root (rad/sqrt(s),
+/// m/s/sqrt(s), rad/s/sqrt(s)) or sigma of a random term (si_per_unit).
 template <typename T>
 struct InstrumentErrors {
   std::array<Vector3<T>, coefficient_count> values{};    ///< per-axis terms
@@ -178,7 +197,21 @@ using InstrumentErrorsd = InstrumentErrors<double>;
 /// that dC(0) = C0 [phi] (or C'(0) = C0 exp([phi]) in the nonlinear flight).
 template <typename T>
 Vector3<T> initial_attitude_error(const InstrumentErrors<T>& errors) {
-  return errors[Coefficient::misalignment] * T(info(Coefficient::misalignment).si_per_unit);
+  return errors[Coefficient::misalignment];
+}
+
+/// `errors` given in config units (info(c).unit, as a config file writes
+/// them), in SI: every value and element times si_per_unit(c, g0); the
+/// correlation times are seconds already.
+template <typename T>
+InstrumentErrors<T> from_config_units(const InstrumentErrors<T>& errors, T g0) {
+  InstrumentErrors<T> si = errors;
+  for (Coefficient c : all_coefficients()) {
+    const T f = si_per_unit(c, g0);
+    si[c] = errors[c] * f;
+    si.matrix(c) = errors.matrix(c) * f;
+  }
+  return si;
 }
 
 }  // namespace strapdown

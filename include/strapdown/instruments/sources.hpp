@@ -25,7 +25,7 @@ template <typename T>
 struct Source {
   Coefficient coefficient = Coefficient::drift;
   int axis = 0;      ///< 0 = x (roll), 1 = y (pitch), 2 = z (yaw); a 3x3 term's output axis i
-  T value = T(0);    ///< config units
+  T value = T(0);    ///< SI (InstrumentErrors)
   T window_begin_s = -std::numeric_limits<T>::infinity();
   T window_end_s = std::numeric_limits<T>::infinity();
   int input = -1;    ///< a 3x3 term's input axis j; -1 for a per-axis term
@@ -80,58 +80,55 @@ enum class Basis {
 
 /// Where a term enters: output channel 0-2 are the gyro rates about x, y,
 /// z; 3-5 the specific forces along x, y, z. `input_axis` j is the body axis
-/// of w_b or f_b that the basis reads; `scale` takes the coefficient from
-/// config units to the SI factor of the basis.
-template <typename T>
+/// of w_b or f_b that the basis reads. The term is the coefficient's SI
+/// value times the basis function.
 struct SourceInput {
   int channel;
   int input_axis;
   Basis basis;
-  T scale;
 };
 
-/// Eqs. 2-7, generalised to every axis, and a datasheet's terms:
-///   dw_i = e0_i + e1_i (f_x/g0) + e2_i (f_x/g0)^2 + kg_i w_i
-///          + m_ij w_j + G_ij f_j/g0
-///   df_i = bias_i g0 + (pulse_i + ka_i) f_i + m_ij f_j + K2_i 1e-6 g0 (f_i/g0)^2
-/// with f_x the specific force along body x, the thrust axis of the memo's
-/// vehicle (its g-sensitive drifts are those of the load along x); `input`
-/// is j for a 3x3 term. A random term enters its own axis with basis one:
-/// `scale` takes its value to the SI PSD root (or sigma).
-template <typename T>
-SourceInput<T> source_input(Coefficient c, int axis, T g0, int input = -1) {
-  const T si = T(info(c).si_per_unit);
+/// Eqs. 2-7, generalised to every axis, and a datasheet's terms, every
+/// coefficient in SI (InstrumentErrors):
+///   dw_i = e0_i + e1_i f_a + e2_i f_a^2 + kg_i w_i + m_ij w_j + G_ij f_j
+///   df_i = bias_i + (pulse_i + ka_i) f_i + m_ij f_j + K2_i f_i^2
+/// with f_a the specific force along `g_axis`, the body axis that loads the
+/// g-sensitive drifts: the trajectory's g_sensitive_axis (the memo's vehicle
+/// its thrust axis x; own_axis, the gyro's own axis i, as the diagonal of
+/// a datasheet's G matrix). `input` is j for a 3x3 term. A random term
+/// enters its own axis with basis one.
+inline SourceInput source_input(Coefficient c, int axis, int g_axis, int input = -1) {
+  const int loaded = g_axis == own_axis ? axis : g_axis;
   switch (c) {
-    case Coefficient::drift: return {axis, axis, Basis::one, si};
-    case Coefficient::g_drift: return {axis, 0, Basis::force, si * (T(1) / g0)};
-    case Coefficient::g2_drift: return {axis, 0, Basis::force2, si * (T(1) / (g0 * g0))};
-    case Coefficient::gyro_scale_factor: return {axis, axis, Basis::rate, si};
-    case Coefficient::bias: return {3 + axis, axis, Basis::one, si * g0};
+    case Coefficient::drift: return {axis, axis, Basis::one};
+    case Coefficient::g_drift: return {axis, loaded, Basis::force};
+    case Coefficient::g2_drift: return {axis, loaded, Basis::force2};
+    case Coefficient::gyro_scale_factor: return {axis, axis, Basis::rate};
+    case Coefficient::bias: return {3 + axis, axis, Basis::one};
     case Coefficient::pulse_rebalance:
-    case Coefficient::accel_scale_factor: return {3 + axis, axis, Basis::force, si};
-    case Coefficient::misalignment: return {axis, axis, Basis::initial, si};
-    case Coefficient::gyro_misalignment: return {axis, input, Basis::rate, si};
-    case Coefficient::g_sensitivity: return {axis, input, Basis::force, si * (T(1) / g0)};
-    case Coefficient::accel_misalignment: return {3 + axis, input, Basis::force, si};
-    case Coefficient::second_order: return {3 + axis, axis, Basis::force2, si * (T(1) / g0)};
+    case Coefficient::accel_scale_factor: return {3 + axis, axis, Basis::force};
+    case Coefficient::misalignment: return {axis, axis, Basis::initial};
+    case Coefficient::gyro_misalignment: return {axis, input, Basis::rate};
+    case Coefficient::g_sensitivity: return {axis, input, Basis::force};
+    case Coefficient::accel_misalignment: return {3 + axis, input, Basis::force};
+    case Coefficient::second_order: return {3 + axis, axis, Basis::force2};
     case Coefficient::arw:
     case Coefficient::gyro_bias_instability:
-    case Coefficient::rate_random_walk: return {axis, axis, Basis::one, si};
-    case Coefficient::vrw: return {3 + axis, axis, Basis::one, si};
-    case Coefficient::accel_bias_instability: return {3 + axis, axis, Basis::one, si * g0};
+    case Coefficient::rate_random_walk: return {axis, axis, Basis::one};
+    case Coefficient::vrw:
+    case Coefficient::accel_bias_instability: return {3 + axis, axis, Basis::one};
   }
-  return {axis, axis, Basis::one, si};
+  return {axis, axis, Basis::one};
 }
 
-/// How source s enters its channel.
+/// How source s enters its channel, the g-sensitive drifts loaded along `g_axis`.
 template <typename T>
-SourceInput<T> source_input(const Source<T>& s, T g0) {
-  return source_input(s.coefficient, s.axis, g0, s.input);
+SourceInput source_input(const Source<T>& s, int g_axis) {
+  return source_input(s.coefficient, s.axis, g_axis, s.input);
 }
 
 /// True for a gyro-channel (or alignment) term: it drives the attitude error.
-template <typename T>
-bool drives_attitude(const SourceInput<T>& in) { return in.channel < 3; }
+inline bool drives_attitude(const SourceInput& in) { return in.channel < 3; }
 
 /// The value of a basis function at the true rates and specific force.
 template <typename T>
@@ -154,11 +151,10 @@ struct BasisWeights {
   bool zero() const { return one == T(0) && rate == T(0) && force == T(0) && force2 == T(0); }
 };
 
-/// The weights of a term of `value` config units.
+/// The weights of a term of `value` (SI).
 template <typename T>
-BasisWeights<T> basis_weights(const SourceInput<T>& in, T value) {
+BasisWeights<T> basis_weights(const SourceInput& in, T v) {
   BasisWeights<T> k;
-  const T v = value * in.scale;
   switch (in.basis) {
     case Basis::one: k.one = v; break;
     case Basis::rate: k.rate = v; break;
@@ -169,12 +165,13 @@ BasisWeights<T> basis_weights(const SourceInput<T>& in, T value) {
   return k;
 }
 
-/// Adds one source's term of eqs. 2-7 to `out`: its value in config
-/// units, w_b in rad/s, f_b in m/s^2.
+/// Adds one source's term of eqs. 2-7 to `out`: its value SI, w_b in
+/// rad/s, f_b in m/s^2, the g-sensitive drifts loaded along `g_axis`.
 template <typename T>
-void add_output_error(const Source<T>& s, const Vector3<T>& w_b, const Vector3<T>& f_b, T g0, OutputErrors<T>& out) {
-  const SourceInput<T> in = source_input(s, g0);
-  const T term = s.value * in.scale * basis_value(in.basis, in.input_axis, w_b, f_b);
+void add_output_error(const Source<T>& s, const Vector3<T>& w_b, const Vector3<T>& f_b, int g_axis,
+                      OutputErrors<T>& out) {
+  const SourceInput in = source_input(s, g_axis);
+  const T term = s.value * basis_value(in.basis, in.input_axis, w_b, f_b);
   if (in.channel < 3) out.dw_b(in.channel) += term;
   else out.df_b(in.channel - 3) += term;
 }
@@ -182,9 +179,9 @@ void add_output_error(const Source<T>& s, const Vector3<T>& w_b, const Vector3<T
 /// Output errors of one source (eqs. 2-7 with a single non-zero coefficient).
 template <typename T>
 OutputErrors<T> output_errors(const Source<T>& s, const Vector3<T>& w_b, const Vector3<T>& f_b,
-                              T g0) {
+                              int g_axis) {
   OutputErrors<T> out;
-  add_output_error(s, w_b, f_b, g0, out);
+  add_output_error(s, w_b, f_b, g_axis, out);
   return out;
 }
 
@@ -200,7 +197,7 @@ struct ChannelMap {
   Eigen::Matrix<T, 6, 3> force = Eigen::Matrix<T, 6, 3>::Zero();
   Eigen::Matrix<T, 6, 3> force2 = Eigen::Matrix<T, 6, 3>::Zero();
 
-  void add(const SourceInput<T>& in, const BasisWeights<T>& k) {
+  void add(const SourceInput& in, const BasisWeights<T>& k) {
     one(in.channel) += k.one;
     rate(in.channel, in.input_axis) += k.rate;
     force(in.channel, in.input_axis) += k.force;
@@ -219,9 +216,9 @@ struct ChannelMap {
 /// Output errors of a whole instrument package's deterministic terms at once.
 template <typename T>
 OutputErrors<T> output_errors(const InstrumentErrors<T>& errors, const Vector3<T>& w_b,
-                              const Vector3<T>& f_b, T g0) {
+                              const Vector3<T>& f_b, int g_axis) {
   OutputErrors<T> out;
-  for (const Source<T>& s : sources(errors)) add_output_error(s, w_b, f_b, g0, out);
+  for (const Source<T>& s : sources(errors)) add_output_error(s, w_b, f_b, g_axis, out);
   return out;
 }
 
@@ -246,18 +243,19 @@ struct Lanes {
   std::size_t total = 0;
 };
 
-/// How source s enters its channel (eqs. 2-7).
-template <typename T>
-SourceInput<T> input_of(const Source<T>& s, const Constants<T>& k) {
-  return source_input(s, k.g0_m_s2);
+/// How source s enters its channel (eqs. 2-7) on trajectory `traj`, whose
+/// g_sensitive_axis loads the g-sensitive drifts.
+template <typename Trajectory, typename T>
+SourceInput input_of(const Source<T>& s, const Trajectory& traj) {
+  return source_input(s, traj.g_sensitive_axis);
 }
 
 /// Source s's weights on the basis functions in interval iv (SI); zero
 /// outside the source's window.
 template <typename T>
-BasisWeights<T> source_weights_in(const Source<T>& s, const Constants<T>& k, const Interval<T>& iv) {
+BasisWeights<T> source_weights_in(const Source<T>& s, const SourceInput& in, const Interval<T>& iv) {
   if (!s.active_on(iv.begin_s, iv.end_s)) return {};
-  return basis_weights(input_of(s, k), s.value);
+  return basis_weights(in, s.value);
 }
 
 /// Assigns the sources to lanes (see Lanes). A source is live if
@@ -275,16 +273,16 @@ Lanes source_lanes(const Trajectory& traj, const std::vector<Source<typename Tra
   std::vector<Impulse<T>> impulses;
   if (!sources.empty()) impulses = traj.impulses();
   const auto live = [&](const Source<T>& s) {
-    const SourceInput<T> in = input_of(s, traj.constants);
+    const SourceInput in = input_of(s, traj);
     if (in.basis == Basis::initial) return s.value != T(0) && s.active_at_launch();
     // An impulsive burn is sensed by the force terms of the interval it starts.
     for (const Impulse<T>& imp : impulses)
       for (const Interval<T>& iv : intervals)
-        if (same_event(iv.begin_s, imp.time_s) && source_weights_in(s, traj.constants, iv).force != T(0) &&
+        if (same_event(iv.begin_s, imp.time_s) && source_weights_in(s, in, iv).force != T(0) &&
             imp.dv_b(in.input_axis) != T(0))
           return true;
     for (std::size_t i = 0; i < intervals.size(); ++i) {
-      const BasisWeights<T> k = source_weights_in(s, traj.constants, intervals[i]);
+      const BasisWeights<T> k = source_weights_in(s, in, intervals[i]);
       const T w = peaks[i].w_b(in.input_axis), f = peaks[i].f_b(in.input_axis);
       if (k.one != T(0) || (k.rate != T(0) && w != T(0)) || ((k.force != T(0) || k.force2 != T(0)) && f != T(0)))
         return true;
@@ -296,7 +294,7 @@ Lanes source_lanes(const Trajectory& traj, const std::vector<Source<typename Tra
   std::size_t next = 0;
   for (const bool kind : {true, false}) {
     for (std::size_t k = 0; k < sources.size(); ++k)
-      if (drives_attitude(input_of(sources[k], traj.constants)) == kind && live(sources[k])) lanes.of[k] = next++;
+      if (drives_attitude(input_of(sources[k], traj)) == kind && live(sources[k])) lanes.of[k] = next++;
     next = (next + lane_width - 1) / lane_width * lane_width;
     if (kind) lanes.attitude = next;
   }

@@ -377,7 +377,8 @@ inline GravityModel gravity_model(const Reader& rd, const YAML::Node& n, const s
 /// `ephemeris` and `attitude`.
 inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg) {
   rd.expect_map(tr, "trajectory");
-  rd.only_keys(tr, "trajectory", {"file", "ephemeris", "attitude", "oem", "aem", "gravity", "end_s", "max_force_error_m_s2"});
+  rd.only_keys(tr, "trajectory", {"file", "ephemeris", "attitude", "oem", "aem", "gravity", "end_s", "max_force_error_m_s2",
+                                   "g_sensitive_axis"});
   cfg.trajectory_line = line_of(tr);
   cfg.trajectory_column = column_of(tr);
   const std::filesystem::path base = std::filesystem::path(cfg.path).parent_path();
@@ -455,6 +456,12 @@ inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg)
   // How far the interpolation can be trusted; a derived force beyond the
   // threshold is refused (docs/config.md).
   cfg.max_force_error_m_s2 = max_force_error;
+  if (const YAML::Node a = tr["g_sensitive_axis"]) {
+    const std::string v = rd.text(a, "trajectory.g_sensitive_axis");
+    const int axis = v == "x" ? 0 : v == "y" ? 1 : v == "z" ? 2 : v == "own" ? own_axis : -2;
+    if (axis == -2) rd.fail(a, "unknown trajectory.g_sensitive_axis '" + v + "' (valid: own, x, y, z)");
+    std::get<SampledTrajectoryd>(cfg.nominal).g_sensitive_axis = axis;
+  }
   if (!cfg.trajectory_derived) return;
   cfg.trajectory_estimate = interpolation_estimate(cfg.trajectory()->samples());
   const InterpolationEstimate<double>& est = *cfg.trajectory_estimate;
@@ -935,6 +942,8 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
   }
 
   if (const YAML::Node ins = root["instruments"]) detail::read_instruments(rd, ins, cfg);
+  // The file's units (instrument_errors.hpp: CoefficientInfo::unit) to SI.
+  cfg.instruments = from_config_units(cfg.instruments, cfg.constants().g0_m_s2);
   if (const YAML::Node req = root["requirements"]) cfg.requirements = detail::read_requirements(rd, req);
 
   check_events(cfg);

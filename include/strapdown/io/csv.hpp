@@ -60,6 +60,13 @@ inline void cells(std::string& out, std::initializer_list<double> xs) {
     out += format_number(x);
   }
 }
+/// Coefficient values (SI) as cells in their config unit (format_in_unit).
+inline void unit_cells(std::string& out, const Vector3d& si, double si_per_unit) {
+  for (int i = 0; i < 3; ++i) {
+    out += ',';
+    out += format_in_unit(si(i), si_per_unit);
+  }
+}
 /// A row's error columns of `set` in `frame`, each in its unit (or as the
 /// SI ratio, for a dimensionless row).
 inline void error_cells(std::string& out, const ErrorColumns<double>& r, Frame frame, ColumnSet set = ColumnSet::all,
@@ -81,7 +88,7 @@ inline std::string budget_csv(const std::vector<BudgetRowd>& rows, Frame frame =
     if (r.total) {
       out += ",,,,";
     } else {
-      detail::cells(out, {r.value(0), r.value(1), r.value(2)});
+      detail::unit_cells(out, r.value, r.si_per_unit);
       out += "," + r.unit;
     }
     detail::error_cells(out, r, frame);
@@ -161,8 +168,8 @@ inline std::string validation_csv(const std::vector<ValidationRow>& rows) {
   for (const ValidationRow& r : rows) {
     const CoefficientInfo& c = info(r.source.coefficient);
     out += std::string(group_name(c.group)) + "," + c.name + "," + axis_label(r.source);
-    detail::cells(out, {r.source.value, r.scale, r.linear_dr_m, r.linear_dv_m_s, r.nonlinear_dr_m,
-                        r.nonlinear_dv_m_s, r.rel_diff});
+    out += "," + format_in_unit(r.source.value, r.si_per_unit);
+    detail::cells(out, {r.scale, r.linear_dr_m, r.linear_dv_m_s, r.nonlinear_dr_m, r.nonlinear_dv_m_s, r.rel_diff});
     out += '\n';
   }
   return out;
@@ -188,7 +195,7 @@ inline std::string requirements_csv(const Requirements& req) {
   for (const RequirementRow& r : req.rows) {
     const CoefficientInfo& c = info(r.coefficient);
     out += std::string(group_name(c.group)) + "," + c.name + "," + c.unit;
-    detail::cells(out, {r.configured, r.alone_max, r.balanced});
+    for (double x : {r.configured, r.alone_max, r.balanced}) out += "," + format_in_unit(x, r.si_per_unit);
     out += std::string(",") + columns()[r.binding].name + "\n";
   }
   out += "all,spec_scale,,,," + format_number(req.spec_scale) + "," + columns()[req.spec_binding].name + "\n";
@@ -201,7 +208,7 @@ inline std::string phases_csv(const std::vector<PhaseRow>& rows, Frame frame = F
   for (const PhaseRow& r : rows) {
     const CoefficientInfo& c = info(r.coefficient);
     out += std::string(group_name(c.group)) + "," + c.name + "," + csv_text(r.phase);
-    detail::cells(out, {r.value(0), r.value(1), r.value(2)});
+    detail::unit_cells(out, r.value, r.si_per_unit);
     out += std::string(",") + c.unit;
     detail::error_cells(out, r, frame);
     out += '\n';

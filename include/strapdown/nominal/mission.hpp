@@ -24,6 +24,8 @@ struct Mission {
 
   Constants<T> constants;
   GravityModel gravity = GravityModel::point_mass;
+  /// The g-sensitive drifts are those of the load along the thrust axis.
+  int g_sensitive_axis = thrust_axis;
   T elevation_rad = T(0);  ///< launch elevation alpha0 (eq. 25)
   Vehicle<T> vehicle;
   AttitudeProgram<T> program;

@@ -192,6 +192,9 @@ class SampledTrajectory {
 
   Constants<T> constants;
   GravityModel gravity = GravityModel::point_mass;
+  /// Each gyro's g-sensitive drifts are those of the load along its own axis
+  /// (the samples name no thrust axis); `trajectory.g_sensitive_axis`.
+  int g_sensitive_axis = own_axis;
 
   /// Throws TrajectoryError for samples that cannot be flown (check_samples),
   /// and InputError for an end_s outside (first, last sample].

@@ -12,6 +12,7 @@
 ///     using Scalar = T;
 ///     Constants<T> constants;                 // data members
 ///     GravityModel gravity;
+///     int g_sensitive_axis;                   // body axis loading the g-sensitive drifts, or own_axis
 ///     NavState<T> initial_state() const;      // C, R, V at the first event
 ///     std::vector<Event<T>> events() const;   // time order; first: start, last: injection
 ///     using Segment = ...;                    // what holds between two events
@@ -52,6 +53,14 @@
 #include <vector>
 
 namespace strapdown {
+
+/// The body axis whose specific force loads the g-sensitive drifts e1 and
+/// e2 (a trajectory's g_sensitive_axis): 0-2 for x, y, z, or own_axis for
+/// each gyro's own axis (gyro i reads f_i, as the diagonal of a
+/// datasheet's G matrix). The memo's vehicle loads them along its thrust
+/// axis x (docs/model.md section 4).
+constexpr int own_axis = -1;
+constexpr int thrust_axis = 0;
 
 /// A time at which f_b or w_b may jump.
 template <typename T>
@@ -189,7 +198,8 @@ using phases_of = std::enable_if_t<
     std::is_same_v<decltype(std::declval<const X&>().phases()), std::vector<FlightPhase<typename X::Scalar>>>>;
 template <typename X>
 using data_of = std::enable_if_t<std::is_same_v<decltype(X::constants), Constants<typename X::Scalar>> &&
-                                 std::is_same_v<decltype(X::gravity), GravityModel>>;
+                                 std::is_same_v<decltype(X::gravity), GravityModel> &&
+                                 std::is_same_v<decltype(X::g_sensitive_axis), int>>;
 }  // namespace detail
 
 /// Whether X is a trajectory (the members listed at the top of this file).
@@ -211,7 +221,7 @@ constexpr bool gives_state_v = is_trajectory_v<X> && detail::detected<X, detail:
 template <typename X>
 constexpr void check_trajectory() {
   static_assert(is_trajectory_v<X>,
-                "not a trajectory: it needs Scalar, constants, gravity, initial_state(), events(), Segment, "
+                "not a trajectory: it needs Scalar, constants, gravity, g_sensitive_axis, initial_state(), events(), Segment, "
                 "segment(Interval), outputs(Segment, t), peak_outputs(Segment), phases() and impulses() "
                 "(strapdown/nominal/trajectory.hpp)");
 }

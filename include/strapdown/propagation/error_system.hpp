@@ -45,7 +45,7 @@ class ErrorMatrixSystem {
     inputs_.data.assign(inputs_.blocks * SourceInputs<T>::stride, T(0));
     for (std::size_t k = 0; k < sources.size(); ++k)
       if (const std::size_t l = lanes_.of[k]; l != Lanes::none) {
-        const SourceInput<T> in = input_of(sources[k], traj.constants);
+        const SourceInput in = input_of(sources[k], traj);
         input(l, R::in_x + std::size_t(in.input_axis)) = T(1);
         input(l, R::out_x + std::size_t(in.channel % 3)) = T(1);
       }
@@ -59,7 +59,7 @@ class ErrorMatrixSystem {
     for (std::size_t k = 0; k < sources_.size(); ++k) {
       const std::size_t l = lanes_.of[k];
       if (l == Lanes::none) continue;
-      const BasisWeights<T> w = source_weights_in(sources_[k], traj_.constants, iv);
+      const BasisWeights<T> w = source_weights_in(sources_[k], input_of(sources_[k], traj_), iv);
       input(l, R::one) = w.one;
       input(l, R::rate) = w.rate;
       input(l, R::force) = w.force;

@@ -91,9 +91,9 @@ Eigen::Matrix<typename Trajectory::Scalar, Eigen::Dynamic, 1> initial_packed(
   layout::store(traj.initial_state(), x.data());
   for (std::size_t k = 0; k < sources.size(); ++k) {
     const Source<T>& s = sources[k];
-    const SourceInput<T> in = input_of(s, traj.constants);
+    const SourceInput in = input_of(s, traj);
     if (lanes.of[k] == Lanes::none || in.basis != Basis::initial) continue;
-    x(Eigen::Index(layout::index(lanes.of[k], std::size_t(s.axis)))) = s.value * in.scale;
+    x(Eigen::Index(layout::index(lanes.of[k], std::size_t(s.axis)))) = s.value;
   }
   return x;
 }

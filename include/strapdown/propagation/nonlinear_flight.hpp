@@ -59,10 +59,10 @@ template <typename T>
 class InstrumentNoise {
  public:
   InstrumentNoise() = default;
-  InstrumentNoise(const InstrumentErrors<T>& errors, T g0, GaussianStream* stream) : stream_(stream) {
+  InstrumentNoise(const InstrumentErrors<T>& errors, GaussianStream* stream) : stream_(stream) {
     for (const RandomTerm<T>& t : random_terms(errors)) {
-      const SourceInput<T> in = source_input(t.coefficient, t.axis, g0);
-      terms_.push_back({info(t.coefficient).kind, in.channel, t.value * in.scale, t.tau_s, T(0), true});
+      const SourceInput in = source_input(t.coefficient, t.axis, own_axis);
+      terms_.push_back({info(t.coefficient).kind, in.channel, t.value, t.tau_s, T(0), true});
     }
     if (!terms_.empty() && !stream_)
       throw std::invalid_argument("an instrument package with random terms needs a random stream to be flown");
@@ -124,14 +124,17 @@ class IndicatedSystem {
   using State = Eigen::Matrix<T, 2 * layout::nav_block, 1>;  ///< true, then indicated
 
   IndicatedSystem(const Trajectory& traj, const InstrumentErrors<T>& errors, GaussianStream* stream = nullptr)
-      : traj_(traj), sources_(sources(errors)), noise_(errors, traj.constants.g0_m_s2, stream) {}
+      : traj_(traj), sources_(sources(errors)), noise_(errors, stream) {}
 
   /// Enters an interval: the package's output errors there as one map of
   /// the basis functions (the sum of its sources').
   void set_interval(const Interval<T>& iv) {
     segment_ = traj_.segment(iv);
     package_ = ChannelMap<T>{};
-    for (const Source<T>& s : sources_) package_.add(input_of(s, traj_.constants), source_weights_in(s, traj_.constants, iv));
+    for (const Source<T>& s : sources_) {
+      const SourceInput in = input_of(s, traj_);
+      package_.add(in, source_weights_in(s, in, iv));
+    }
   }
 
   /// At the event t: across an impulsive burn there, the truth's velocity
