@@ -17,13 +17,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #ifndef STRAPDOWN_VERSION
@@ -45,10 +42,7 @@ constexpr bool have_cvode = false;
 #endif
 
 struct Options {
-  std::string table = "budget";
-  std::optional<std::string> integrator;  ///< rk4 | cvode, when given
-  std::optional<double> step_s;
-  io::TableSettings settings;
+  io::TableRequest request;
   std::optional<strapdown::Frame> frame;
   std::string output;
   std::string samples_out;
@@ -157,7 +151,7 @@ Options parse_args(int argc, char** argv) {
                  : "unknown " + what + " '" + v + "' (" + list + ")";
     };
   };
-  app.add_option("--table", o.table, table_help())->type_name("T")->check(one_of(names, "table"));
+  app.add_option("--table", o.request.table, table_help())->type_name("T")->check(one_of(names, "table"));
   app.add_option("--integrator", integrator,
                  "rk4    fixed-step RK4 (default unless the config says cvode)\n"
                  "cvode  SUNDIALS CVODE, Adams, integration.rtol/atol of the\n"
@@ -206,82 +200,24 @@ Options parse_args(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     usage_failure(e.what());
   }
-  if (!integrator.empty()) o.integrator = integrator;
-  if (o.integrator == "cvode" && !have_cvode)
+  if (!integrator.empty()) o.request.integrator = integrator;
+  if (o.request.integrator == "cvode" && !have_cvode)
     usage_failure("integrator 'cvode' is not available: this build has no SUNDIALS");
-  if (!step.empty()) o.step_s = positive_seconds("--step", step);
-  if (!every.empty()) o.settings.every_s = positive_seconds("--every", every);
-  if (!samples.empty()) o.settings.samples = std::size_t(whole_number("--samples", samples, 1));
-  if (!seed.empty()) o.settings.seed = whole_number("--seed", seed, 0);
-  if (!threads.empty()) o.settings.threads = unsigned(whole_number("--threads", threads, 1));
+  if (!step.empty()) o.request.step_s = positive_seconds("--step", step);
+  if (!every.empty()) o.request.settings.every_s = positive_seconds("--every", every);
+  if (!samples.empty()) o.request.settings.samples = std::size_t(whole_number("--samples", samples, 1));
+  if (!seed.empty()) o.request.settings.seed = whole_number("--seed", seed, 0);
+  if (!threads.empty()) o.request.settings.threads = unsigned(whole_number("--threads", threads, 1));
   if (!frame.empty()) o.frame = frame == "local" ? strapdown::Frame::local : strapdown::Frame::inertial;
-  const io::TableInfo table = *io::find_table(o.table);
+  const io::TableInfo table = *io::find_table(o.request.table);
   if (!o.samples_out.empty() && !(table.options & io::samples_option))
     usage_failure("--samples-out needs --table " + tables_taking(io::samples_option));
   if (o.frame && !(table.options & io::frame_option))
-    usage_failure("--frame applies to " + tables_taking(io::frame_option) + ", not to --table " + o.table);
-  o.settings.frame = o.frame.value_or(strapdown::Frame::local);
-  o.settings.want_samples = !o.samples_out.empty();
-  o.settings.progress = [](const char* what) { return progress_reporter(what); };
+    usage_failure("--frame applies to " + tables_taking(io::frame_option) + ", not to --table " + o.request.table);
+  o.request.settings.frame = o.frame.value_or(strapdown::Frame::local);
+  o.request.settings.want_samples = !o.samples_out.empty();
+  o.request.settings.progress = [](const char* what) { return progress_reporter(what); };
   return o;
-}
-
-/// The table the flags ask for, flown with the integrator the flags and
-/// the config ask for, about the targeted nominal when the config has
-/// `targeting` (solved with RK4 at the step).
-io::TableOutput run(const Options& o, const io::Config& loaded) {
-  io::Config cfg = loaded;
-  const double step_s = o.step_s.value_or(cfg.integration.step_s);
-  if (cfg.targeting) {
-    io::check_step(cfg, step_s);
-    const strapdown::TargetingResult t = strapdown::target(cfg.mission(), *cfg.targeting, step_s);
-    if (o.table == "targeting") return {io::targeting_csv(t.rows), {}};
-    cfg.mission() = t.mission;
-  } else if (o.table == "targeting") {
-    throw strapdown::ConfigError(cfg.path, 0, 0,
-                                 "--table targeting needs a 'targeting' section, e.g. targeting: {orbit: "
-                                 "{circular_altitude_km: 1000}, free: ['stages[3].burn_s', ...]}");
-  }
-  const std::string method = o.integrator.value_or(cfg.integration.method);
-  if (method == "cvode" && !have_cvode)
-    throw strapdown::ConfigError(cfg.path, cfg.integration.method_line, cfg.integration.method_column,
-                                 "integration.method 'cvode' is not available: this build has no SUNDIALS");
-  const io::TableInfo table = *io::find_table(o.table);
-  // The random terms' covariance is RK4 whatever the integrator.
-  if (method == "rk4" || table.flies_rk4 || !strapdown::random_terms(cfg.instruments).empty())
-    io::check_step(cfg, step_s);
-  io::TableNotes notes;
-  const auto with = [&](const auto& propagator) {
-    const auto write = [&](const auto& trajectory) {
-      const io::Flight<std::decay_t<decltype(trajectory)>, std::decay_t<decltype(propagator)>> f{
-          cfg, trajectory, propagator, step_s, o.settings};
-      try {
-        return io::write_table(o.table, f, notes);
-      } catch (const strapdown::TimelineError& e) {
-        if (table.options & io::every_option) usage_failure(std::string("--every: ") + e.what());
-        throw;
-      }
-    };
-    return cfg.visit(write);
-  };
-  io::TableOutput out;
-#ifdef STRAPDOWN_HAVE_CVODE
-  if (method == "cvode") {
-    strapdown::CvodePropagator cvode{cfg.integration.rtol, cfg.integration.atol};
-    cvode.covariance_step_s = step_s;
-    out = with(cvode);
-  }
-#endif
-  if (method == "rk4") out = with(strapdown::Rk4Propagatord{step_s});
-  if (notes.orbit) {
-    const io::OrbitNote& n = *notes.orbit;
-    std::cerr << program << ": warning: the injection orbit is near-circular (e = " << io::format_number(n.e)
-              << ", not well above the errors' de = " << io::format_number(n.de)
-              << "): dperigee and dapogee, linear in d|e|, are not meaningful; for a circular orbit their RMS is "
-                 "sqrt(da^2 + (a de)^2) = "
-              << io::format_number(n.circular_rms_km) << " km (docs/csv.md)\n";
-  }
-  return out;
 }
 
 /// The one place a failure becomes an exit status and a message, by the
@@ -290,42 +226,12 @@ io::TableOutput run(const Options& o, const io::Config& loaded) {
 [[noreturn]] void fail(const Options& o, const std::exception& e) {
   const auto* error = dynamic_cast<const strapdown::Error*>(&e);
   std::string text = error && !error->file.empty() ? e.what() : o.config + ": " + e.what();
-  if (dynamic_cast<const strapdown::FrameError*>(&e) && o.table != "orbit") text += ": use --frame inertial";
+  if (const auto* option = dynamic_cast<const strapdown::OptionError*>(&e))
+    usage_failure("--" + option->option + ": " + option->message);
+  if (dynamic_cast<const strapdown::FrameError*>(&e) && o.request.table != "orbit") text += ": use --frame inertial";
   if (dynamic_cast<const strapdown::InputError*>(&e)) die(config_error, text);
   if (dynamic_cast<const strapdown::OutputError*>(&e)) die(output_error, text);
   die(numerical_error, text);  // NumericalError, and anything unforeseen
-}
-
-/// Writes `text` to `path` through a temporary file in the same folder, so
-/// an existing file is replaced only by a complete table.
-void write_atomically(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) throw strapdown::OutputError(path + ": cannot create a file in " + dir.string());
-  // mkstemp creates the file 0600 and the rename keeps that mode: give it
-  // the mode any program's new file gets, 0666 less the user's umask.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
-  ::close(fd);
-  {
-    std::ofstream out(tmpl, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      std::remove(tmpl.c_str());
-      throw strapdown::OutputError(path + ": write failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmpl, target, ec);
-  if (ec) {
-    std::remove(tmpl.c_str());
-    throw strapdown::OutputError(path + ": cannot replace: " + ec.message());
-  }
 }
 
 }  // namespace
@@ -336,21 +242,23 @@ int main(int argc, char** argv) {
   try {
     const io::Config cfg = io::load_config(o.config);
     for (const auto& w : cfg.warnings) std::cerr << program << ": " << w.text << "\n";
-    out = o.check ? io::TableOutput{io::config_summary(cfg, o.integrator.value_or(cfg.integration.method),
-                                                       o.step_s.value_or(cfg.integration.step_s)),
+    io::TableNotes notes;
+    out = o.check ? io::TableOutput{io::config_summary(cfg, o.request.integrator.value_or(cfg.integration.method),
+                                                       o.request.step_s.value_or(cfg.integration.step_s)),
                                     {}}
-                  : run(o, cfg);
+                  : io::make_table(cfg, o.request, notes);
+    for (const std::string& w : io::warnings(notes)) std::cerr << program << ": " << w << "\n";
   } catch (const std::exception& e) {
     fail(o, e);
   }
   try {
-    if (!o.samples_out.empty()) write_atomically(o.samples_out, out.samples);
+    if (!o.samples_out.empty()) io::write_text_file(o.samples_out, out.samples);
     if (o.output.empty() || o.output == "-") {
       std::cout << out.table;
       std::cout.flush();
       if (!std::cout) throw strapdown::OutputError("cannot write to stdout");
     } else {
-      write_atomically(o.output, out.table);
+      io::write_text_file(o.output, out.table);
     }
   } catch (const strapdown::OutputError& e) {
     die(output_error, e.what());

@@ -5,6 +5,7 @@
 #include "strapdown/analysis/export.hpp"
 #include "strapdown/io/ccsds.hpp"
 #include "strapdown/io/csv.hpp"
+#include "strapdown/io/tables.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -128,6 +129,39 @@ TEST_CASE("every table has its exact header and row count", "[cli]") {
     const std::size_t commas = std::count(ls[0].begin(), ls[0].end(), ',');
     for (const std::string& l : ls) CHECK(std::size_t(std::count(l.begin(), l.end(), ',')) == commas);
   }
+}
+
+TEST_CASE("the library's make_table writes the CLI's tables, byte for byte", "[cli]") {
+  // The CLI is a front end of io::make_table: the same request gives the
+  // same CSV (the expected value is the executable's stdout).
+  namespace io = strapdown::io;
+  const std::string path = test::source_path("configs/nominal.yaml");
+  const io::Config cfg = test::load_config(path);
+  for (const char* table : {"budget", "per-source", "injection", "orbit"}) {
+    INFO(table);
+    io::TableRequest request;
+    request.table = table;
+    request.step_s = 0.05;
+    io::TableNotes notes;
+    const Run cli = run(std::string("--table ") + table + " --step 0.05 '" + path + "'");
+    REQUIRE(cli.status == 0);
+    CHECK(io::make_table(cfg, request, notes).table == cli.out);
+  }
+  // An `every` the step grid does not hold is the request's fault, named
+  // as the option (the CLI's exit 2, "--every: ...").
+  io::TableRequest history;
+  history.table = "history";
+  history.settings.every_s = 0.015;
+  io::TableNotes notes;
+  try {
+    (void)io::make_table(cfg, history, notes);
+    FAIL("no OptionError");
+  } catch (const strapdown::OptionError& e) {
+    CHECK(e.option == "every");
+  }
+  const Run bad = run("--table history --every 0.015 '" + path + "'");
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("--every: ") != std::string::npos);
 }
 
 TEST_CASE("the default table is the budget, ending with the totals", "[cli]") {

@@ -71,6 +71,13 @@ struct TrajectoryError : InputError {
   std::string text;  ///< the message without the sample number
 };
 
+/// A table's option that the flight cannot honour (an `every` that is not
+/// a whole number of steps): `option` names it, as TableSettings does.
+struct OptionError : InputError {
+  OptionError(std::string option_, const std::string& message_) : InputError(message_), option(std::move(option_)) {}
+  std::string option;
+};
+
 /// The local frame (vertical, horizontal, cross-track) or the orbit plane
 /// cannot be formed at injection: the final velocity is zero or along R.
 /// Components on the inertial axes (Frame::inertial) are still defined.

@@ -9,12 +9,16 @@
 #include "strapdown/analysis/budget.hpp"
 #include "strapdown/analysis/export.hpp"
 #include "strapdown/analysis/requirements.hpp"
+#include "strapdown/analysis/targeting.hpp"
 #include "strapdown/analysis/validation.hpp"
 #include "strapdown/errors.hpp"
 #include "strapdown/io/config.hpp"
 #include "strapdown/io/csv.hpp"
 #include "strapdown/io/trajectory_csv.hpp"
 #include "strapdown/parallel.hpp"
+#ifdef STRAPDOWN_HAVE_CVODE
+#include "strapdown/propagation/cvode.hpp"
+#endif
 
 #include <cmath>
 #include <cstddef>
@@ -307,6 +311,17 @@ inline std::string config_summary(const Config& cfg, const std::string& method, 
   return s.str() + "\n";
 }
 
+/// A table's warnings as a front end shows them, one sentence each.
+inline std::vector<std::string> warnings(const TableNotes& notes) {
+  std::vector<std::string> out;
+  if (const std::optional<OrbitNote>& n = notes.orbit)
+    out.push_back("warning: the injection orbit is near-circular (e = " + format_number(n->e) +
+                  ", not well above the errors' de = " + format_number(n->de) +
+                  "): dperigee and dapogee, linear in d|e|, are not meaningful; for a circular orbit their RMS is "
+                  "sqrt(da^2 + (a de)^2) = " + format_number(n->circular_rms_km) + " km (docs/csv.md)");
+  return out;
+}
+
 /// Writes table `name` (one the registry has, other than targeting) for
 /// flight f; notes what the writer leaves beside it.
 template <typename Trajectory, typename Propagator>
@@ -323,6 +338,65 @@ TableOutput write_table(const std::string& name, const Flight<Trajectory, Propag
       table_registry());
   if (!out) throw std::invalid_argument("write_table: no writer for table '" + name + "'");
   return *out;
+}
+
+/// What a front end asks for: a table of the registry, the integrator and
+/// the RK4 step (the config's when empty), and the table's settings.
+struct TableRequest {
+  std::string table = "budget";
+  std::optional<std::string> integrator;  ///< rk4 | cvode
+  std::optional<double> step_s;
+  TableSettings settings;
+};
+
+/// The table `request` names for `config`: about the targeted nominal when
+/// the config has `targeting` (solved with RK4 at the step), flown with the
+/// request's integrator, else the config's. InputError (ConfigError at the
+/// config's key where there is one; OptionError for an `every` the step grid
+/// does not hold), NumericalError, or the table and its notes.
+inline TableOutput make_table(const Config& config, const TableRequest& request, TableNotes& notes) {
+  const std::optional<TableInfo> table = find_table(request.table);
+  if (!table) throw std::invalid_argument("make_table: no table '" + request.table + "'");
+  Config cfg = config;
+  const double step_s = request.step_s.value_or(cfg.integration.step_s);
+  if (cfg.targeting) {
+    check_step(cfg, step_s);
+    const TargetingResult t = target(cfg.mission(), *cfg.targeting, step_s);
+    if (request.table == "targeting") return {targeting_csv(t.rows), {}};
+    cfg.mission() = t.mission;
+  } else if (request.table == "targeting") {
+    throw ConfigError(cfg.path, 0, 0,
+                      "the targeting table needs a 'targeting' section, e.g. targeting: {orbit: "
+                      "{circular_altitude_km: 1000}, free: ['stages[3].burn_s', ...]}");
+  }
+  const std::string method = request.integrator.value_or(cfg.integration.method);
+#ifndef STRAPDOWN_HAVE_CVODE
+  if (method == "cvode")
+    throw ConfigError(cfg.path, cfg.integration.method_line, cfg.integration.method_column,
+                      "integration.method 'cvode' is not available: this build has no SUNDIALS");
+#endif
+  // The random terms' covariance is RK4 whatever the integrator.
+  if (method == "rk4" || table->flies_rk4 || !random_terms(cfg.instruments).empty()) check_step(cfg, step_s);
+  const auto with = [&](const auto& propagator) {
+    return cfg.visit([&](const auto& trajectory) {
+      const Flight<std::decay_t<decltype(trajectory)>, std::decay_t<decltype(propagator)>> f{
+          cfg, trajectory, propagator, step_s, request.settings};
+      try {
+        return write_table(request.table, f, notes);
+      } catch (const TimelineError& e) {
+        if (table->options & every_option) throw OptionError("every", e.what());
+        throw;
+      }
+    });
+  };
+#ifdef STRAPDOWN_HAVE_CVODE
+  if (method == "cvode") {
+    CvodePropagator cvode{cfg.integration.rtol, cfg.integration.atol};
+    cvode.covariance_step_s = step_s;
+    return with(cvode);
+  }
+#endif
+  return with(Rk4Propagatord{step_s});
 }
 
 }  // namespace strapdown::io

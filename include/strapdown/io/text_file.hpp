@@ -2,14 +2,19 @@
 /// @file io/text_file.hpp
 /// Reading a whole input file with the checks every reader makes: it
 /// exists, is a regular file (not a folder, a device or a pipe), is not
-/// over a size limit, holds no NUL bytes.
+/// over a size limit, holds no NUL bytes; and writing an output file whole
+/// or not at all.
 
 #include "strapdown/errors.hpp"
 
 #include <cstddef>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <sys/stat.h>
+#include <system_error>
+#include <unistd.h>
 
 namespace strapdown::io {
 
@@ -61,6 +66,39 @@ void for_each_line(const std::string& text, F&& f) {
     pos = end + 1;
     if (!row.empty() && row.back() == '\r') row.pop_back();
     f(row, ++number, pos >= text.size());
+  }
+}
+
+/// Writes `text` to `path` through a temporary file in the same folder,
+/// renamed over it when complete: an existing file is replaced only by a
+/// whole one, never left half written. OutputError when it cannot be.
+inline void write_text_file(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
+  const int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) throw OutputError(path + ": cannot create a file in " + dir.string());
+  // mkstemp creates the file 0600 and the rename keeps that mode: give it
+  // the mode any program's new file gets, 0666 less the user's umask.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  ::close(fd);
+  {
+    std::ofstream out(tmpl, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) {
+      std::remove(tmpl.c_str());
+      throw OutputError(path + ": write failed");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmpl, target, ec);
+  if (ec) {
+    std::remove(tmpl.c_str());
+    throw OutputError(path + ": cannot replace: " + ec.message());
   }
 }
 
