@@ -4,7 +4,11 @@ strapdown_budget, compared: byte for byte, else number by number to a
 relative tolerance (default 1e-12, against each column's largest magnitude
 so a model zero is held to its column's scale).
 
-    scripts/compare_tables.py OLD_BINARY NEW_BINARY [--rtol 1e-12]
+    scripts/compare_tables.py OLD_BINARY NEW_BINARY [--rtol 1e-12] [--old-root DIR]
+
+With --old-root (a checkout of the old commit) the old binary reads that
+checkout's configs, so that a config the change had to edit is compared
+as each commit has it; file names in messages are compared without the root.
 
 Used for a change that must leave behaviour as it is (a refactor): prints
 one line per (config, table, options) and a closing count; exit 1 on any
@@ -43,20 +47,21 @@ def cases():
         yield config, "check", ["--check"]
 
 
-def run(binary, config, table, extra, tmp):
+def run(binary, root, config, table, extra, tmp):
+    config = root / "configs" / config.name
     args = [binary, str(config)] + (["--table", table] if table != "check" else []) + extra
     samples = None
     if table == "monte-carlo":
         samples = pathlib.Path(tmp) / "samples.csv"
         args += ["--samples-out", str(samples)]
-    p = subprocess.run(args, capture_output=True, text=True, cwd=ROOT)
+    p = subprocess.run(args, capture_output=True, text=True, cwd=root)
     out = p.stdout
     if samples is not None and samples.exists():
         out += "\n#samples\n" + samples.read_text()
         samples.unlink()
     # Progress lines come only after a second, with the elapsed time: not behaviour.
     err = re.sub(r"^strapdown_budget: [a-z -]+ [0-9]+/[0-9]+ in [0-9.e+-]+ s\n", "", p.stderr, flags=re.M)
-    return p.returncode, out, err
+    return p.returncode, out, err.replace(str(root), "ROOT")
 
 
 def numbers_agree(a, b, rtol):
@@ -89,13 +94,14 @@ def main():
     ap.add_argument("old")
     ap.add_argument("new")
     ap.add_argument("--rtol", type=float, default=1e-12)
+    ap.add_argument("--old-root", type=pathlib.Path, default=ROOT)
     a = ap.parse_args()
     same = close = bad = 0
     with tempfile.TemporaryDirectory() as tmp:
         for config, table, extra in cases():
             label = f"{config.name} {table} {' '.join(extra)}".strip()
-            o = run(a.old, config, table, extra, tmp)
-            n = run(a.new, config, table, extra, tmp)
+            o = run(a.old, a.old_root.resolve(), config, table, extra, tmp)
+            n = run(a.new, ROOT, config, table, extra, tmp)
             if o == n:
                 same += 1
                 print(f"identical  {label} (exit {o[0]})")

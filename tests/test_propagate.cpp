@@ -103,7 +103,7 @@ TEST_CASE("sources take lanes by kind; a source with no input anywhere takes non
 }
 
 TEST_CASE("the fused RK4 step is RK4 on the system's right-hand side", "[physics]") {
-  // The fused step (ErrorMatrixSystem::rk4_step) reorders the arithmetic of Rk4 applied to
+  // The fused step (FusedRk4 on ErrorMatrixSystem) reorders the arithmetic of Rk4 applied to
   // ErrorMatrixSystem::operator() (the right-hand side CVODE also uses);
   // over the memo's 81,000 steps every number of the packed state must
   // agree to 1e-12 relative to its component's scale.

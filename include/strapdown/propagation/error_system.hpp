@@ -128,44 +128,32 @@ class ErrorMatrixSystem {
     error_derivative(p, inputs_, x.data() + layout::error_offset, dxdt.data() + layout::error_offset);
   }
 
-  /// Classical RK4 from t to t + h in place, fused: the method of Rk4 on
-  /// operator() (a test holds the two to 1e-12) in two passes where Rk4
-  /// sweeps the whole packed state eight times. The nominal takes its four
-  /// stages first, fixed size on the stack, leaving the nominal point of
-  /// each (a given trajectory is read there instead); then every source
-  /// takes its four stages at once (error_rk4_step).
-  void rk4_step(State& x, T t, T h) const {
+  /// Whether the nominal is integrated from its outputs (a stepper takes
+  /// its stages with nominal_rates) rather than read off the trajectory
+  /// (nominal_points).
+  static constexpr bool integrates_nominal = !gives_state_v<Trajectory>;
+
+  /// A given trajectory's nominal at the four stages of the RK4 step from t
+  /// to t + h (Rk4Stages), and in `end` its navigation state at t + h. A
+  /// step starts where the last one ended (at the same time in 4 steps of
+  /// 5; t0 + j h and (t0 + (j-1) h) + h can differ in the last bit): that
+  /// evaluation of the interpolant is reused when the time is the same. The
+  /// state is read from the interpolant, so no derivative is formed.
+  Rk4Stages<T> nominal_points(T t, T h, NavState<T>& end) const {
+    static_assert(!integrates_nominal, "nominal_points: the nominal of this trajectory is integrated");
     const T h2 = h / T(2);
+    const T end_s = t + h;
+    const bool reuse = have_last_ && last_s_ == t;
     Rk4Stages<T> p;
-    if constexpr (!gives_state_v<Trajectory>) {
-      NavState<T> k1, k2, k3, k4;
-      const NavState<T> x0 = layout::nav_state(x.data());
-      p[0] = nominal_rates(x0, t, k1);
-      p[1] = nominal_rates(advanced(x0, h2, k1), t + h2, k2);
-      p[2] = nominal_rates(advanced(x0, h2, k2), t + h2, k3);
-      p[3] = nominal_rates(advanced(x0, h, k3), t + h, k4);
-      const T h6 = h / T(6);
-      layout::store(NavState<T>{x0.C_ib + h6 * (k1.C_ib + T(2) * (k2.C_ib + k3.C_ib) + k4.C_ib),
-                                x0.r_i + h6 * (k1.r_i + T(2) * (k2.r_i + k3.r_i) + k4.r_i),
-                                x0.v_i + h6 * (k1.v_i + T(2) * (k2.v_i + k3.v_i) + k4.v_i)},
-                    x.data());
-    } else {
-      // A step starts where the last one ended (at the same time in 4 steps
-      // of 5; t0 + j h and (t0 + (j-1) h) + h can differ in the last bit):
-      // reuse that evaluation of the interpolant when the time is the same.
-      const T end_s = t + h;
-      const bool reuse = have_last_ && last_s_ == t;
-      // The state is stored from the interpolant, so no derivative is formed.
-      p[0] = given_point(reuse ? last_ : traj_.state(segment_, t));
-      p[1] = given_point(traj_.state(segment_, t + h2));
-      p[2] = p[1];
-      last_ = traj_.state(segment_, end_s);
-      last_s_ = end_s;
-      have_last_ = true;
-      p[3] = given_point(last_);
-      layout::store(last_.nav, x.data());
-    }
-    error_rk4_step(p, inputs_, x.data() + layout::error_offset, h);
+    p[0] = given_point(reuse ? last_ : traj_.state(segment_, t));
+    p[1] = given_point(traj_.state(segment_, t + h2));
+    p[2] = p[1];
+    last_ = traj_.state(segment_, end_s);
+    last_s_ = end_s;
+    have_last_ = true;
+    p[3] = given_point(last_);
+    end = last_.nav;
+    return p;
   }
 
   /// Where each source sits in the packed state.
@@ -195,18 +183,45 @@ class ErrorMatrixSystem {
   Lanes lanes_;
   SourceInputs<T> inputs_;
   typename Trajectory::Segment segment_{};
-  // A given trajectory's point at the end of the last step (rk4_step).
+  // A given trajectory's point at the end of the last step (nominal_points).
   mutable TrajectoryPoint<T> last_{};
   mutable T last_s_ = T(0);
   mutable bool have_last_ = false;
 };
 
-/// A stepper for systems that step themselves (ErrorMatrixSystem::rk4_step):
-/// it knows nothing of the system but that call.
+/// Classical RK4 for a system split as the error-matrix method's is, in
+/// the way Boost.Odeint's symplectic steppers take a system split in two: a
+/// nominal, integrated by its rates (System::nominal_rates, on the packed
+/// state's navigation block) or given at the stages (System::nominal_points
+/// when !System::integrates_nominal), and the sources' linear error
+/// equations about it, whose four stages each block of lanes takes at once
+/// (error_rk4_step, on System::inputs). The stepper holds the method and
+/// the system only evaluates. The arithmetic is Rk4's on the system's
+/// operator() in another order (a test holds the two to 1e-12), in two
+/// passes over the packed state where Rk4 sweeps it eight times.
 struct FusedRk4 {
   template <typename System, typename State, typename T>
-  void do_step(System& sys, State& x, T t, T h) {
-    sys.rk4_step(x, t, h);
+  void do_step(const System& sys, State& x, T t, T h) const {
+    Rk4Stages<T> p;
+    if constexpr (System::integrates_nominal) {
+      const T h2 = h / T(2);
+      NavState<T> k1, k2, k3, k4;
+      const NavState<T> x0 = layout::nav_state(x.data());
+      p[0] = sys.nominal_rates(x0, t, k1);
+      p[1] = sys.nominal_rates(advanced(x0, h2, k1), t + h2, k2);
+      p[2] = sys.nominal_rates(advanced(x0, h2, k2), t + h2, k3);
+      p[3] = sys.nominal_rates(advanced(x0, h, k3), t + h, k4);
+      const T h6 = h / T(6);
+      layout::store(NavState<T>{x0.C_ib + h6 * (k1.C_ib + T(2) * (k2.C_ib + k3.C_ib) + k4.C_ib),
+                                x0.r_i + h6 * (k1.r_i + T(2) * (k2.r_i + k3.r_i) + k4.r_i),
+                                x0.v_i + h6 * (k1.v_i + T(2) * (k2.v_i + k3.v_i) + k4.v_i)},
+                    x.data());
+    } else {
+      NavState<T> end;
+      p = sys.nominal_points(t, h, end);
+      layout::store(end, x.data());
+    }
+    error_rk4_step(p, sys.inputs(), x.data() + layout::error_offset, h);
   }
 };
 
