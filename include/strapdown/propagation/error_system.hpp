@@ -139,7 +139,7 @@ class ErrorMatrixSystem {
   /// 5; t0 + j h and (t0 + (j-1) h) + h can differ in the last bit): that
   /// evaluation of the interpolant is reused when the time is the same. The
   /// state is read from the interpolant, so no derivative is formed.
-  Rk4Stages<T> nominal_points(T t, T h, NavState<T>& end) const {
+  STRAPDOWN_INLINE Rk4Stages<T> nominal_points(T t, T h, NavState<T>& end) const {
     static_assert(!integrates_nominal, "nominal_points: the nominal of this trajectory is integrated");
     const T h2 = h / T(2);
     const T end_s = t + h;
@@ -202,8 +202,9 @@ class ErrorMatrixSystem {
 struct FusedRk4 {
   template <typename System, typename State, typename T>
   void do_step(const System& sys, State& x, T t, T h) const {
-    Rk4Stages<T> p;
+    T* errors = x.data() + layout::error_offset;
     if constexpr (System::integrates_nominal) {
+      Rk4Stages<T> p;
       const T h2 = h / T(2);
       NavState<T> k1, k2, k3, k4;
       const NavState<T> x0 = layout::nav_state(x.data());
@@ -216,12 +217,13 @@ struct FusedRk4 {
                                 x0.r_i + h6 * (k1.r_i + T(2) * (k2.r_i + k3.r_i) + k4.r_i),
                                 x0.v_i + h6 * (k1.v_i + T(2) * (k2.v_i + k3.v_i) + k4.v_i)},
                     x.data());
+      error_rk4_step(p, sys.inputs(), errors, h);
     } else {
       NavState<T> end;
-      p = sys.nominal_points(t, h, end);
+      const Rk4Stages<T> p = sys.nominal_points(t, h, end);
       layout::store(end, x.data());
+      error_rk4_step(p, sys.inputs(), errors, h);
     }
-    error_rk4_step(p, sys.inputs(), x.data() + layout::error_offset, h);
   }
 };
 
