@@ -58,7 +58,7 @@ template <typename T>
 struct RandomTerm {
   Coefficient coefficient = Coefficient::arw;
   int axis = 0;
-  T value = T(0);  ///< config units: the PSD root, or sigma for a Gauss-Markov term
+  T value = T(0);  ///< SI: the PSD root, or sigma for a Gauss-Markov term
   T tau_s = T(0);  ///< Gauss-Markov correlation time
   Matrix6<T> covariance = Matrix6<T>::Zero();  ///< of (dR, dV) at injection, inertial axes, SI
 };

@@ -30,7 +30,9 @@ inline const char* group_name(Group g) {
 
 /// The error terms, in budget order within each group: the memo's seven
 /// coefficients and the initial misalignment (enum values 0-7, the memo's
-/// order), then a datasheet's terms (docs/model.md section 4).
+/// order), then a datasheet's terms (docs/model.md section 4). The unit
+/// after each is the one a config gives it in (CoefficientInfo::unit); the
+/// library holds it in SI (si_per_unit).
 enum class Coefficient : int {
   drift = 0,           ///< e0, g-insensitive drift, deg/h
   g_drift,             ///< e1, g-sensitive (mass-unbalance) drift, deg/h/g
