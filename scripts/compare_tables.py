@@ -61,7 +61,7 @@ def run(binary, root, config, table, extra, tmp):
         samples.unlink()
     # Progress lines come only after a second, with the elapsed time: not behaviour.
     err = re.sub(r"^strapdown_budget: [a-z -]+ [0-9]+/[0-9]+ in [0-9.e+-]+ s\n", "", p.stderr, flags=re.M)
-    return p.returncode, out, err.replace(str(root), "ROOT")
+    return p.returncode, out.replace(str(root), "ROOT"), err.replace(str(root), "ROOT")
 
 
 def numbers_agree(a, b, rtol):
