@@ -164,7 +164,7 @@ static void scaling_sources(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(propagate(m, src, default_step_s));
   set_counters(state, 81000, src);
 }
-BENCHMARK(scaling_sources)->Arg(1)->Arg(6)->Arg(12)->Arg(24)->Unit(benchmark::kMillisecond);
+BENCHMARK(scaling_sources)->Arg(1)->Arg(6)->Arg(12)->Arg(24)->Arg(48)->Arg(64)->Unit(benchmark::kMillisecond);
 
 static void scaling_step(benchmark::State& state) {
   // The memo's 17 sources at steps of 0.04, 0.02, 0.01 and 0.005 s

@@ -3,10 +3,19 @@
 # the library cases, then the CLI end to end (YAML in, CSV out) for
 # configs/nominal.yaml, median of 21 runs. Needs a configured build with
 # Google Benchmark (libbenchmark-dev): BUILD=build by default.
+#
+# With BASE=OTHER_BUILD (a build of another commit, in its own checkout:
+# OTHER_BUILD/../configs), the two builds side by side in one run instead
+# (scripts/bench_side_by_side.py): medians old and new, and their ratio.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${BUILD:-build}
 reps=${REPS:-10}
+
+if [ -n "${BASE:-}" ]; then
+  cmake --build "$build" -j2 --target strapdown_bench strapdown_budget >&2
+  exec python3 scripts/bench_side_by_side.py "$BASE" "$build" "${ROUNDS:-3}"
+fi
 
 cmake --build "$build" -j2 --target strapdown_bench strapdown_budget >&2
 if [ ! -x "$build/strapdown_bench" ]; then
@@ -29,4 +38,19 @@ for _ in range(21):
     subprocess.run([exe, "configs/nominal.yaml"], stdout=subprocess.DEVNULL, check=True)
     times.append(time.perf_counter() - t0)
 print(f"median {1e3 * statistics.median(times):.1f} ms, min {1e3 * min(times):.1f} ms, max {1e3 * max(times):.1f} ms")
+PY
+
+echo
+echo "== Monte Carlo end to end: --table monte-carlo --samples 200 (median of 3)"
+python3 - "$build/strapdown_budget" <<'PY'
+import statistics, subprocess, sys, time
+exe = sys.argv[1]
+for threads in (1, 2):
+    times = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        subprocess.run([exe, "configs/nominal.yaml", "--table", "monte-carlo", "--samples", "200", "--threads",
+                        str(threads)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+        times.append(time.perf_counter() - t0)
+    print(f"--threads {threads}: {200 / statistics.median(times):.0f} samples/s (whole CLI run, median {statistics.median(times):.2f} s)")
 PY
