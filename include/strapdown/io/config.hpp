@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -458,9 +459,10 @@ inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg)
   cfg.max_force_error_m_s2 = max_force_error;
   if (const YAML::Node a = tr["g_sensitive_axis"]) {
     const std::string v = rd.text(a, "trajectory.g_sensitive_axis");
-    const int axis = v == "x" ? 0 : v == "y" ? 1 : v == "z" ? 2 : v == "own" ? own_axis : -2;
-    if (axis == -2) rd.fail(a, "unknown trajectory.g_sensitive_axis '" + v + "' (valid: own, x, y, z)");
-    std::get<SampledTrajectoryd>(cfg.nominal).g_sensitive_axis = axis;
+    const std::pair<const char*, int> named[] = {{"own", own_axis}, {"x", 0}, {"y", 1}, {"z", 2}};
+    const auto it = std::find_if(std::begin(named), std::end(named), [&](const auto& n) { return v == n.first; });
+    if (it == std::end(named)) rd.fail(a, "unknown trajectory.g_sensitive_axis '" + v + "' (valid: own, x, y, z)");
+    std::get<SampledTrajectoryd>(cfg.nominal).g_sensitive_axis = it->second;
   }
   if (!cfg.trajectory_derived) return;
   cfg.trajectory_estimate = interpolation_estimate(cfg.trajectory()->samples());

@@ -357,18 +357,20 @@ struct TableRequest {
 inline TableOutput make_table(const Config& config, const TableRequest& request, TableNotes& notes) {
   const std::optional<TableInfo> table = find_table(request.table);
   if (!table) throw std::invalid_argument("make_table: no table '" + request.table + "'");
-  Config cfg = config;
-  const double step_s = request.step_s.value_or(cfg.integration.step_s);
-  if (cfg.targeting) {
-    check_step(cfg, step_s);
-    const TargetingResult t = target(cfg.mission(), *cfg.targeting, step_s);
+  const double step_s = request.step_s.value_or(config.integration.step_s);
+  std::optional<Config> targeted;  // a copy only when the nominal changes
+  if (config.targeting) {
+    check_step(config, step_s);
+    const TargetingResult t = target(config.mission(), *config.targeting, step_s);
     if (request.table == "targeting") return {targeting_csv(t.rows), {}};
-    cfg.mission() = t.mission;
+    targeted = config;
+    targeted->mission() = t.mission;
   } else if (request.table == "targeting") {
-    throw ConfigError(cfg.path, 0, 0,
+    throw ConfigError(config.path, 0, 0,
                       "the targeting table needs a 'targeting' section, e.g. targeting: {orbit: "
                       "{circular_altitude_km: 1000}, free: ['stages[3].burn_s', ...]}");
   }
+  const Config& cfg = targeted ? *targeted : config;
   const std::string method = request.integrator.value_or(cfg.integration.method);
 #ifndef STRAPDOWN_HAVE_CVODE
   if (method == "cvode")
