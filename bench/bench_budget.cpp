@@ -151,12 +151,31 @@ static void per_source_table(benchmark::State& state) {
 BENCHMARK(per_source_table)->Unit(benchmark::kMillisecond);
 
 static void monte_carlo_sample(benchmark::State& state) {
-  // One sample: the nonlinear navigation equations with every coefficient.
+  // One batch of monte_carlo_lanes samples side by side (the nonlinear
+  // navigation equations with every coefficient drawn), the truth flown
+  // beforehand; samples_per_s on one thread.
   const io::Config& cfg = nominal();
-  for (auto _ : state) benchmark::DoNotOptimize(fly_indicated(cfg.mission(), cfg.instruments, default_step_s));
+  const NavStated truth = fly_truth(cfg.mission(), default_step_s);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        monte_carlo_samples(cfg.mission(), truth, cfg.instruments, 1, 0, monte_carlo_lanes, default_step_s, 1));
   set_counters(state, 81000, {});
+  state.counters["samples_per_s"] = benchmark::Counter(monte_carlo_lanes, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(monte_carlo_sample)->Unit(benchmark::kMillisecond);
+
+static void monte_carlo_sample_noise(benchmark::State& state) {
+  // The same with the HG1700 preset (configs/memo_hg1700.yaml): its six
+  // white-noise terms draw six numbers per step and sample.
+  static const io::Config cfg = io::load_config(std::string(STRAPDOWN_SOURCE_DIR) + "/configs/memo_hg1700.yaml");
+  const NavStated truth = fly_truth(cfg.mission(), default_step_s);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        monte_carlo_samples(cfg.mission(), truth, cfg.instruments, 1, 0, monte_carlo_lanes, default_step_s, 1));
+  set_counters(state, 81000, {});
+  state.counters["samples_per_s"] = benchmark::Counter(monte_carlo_lanes, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(monte_carlo_sample_noise)->Unit(benchmark::kMillisecond);
 
 static void scaling_sources(benchmark::State& state) {
   const Missiond& m = nominal().mission();

@@ -42,6 +42,7 @@
 #include "strapdown/analysis/budget.hpp"
 #include "strapdown/analysis/breakdown.hpp"
 #include "strapdown/analysis/requirements.hpp"
+#include "strapdown/analysis/monte_carlo.hpp"
 #include "strapdown/analysis/validation.hpp"
 #include "strapdown/analysis/target.hpp"
 #include "strapdown/analysis/targeting.hpp"

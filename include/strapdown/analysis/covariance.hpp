@@ -103,6 +103,18 @@ std::vector<RandomTerm<T>> random_terms(const InstrumentErrors<T>& errors) {
   return out;
 }
 
+/// Whether two packages have the same random terms (values and times).
+template <typename T>
+bool same_random_terms(const InstrumentErrors<T>& a, const InstrumentErrors<T>& b) {
+  const std::vector<RandomTerm<T>> x = random_terms(a), y = random_terms(b);
+  if (x.size() != y.size()) return false;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (x[i].coefficient != y[i].coefficient || x[i].axis != y[i].axis || x[i].value != y[i].value ||
+        x[i].tau_s != y[i].tau_s)
+      return false;
+  return true;
+}
+
 namespace detail {
 /// What the backward sweep needs at one time of the forward pass.
 template <typename T>

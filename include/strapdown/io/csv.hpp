@@ -10,6 +10,7 @@
 #include "strapdown/analysis/breakdown.hpp"
 #include "strapdown/analysis/requirements.hpp"
 #include "strapdown/analysis/targeting.hpp"
+#include "strapdown/analysis/monte_carlo.hpp"
 #include "strapdown/analysis/validation.hpp"
 
 #include <cmath>

@@ -10,6 +10,7 @@
 #include "strapdown/analysis/export.hpp"
 #include "strapdown/analysis/requirements.hpp"
 #include "strapdown/analysis/targeting.hpp"
+#include "strapdown/analysis/monte_carlo.hpp"
 #include "strapdown/analysis/validation.hpp"
 #include "strapdown/errors.hpp"
 #include "strapdown/io/config.hpp"

@@ -13,15 +13,19 @@
 #include "strapdown/propagation/propagate.hpp"
 #include "strapdown/propagation/rk4.hpp"
 #include "strapdown/nominal/sampled.hpp"
+#include "strapdown/pack.hpp"
+#include "strapdown/random.hpp"
 #include "strapdown/so3.hpp"
 #include "strapdown/propagation/timeline.hpp"
 
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <array>
+#include <cstddef>
 #include <cstdint>
-#include <random>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace strapdown {
@@ -34,107 +38,190 @@ struct IndicatedFlight {
   NavState<T> indicated;
 };
 
-/// A stream of N(0, 1) numbers of its own, seeded by (seed, index): a Monte
-/// Carlo sample's coefficients and noise, the same whatever the threads.
-class GaussianStream {
- public:
-  GaussianStream(std::uint64_t seed, std::uint64_t index) {
-    std::seed_seq seq{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(index), std::uint32_t(index >> 32)};
-    rng_.seed(seq);
-  }
-  double operator()() { return normal_(rng_); }
-
- private:
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
-};
-
-/// The random terms' noise on the instrument outputs during one flight,
-/// held constant over each RK4 step (zero-order hold): white noise of PSD
-/// q as one sample of variance q/h per step of h; a Gauss-Markov bias by
-/// its exact discretisation b' = e^(-h/tau) b + sigma sqrt(1 - e^(-2h/tau)) w,
-/// from b(0) ~ N(0, sigma^2); a random walk b' = b + sqrt(q h) w from
-/// b(0) = 0. A step holds the bias at its start.
+/// The random terms' noise on the instrument outputs during the flights in
+/// the lanes of T (double: one), held constant over each RK4 step
+/// (zero-order hold): white noise of PSD q as one sample of variance q/h
+/// per step of h; a Gauss-Markov bias by its exact discretisation
+/// b' = e^(-h/tau) b + sigma sqrt(1 - e^(-2h/tau)) w, from b(0) ~ N(0, sigma^2);
+/// a random walk b' = b + sqrt(q h) w from b(0) = 0. A step holds the bias
+/// at its start. Every lane has the same terms, each its own stream's
+/// numbers. The factors of a step's length are kept from the last step of
+/// that length.
 template <typename T>
 class InstrumentNoise {
  public:
   InstrumentNoise() = default;
-  InstrumentNoise(const InstrumentErrors<T>& errors, GaussianStream* stream) : stream_(stream) {
-    for (const RandomTerm<T>& t : random_terms(errors)) {
+  InstrumentNoise(const InstrumentErrorsd& errors, NoiseStreams<T>* streams) : streams_(streams) {
+    for (const RandomTerm<double>& t : random_terms(errors)) {
       const SourceInput in = source_input(t.coefficient, t.axis, own_axis);
-      terms_.push_back({info(t.coefficient).kind, in.channel, t.value, t.tau_s, T(0), true});
+      terms_.push_back({info(t.coefficient).kind, in.channel, t.value, t.tau_s});
     }
-    if (!terms_.empty() && !stream_)
+    if (!terms_.empty() && !streams_)
       throw std::invalid_argument("an instrument package with random terms needs a random stream to be flown");
   }
 
   bool empty() const { return terms_.empty(); }
 
   /// Draws the outputs' noise for the next step, of length h.
-  void step(T h) {
-    out_.setZero();
+  void step(double h) {
+    out_.fill(T(0));
     for (Term& t : terms_) {
-      T value = T(0);
       switch (t.kind) {
-        case Kind::white: value = t.root * std::sqrt(T(1) / h) * T((*stream_)()); break;
+        case Kind::white:
+          if (h != t.factor_h) t.set_factors(h);
+          out_[std::size_t(t.channel)] += t.white * (*streams_)();
+          break;
         case Kind::gauss_markov:
-          if (t.first) t.state = t.root * T((*stream_)());
-          else t.state = std::exp(-t.last_h / t.tau) * t.state + t.root * std::sqrt(-std::expm1(T(-2) * t.last_h / t.tau)) * T((*stream_)());
-          value = t.state;
+          if (t.first) {
+            t.state = t.root * (*streams_)();
+          } else {
+            if (t.last_h != t.factor_h) t.set_factors(t.last_h);
+            t.state = t.decay * t.state + t.driven * (*streams_)();
+          }
+          out_[std::size_t(t.channel)] += t.state;
           break;
         case Kind::random_walk:
-          if (!t.first) t.state += t.root * std::sqrt(t.last_h) * T((*stream_)());
-          value = t.state;
+          if (!t.first) {
+            if (t.last_h != t.factor_h) t.set_factors(t.last_h);
+            t.state += t.driven * (*streams_)();
+          }
+          out_[std::size_t(t.channel)] += t.state;
           break;
         case Kind::deterministic: break;
       }
       t.first = false;
       t.last_h = h;
-      out_(t.channel) += value;
     }
   }
 
   /// dw_b (0-2) and df_b (3-5) during the current step, SI.
-  const Eigen::Matrix<T, 6, 1>& outputs() const { return out_; }
+  const std::array<T, 6>& outputs() const { return out_; }
 
  private:
   struct Term {
     Kind kind;
     int channel;
-    T root;  ///< SI PSD root, or sigma
-    T tau;
-    T state;
-    bool first;
-    T last_h = T(0);
+    double root;  ///< SI PSD root, or sigma
+    double tau;
+    T state = T(0);
+    bool first = true;
+    double last_h = 0.0;
+    double factor_h = -1.0;  ///< the step length the factors are for
+    double white = 0.0, decay = 0.0, driven = 0.0;
+    /// The factors of a step of length `of` (for white noise, the step
+    /// being drawn; for a bias, the step just taken).
+    void set_factors(double of) {
+      factor_h = of;
+      white = root * std::sqrt(1.0 / of);
+      if (kind == Kind::gauss_markov) {
+        decay = std::exp(-of / tau);
+        driven = root * std::sqrt(-std::expm1(-2.0 * of / tau));
+      } else {
+        driven = root * std::sqrt(of);
+      }
+    }
   };
   std::vector<Term> terms_;
-  GaussianStream* stream_ = nullptr;
-  Eigen::Matrix<T, 6, 1> out_ = Eigen::Matrix<T, 6, 1>::Zero();
+  NoiseStreams<T>* streams_ = nullptr;
+  std::array<T, 6> out_{};
 };
 
+/// A navigation state of the flights in the lanes of T (double: one
+/// flight; Pack<N>: N side by side): C_ib column-major, r_i, v_i, packed as
+/// layout::store packs a NavState.
+template <typename T>
+using NavLanes = std::array<T, layout::nav_block>;
+
+/// C' = C[w], R'' = C f + g(R) (eqs. 14, 9, 10), component by component,
+/// for the flights in the lanes of T, each with its own w and f.
+template <typename T>
+STRAPDOWN_INLINE void navigation_rates(const NavLanes<T>& x, const T (&w)[3], const T (&f)[3], GravityModel model,
+                                       const Constantsd& k, NavLanes<T>& dx) {
+  const auto C = [&](int i, int j) -> const T& { return x[std::size_t(i + 3 * j)]; };
+  for (int i = 0; i < 3; ++i) {  // C [w]: column j of [w] is w x e_j
+    dx[std::size_t(i)] = C(i, 1) * w[2] - C(i, 2) * w[1];
+    dx[std::size_t(i + 3)] = C(i, 2) * w[0] - C(i, 0) * w[2];
+    dx[std::size_t(i + 6)] = C(i, 0) * w[1] - C(i, 1) * w[0];
+  }
+  T g[3];
+  gravity_acceleration(model, k, &x[9], g);  // by address: a copy of a Pack costs a stalled reload
+  for (int i = 0; i < 3; ++i) {
+    dx[std::size_t(9 + i)] = x[std::size_t(12 + i)];
+    dx[std::size_t(12 + i)] = (C(i, 0) * f[0] + C(i, 1) * f[1] + C(i, 2) * f[2]) + g[i];
+  }
+}
+
+/// The navigation computer's equations for the flights in the lanes of T,
+/// each fed with the true outputs plus its own package's errors:
 /// C' = C'[w + dw], R'' = C'(f + df) + g(R'), with dw and df from eqs. 2-7
 /// (and a datasheet's terms, noise included) at the true rates and specific
-/// force, beside the truth C' = C[w], R'' = C f + g(R). Both are integrated
-/// from the trajectory's outputs, so for a given (sampled) trajectory the
-/// truth is its outputs' integral.
-template <typename Trajectory>
+/// force. A lane with no package flies the truth C' = C[w], R'' = C f + g(R),
+/// from the trajectory's outputs (for a given, sampled trajectory the truth
+/// is its outputs' integral). The true outputs depend on time alone, so all
+/// lanes share them.
+template <typename Trajectory, typename T = typename Trajectory::Scalar>
 class IndicatedSystem {
  public:
-  using T = typename Trajectory::Scalar;
-  using State = Eigen::Matrix<T, 2 * layout::nav_block, 1>;  ///< true, then indicated
+  using State = NavLanes<T>;
+  static constexpr int lanes = lanes_of<T>;
 
-  IndicatedSystem(const Trajectory& traj, const InstrumentErrors<T>& errors, GaussianStream* stream = nullptr)
-      : traj_(traj), sources_(sources(errors)), noise_(errors, stream) {}
-
-  /// Enters an interval: the package's output errors there as one map of
-  /// the basis functions (the sum of its sources').
-  void set_interval(const Interval<T>& iv) {
-    segment_ = traj_.segment(iv);
-    package_ = ChannelMap<T>{};
-    for (const Source<T>& s : sources_) {
-      const SourceInput in = input_of(s, traj_);
-      package_.add(in, source_weights_in(s, in, iv));
+  /// Lane l flies errors[l] (none, or nullptr: the truth), the noise of
+  /// the random terms from lane l of `streams` (needed when there are
+  /// random terms). Every lane with a package must have the same random
+  /// terms: a Monte Carlo draws only the deterministic coefficients.
+  IndicatedSystem(const Trajectory& traj, const std::vector<const InstrumentErrorsd*>& errors,
+                  NoiseStreams<T>* streams = nullptr)
+      : traj_(traj) {
+    static_assert(std::is_same_v<typename Trajectory::Scalar, double>, "the nonlinear flight is flown in double");
+    const InstrumentErrorsd* noisy = nullptr;
+    for (int l = 0; l < lanes; ++l) {
+      const InstrumentErrorsd* e = std::size_t(l) < errors.size() ? errors[std::size_t(l)] : nullptr;
+      if (!e) continue;
+      sources_[std::size_t(l)] = sources(*e);
+      if (random_terms(*e).empty()) continue;
+      if (noisy && !same_random_terms(*noisy, *e))
+        throw std::invalid_argument("the flights side by side must share their random terms");
+      noisy = e;
     }
+    if (noisy) {
+      for (int l = 0; l < lanes; ++l)
+        if (std::size_t(l) >= errors.size() || !errors[std::size_t(l)] ||
+            !same_random_terms(*noisy, *errors[std::size_t(l)]))
+          throw std::invalid_argument("the flights side by side must share their random terms");
+      noise_ = InstrumentNoise<T>(*noisy, streams);
+    }
+  }
+
+  /// Enters an interval: each lane's package as one map of the basis
+  /// functions (the sum of its sources'), and the entries that any lane has.
+  void set_interval(const Interval<double>& iv) {
+    segment_ = traj_.segment(iv);
+    for (int l = 0; l < lanes; ++l) {
+      ChannelMap<double>& m = maps_[std::size_t(l)];
+      m = ChannelMap<double>{};
+      for (const Sourced& s : sources_[std::size_t(l)]) {
+        const SourceInput in = input_of(s, traj_);
+        m.add(in, source_weights_in(s, in, iv));
+      }
+    }
+    weights_.clear();
+    basis_.clear();
+    for (int c = 0; c < 6; ++c) {
+      first_[std::size_t(c)] = weights_.size();
+      for (int b = 0; b < 10; ++b) {
+        T k(0);
+        bool any = false;
+        for (int l = 0; l < lanes; ++l) {
+          const ChannelMap<double>& m = maps_[std::size_t(l)];
+          lane(k, l) = b == 0 ? m.one(c) : b < 4 ? m.rate(c, b - 1) : b < 7 ? m.force(c, b - 4) : m.force2(c, b - 7);
+          any = any || lane(k, l) != 0.0;
+        }
+        if (!any) continue;
+        weights_.push_back(k);
+        basis_.push_back(b);
+      }
+    }
+    first_[6] = weights_.size();
   }
 
   /// At the event t: across an impulsive burn there, the truth's velocity
@@ -142,85 +229,166 @@ class IndicatedSystem {
   /// turned by dtheta = (its force terms) dv_b over the burn, J = int_0^1
   /// Exp(s dtheta) ds (the burn's direction held); R does not jump. The
   /// force^2 terms have no limit for an impulse and are left out, as in
-  /// the linear jump (ErrorMatrixSystem::at_event).
-  void at_event(State& x, T t) const {
-    for (const Impulse<T>& imp : traj_.impulses()) {
+  /// the linear jump (ErrorMatrixSystem::at_event). Lane by lane.
+  void at_event(State& x, double t) const {
+    for (const Impulse<double>& imp : traj_.impulses()) {
       if (!same_event(imp.time_s, t)) continue;
-      const Eigen::Matrix<T, 6, 1> e = package_.force * imp.dv_b;
-      layout::NavMap<T> truth(x.data()), nav(x.data() + layout::nav_block);
-      truth.v_i += Matrix3<T>(truth.C_ib) * imp.dv_b;
-      const Vector3<T> dtheta = e.template head<3>();
-      const Matrix3<T> K = skew(dtheta);
-      const Matrix3<T> J = Matrix3<T>::Identity() + K / T(2) + K * K / T(6);  // dtheta is small
-      nav.v_i += Matrix3<T>(nav.C_ib) * J * (imp.dv_b + e.template tail<3>());
-      nav.C_ib = Matrix3<T>(nav.C_ib) * so3::exp(dtheta);
+      for (int l = 0; l < lanes; ++l) {
+        Matrix3d C;
+        Vector3d v;
+        for (int i = 0; i < 9; ++i) C(i % 3, i / 3) = lane(x[std::size_t(i)], l);
+        for (int i = 0; i < 3; ++i) v(i) = lane(x[std::size_t(12 + i)], l);
+        const Eigen::Matrix<double, 6, 1> e = maps_[std::size_t(l)].force * imp.dv_b;
+        const Vector3d dtheta = e.head<3>();
+        const Matrix3d K = skew(dtheta);
+        const Matrix3d J = Matrix3d::Identity() + K / 2.0 + K * K / 6.0;  // dtheta is small
+        v += C * (J * (imp.dv_b + e.tail<3>()));
+        C = C * so3::exp(dtheta);
+        for (int i = 0; i < 9; ++i) lane(x[std::size_t(i)], l) = C(i % 3, i / 3);
+        for (int i = 0; i < 3; ++i) lane(x[std::size_t(12 + i)], l) = v(i);
+      }
     }
   }
 
   /// Before a step of h: the noise held over it.
-  void begin_step(T h) {
+  void begin_step(double h) {
     if (!noise_.empty()) noise_.step(h);
   }
 
-  void operator()(const State& x, State& dxdt, T t) const {
-    const TrueOutputs<T> in = traj_.outputs(segment_, t);
-    OutputErrors<T> e = package_(in.w_b, in.f_b);
-    if (!noise_.empty()) {
-      e.dw_b += noise_.outputs().template head<3>();
-      e.df_b += noise_.outputs().template tail<3>();
+  /// The true outputs at t, shared by every lane.
+  TrueOutputs<double> outputs(double t) const { return traj_.outputs(segment_, t); }
+
+  /// Every lane's rates at x, the true outputs being `in`.
+  STRAPDOWN_INLINE void rates(const State& x, const TrueOutputs<double>& in, State& dxdt) const {
+    const double basis[10] = {1.0,
+                              in.w_b(0), in.w_b(1), in.w_b(2),
+                              in.f_b(0), in.f_b(1), in.f_b(2),
+                              in.f_b(0) * in.f_b(0), in.f_b(1) * in.f_b(1), in.f_b(2) * in.f_b(2)};
+    T e[6];
+    for (std::size_t c = 0; c < 6; ++c) {  // a register per channel, not a chain through memory
+      T sum(0);
+      for (std::size_t i = first_[c]; i < first_[c + 1]; ++i) sum += weights_[i] * basis[basis_[i]];
+      e[c] = sum;
     }
-    const TrueOutputs<T> measured{in.w_b + e.dw_b, in.f_b + e.df_b};
-    for (int k = 0; k < 2; ++k) {
-      const TrueOutputs<T>& o = k == 0 ? in : measured;
-      const layout::NavMap<const T> nav(x.data() + k * layout::nav_block);
-      nominal_derivative(nav, skew(o.w_b), o.f_b, gravity(traj_.gravity, traj_.constants, Vector3<T>(nav.r_i)).g_i,
-                         layout::NavMap<T>(dxdt.data() + k * layout::nav_block));
-    }
+    if (!noise_.empty())
+      for (int c = 0; c < 6; ++c) e[c] += noise_.outputs()[std::size_t(c)];
+    const T w[3] = {in.w_b(0) + e[0], in.w_b(1) + e[1], in.w_b(2) + e[2]};
+    const T f[3] = {in.f_b(0) + e[3], in.f_b(1) + e[4], in.f_b(2) + e[5]};
+    navigation_rates(x, w, f, traj_.gravity, traj_.constants, dxdt);
   }
 
  private:
   const Trajectory& traj_;
-  std::vector<Source<T>> sources_;
+  std::array<std::vector<Sourced>, std::size_t(lanes)> sources_;
   InstrumentNoise<T> noise_;
-  ChannelMap<T> package_;
+  std::array<ChannelMap<double>, std::size_t(lanes)> maps_;
+  // The entries that some lane has, channel by channel: channel c's are
+  // [first_[c], first_[c + 1]), each a basis function (0: 1, 1-3: w_j,
+  // 4-6: f_j, 7-9: f_j^2) and every lane's weight on it.
+  std::vector<T> weights_;
+  std::vector<int> basis_;
+  std::array<std::size_t, 7> first_{};
   typename Trajectory::Segment segment_{};
 };
 
-/// RK4 on a system that holds something over each step (IndicatedSystem's
-/// noise): tells it the step first.
-template <typename State>
-struct SteppedRk4 {
-  Rk4<State> rk4;
-  template <typename System, typename T>
-  void do_step(System& sys, State& x, T t, T h) {
+/// Classical RK4 for IndicatedSystem: the true outputs taken once per
+/// stage time for every lane, and the system told the step first (the
+/// noise it holds over it). The arithmetic of Rk4 (rk4.hpp), element by
+/// element.
+struct IndicatedRk4 {
+  template <typename System, typename State>
+  void do_step(System& sys, State& x, double t, double h) const {
     sys.begin_step(h);
-    rk4.do_step(sys, x, t, h);
+    const double h2 = h / 2.0;
+    const TrueOutputs<double> o1 = sys.outputs(t), o2 = sys.outputs(t + h2), o4 = sys.outputs(t + h);
+    State k1, k2, k3, k4, tmp;
+    const std::size_t n = x.size();
+    sys.rates(x, o1, k1);
+    for (std::size_t i = 0; i < n; ++i) tmp[i] = x[i] + h2 * k1[i];
+    sys.rates(tmp, o2, k2);
+    for (std::size_t i = 0; i < n; ++i) tmp[i] = x[i] + h2 * k2[i];
+    sys.rates(tmp, o2, k3);
+    for (std::size_t i = 0; i < n; ++i) tmp[i] = x[i] + h * k3[i];
+    sys.rates(tmp, o4, k4);
+    const double h6 = h / 6.0;
+    for (std::size_t i = 0; i < n; ++i) x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
   }
 };
+
+/// The checks of a navigation flight: with `surface_radius_m` set, R above
+/// the surface after every step (check_flight; one lane only); at
+/// injection, every lane finite.
+template <typename T>
+struct NavigationCheck : Observer {
+  double surface_radius_m = 0.0;
+  void step(const NavLanes<T>& x, double t) const {
+    if constexpr (std::is_same_v<T, double>)
+      if (surface_radius_m > 0.0) check_flight(x.data(), t, surface_radius_m);
+  }
+  void finish(const NavLanes<T>& x) const {
+    for (const T& v : x)
+      if (!all_finite(v)) throw NumericalError("the navigation state is not finite at injection");
+  }
+};
+
+/// A navigation state in lane l of x.
+template <typename T>
+NavState<double> nav_state(const NavLanes<T>& x, int l) {
+  NavState<double> s;
+  for (int i = 0; i < 9; ++i) s.C_ib(i % 3, i / 3) = lane(x[std::size_t(i)], l);
+  for (int i = 0; i < 3; ++i) {
+    s.r_i(i) = lane(x[std::size_t(9 + i)], l);
+    s.v_i(i) = lane(x[std::size_t(12 + i)], l);
+  }
+  return s;
+}
+
+/// Flies the navigation computer with RK4 at step_s for each lane of T,
+/// lane l with package errors[l] (none: the truth) and its noise from
+/// lane l of `streams`. Each computer starts from the true initial state with its
+/// attitude misaligned, C0 exp([phi]). With surface_radius_m > 0 (the
+/// truth's flight) R is checked against it after every step.
+template <typename T, typename Trajectory>
+NavLanes<T> fly_navigation(const Trajectory& traj, const std::vector<const InstrumentErrorsd*>& errors,
+                           NoiseStreams<T>* streams, double step_s, double surface_radius_m = 0.0) {
+  const Timeline<double> grid = make_timeline(traj, step_s);
+  const NavState<double> start = traj.initial_state();
+  NavLanes<T> x;
+  for (int l = 0; l < lanes_of<T>; ++l) {
+    NavState<double> s = start;
+    const InstrumentErrorsd* e = std::size_t(l) < errors.size() ? errors[std::size_t(l)] : nullptr;
+    const Vector3d phi = e ? initial_attitude_error(*e) : Vector3d::Zero();
+    if (phi.norm() > 0.0) s.C_ib = s.C_ib * Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix();
+    double p[layout::nav_block];
+    layout::store(s, p);
+    for (std::size_t i = 0; i < x.size(); ++i) lane(x[i], l) = p[i];
+  }
+  IndicatedSystem<Trajectory, T> sys(traj, errors, streams);
+  NavigationCheck<T> check;
+  check.surface_radius_m = surface_radius_m;
+  IndicatedRk4 stepper;
+  integrate_timeline(grid, stepper, sys, x, check);
+  return x;
+}
+
+/// The true flight alone: the nominal integrated from the trajectory's
+/// outputs with RK4 at step_s, as beside every indicated flight.
+template <typename Trajectory>
+NavState<double> fly_truth(const Trajectory& traj, double step_s) {
+  return nav_state(fly_navigation<double>(traj, {nullptr}, nullptr, step_s, surface_radius(traj)), 0);
+}
 
 /// Flies the nominal and the navigation computer's indicated trajectory
 /// with RK4 at step_s. The computer starts from the misaligned attitude
 /// C0 exp([phi]). A package with random terms draws their noise from
 /// `stream` (required then).
 template <typename Trajectory>
-IndicatedFlight<typename Trajectory::Scalar> fly_indicated(const Trajectory& traj,
-                                                           const InstrumentErrors<typename Trajectory::Scalar>& errors,
-                                                           typename Trajectory::Scalar step_s,
-                                                           GaussianStream* stream = nullptr) {
-  using T = typename Trajectory::Scalar;
-  const Timeline<T> grid = make_timeline(traj, step_s);
-  typename IndicatedSystem<Trajectory>::State x;
-  const NavState<T> start = traj.initial_state();
-  layout::store(start, x.data());
-  NavState<T> indicated = start;
-  const Vector3<T> phi = initial_attitude_error(errors);
-  if (phi.norm() > T(0))
-    indicated.C_ib = indicated.C_ib * Eigen::AngleAxis<T>(phi.norm(), phi.normalized()).toRotationMatrix();
-  layout::store(indicated, x.data() + layout::nav_block);
-  IndicatedSystem<Trajectory> sys(traj, errors, stream);
-  SteppedRk4<typename IndicatedSystem<Trajectory>::State> stepper;
-  integrate_timeline(grid, stepper, sys, x, FlightCheck<T>(surface_radius(traj)));
-  return {layout::nav_state(x.data()), layout::nav_state(x.data() + layout::nav_block)};
+IndicatedFlight<double> fly_indicated(const Trajectory& traj, const InstrumentErrorsd& errors, double step_s,
+                                      NoiseStream* stream = nullptr) {
+  IndicatedFlight<double> f;
+  f.truth = fly_truth(traj, step_s);
+  f.indicated = nav_state(fly_navigation<double>(traj, {&errors}, stream, step_s), 0);
+  return f;
 }
 
 }  // namespace strapdown

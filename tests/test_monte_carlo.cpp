@@ -1,0 +1,109 @@
+// The Monte Carlo in lanes (analysis/monte_carlo.hpp): a sample does not
+// depend on its lane, its batch or the thread count, and the flights in
+// lanes are the previous release's one-at-a-time flights
+// (tests/reference_nonlinear.hpp).
+
+#include "reference_nonlinear.hpp"
+#include "support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+using namespace strapdown;
+
+namespace {
+// Every kind of term: drawn coefficients (drifts, a scale factor, a
+// misalignment matrix, an initial misalignment, accelerometer bias and
+// scale factor) and every random term's noise.
+const io::Config& noisy_config() {
+  static const io::Config cfg = test::memo_with(
+      "instruments:\n"
+      "  gyro: {drift_deg_h: [1, 2, 3], scale_factor_ppm: [0, 100, 0], arw_deg_rt_h: [0.1, 0.1, 0.1],"
+      " misalignment_arcsec: [[0, 20, 0], [0, 0, 20], [20, 0, 0]],"
+      " rate_random_walk_deg_h_rt_h: [1, 1, 1], bias_instability_deg_h: [1, 1, 1],"
+      " bias_correlation_s: [100, 100, 100]}\n"
+      "  initial_misalignment_deg: [0.01, 0.01, 0.01]\n"
+      "  accelerometer: {bias_mg: [0.1, 0.1, 0.1], scale_factor_ppm: [100, 0, 0],"
+      " vrw_m_s_rt_h: [0.02, 0.02, 0.02], bias_instability_ug: [50, 50, 50],"
+      " bias_correlation_s: [300, 300, 300]}\n");
+  return cfg;
+}
+
+bool same(const MonteCarloSample& a, const MonteCarloSample& b) {
+  return a.dr_m == b.dr_m && a.dv_m_s == b.dv_m_s && a.dH_m == b.dH_m && a.da_m == b.da_m;
+}
+}  // namespace
+
+TEST_CASE("a sample is the same bits in any lane, any batch and at any thread count", "[physics]") {
+  // Samples 0-12 in batches of eight lanes on one thread; samples 3-9 on
+  // two threads (sample 3 in lane 0, and the batches split elsewhere);
+  // samples 0-12 in batches of four lanes: every sample identical bit for
+  // bit, with drawn coefficients and noise. One at a time in a double (no
+  // lanes) the same code is compiled into other fused multiply-adds: the
+  // same to 1e-12 (measured: 0 to 3e-13).
+  const io::Config& cfg = noisy_config();
+  const double step_s = 0.1;
+  const NavStated truth = fly_truth(cfg.mission(), step_s);
+  const auto all = monte_carlo_samples<Pack<8>>(cfg.mission(), truth, cfg.instruments, 5, 0, 13, step_s, 1);
+  const auto part = monte_carlo_samples<Pack<8>>(cfg.mission(), truth, cfg.instruments, 5, 3, 7, step_s, 2);
+  const auto single = monte_carlo_samples<double>(cfg.mission(), truth, cfg.instruments, 5, 0, 13, step_s, 2);
+  const auto four = monte_carlo_samples<Pack<4>>(cfg.mission(), truth, cfg.instruments, 5, 0, 13, step_s, 2);
+  REQUIRE(all.size() == 13);
+  REQUIRE(part.size() == 7);
+  for (std::size_t i = 0; i < 13; ++i) {
+    INFO("sample " << i);
+    const double dr = (all[i].dr_m - single[i].dr_m).norm() / single[i].dr_m.norm();
+    const double dv = (all[i].dv_m_s - single[i].dv_m_s).norm() / single[i].dv_m_s.norm();
+    INFO("in a double: dR " << dr << ", dV " << dv);
+    CHECK(dr < 1e-12);
+    CHECK(dv < 1e-12);
+    CHECK(same(all[i], four[i]));
+    if (i >= 3 && i < 10) CHECK(same(all[i], part[i - 3]));
+  }
+  CHECK(!same(all[0], all[1]));
+  // monte_carlo_sample (one sample alone) and monte_carlo (the table's) agree.
+  CHECK(same(monte_carlo_sample(cfg.mission(), cfg.instruments, 5, 4, step_s), all[4]));
+  CHECK(same(monte_carlo(cfg.mission(), cfg.instruments, 13, 5, step_s, 2).samples[12], all[12]));
+}
+
+TEST_CASE("the flights in lanes are the previous one-at-a-time flights to 1e-12", "[physics]") {
+  // The reference flies truth and indicated as one Eigen vector with the
+  // generic Rk4, the package as Eigen products: the same equations in
+  // another order of operations. Each sample's dR and dV (inertial) within
+  // 1e-12 of their magnitudes; the measured difference is 0 to 2e-13,
+  // where the reference itself moves by up to 1e-11 between a build with
+  // fused multiply-adds and one without (-ffp-contract=off): a rounding
+  // difference of r (7e6 m) in one step is 1e-9 m, carried to injection.
+  // For the memo's package (drawn coefficients only) and with noise.
+  const double step_s = test::sanitized ? 0.1 : 0.02;
+  const std::size_t n = 8;
+  for (const io::Config* cfg : {&test::nominal_config(), &noisy_config()}) {
+    const Missiond& m = cfg->mission();
+    const auto lanes = monte_carlo_samples(m, fly_truth(m, step_s), cfg->instruments, 11, 0, n, step_s, 2, {},
+                                           Frame::inertial);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Matrix<double, 6, 1> ref = reference::sample(m, cfg->instruments, 11, i, step_s);
+      const double dr = (lanes[i].dr_m - ref.head<3>()).norm() / ref.head<3>().norm();
+      const double dv = (lanes[i].dv_m_s - ref.tail<3>()).norm() / ref.tail<3>().norm();
+      INFO(cfg->title << ", sample " << i << ": dR " << dr << ", dV " << dv);
+      CHECK(dr < 1e-12);
+      CHECK(dv < 1e-12);
+    }
+  }
+}
+
+TEST_CASE("flights side by side must share their random terms", "[physics]") {
+  const io::Config& cfg = noisy_config();
+  InstrumentErrorsd other = cfg.instruments;
+  other[Coefficient::arw] *= 2;
+  NoiseStreams<Pack<4>> noise(1, 0);
+  CHECK_THROWS_AS((IndicatedSystem<Missiond, Pack<4>>(cfg.mission(),
+                                                      {&cfg.instruments, &other, &other, &other}, &noise)),
+                  std::invalid_argument);
+  CHECK_THROWS_AS((IndicatedSystem<Missiond, Pack<4>>(cfg.mission(), {&cfg.instruments}, &noise)),
+                  std::invalid_argument);
+  CHECK_NOTHROW((IndicatedSystem<Missiond, Pack<4>>(
+      cfg.mission(), {&cfg.instruments, &cfg.instruments, &cfg.instruments, &cfg.instruments}, &noise)));
+}
