@@ -204,11 +204,16 @@ class IndicatedSystem {
         m.add(in, source_weights_in(s, in, iv));
       }
     }
+    // A basis function that is zero all through the interval (by the
+    // trajectory's peak outputs) adds exact zeros: left out.
+    const TrueOutputs<double> peak = traj_.peak_outputs(segment_);
+    const auto zero = [&](int b) { return b > 0 && (b < 4 ? peak.w_b(b - 1) : peak.f_b((b - 4) % 3)) == 0.0; };
     weights_.clear();
     basis_.clear();
     for (int c = 0; c < 6; ++c) {
       first_[std::size_t(c)] = weights_.size();
       for (int b = 0; b < 10; ++b) {
+        if (zero(b)) continue;
         T k(0);
         bool any = false;
         for (int l = 0; l < lanes; ++l) {
@@ -255,11 +260,16 @@ class IndicatedSystem {
     if (!noise_.empty()) noise_.step(h);
   }
 
-  /// The true outputs at t, shared by every lane.
-  TrueOutputs<double> outputs(double t) const { return traj_.outputs(segment_, t); }
+  /// Every lane's measured rates and specific force: the true outputs
+  /// plus the package's errors (and the noise held over the step).
+  struct Measured {
+    T w[3];
+    T f[3];
+  };
 
-  /// Every lane's rates at x, the true outputs being `in`.
-  STRAPDOWN_INLINE void rates(const State& x, const TrueOutputs<double>& in, State& dxdt) const {
+  /// What every lane measures at t (the true outputs depend on t alone).
+  STRAPDOWN_INLINE Measured measured(double t) const {
+    const TrueOutputs<double> in = traj_.outputs(segment_, t);
     const double basis[10] = {1.0,
                               in.w_b(0), in.w_b(1), in.w_b(2),
                               in.f_b(0), in.f_b(1), in.f_b(2),
@@ -272,9 +282,17 @@ class IndicatedSystem {
     }
     if (!noise_.empty())
       for (int c = 0; c < 6; ++c) e[c] += noise_.outputs()[std::size_t(c)];
-    const T w[3] = {in.w_b(0) + e[0], in.w_b(1) + e[1], in.w_b(2) + e[2]};
-    const T f[3] = {in.f_b(0) + e[3], in.f_b(1) + e[4], in.f_b(2) + e[5]};
-    navigation_rates(x, w, f, traj_.gravity, traj_.constants, dxdt);
+    Measured m;
+    for (int i = 0; i < 3; ++i) {
+      m.w[i] = in.w_b(i) + e[i];
+      m.f[i] = in.f_b(i) + e[3 + i];
+    }
+    return m;
+  }
+
+  /// Every lane's rates at x, measuring m.
+  STRAPDOWN_INLINE void rates(const State& x, const Measured& m, State& dxdt) const {
+    navigation_rates(x, m.w, m.f, traj_.gravity, traj_.constants, dxdt);
   }
 
  private:
@@ -291,16 +309,16 @@ class IndicatedSystem {
   typename Trajectory::Segment segment_{};
 };
 
-/// Classical RK4 for IndicatedSystem: the true outputs taken once per
-/// stage time for every lane, and the system told the step first (the
-/// noise it holds over it). The arithmetic of Rk4 (rk4.hpp), element by
+/// Classical RK4 for IndicatedSystem: what the lanes measure taken once per
+/// stage time (the middle one serving two stages), and the system told the
+/// step first (the noise it holds over it). The arithmetic of Rk4 (rk4.hpp), element by
 /// element.
 struct IndicatedRk4 {
   template <typename System, typename State>
   void do_step(System& sys, State& x, double t, double h) const {
     sys.begin_step(h);
     const double h2 = h / 2.0;
-    const TrueOutputs<double> o1 = sys.outputs(t), o2 = sys.outputs(t + h2), o4 = sys.outputs(t + h);
+    const auto o1 = sys.measured(t), o2 = sys.measured(t + h2), o4 = sys.measured(t + h);
     State k1, k2, k3, k4, tmp;
     const std::size_t n = x.size();
     sys.rates(x, o1, k1);
