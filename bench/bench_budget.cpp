@@ -150,7 +150,7 @@ static void per_source_table(benchmark::State& state) {
 }
 BENCHMARK(per_source_table)->Unit(benchmark::kMillisecond);
 
-static void monte_carlo_sample(benchmark::State& state) {
+static void monte_carlo_batch(benchmark::State& state) {
   // One batch of monte_carlo_lanes samples side by side (the nonlinear
   // navigation equations with every coefficient drawn), the truth flown
   // beforehand; samples_per_s on one thread.
@@ -162,9 +162,9 @@ static void monte_carlo_sample(benchmark::State& state) {
   set_counters(state, 81000, {});
   state.counters["samples_per_s"] = benchmark::Counter(monte_carlo_lanes, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(monte_carlo_sample)->Unit(benchmark::kMillisecond);
+BENCHMARK(monte_carlo_batch)->Unit(benchmark::kMillisecond);
 
-static void monte_carlo_sample_noise(benchmark::State& state) {
+static void monte_carlo_batch_noise(benchmark::State& state) {
   // The same with the HG1700 preset (configs/memo_hg1700.yaml): its six
   // white-noise terms draw six numbers per step and sample.
   static const io::Config cfg = io::load_config(std::string(STRAPDOWN_SOURCE_DIR) + "/configs/memo_hg1700.yaml");
@@ -175,7 +175,7 @@ static void monte_carlo_sample_noise(benchmark::State& state) {
   set_counters(state, 81000, {});
   state.counters["samples_per_s"] = benchmark::Counter(monte_carlo_lanes, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(monte_carlo_sample_noise)->Unit(benchmark::kMillisecond);
+BENCHMARK(monte_carlo_batch_noise)->Unit(benchmark::kMillisecond);
 
 static void scaling_sources(benchmark::State& state) {
   const Missiond& m = nominal().mission();

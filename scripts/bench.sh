@@ -41,16 +41,32 @@ print(f"median {1e3 * statistics.median(times):.1f} ms, min {1e3 * min(times):.1
 PY
 
 echo
-echo "== Monte Carlo end to end: --table monte-carlo --samples 200 (median of 3)"
+echo "== CLI fixed costs: --version (the process start) and --check (the config read), median of 41"
 python3 - "$build/strapdown_budget" <<'PY'
 import statistics, subprocess, sys, time
 exe = sys.argv[1]
-for threads in (1, 2):
+for args in (["--version"], ["configs/nominal.yaml", "--check"]):
     times = []
-    for _ in range(3):
+    for _ in range(41):
         t0 = time.perf_counter()
-        subprocess.run([exe, "configs/nominal.yaml", "--table", "monte-carlo", "--samples", "200", "--threads",
-                        str(threads)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+        subprocess.run([exe] + args, stdout=subprocess.DEVNULL, check=True)
         times.append(time.perf_counter() - t0)
-    print(f"--threads {threads}: {200 / statistics.median(times):.0f} samples/s (whole CLI run, median {statistics.median(times):.2f} s)")
+    print(f"{' '.join(args)}: median {1e3 * statistics.median(times):.2f} ms")
+PY
+
+echo
+echo "== Monte Carlo end to end: --table monte-carlo --samples 2000 (median of 3)"
+python3 - "$build/strapdown_budget" <<'PY'
+import statistics, subprocess, sys, time
+exe = sys.argv[1]
+for config in ("nominal", "memo_hg1700"):
+    for threads in (1, 2):
+        times = []
+        for _ in range(3):
+            t0 = time.perf_counter()
+            subprocess.run([exe, f"configs/{config}.yaml", "--table", "monte-carlo", "--samples", "2000", "--threads",
+                            str(threads)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+            times.append(time.perf_counter() - t0)
+        med = statistics.median(times)
+        print(f"configs/{config}.yaml --threads {threads}: {2000 / med:.0f} samples/s (whole CLI run, median {med:.2f} s)")
 PY

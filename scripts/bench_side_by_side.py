@@ -6,9 +6,11 @@
 The two strapdown_bench binaries alternate over ROUNDS rounds (default 3)
 of five repetitions, the order swapped every round; the table gives each
 case's median over all its repetitions, old and new, and new/old. Then the
-CLI end to end, the two strapdown_budget binaries alternated: the budget
-of configs/nominal.yaml (median of 21), and the Monte Carlo's samples per
-second at 1 and 2 threads (--samples 200, median of 3). Each build runs on
+CLI end to end, the two strapdown_budget binaries alternated: the process
+start (--version) and the config read (--check), medians of 41; the budget
+of configs/nominal.yaml (median of 21); and the Monte Carlo's samples per
+second of the whole run at 1 and 2 threads (--samples 2000, median of 3),
+for configs/nominal.yaml and configs/memo_hg1700.yaml. Each build runs on
 its own checkout's configs (OLD_BUILD/../configs).
 """
 import json, os, pathlib, statistics, subprocess, sys, tempfile, time
@@ -66,8 +68,11 @@ def side_by_side(label, args, runs, per=1.0, unit="ms", scale=1e3):
 
 print()
 print(f"{'CLI end to end':45s} {'old':>10s} {'new':>10s} {'new/old':>8s}")
+side_by_side("--version (ms, median of 41: the process start)", ["--version"], 41)
+side_by_side("configs/nominal.yaml --check (ms, median of 41)", ["configs/nominal.yaml", "--check"], 41)
 side_by_side("configs/nominal.yaml budget (ms, median of 21)", ["configs/nominal.yaml"], 21)
-for threads in (1, 2):
-    side_by_side(f"monte-carlo --samples 200 --threads {threads}",
-                 ["configs/nominal.yaml", "--table", "monte-carlo", "--samples", "200", "--threads", str(threads)],
-                 3, per=200, unit="samples/s")
+for config in ("nominal", "memo_hg1700"):
+    for threads in (1, 2):
+        side_by_side(f"{config} monte-carlo --samples 2000 --threads {threads}",
+                     [f"configs/{config}.yaml", "--table", "monte-carlo", "--samples", "2000", "--threads", str(threads)],
+                     3, per=2000, unit="samples/s")
