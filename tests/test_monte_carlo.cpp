@@ -77,7 +77,11 @@ TEST_CASE("the flights in lanes are the previous one-at-a-time flights to 1e-12"
   // fused multiply-adds and one without (-ffp-contract=off): a rounding
   // difference of r (7e6 m) in one step is 1e-9 m, carried to injection.
   // For the memo's package (drawn coefficients only) and with noise.
+  // Under the sanitizers (-O1: no fused multiply-adds formed, a coarser
+  // step) the two round differently again: up to 3.4e-12 measured, bar
+  // 1e-11, the reference's own floor.
   const double step_s = test::sanitized ? 0.1 : 0.02;
+  const double bar = test::sanitized ? 1e-11 : 1e-12;
   const std::size_t n = 8;
   for (const io::Config* cfg : {&test::nominal_config(), &noisy_config()}) {
     const Missiond& m = cfg->mission();
@@ -88,8 +92,8 @@ TEST_CASE("the flights in lanes are the previous one-at-a-time flights to 1e-12"
       const double dr = (lanes[i].dr_m - ref.head<3>()).norm() / ref.head<3>().norm();
       const double dv = (lanes[i].dv_m_s - ref.tail<3>()).norm() / ref.tail<3>().norm();
       INFO(cfg->title << ", sample " << i << ": dR " << dr << ", dV " << dv);
-      CHECK(dr < 1e-12);
-      CHECK(dv < 1e-12);
+      CHECK(dr < bar);
+      CHECK(dv < bar);
     }
   }
 }

@@ -1,5 +1,6 @@
 // Events, the step grid and the intervals the integration runs over.
 
+#include "reference_transition.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>
@@ -300,4 +301,33 @@ TEST_CASE("the driver calls every observer's hooks once per interval and step, i
   Eigen::VectorXd y = initial_packed(m, none, sys.lanes());
   CHECK_THROWS_AS(integrate_timeline(grid, stepper, sys, y, FlightCheck<double>(2 * m.constants.earth_radius_m)),
                   NumericalError);
+}
+
+TEST_CASE("the lanes agree with the transition matrix and a quadrature of each source's forcing", "[physics]") {
+  // tests/reference_transition.hpp: the injection errors from Phi(tf, 0)
+  // and cubic quadratures at nodes 0.05 s apart, against the lanes' RK4 at
+  // 0.01 s. Every entry within 1e-10 of its column's largest over the
+  // sources (measured: 2.6e-12 for the memo's case, 4.4e-13 with the roll
+  // and yaw program; nodes 0.1 s apart give 4e-11, 0.2 s 6e-10: the
+  // quadrature's fourth order). The memo's vehicle, the three-stage one with
+  // a roll and yaw program, and the memo's from a rotating launch site.
+  for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml", "configs/memo_cape.yaml"}) {
+    const io::Config cfg = test::load_config(test::source_path(file));
+    const std::vector<Sourced> src = sources(cfg.instruments);
+    const Propagationd direct = propagate(cfg.mission(), src, 0.01);
+    const auto other = reference::transition_errors(cfg.mission(), src, 0.01, 5);
+    Eigen::Matrix<double, 6, 1> largest = Eigen::Matrix<double, 6, 1>::Zero();
+    for (const ErrorState<double>& e : direct.errors)
+      for (int c = 0; c < 3; ++c) {
+        largest(c) = std::max(largest(c), std::abs(e.dr_i(c)));
+        largest(3 + c) = std::max(largest(3 + c), std::abs(e.dv_i(c)));
+      }
+    REQUIRE(largest.minCoeff() > 0);
+    for (std::size_t k = 0; k < src.size(); ++k)
+      for (int c = 0; c < 6; ++c) {
+        const double d = c < 3 ? direct.errors[k].dr_i(c) : direct.errors[k].dv_i(c - 3);
+        INFO(file << ", source " << k << " (" << info(src[k].coefficient).name << "), component " << c);
+        CHECK(std::abs(other[k](c) - d) <= 1e-10 * largest(c));
+      }
+  }
 }
