@@ -310,8 +310,11 @@ TEST_CASE("the lanes agree with the transition matrix and a quadrature of each s
   // sources (measured: 2.6e-12 for the memo's case, 4.4e-13 with the roll
   // and yaw program; nodes 0.1 s apart give 4e-11, 0.2 s 6e-10: the
   // quadrature's fourth order). The memo's vehicle, the three-stage one with
-  // a roll and yaw program, and the memo's from a rotating launch site.
-  for (const char* file : {"configs/nominal.yaml", "configs/three_stage_roll_yaw.yaml", "configs/memo_cape.yaml"}) {
+  // a roll and yaw program, and the memo's from a rotating launch site;
+  // under the sanitizers (ten times slower) the memo's vehicle alone.
+  std::vector<const char*> files = {"configs/nominal.yaml"};
+  if (!test::sanitized) files.insert(files.end(), {"configs/three_stage_roll_yaw.yaml", "configs/memo_cape.yaml"});
+  for (const char* file : files) {
     const io::Config cfg = test::load_config(test::source_path(file));
     const std::vector<Sourced> src = sources(cfg.instruments);
     const Propagationd direct = propagate(cfg.mission(), src, 0.01);
