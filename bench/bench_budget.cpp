@@ -150,11 +150,10 @@ static void per_source_table(benchmark::State& state) {
 }
 BENCHMARK(per_source_table)->Unit(benchmark::kMillisecond);
 
-static void monte_carlo_batch(benchmark::State& state) {
-  // One batch of monte_carlo_lanes samples side by side (the nonlinear
-  // navigation equations with every coefficient drawn), the truth flown
-  // beforehand; samples_per_s on one thread.
-  const io::Config& cfg = nominal();
+// One batch of monte_carlo_lanes samples side by side (the nonlinear
+// navigation equations with every coefficient drawn), the truth flown
+// beforehand; samples_per_s on one thread.
+static void monte_carlo_batch_of(benchmark::State& state, const io::Config& cfg) {
   const NavStated truth = fly_truth(cfg.mission(), default_step_s);
   for (auto _ : state)
     benchmark::DoNotOptimize(
@@ -162,18 +161,15 @@ static void monte_carlo_batch(benchmark::State& state) {
   set_counters(state, 81000, {});
   state.counters["samples_per_s"] = benchmark::Counter(monte_carlo_lanes, benchmark::Counter::kIsIterationInvariantRate);
 }
+
+static void monte_carlo_batch(benchmark::State& state) { monte_carlo_batch_of(state, nominal()); }
 BENCHMARK(monte_carlo_batch)->Unit(benchmark::kMillisecond);
 
 static void monte_carlo_batch_noise(benchmark::State& state) {
-  // The same with the HG1700 preset (configs/memo_hg1700.yaml): its six
-  // white-noise terms draw six numbers per step and sample.
+  // The HG1700 preset (configs/memo_hg1700.yaml): its six white-noise
+  // terms draw six numbers per step and sample.
   static const io::Config cfg = io::load_config(std::string(STRAPDOWN_SOURCE_DIR) + "/configs/memo_hg1700.yaml");
-  const NavStated truth = fly_truth(cfg.mission(), default_step_s);
-  for (auto _ : state)
-    benchmark::DoNotOptimize(
-        monte_carlo_samples(cfg.mission(), truth, cfg.instruments, 1, 0, monte_carlo_lanes, default_step_s, 1));
-  set_counters(state, 81000, {});
-  state.counters["samples_per_s"] = benchmark::Counter(monte_carlo_lanes, benchmark::Counter::kIsIterationInvariantRate);
+  monte_carlo_batch_of(state, cfg);
 }
 BENCHMARK(monte_carlo_batch_noise)->Unit(benchmark::kMillisecond);
 

@@ -28,45 +28,33 @@ echo "== library (median of $reps repetitions; ns_per_step_source = time / steps
   --benchmark_enable_random_interleaving=true 2>/dev/null | grep -E "^(Benchmark|[a-z_/0-9]+_median)"
 
 echo
-echo "== CLI end to end: $build/strapdown_budget configs/nominal.yaml > /dev/null (21 runs)"
 python3 - "$build/strapdown_budget" <<'PY'
 import statistics, subprocess, sys, time
 exe = sys.argv[1]
-times = []
-for _ in range(21):
-    t0 = time.perf_counter()
-    subprocess.run([exe, "configs/nominal.yaml"], stdout=subprocess.DEVNULL, check=True)
-    times.append(time.perf_counter() - t0)
-print(f"median {1e3 * statistics.median(times):.1f} ms, min {1e3 * min(times):.1f} ms, max {1e3 * max(times):.1f} ms")
-PY
 
-echo
-echo "== CLI fixed costs: --version (the process start) and --check (the config read), median of 41"
-python3 - "$build/strapdown_budget" <<'PY'
-import statistics, subprocess, sys, time
-exe = sys.argv[1]
-for args in (["--version"], ["configs/nominal.yaml", "--check"]):
+
+def seconds(args, runs):
+    """Each run's wall time of the CLI with args."""
     times = []
-    for _ in range(41):
+    for _ in range(runs):
         t0 = time.perf_counter()
-        subprocess.run([exe] + args, stdout=subprocess.DEVNULL, check=True)
+        subprocess.run([exe] + args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
         times.append(time.perf_counter() - t0)
-    print(f"{' '.join(args)}: median {1e3 * statistics.median(times):.2f} ms")
-PY
+    return times
 
-echo
-echo "== Monte Carlo end to end: --table monte-carlo --samples 2000 (median of 3)"
-python3 - "$build/strapdown_budget" <<'PY'
-import statistics, subprocess, sys, time
-exe = sys.argv[1]
+
+print(f"== CLI end to end: {exe} configs/nominal.yaml > /dev/null (21 runs)")
+t = seconds(["configs/nominal.yaml"], 21)
+print(f"median {1e3 * statistics.median(t):.1f} ms, min {1e3 * min(t):.1f} ms, max {1e3 * max(t):.1f} ms")
+
+print("\n== CLI fixed costs: --version (the process start) and --check (the config read), median of 41")
+for args in (["--version"], ["configs/nominal.yaml", "--check"]):
+    print(f"{' '.join(args)}: median {1e3 * statistics.median(seconds(args, 41)):.2f} ms")
+
+print("\n== Monte Carlo end to end: --table monte-carlo --samples 2000 (median of 3)")
 for config in ("nominal", "memo_hg1700"):
     for threads in (1, 2):
-        times = []
-        for _ in range(3):
-            t0 = time.perf_counter()
-            subprocess.run([exe, f"configs/{config}.yaml", "--table", "monte-carlo", "--samples", "2000", "--threads",
-                            str(threads)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
-            times.append(time.perf_counter() - t0)
-        med = statistics.median(times)
+        med = statistics.median(seconds([f"configs/{config}.yaml", "--table", "monte-carlo", "--samples", "2000",
+                                         "--threads", str(threads)], 3))
         print(f"configs/{config}.yaml --threads {threads}: {2000 / med:.0f} samples/s (whole CLI run, median {med:.2f} s)")
 PY

@@ -58,15 +58,19 @@ class Xoshiro256pp {
     s_[3] = splitmix64(stream);
   }
   const std::array<std::uint64_t, 4>& state() const { return s_; }
-  std::uint64_t operator()() {
-    const std::uint64_t result = rotl(s_[0] + s_[3], 23) + s_[0];
-    const std::uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0];
-    s_[3] ^= s_[1];
-    s_[1] ^= s_[2];
-    s_[0] ^= s_[3];
-    s_[2] ^= t;
-    s_[3] = rotl(s_[3], 45);
+  std::uint64_t operator()() { return next(s_[0], s_[1], s_[2], s_[3]); }
+
+  /// The generator's step on its four state words, wherever they are kept
+  /// (NoiseStreams keeps each word of every lane side by side).
+  static std::uint64_t next(std::uint64_t& s0, std::uint64_t& s1, std::uint64_t& s2, std::uint64_t& s3) {
+    const std::uint64_t result = rotl(s0 + s3, 23) + s0;
+    const std::uint64_t t = s1 << 17;
+    s2 ^= s0;
+    s3 ^= s1;
+    s1 ^= s2;
+    s0 ^= s3;
+    s2 ^= t;
+    s3 = rotl(s3, 45);
     return result;
   }
 
@@ -143,21 +147,11 @@ class NoiseStreams {
   }
 
  private:
-  /// xoshiro256++'s step for lane l (Xoshiro256pp::operator()).
+  /// xoshiro256++'s step for lane l.
   std::uint64_t next(int l) {
-    auto& s = s_;
     const std::size_t k = std::size_t(l);
-    const std::uint64_t result = rotl(s[0][k] + s[3][k], 23) + s[0][k];
-    const std::uint64_t t = s[1][k] << 17;
-    s[2][k] ^= s[0][k];
-    s[3][k] ^= s[1][k];
-    s[1][k] ^= s[2][k];
-    s[0][k] ^= s[3][k];
-    s[2][k] ^= t;
-    s[3][k] = rotl(s[3][k], 45);
-    return result;
+    return Xoshiro256pp::next(s_[0][k], s_[1][k], s_[2][k], s_[3][k]);
   }
-  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   /// The top 52 bits as the mantissa of a double in [1, 2), mapped
   /// exactly onto [-1, 1) in steps of 2^-51.
   static double signed_uniform(std::uint64_t bits) {

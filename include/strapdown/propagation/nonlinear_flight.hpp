@@ -132,6 +132,22 @@ class InstrumentNoise {
 template <typename T>
 using NavLanes = std::array<T, layout::nav_block>;
 
+/// The navigation state in lane l of x.
+template <typename T>
+NavState<double> nav_state(const NavLanes<T>& x, int l) {
+  double p[layout::nav_block];
+  for (std::size_t i = 0; i < x.size(); ++i) p[i] = lane(x[i], l);
+  return layout::nav_state(p);
+}
+
+/// Sets lane l of x to the navigation state s.
+template <typename T>
+void set_nav_state(NavLanes<T>& x, int l, const NavState<double>& s) {
+  double p[layout::nav_block];
+  layout::store(s, p);
+  for (std::size_t i = 0; i < x.size(); ++i) lane(x[i], l) = p[i];
+}
+
 /// C' = C[w], R'' = C f + g(R) (eqs. 14, 9, 10), component by component,
 /// for the flights in the lanes of T, each with its own w and f.
 template <typename T>
@@ -173,23 +189,18 @@ class IndicatedSystem {
                   NoiseStreams<T>* streams = nullptr)
       : traj_(traj) {
     static_assert(std::is_same_v<typename Trajectory::Scalar, double>, "the nonlinear flight is flown in double");
+    const auto package = [&](int l) { return std::size_t(l) < errors.size() ? errors[std::size_t(l)] : nullptr; };
     const InstrumentErrorsd* noisy = nullptr;
     for (int l = 0; l < lanes; ++l) {
-      const InstrumentErrorsd* e = std::size_t(l) < errors.size() ? errors[std::size_t(l)] : nullptr;
-      if (!e) continue;
-      sources_[std::size_t(l)] = sources(*e);
-      if (random_terms(*e).empty()) continue;
-      if (noisy && !same_random_terms(*noisy, *e))
+      if (!package(l)) continue;
+      sources_[std::size_t(l)] = sources(*package(l));
+      if (!noisy && !random_terms(*package(l)).empty()) noisy = package(l);
+    }
+    if (!noisy) return;
+    for (int l = 0; l < lanes; ++l)
+      if (!package(l) || !same_random_terms(*noisy, *package(l)))
         throw std::invalid_argument("the flights side by side must share their random terms");
-      noisy = e;
-    }
-    if (noisy) {
-      for (int l = 0; l < lanes; ++l)
-        if (std::size_t(l) >= errors.size() || !errors[std::size_t(l)] ||
-            !same_random_terms(*noisy, *errors[std::size_t(l)]))
-          throw std::invalid_argument("the flights side by side must share their random terms");
-      noise_ = InstrumentNoise<T>(*noisy, streams);
-    }
+    noise_ = InstrumentNoise<T>(*noisy, streams);
   }
 
   /// Enters an interval: each lane's package as one map of the basis
@@ -239,18 +250,14 @@ class IndicatedSystem {
     for (const Impulse<double>& imp : traj_.impulses()) {
       if (!same_event(imp.time_s, t)) continue;
       for (int l = 0; l < lanes; ++l) {
-        Matrix3d C;
-        Vector3d v;
-        for (int i = 0; i < 9; ++i) C(i % 3, i / 3) = lane(x[std::size_t(i)], l);
-        for (int i = 0; i < 3; ++i) v(i) = lane(x[std::size_t(12 + i)], l);
+        NavState<double> nav = nav_state(x, l);
         const Eigen::Matrix<double, 6, 1> e = maps_[std::size_t(l)].force * imp.dv_b;
         const Vector3d dtheta = e.head<3>();
         const Matrix3d K = skew(dtheta);
         const Matrix3d J = Matrix3d::Identity() + K / 2.0 + K * K / 6.0;  // dtheta is small
-        v += C * (J * (imp.dv_b + e.tail<3>()));
-        C = C * so3::exp(dtheta);
-        for (int i = 0; i < 9; ++i) lane(x[std::size_t(i)], l) = C(i % 3, i / 3);
-        for (int i = 0; i < 3; ++i) lane(x[std::size_t(12 + i)], l) = v(i);
+        nav.v_i += nav.C_ib * (J * (imp.dv_b + e.tail<3>()));
+        nav.C_ib = nav.C_ib * so3::exp(dtheta);
+        set_nav_state(x, l, nav);
       }
     }
   }
@@ -349,18 +356,6 @@ struct NavigationCheck : Observer {
   }
 };
 
-/// A navigation state in lane l of x.
-template <typename T>
-NavState<double> nav_state(const NavLanes<T>& x, int l) {
-  NavState<double> s;
-  for (int i = 0; i < 9; ++i) s.C_ib(i % 3, i / 3) = lane(x[std::size_t(i)], l);
-  for (int i = 0; i < 3; ++i) {
-    s.r_i(i) = lane(x[std::size_t(9 + i)], l);
-    s.v_i(i) = lane(x[std::size_t(12 + i)], l);
-  }
-  return s;
-}
-
 /// Flies the navigation computer with RK4 at step_s for each lane of T,
 /// lane l with package errors[l] (none: the truth) and its noise from
 /// lane l of `streams`. Each computer starts from the true initial state with its
@@ -377,9 +372,7 @@ NavLanes<T> fly_navigation(const Trajectory& traj, const std::vector<const Instr
     const InstrumentErrorsd* e = std::size_t(l) < errors.size() ? errors[std::size_t(l)] : nullptr;
     const Vector3d phi = e ? initial_attitude_error(*e) : Vector3d::Zero();
     if (phi.norm() > 0.0) s.C_ib = s.C_ib * Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix();
-    double p[layout::nav_block];
-    layout::store(s, p);
-    for (std::size_t i = 0; i < x.size(); ++i) lane(x[i], l) = p[i];
+    set_nav_state(x, l, s);
   }
   IndicatedSystem<Trajectory, T> sys(traj, errors, streams);
   NavigationCheck<T> check;
