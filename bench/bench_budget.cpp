@@ -173,13 +173,19 @@ static void monte_carlo_batch_noise(benchmark::State& state) {
 }
 BENCHMARK(monte_carlo_batch_noise)->Unit(benchmark::kMillisecond);
 
-static void scaling_sources(benchmark::State& state) {
+// The sources by the default propagator (the transition method), and each
+// in its lane (the direct propagation, the default before issue 21).
+static void scaling_sources_of(benchmark::State& state, SourceMethod method) {
   const Missiond& m = nominal().mission();
   const std::vector<Sourced> src = n_sources(int(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(propagate(m, src, default_step_s));
+  const Rk4Propagatord p{default_step_s, method};
+  for (auto _ : state) benchmark::DoNotOptimize(p(m, src));
   set_counters(state, 81000, src);
 }
+static void scaling_sources(benchmark::State& state) { scaling_sources_of(state, SourceMethod::transition); }
+static void scaling_sources_direct(benchmark::State& state) { scaling_sources_of(state, SourceMethod::direct); }
 BENCHMARK(scaling_sources)->Arg(1)->Arg(6)->Arg(12)->Arg(24)->Arg(48)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(scaling_sources_direct)->Arg(1)->Arg(6)->Arg(12)->Arg(24)->Arg(48)->Arg(64)->Unit(benchmark::kMillisecond);
 
 static void scaling_step(benchmark::State& state) {
   // The memo's 17 sources at steps of 0.04, 0.02, 0.01 and 0.005 s

@@ -33,8 +33,11 @@ option(STRAPDOWN_TEST_UNITY "Build the tests as one unity-built executable, test
 function(strapdown_test_target target)
   target_link_libraries(${target} PRIVATE strapdown_test_support strapdown_catch_main)
   target_compile_options(${target} PRIVATE ${strapdown_flags})
+  # The CLI tests run strapdown_budget, which the default target builds
+  # beside the tests. Not a target dependency: that would hold every test
+  # object back until the CLI is linked (on two cores, 76 s of the build's
+  # critical path).
   target_compile_definitions(${target} PRIVATE STRAPDOWN_BUDGET_EXE="$<TARGET_FILE:strapdown_budget>")
-  add_dependencies(${target} strapdown_budget)  # the CLI tests run it
 endfunction()
 if(STRAPDOWN_TEST_UNITY)
   list(TRANSFORM strapdown_test_names PREPEND test_ OUTPUT_VARIABLE strapdown_test_files)

@@ -113,4 +113,30 @@ inline double budget_difference(const std::vector<strapdown::BudgetRowd>& a, con
 
 inline double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
+/// Largest relative difference of the sources' theta, dR and dV in `other`
+/// from those in `reference`, the same rule as budget_difference: an entry
+/// below 1e-9 of its column's largest (a model zero) is compared against
+/// that largest.
+inline double propagation_difference(const strapdown::Propagationd& other, const strapdown::Propagationd& reference) {
+  using V9 = Eigen::Matrix<double, 9, 1>;
+  const auto entries = [](const strapdown::ErrorStated& e) {
+    V9 y;
+    y << e.theta_b, e.dr_i, e.dv_i;
+    return y;
+  };
+  if (other.errors.size() != reference.errors.size()) return INFINITY;
+  V9 largest = V9::Zero();
+  for (const strapdown::ErrorStated& e : reference.errors) largest = largest.cwiseMax(entries(e).cwiseAbs());
+  double worst = 0;
+  for (std::size_t k = 0; k < reference.errors.size(); ++k) {
+    const V9 a = entries(other.errors[k]), b = entries(reference.errors[k]);
+    for (int c = 0; c < 9; ++c) {
+      const double ref = std::abs(b(c)) > 1e-9 * largest(c) ? std::abs(b(c)) : largest(c);
+      if (ref > 0) worst = std::max(worst, std::abs(a(c) - b(c)) / ref);
+      else if (a(c) != 0) return INFINITY;
+    }
+  }
+  return worst;
+}
+
 }  // namespace test

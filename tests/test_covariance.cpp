@@ -182,10 +182,13 @@ TEST_CASE("the quadrature nodes 0.05 s apart agree with nodes at every RK4 step 
 }
 
 TEST_CASE("with RK4 the random terms ride in the sources' pass, changing nothing", "[physics]") {
-  // budget() with RK4 propagates the sources and the transition lanes
-  // together (propagate_with_covariance): the deterministic rows are those
-  // of the package without its random terms, to the bit, and the random
-  // rows those of random_covariance alone.
+  // budget() with RK4 takes the sources and the random terms from one pass
+  // (propagate_with_covariance): the deterministic rows are those of the
+  // package without its random terms, and the random rows those of
+  // random_covariance alone. Not to the bit: with random terms the
+  // transition matrix is also integrated through the covariance's nodes
+  // (every 0.05 s), which moves the sources' last bits (bar 1e-13; 1e-12
+  // for da, a difference of larger terms).
   const io::Config& cfg = test::nominal_config();
   InstrumentErrorsd e = cfg.instruments;
   const double g0 = cfg.constants().g0_m_s2;
@@ -199,9 +202,10 @@ TEST_CASE("with RK4 the random terms ride in the sources' pass, changing nothing
     const BudgetRowd& w = with[i < 4 ? i : i < 7 ? i + 1 : i + 2];
     INFO(group_name(without[i].group) << "," << without[i].coefficient);
     CHECK(w.coefficient == without[i].coefficient);
-    CHECK(w.dv_m_s == without[i].dv_m_s);
-    CHECK(w.dr_m == without[i].dr_m);
-    CHECK(w.da_m == without[i].da_m);
+    CHECK((w.dv_m_s - without[i].dv_m_s).norm() <= 1e-13 * without[i].dv_m_s.norm());
+    CHECK((w.dr_m - without[i].dr_m).norm() <= 1e-13 * without[i].dr_m.norm());
+    INFO("da " << w.da_m << " against " << without[i].da_m);
+    CHECK(std::abs(w.da_m - without[i].da_m) <= 1e-12 * without[i].da_m);
   }
   const RandomCovariance<double> alone = random_covariance(cfg.mission(), e, step_s);
   const auto [prop, random] = propagate_with_covariance(cfg.mission(), sources(e), e, step_s);

@@ -395,6 +395,20 @@ TEST_CASE("an impulsive burn: the instruments sense it, and the error after it f
   const Propagationd lin = propagate(tr, {test::source(Coefficient::accel_scale_factor, 0, 1e-6)}, 1.0);
   const Vector3d ndr = f.indicated.r_i - f.truth.r_i;
   CHECK((ndr - lin.errors[0].dr_i).norm() < 1e-3 * lin.errors[0].dr_i.norm());
+
+  // The transition method (the default) takes the burn as the direct
+  // propagation's jump does: every source's theta, dR and dV within 1e-9
+  // of the lanes' (model zeros, the coast's derived-force noise on y and
+  // z, within 1e-9 of their column's largest), the g-sensitive drift's
+  // turned burn included.
+  std::vector<Sourced> many;
+  for (int axis = 0; axis < 3; ++axis)
+    for (Coefficient c : {Coefficient::drift, Coefficient::g_drift, Coefficient::bias, Coefficient::accel_scale_factor})
+      many.push_back(test::source(c, axis, 1e-5));
+  const Propagationd direct = propagate(thrust_x, many, 1.0), by = propagate_by_transition(thrust_x, many, 1.0);
+  const double d = test::propagation_difference(by, direct);
+  INFO("largest relative difference " << d);
+  CHECK(d <= 1e-9);
 }
 
 TEST_CASE("CCSDS XML: the same content as KVN gives the same samples; errors at the XML's line", "[io]") {

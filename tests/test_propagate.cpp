@@ -334,3 +334,58 @@ TEST_CASE("the lanes agree with the transition matrix and a quadrature of each s
       }
   }
 }
+
+TEST_CASE("the transition method gives every source's error of the direct propagation to 1e-9", "[physics]") {
+  // Expected values: the direct propagation (each source in its lane, RK4
+  // at the config's step). Bar (issue 21): every entry within 1e-9 of
+  // itself, model zeros within 1e-9 of their column's largest. Measured
+  // 5e-12 on the memo's vehicle, 2e-12 with the roll and yaw program,
+  // 4e-12 from the memo's own samples (imported_memo: the quadrature's
+  // pieces end at every sample). Under the sanitizers the memo's vehicle
+  // and its samples alone.
+  std::vector<const char*> files = {"configs/nominal.yaml", "configs/imported_memo.yaml"};
+  if (!test::sanitized)
+    files.insert(files.end(), {"configs/three_stage_roll_yaw.yaml", "configs/memo_cape.yaml", "configs/memo_hg9900.yaml"});
+  for (const char* file : files) {
+    const io::Config cfg = test::load_config(test::source_path(file));
+    INFO(file);
+    cfg.visit([&](const auto& traj) {
+      const std::vector<Sourced> src = sources(cfg.instruments);
+      REQUIRE(!src.empty());
+      const double h = cfg.integration.step_s;
+      const Propagationd direct = propagate(traj, src, h), by = propagate_by_transition(traj, src, h);
+      CHECK(by.nominal.r_i == direct.nominal.r_i);
+      CHECK(by.steps == direct.steps);
+      const double d = test::propagation_difference(by, direct);
+      INFO("largest relative difference " << d);
+      CHECK(d <= 1e-9);
+      CHECK(d > 0);  // two computations, not one
+      // The default propagator is the transition method, the option the lanes.
+      CHECK(Rk4Propagatord{h}(traj, src).errors[0].dr_i == by.errors[0].dr_i);
+      CHECK(Rk4Propagatord{h, SourceMethod::direct}(traj, src).errors[0].dr_i == direct.errors[0].dr_i);
+    });
+  }
+}
+
+TEST_CASE("the transition method's nodes follow the attitude's rate, and it refuses a flight into the ground", "[physics]") {
+  // A fast roll (1 rev/s about x, the thrust axis) turns the forcing of the
+  // y and z sources: nodes every 0.2 s would alias it. The quadrature's
+  // spacing is node_turn_rad / |w| (2 ms here, a node every step); against
+  // the direct propagation at 1 ms, bar 1e-9 as above.
+  // One stage of the memo's kind (100 t to 40 t at 200 tf for 60 s),
+  // rolling at 1 rev/s from 10 s to 50 s.
+  Missiond m = test::one_stage(80.0, 100.0, 40.0, 200.0, 60.0, Constantsd{}.mu_m3_s2);
+  m.program.segments.push_back({10.0, 50.0, Vector3d(2 * units::pi, 0, 0)});
+  std::vector<Sourced> src;
+  for (int axis = 0; axis < 3; ++axis)
+    for (Coefficient c : {Coefficient::drift, Coefficient::g_drift, Coefficient::bias, Coefficient::accel_scale_factor})
+      src.push_back(test::source(c, axis, 1e-5));
+  CHECK(quadrature_spacing(node_spacing_s, Vector3d(2 * units::pi, 0, 0)) == Approx(node_turn_rad / (2 * units::pi)));
+  // Nodes every 0.2 s would give 6e-4; measured 4e-11.
+  CHECK(test::propagation_difference(propagate_by_transition(m, src, 1e-3), propagate(m, src, 1e-3)) <= 1e-9);
+  // The nominal's checks are the direct propagation's: a thrust below the
+  // weight (50 tf for 100 t) falls back into the ground.
+  const Missiond falls = test::one_stage(80.0, 100.0, 40.0, 50.0, 60.0, Constantsd{}.mu_m3_s2);
+  CHECK_THROWS_AS(propagate(falls, src, 1e-2), NumericalError);
+  CHECK_THROWS_AS(propagate_by_transition(falls, src, 1e-2), NumericalError);
+}

@@ -34,6 +34,8 @@
 #include "strapdown/propagation/error_system.hpp"
 #include "strapdown/propagation/rk4.hpp"
 #include "strapdown/propagation/propagate.hpp"
+#include "strapdown/propagation/transition.hpp"
+#include "strapdown/propagation/propagator.hpp"
 #include "strapdown/propagation/nonlinear_flight.hpp"
 
 #include "strapdown/analysis/injection.hpp"

@@ -7,7 +7,7 @@
 
 #include "strapdown/analysis/budget.hpp"
 #include "strapdown/analysis/injection.hpp"
-#include "strapdown/propagation/propagate.hpp"
+#include "strapdown/propagation/propagator.hpp"
 
 #include <cmath>
 #include <string>

@@ -9,7 +9,7 @@
 #include "strapdown/analysis/injection.hpp"
 #include "strapdown/instruments/instrument_errors.hpp"
 #include "strapdown/nominal/mission.hpp"
-#include "strapdown/propagation/propagate.hpp"
+#include "strapdown/propagation/propagator.hpp"
 #include "strapdown/nominal/trajectory.hpp"
 
 #include <algorithm>
@@ -200,7 +200,8 @@ BudgetParts<T> budget_parts(const Trajectory& mission, const InstrumentErrors<T>
   BudgetParts<T> b;
   b.sources = sources(errors);
   if (const std::optional<T> step_s = propagator.rk4_step_s()) {
-    auto [prop, random] = propagate_with_covariance(mission, b.sources, errors, *step_s);
+    auto [prop, random] = propagate_with_covariance(mission, b.sources, errors, *step_s, T(covariance_quadrature_s),
+                                                    source_method(propagator));
     b.propagation = std::move(prop);
     b.random = std::move(random);
   } else {

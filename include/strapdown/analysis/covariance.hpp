@@ -35,6 +35,7 @@
 #include "strapdown/instruments/instrument_errors.hpp"
 #include "strapdown/propagation/layout.hpp"
 #include "strapdown/propagation/propagate.hpp"
+#include "strapdown/propagation/transition.hpp"
 #include "strapdown/propagation/timeline.hpp"
 
 #include <Eigen/Core>
@@ -47,11 +48,6 @@
 #include <vector>
 
 namespace strapdown {
-
-template <typename T>
-using Vector6 = Eigen::Matrix<T, 6, 1>;
-template <typename T>
-using Matrix6 = Eigen::Matrix<T, 6, 6>;
 
 /// One random term on one axis and the injection covariance it causes.
 template <typename T>
@@ -225,90 +221,55 @@ void covariance_sweep(const std::vector<CovarianceNode<T>>& nodes, const Matrix6
 }
 }  // namespace detail
 
-/// The deterministic sources' propagation (as `propagate` gives it, to the
-/// bit) and the random terms' covariance of `errors` from one RK4 pass at
-/// step_s: six unforced lanes, started from unit dR(0) and dV(0), ride in a
-/// block of their own after the sources' and give Phi(t, 0); nodes are
-/// stored quadrature_s apart (a whole number of steps, at least one) and
-/// on both sides of each event. Nothing random configured: no extra lanes.
+/// The deterministic sources' propagation (as the propagator of `method`
+/// gives it, to the bit: propagate_by_transition or propagate) and the
+/// random terms' covariance of `errors`, from one RK4 pass at step_s. The
+/// transition matrix is the transition method's (transition.hpp); the
+/// covariance's nodes are quadrature_s apart (a whole number of steps, at
+/// least one) and on both sides of each event.
 template <typename Trajectory>
 std::pair<Propagation<typename Trajectory::Scalar>, RandomCovariance<typename Trajectory::Scalar>>
 propagate_with_covariance(const Trajectory& traj, const std::vector<Source<typename Trajectory::Scalar>>& sources,
                           const InstrumentErrors<typename Trajectory::Scalar>& errors,
                           typename Trajectory::Scalar step_s,
-                          typename Trajectory::Scalar quadrature_s = typename Trajectory::Scalar(covariance_quadrature_s)) {
+                          typename Trajectory::Scalar quadrature_s = typename Trajectory::Scalar(covariance_quadrature_s),
+                          SourceMethod method = SourceMethod::transition) {
   using T = typename Trajectory::Scalar;
   using Node = detail::CovarianceNode<T>;
-  using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
   RandomCovariance<T> random;
   random.terms = random_terms(errors);
   const bool any = !random.terms.empty();
-
-  const Timeline<T> grid = make_timeline(traj, step_s);
-  std::vector<Source<T>> all = sources;
-  Lanes lanes = source_lanes(traj, sources);
-  const std::size_t first = lanes.total;  // the transition lanes, if any
-  if (any) {
-    for (std::size_t c = 0; c < 6; ++c) {
-      all.push_back(Source<T>{Coefficient::bias, 0, T(0)});
-      lanes.of.push_back(first + c);
-    }
-    lanes.total += lane_width;
-  }
-  ErrorMatrixSystem<Trajectory> sys(traj, all, lanes);
-  State x = initial_packed(traj, all, lanes);
-  if (any)
-    for (std::size_t c = 0; c < 3; ++c) {
-      x(Eigen::Index(layout::index(first + c, 3 + c))) = T(1);      // lane c: dR(0) = e_c
-      x(Eigen::Index(layout::index(first + 3 + c, 6 + c))) = T(1);  // lane 3 + c: dV(0) = e_c
-    }
-  const auto lane = [&](const State& xs, std::size_t l, std::size_t component) {
-    return xs(Eigen::Index(layout::index(first + l, component)));
-  };
-  const std::int64_t every = std::max<std::int64_t>(1, std::int64_t(std::floor(quadrature_s / step_s * (1 + 1e-9))));
+  const Lanes live = source_lanes(traj, sources);
+  const bool by_transition =
+      method == SourceMethod::transition &&
+      std::any_of(live.of.begin(), live.of.end(), [](std::size_t l) { return l != Lanes::none; });
+  NodeFlight<T> f = fly_with_nodes(traj, sources, method, step_s, by_transition ? T(node_spacing_s) : T(0),
+                                   any ? quadrature_s : T(0));
+  if (by_transition)
+    f.propagation.errors = transition_source_errors(traj, sources, live, f.intervals, f.pass, f.propagation.nominal.C_ib);
+  if (!any) return {std::move(f.propagation), std::move(random)};
+  // The covariance's nodes: the grid's, each burn at the node after it
+  // (the first of the interval that it starts).
   std::vector<Node> nodes;
-  if (any) nodes.reserve(std::size_t(grid.total_steps() / every) + 2 * grid.intervals.size() + 1);
-  const auto record = [&](const State& xs, T t) {
-    NavState<T> unused;
-    const NominalPoint<T> p = sys.nominal_rates(layout::NavMap<const T>(xs.data()), t, unused);
-    Node n;
-    n.t = t;
-    for (std::size_t c = 0; c < 3; ++c)
-      for (std::size_t r = 0; r < 3; ++r) {
-        n.z(Eigen::Index(c), Eigen::Index(r)) = -lane(xs, 3 + c, 3 + r);  // -B'
-        n.z(Eigen::Index(3 + c), Eigen::Index(r)) = lane(xs, c, 3 + r);   // A'
-      }
-    n.C = p.C_ib;
-    n.a = p.C_ib * p.f_b;
-    nodes.push_back(n);
-  };
-  // The nodes, as an observer of the driver: each interval's side of its
-  // event (with an impulsive burn there), every `every` steps and its end.
-  const auto& impulses = traj.impulses();
-  std::int64_t calls = 0, call = 0;
-  const auto enter = [&](const Interval<T>& iv, std::size_t k, const State& xs) {
-    calls = iv.steps + iv.lead + iv.tail;
-    call = 0;
-    record(xs, iv.begin_s);
-    for (const Impulse<T>& imp : impulses)
-      if (k > 0 && same_event(imp.time_s, iv.begin_s)) nodes.back().impulse += imp.C_ib * imp.dv_b;
-  };
-  const auto step = [&](const State& xs, T t) {
-    ++call;
-    if (call % every == 0 || call == calls) record(xs, t);
-  };
-  FusedRk4 stepper;
-  if (any) integrate_timeline(grid, stepper, sys, x, FlightCheck<T>(surface_radius(traj)), Hooks(enter, step, ignore));
-  else integrate_timeline(grid, stepper, sys, x, FlightCheck<T>(surface_radius(traj)));
-  Propagation<T> prop = propagation_from(x.data(), lanes, sources.size(), grid.intervals.back().end_s,
-                                         grid.total_steps(), "rk4");
-  if (!any) return {std::move(prop), std::move(random)};
-  random.nominal = prop.nominal;
-  Matrix6<T> phi;
-  for (std::size_t l = 0; l < 6; ++l)
-    for (std::size_t c = 0; c < 6; ++c) phi(Eigen::Index(c), Eigen::Index(l)) = lane(x, l, 3 + c);
-  detail::covariance_sweep(nodes, phi, random.terms);
-  return {std::move(prop), std::move(random)};
+  std::size_t interval = 0;
+  for (std::size_t i = 0; i < f.pass.nodes.size(); ++i) {
+    const TransitionNode<T>& n = f.pass.nodes[i];
+    if (!n.grid) continue;
+    Node c;
+    c.t = n.t;
+    c.z = n.z;
+    c.C = n.C;
+    c.a = n.C * n.f_b;
+    if (interval + 1 < f.pass.interval_first.size() && i == f.pass.interval_first[interval + 1]) {
+      ++interval;
+      for (const Impulse<T>& imp : traj.impulses())
+        if (same_event(imp.time_s, n.t)) c.impulse += imp.C_ib * imp.dv_b;
+    }
+    nodes.push_back(c);
+  }
+  random.nominal = f.propagation.nominal;
+  detail::covariance_sweep(nodes, f.pass.phi, random.terms);
+  return {std::move(f.propagation), std::move(random)};
 }
 
 /// The injection covariance of every configured random term of `errors`

@@ -10,7 +10,7 @@
 #include "strapdown/analysis/injection.hpp"
 #include "strapdown/analysis/target.hpp"
 #include "strapdown/nominal/mission.hpp"
-#include "strapdown/propagation/propagate.hpp"
+#include "strapdown/propagation/propagator.hpp"
 
 #include <Eigen/Dense>
 

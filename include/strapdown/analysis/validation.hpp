@@ -8,7 +8,7 @@
 #include "strapdown/analysis/budget.hpp"
 #include "strapdown/propagation/nonlinear_flight.hpp"
 #include "strapdown/parallel.hpp"
-#include "strapdown/propagation/propagate.hpp"
+#include "strapdown/propagation/propagator.hpp"
 
 #include <array>
 #include <cmath>

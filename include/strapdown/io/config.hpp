@@ -54,6 +54,10 @@ struct Integration {
   int method_line = 0;            ///< where `integration.method` was given (0: default)
   int method_column = 0;
   double step_s = default_step_s; ///< RK4 step
+  /// How RK4 computes the deterministic sources: transition (the
+  /// transition matrix and a quadrature of each source's forcing) or
+  /// direct (each source in a lane of its own); docs/config.md.
+  SourceMethod sources = SourceMethod::transition;
   double rtol = 1e-10;            ///< CVODE relative tolerance
   double atol = 1e-12;            ///< CVODE absolute tolerance
 };
@@ -741,7 +745,7 @@ inline Constantsd read_constants(const Reader& rd, const YAML::Node& c) {
 inline Integration read_integration(const Reader& rd, const YAML::Node& in) {
   Integration integration;
   rd.expect_map(in, "integration");
-  rd.only_keys(in, "integration", {"method", "step_s", "rtol", "atol"});
+  rd.only_keys(in, "integration", {"method", "step_s", "sources", "rtol", "atol"});
   if (const YAML::Node m = in["method"]) {
     integration.method = rd.text(m, "integration.method");
     if (integration.method != "rk4" && integration.method != "cvode")
@@ -750,6 +754,12 @@ inline Integration read_integration(const Reader& rd, const YAML::Node& in) {
     integration.method_column = column_of(m);
   }
   if (in["step_s"]) integration.step_s = rd.positive(in["step_s"], "integration.step_s", 100.0, "s");
+  if (const YAML::Node m = in["sources"]) {
+    const std::string v = rd.text(m, "integration.sources");
+    if (v != "transition" && v != "direct")
+      rd.fail(m, "unknown integration.sources '" + v + "' (valid: transition, direct)");
+    integration.sources = v == "direct" ? SourceMethod::direct : SourceMethod::transition;
+  }
   if (in["rtol"]) integration.rtol = rd.positive(in["rtol"], "integration.rtol", 1e-2);
   if (in["atol"]) integration.atol = rd.positive(in["atol"], "integration.atol", 1.0);
   return integration;

@@ -399,7 +399,7 @@ inline TableOutput make_table(const Config& config, const TableRequest& request,
     return with(cvode);
   }
 #endif
-  return with(Rk4Propagatord{step_s});
+  return with(Rk4Propagatord{step_s, cfg.integration.sources});
 }
 
 }  // namespace strapdown::io

@@ -297,6 +297,9 @@ class SampledTrajectory {
   /// dv_b = C^T (V+ - V-) with C the attitude just before.
   const std::vector<Impulse<T>>& impulses() const { return impulses_; }
 
+  /// The sample times, where the interpolants' derivatives jump (sorted).
+  const std::vector<T>& breakpoints() const { return piece_t0_; }
+
   /// The intervals between events, named by their times in seconds.
   std::vector<FlightPhase<T>> phases() const {
     std::vector<FlightPhase<T>> out;

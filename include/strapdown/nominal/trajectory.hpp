@@ -27,6 +27,13 @@
 ///
 ///     TrajectoryPoint<T> state(const Segment&, T t) const; // C, R, V and w_b, f_b at t
 ///
+/// and may give
+///
+///     std::vector<T> breakpoints() const;   // times where its interpolants' derivatives jump
+///
+/// (a sampled trajectory's sample times): the transition method's
+/// quadrature (propagation/transition.hpp) takes its pieces between them.
+///
 /// Without state(), C, R and V are integrated from the outputs by eqs. 9
 /// and 14 (the built-in vehicle, Mission). The propagation differs between
 /// the two kinds through this trait alone.
@@ -197,6 +204,9 @@ template <typename X>
 using phases_of = std::enable_if_t<
     std::is_same_v<decltype(std::declval<const X&>().phases()), std::vector<FlightPhase<typename X::Scalar>>>>;
 template <typename X>
+using breakpoints_of = std::enable_if_t<
+    std::is_same_v<std::decay_t<decltype(std::declval<const X&>().breakpoints())>, std::vector<typename X::Scalar>>>;
+template <typename X>
 using data_of = std::enable_if_t<std::is_same_v<decltype(X::constants), Constants<typename X::Scalar>> &&
                                  std::is_same_v<decltype(X::gravity), GravityModel> &&
                                  std::is_same_v<decltype(X::g_sensitive_axis), int>>;
@@ -214,6 +224,13 @@ constexpr bool is_trajectory_v =
 /// rather than having it integrated from its outputs.
 template <typename X>
 constexpr bool gives_state_v = is_trajectory_v<X> && detail::detected<X, detail::state_of>::value;
+
+/// The trajectory's breakpoints (sorted), none if it names none.
+template <typename Trajectory>
+std::vector<typename Trajectory::Scalar> trajectory_breakpoints(const Trajectory& traj) {
+  if constexpr (detail::detected<Trajectory, detail::breakpoints_of>::value) return traj.breakpoints();
+  else return {};
+}
 
 /// Fails to compile, with a message, unless X is a trajectory: called at
 /// the entry of the propagation, so that a type that lacks a member is

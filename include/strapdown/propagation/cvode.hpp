@@ -8,7 +8,7 @@
 /// (Debian 12: libsundials-dev 6.4.1); link SUNDIALS::cvode and
 /// SUNDIALS::nvecserial.
 
-#include "strapdown/propagation/propagate.hpp"
+#include "strapdown/propagation/propagator.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>

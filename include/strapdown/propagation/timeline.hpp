@@ -19,6 +19,12 @@ namespace strapdown {
 /// Default RK4 step of the memo's program (Appendix 3), s.
 constexpr double default_step_s = 0.01;
 
+/// How a propagation computes the deterministic sources' errors: from the
+/// transition matrix and a quadrature of each source's forcing (the
+/// default), or each source in a lane of its own in the RK4 pass (the
+/// memo's way; the check the tests hold the other to).
+enum class SourceMethod { transition, direct };
+
 /// An event closer to a grid point than this fraction of a step is taken
 /// as on it.
 constexpr double grid_tolerance = 1e-6;
