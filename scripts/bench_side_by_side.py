@@ -39,7 +39,9 @@ for r in range(rounds):
 print(f"{'case':45s} {'old ms':>10s} {'new ms':>10s} {'new/old':>8s}")
 for name in order:
     o, n = times["old"].get(name), times["new"].get(name)
-    if not o or not n:
+    if not o or not n:  # a case of one build only
+        mo, mn = (f"{statistics.median(x):.2f}" if x else "-" for x in (o, n))
+        print(f"{name:45s} {mo:>10s} {mn:>10s}")
         continue
     mo, mn = statistics.median(o), statistics.median(n)
     print(f"{name:45s} {mo:10.2f} {mn:10.2f} {mn / mo:8.3f}")

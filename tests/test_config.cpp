@@ -55,6 +55,7 @@ TEST_CASE("the memo's config loads as docs/config.md says", "[config]") {
   const io::Config& cfg = test::nominal_config();
   CHECK(cfg.title == "TM-225 nominal case");
   CHECK(cfg.integration.step_s == 0.01);
+  CHECK(cfg.integration.sources == SourceMethod::transition);
   CHECK(cfg.mission().elevation_rad == Approx(80.0 * units::rad_per_deg));
   REQUIRE(cfg.mission().vehicle.stages.size() == 4);
   CHECK(cfg.mission().vehicle.stages[2].coast_s == 524.0);
@@ -128,6 +129,10 @@ TEST_CASE("bad configs name the line and the key", "[config]") {
   }
   SECTION("unknown integration method") {
     expect_error(good + "integration: {method: euler}\n", 9, "unknown integration.method 'euler'");
+  }
+  SECTION("unknown integration.sources") {
+    expect_error(good + "integration: {sources: lanes}\n", 9, "unknown integration.sources 'lanes' (valid: transition, direct)");
+    CHECK(test::parse_config(good + "integration: {sources: direct}\n", "t.yaml").integration.sources == SourceMethod::direct);
   }
   SECTION("not a map, not YAML, empty") {
     expect_error("- 1\n- 2\n", 1, "must be a map");

@@ -143,6 +143,29 @@ void interval_weights(const T* t, std::size_t m, T a, T b, T (&w)[quadrature_win
   }
 }
 
+/// interval_weights, kept while the nodes repeat their pattern (a run of
+/// evenly spaced nodes): the same nodes relative to the window's first,
+/// to 1e-11 of the sub-interval, give the same weights.
+template <typename T>
+struct WeightCache {
+  std::size_t m = 0;
+  T key[quadrature_window + 1] = {};
+  T w[quadrature_window] = {};
+  const T (&operator()(const T* t, std::size_t nodes, T a, T b))[quadrature_window] {
+    T k[quadrature_window + 1];
+    for (std::size_t r = 0; r < nodes; ++r) k[r] = t[r] - a;
+    k[nodes] = b - a;
+    bool same = nodes == m;
+    for (std::size_t r = 0; same && r <= nodes; ++r) same = std::abs(k[r] - key[r]) <= T(1e-11) * k[nodes];
+    if (!same) {
+      m = nodes;
+      std::copy(k, k + nodes + 1, key);
+      interval_weights(t, nodes, a, b, w);
+    }
+    return w;
+  }
+};
+
 /// Phi(t, 0) as its position rows P = (A B) and velocity rows V, stored
 /// transposed (6 x 3: each column is six numbers, so that the products by
 /// G run along them).
@@ -447,6 +470,7 @@ std::vector<ErrorState<typename Trajectory::Scalar>> transition_source_errors(
   std::vector<M93> Lp;
   std::vector<M63> K;
   std::vector<T> W;
+  detail::WeightCache<T> weights;
   const auto& impulses = traj.impulses();
   for (std::size_t pi = pieces.size(); pi-- > 0;) {
     const Piece& pc = pieces[pi];
@@ -462,9 +486,9 @@ std::vector<ErrorState<typename Trajectory::Scalar>> transition_source_errors(
     for (std::size_t j = n - 1; j-- > 0;) {
       const std::size_t s0 = detail::window_start(j, 0, n - 1, detail::quadrature_window);
       const std::size_t m = std::min(detail::quadrature_window, n);
-      T t[detail::quadrature_window], w[detail::quadrature_window];
+      T t[detail::quadrature_window];
       for (std::size_t r = 0; r < m; ++r) t[r] = nd[q[pc.lo + s0 + r]].t;
-      detail::interval_weights(t, m, nd[q[pc.lo + j]].t, nd[q[pc.lo + j + 1]].t, w);
+      const T(&w)[detail::quadrature_window] = weights(t, m, nd[q[pc.lo + j]].t, nd[q[pc.lo + j + 1]].t);
       Lp[j] = Lp[j + 1];
       for (std::size_t r = 0; r < m; ++r) {
         Lp[j].template bottomRows<6>() += w[r] * K[s0 + r];
