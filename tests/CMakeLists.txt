@@ -19,6 +19,9 @@ if(TARGET strapdown_cvode)
   list(APPEND strapdown_test_names cvode)
 endif()
 
+# Each test runs with --warn NoTests: a name that matches no test case (a
+# ';' in a test's name cuts it short in CMake's lists) fails instead of
+# passing with nothing run.
 # The test files are built as one executable, test_all, compiled as a unity
 # build in two batches (one per core of the CI machine): each heavy template
 # (the propagation, the budget, the covariance, the nonlinear flight, for
@@ -49,13 +52,13 @@ if(STRAPDOWN_TEST_UNITY)
   strapdown_test_target(test_all)
   foreach(name ${strapdown_test_names})
     catch_discover_tests(test_all TEST_SPEC "-#" "[#test_${name}]" TEST_PREFIX "${name}: "
-                         TEST_LIST strapdown_${name}_tests)
+                         TEST_LIST strapdown_${name}_tests EXTRA_ARGS --warn NoTests)
   endforeach()
 else()
   foreach(name ${strapdown_test_names})
     add_executable(test_${name} test_${name}.cpp)
     strapdown_test_target(test_${name})
-    catch_discover_tests(test_${name} TEST_PREFIX "${name}: ")
+    catch_discover_tests(test_${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
   endforeach()
 endif()
 

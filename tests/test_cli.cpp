@@ -745,7 +745,7 @@ TEST_CASE("instruments in a file of their own: read relative to the config, erro
   CHECK(m.err.find("nowhere.yaml: no such file") != std::string::npos);
 }
 
-TEST_CASE("the memo vehicle with each IMU preset; the covariance table and the budget agree", "[cli]") {
+TEST_CASE("the memo vehicle with each IMU preset: the covariance table and the budget agree", "[cli]") {
   // configs/memo_hg1700.yaml and memo_hg9900.yaml read configs/imu/*.yaml.
   // The covariance table's diagonal is the square of the all,total
   // components (both RSS every term, deterministic ones as 1 sigma).

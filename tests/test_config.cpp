@@ -169,7 +169,7 @@ TEST_CASE("missing files and directories", "[config]") {
   CHECK_THROWS_WITH(test::load_config(test::source_path("configs")), Catch::Contains("is a directory"));
 }
 
-TEST_CASE("datasheet units: ppm, mg and ug give the base unit's values; two units of one term are an error", "[config]") {
+TEST_CASE("datasheet units: ppm, mg and ug give the base unit's values, two units of one term are an error", "[config]") {
   // 1 ppm = 1e-6, 1 mg = 1e-3 g, 1 ug = 1e-6 g (the unit variants of docs/config.md).
   const std::string base = with_line(8, "  gyro: {scale_factor: [5e-6, 5e-6, 5e-6]}\n"
                                         "  accelerometer: {bias_g: [2.5e-5, 1e-3, 0], scale_factor: [1e-4, 0, 0]}");

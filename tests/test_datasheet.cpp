@@ -87,7 +87,7 @@ TEST_CASE("the datasheet's deterministic terms against the nonlinear equations: 
   CHECK(live == 8);
 }
 
-TEST_CASE("a 3x3 term's row is the RSS over its elements; sensitivity and per-source per unit", "[physics]") {
+TEST_CASE("a 3x3 term's row is the RSS over its elements, sensitivity and per-source per unit", "[physics]") {
   const io::Config cfg = test::memo_with(datasheet_package);
   const double step_s = 0.05;
   const std::vector<BudgetRowd> rows = budget(cfg.mission(), cfg.instruments, step_s);
@@ -103,7 +103,8 @@ TEST_CASE("a 3x3 term's row is the RSS over its elements; sensitivity and per-so
     Vector3d dv2 = Vector3d::Zero(), dr2 = Vector3d::Zero();
     for (const SourceImpactd& s : each) {
       if (s.source.coefficient != r.term) continue;
-      const double v = cfg.instruments.at(r.term, s.source.axis, s.source.input);
+      // per_source is per unit of the term's unit (si_per_unit in SI).
+      const double v = cfg.instruments.at(r.term, s.source.axis, s.source.input) / r.si_per_unit;
       dv2 += (v * s.dv_m_s).cwiseAbs2();
       dr2 += (v * s.dr_m).cwiseAbs2();
     }
@@ -111,7 +112,7 @@ TEST_CASE("a 3x3 term's row is the RSS over its elements; sensitivity and per-so
     CHECK((r.dr_m - dr2.cwiseSqrt()).norm() <= 1e-9 * r.dr_m.norm());
     CHECK(r.dv_m_s.norm() > 0);
     CHECK(unit[i].term == r.term);
-    CHECK(unit[i].value.maxCoeff() == 1.0);
+    CHECK(unit[i].value.maxCoeff() / unit[i].si_per_unit == Approx(1.0));  // one unit: the CSV writes 1
   }
   // The value cells of a 3x3 row: the largest |element| of each output axis.
   CHECK(rows[4].coefficient == "misalignment");

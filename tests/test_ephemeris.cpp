@@ -411,7 +411,7 @@ TEST_CASE("an impulsive burn: the instruments sense it, and the error after it f
   CHECK(d <= 1e-9);
 }
 
-TEST_CASE("CCSDS XML: the same content as KVN gives the same samples; errors at the XML's line", "[io]") {
+TEST_CASE("CCSDS XML: the same content as KVN gives the same samples, errors at the XML's line", "[io]") {
   // Written here after the NDM/XML layout (CCSDS 505.0): an OEM of the
   // first three states of tests/data/bradsease_LEO_10s.oem, qualified and
   // inside an ndm; an AEM of two quaternions (QC written first: the

@@ -55,7 +55,7 @@ TEST_CASE("a source acts only inside its window", "[physics]") {
   CHECK((p.errors[0].dv_i + p.errors[1].dv_i - p.errors[2].dv_i).norm() < 1e-12 * bg * 60.0);
 }
 
-TEST_CASE("sources take lanes by kind; a source with no input anywhere takes none", "[physics]") {
+TEST_CASE("sources take lanes by kind, a source with no input anywhere takes none", "[physics]") {
   // The memo's 17 sources: the gyro scale factor about x and z (the vehicle
   // only pitches) and the pulse-rebalance and scale factors of the y and z
   // accelerometers (the thrust is along x) have no input: no lane. Six gyro
