@@ -83,8 +83,8 @@ STRAPDOWN_INLINE Gravity<T> gravity(GravityModel model, const Constants<T>& k, c
 /// The acceleration alone, component by component, for any scalar with
 /// +, -, *, / and sqrt (double, or Pack<N> for N flights side by side; the
 /// Monte Carlo's): the expressions of point_mass_gravity and j2_term.
-template <typename T>
-STRAPDOWN_INLINE void gravity_acceleration(GravityModel model, const Constants<double>& k, const T* r, T* g) {
+template <typename T, typename K>
+STRAPDOWN_INLINE void gravity_acceleration(GravityModel model, const Constants<K>& k, const T* r, T* g) {
   using std::sqrt;
   const T r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
   const T root = sqrt(r2);
@@ -92,7 +92,7 @@ STRAPDOWN_INLINE void gravity_acceleration(GravityModel model, const Constants<d
   const T mu_r3 = (k.mu_m3_s2 * inv_r) * (inv_r * inv_r);
   for (int i = 0; i < 3; ++i) g[i] = -mu_r3 * r[i];
   if (model == GravityModel::point_mass) return;
-  const double c = -1.5 * k.mu_m3_s2 * k.j2 * k.earth_radius_m * k.earth_radius_m;  // -3k
+  const K c = K(-1.5) * k.mu_m3_s2 * k.j2 * k.earth_radius_m * k.earth_radius_m;  // -3k
   const T z = r[2];
   const T c_r5 = c * (T(1) / (r2 * r2 * root));
   const T s = T(1) - T(5) * z * z / r2;

@@ -119,6 +119,18 @@ class ErrorMatrixSystem {
     }
   }
 
+  /// The nominal's rates alone at y and t (no nominal point, no gravity
+  /// gradient): what a pass without source lanes needs.
+  template <typename Nav, typename NavOut>
+  STRAPDOWN_INLINE void nominal_only_rates(const Nav& y, T t, NavOut&& dydt) const {
+    static_assert(integrates_nominal, "nominal_only_rates: the nominal of this trajectory is given");
+    const TrueOutputs<T> in = traj_.outputs(segment_, t);
+    const Vector3<T> r = y.r_i;
+    Vector3<T> g;
+    gravity_acceleration(traj_.gravity, traj_.constants, r.data(), g.data());
+    nominal_derivative(y, skew(in.w_b), in.f_b, g, dydt);
+  }
+
   /// The whole right-hand side. x and dxdt: any contiguous vectors of
   /// layout::size(lanes()) numbers.
   template <typename In, typename Out>
@@ -200,10 +212,31 @@ class ErrorMatrixSystem {
 /// operator() in another order (a test holds the two to 1e-12), in two
 /// passes over the packed state where Rk4 sweeps it eight times.
 struct FusedRk4 {
+  /// RK4 on the nominal alone (a pass without source lanes).
+  template <typename System, typename State, typename T>
+  static void nominal_only_step(const System& sys, State& x, T t, T h) {
+    const T h2 = h / T(2);
+    NavState<T> k1, k2, k3, k4;
+    const NavState<T> x0 = layout::nav_state(x.data());
+    sys.nominal_only_rates(x0, t, k1);
+    sys.nominal_only_rates(advanced(x0, h2, k1), t + h2, k2);
+    sys.nominal_only_rates(advanced(x0, h2, k2), t + h2, k3);
+    sys.nominal_only_rates(advanced(x0, h, k3), t + h, k4);
+    const T h6 = h / T(6);
+    layout::store(NavState<T>{x0.C_ib + h6 * (k1.C_ib + T(2) * (k2.C_ib + k3.C_ib) + k4.C_ib),
+                              x0.r_i + h6 * (k1.r_i + T(2) * (k2.r_i + k3.r_i) + k4.r_i),
+                              x0.v_i + h6 * (k1.v_i + T(2) * (k2.v_i + k3.v_i) + k4.v_i)},
+                  x.data());
+  }
+
   template <typename System, typename State, typename T>
   void do_step(const System& sys, State& x, T t, T h) const {
     T* errors = x.data() + layout::error_offset;
     if constexpr (System::integrates_nominal) {
+      if (sys.inputs().blocks == 0) {  // the nominal alone: no nominal points
+        nominal_only_step(sys, x, t, h);
+        return;
+      }
       Rk4Stages<T> p;
       const T h2 = h / T(2);
       NavState<T> k1, k2, k3, k4;

@@ -320,12 +320,11 @@ class IndicatedSystem {
 /// Classical RK4 for IndicatedSystem: what the lanes measure taken once per
 /// stage time (the middle one serving two stages), and the system told the
 /// step first (the noise it holds over it). Each stage's rates go straight
-/// into the next stage's state and into the sum k1 + 2 k2 + 2 k3 (at the
-/// last stage, + k4 into the step's end), so that no stage's rates are
-/// stored: eight lanes' state is 30 vectors, more than there are
-/// registers, and its stores and loads were the step's cost (12 % less
-/// time than storing k1 ... k4). The arithmetic of Rk4 (rk4.hpp), element
-/// by element, the sum taken in another order.
+/// into the next stage's state and into k1 or k2 + k3 (the last stage's
+/// into the step's end), so that no more is stored: eight lanes' state is
+/// 30 vectors, more than there are registers, and its stores and loads
+/// were the step's cost (12 % less time than storing k1 ... k4). The
+/// arithmetic of Rk4 (rk4.hpp), element by element, in its order.
 struct IndicatedRk4 {
   template <typename System, typename State>
   void do_step(System& sys, State& x, double t, double h) const {
@@ -333,20 +332,20 @@ struct IndicatedRk4 {
     sys.begin_step(h);
     const double h2 = h / 2.0, h6 = h / 6.0;
     const auto o1 = sys.measured(t), o2 = sys.measured(t + h2), o4 = sys.measured(t + h);
-    State y1, y2, sum;
+    State y1, y2, k1, k23;
     sys.rates(x, o1, [&](std::size_t i, const T& d) {
-      sum[i] = d;
+      k1[i] = d;
       y1[i] = x[i] + h2 * d;
     });
     sys.rates(y1, o2, [&](std::size_t i, const T& d) {
-      sum[i] += 2.0 * d;
+      k23[i] = d;
       y2[i] = x[i] + h2 * d;
     });
     sys.rates(y2, o2, [&](std::size_t i, const T& d) {
-      sum[i] += 2.0 * d;
+      k23[i] += d;
       y1[i] = x[i] + h * d;
     });
-    sys.rates(y1, o4, [&](std::size_t i, const T& d) { x[i] += h6 * (sum[i] + d); });
+    sys.rates(y1, o4, [&](std::size_t i, const T& d) { x[i] += h6 * (k1[i] + 2.0 * k23[i] + d); });
   }
 };
 
