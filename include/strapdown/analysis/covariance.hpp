@@ -12,8 +12,8 @@
 /// A = [0 I; G 0] and u the inertial acceleration error. A is Hamiltonian
 /// (G, a gravity gradient, is symmetric), so its transition matrix Phi is
 /// symplectic and Phi(s, 0)^-1 (0; I) = (-B'; A') with A = dR(s)/dR(0),
-/// B = dR(s)/dV(0): six lanes of the propagation give Phi(t, 0) for every
-/// t, and
+/// B = dR(s)/dV(0): the transition method's pass gives Phi(t, 0) at its
+/// nodes (propagation/transition.hpp), and
 ///   x(tf) = Phi(tf, 0) eta,  eta = integral of z(s) u(s) ds,  z = (-B'; A').
 /// An accelerometer process n on axis i gives u = C n: eta = int h n with
 /// h = z C e_i. A gyro process gives u = -[C f] psi, psi = int C n: eta =
@@ -24,8 +24,8 @@
 ///                        M = int (h v' + v h') ds, v(s) = int_s^tf sigma^2 e^-(r-s)/tau h(r) dr
 ///   random walk, PSD q:  M = q int N N' ds, N(s) = int_s^tf h dr
 /// and the injection covariance is Phi(tf, 0) M Phi(tf, 0)'. The forward
-/// pass stores z, C and C f at nodes every covariance_quadrature_s (0.05 s)
-/// and on both sides of each event, 31 numbers each; a backward sweep forms
+/// pass gives z, C and C f at nodes every covariance_quadrature_s (0.05 s)
+/// and on both sides of each event; a backward sweep forms
 /// L, v and N and the integrals by the trapezoidal rule (v exactly for h
 /// linear between nodes).
 
@@ -221,12 +221,14 @@ void covariance_sweep(const std::vector<CovarianceNode<T>>& nodes, const Matrix6
 }
 }  // namespace detail
 
-/// The deterministic sources' propagation (as the propagator of `method`
-/// gives it, to the bit: propagate_by_transition or propagate) and the
-/// random terms' covariance of `errors`, from one RK4 pass at step_s. The
-/// transition matrix is the transition method's (transition.hpp); the
-/// covariance's nodes are quadrature_s apart (a whole number of steps, at
-/// least one) and on both sides of each event.
+/// The deterministic sources' propagation (fly_sources by `method`: as
+/// propagate_by_transition or propagate gives it, to the bit when nothing
+/// random is configured; with random terms the transition method's Phi
+/// also passes through the covariance's nodes, which moves its last bits)
+/// and the random terms' covariance of `errors`, from one RK4 pass at
+/// step_s. The transition matrix is the transition method's
+/// (transition.hpp); the covariance's nodes are quadrature_s apart (a whole
+/// number of steps, at least one) and on both sides of each event.
 template <typename Trajectory>
 std::pair<Propagation<typename Trajectory::Scalar>, RandomCovariance<typename Trajectory::Scalar>>
 propagate_with_covariance(const Trajectory& traj, const std::vector<Source<typename Trajectory::Scalar>>& sources,
@@ -239,14 +241,7 @@ propagate_with_covariance(const Trajectory& traj, const std::vector<Source<typen
   RandomCovariance<T> random;
   random.terms = random_terms(errors);
   const bool any = !random.terms.empty();
-  const Lanes live = source_lanes(traj, sources);
-  const bool by_transition =
-      method == SourceMethod::transition &&
-      std::any_of(live.of.begin(), live.of.end(), [](std::size_t l) { return l != Lanes::none; });
-  NodeFlight<T> f = fly_with_nodes(traj, sources, method, step_s, by_transition ? T(node_spacing_s) : T(0),
-                                   any ? quadrature_s : T(0));
-  if (by_transition)
-    f.propagation.errors = transition_source_errors(traj, sources, live, f.intervals, f.pass, f.propagation.nominal.C_ib);
+  NodeFlight<T> f = fly_sources(traj, sources, method, step_s, any ? quadrature_s : T(0), T(node_spacing_s));
   if (!any) return {std::move(f.propagation), std::move(random)};
   // The covariance's nodes: the grid's, each burn at the node after it
   // (the first of the interval that it starts).

@@ -212,16 +212,17 @@ class ErrorMatrixSystem {
 /// operator() in another order (a test holds the two to 1e-12), in two
 /// passes over the packed state where Rk4 sweeps it eight times.
 struct FusedRk4 {
-  /// RK4 on the nominal alone (a pass without source lanes).
-  template <typename System, typename State, typename T>
-  static void nominal_only_step(const System& sys, State& x, T t, T h) {
+  /// RK4 on the packed state's navigation block: stage(i, y, t, k) writes
+  /// the rates k at stage i's state y and time t.
+  template <typename State, typename T, typename Stage>
+  STRAPDOWN_INLINE static void nominal_step(State& x, T t, T h, Stage&& stage) {
     const T h2 = h / T(2);
     NavState<T> k1, k2, k3, k4;
     const NavState<T> x0 = layout::nav_state(x.data());
-    sys.nominal_only_rates(x0, t, k1);
-    sys.nominal_only_rates(advanced(x0, h2, k1), t + h2, k2);
-    sys.nominal_only_rates(advanced(x0, h2, k2), t + h2, k3);
-    sys.nominal_only_rates(advanced(x0, h, k3), t + h, k4);
+    stage(0, x0, t, k1);
+    stage(1, advanced(x0, h2, k1), t + h2, k2);
+    stage(2, advanced(x0, h2, k2), t + h2, k3);
+    stage(3, advanced(x0, h, k3), t + h, k4);
     const T h6 = h / T(6);
     layout::store(NavState<T>{x0.C_ib + h6 * (k1.C_ib + T(2) * (k2.C_ib + k3.C_ib) + k4.C_ib),
                               x0.r_i + h6 * (k1.r_i + T(2) * (k2.r_i + k3.r_i) + k4.r_i),
@@ -234,22 +235,13 @@ struct FusedRk4 {
     T* errors = x.data() + layout::error_offset;
     if constexpr (System::integrates_nominal) {
       if (sys.inputs().blocks == 0) {  // the nominal alone: no nominal points
-        nominal_only_step(sys, x, t, h);
+        nominal_step(x, t, h, [&](int, const NavState<T>& y, T s, NavState<T>& k) { sys.nominal_only_rates(y, s, k); });
         return;
       }
       Rk4Stages<T> p;
-      const T h2 = h / T(2);
-      NavState<T> k1, k2, k3, k4;
-      const NavState<T> x0 = layout::nav_state(x.data());
-      p[0] = sys.nominal_rates(x0, t, k1);
-      p[1] = sys.nominal_rates(advanced(x0, h2, k1), t + h2, k2);
-      p[2] = sys.nominal_rates(advanced(x0, h2, k2), t + h2, k3);
-      p[3] = sys.nominal_rates(advanced(x0, h, k3), t + h, k4);
-      const T h6 = h / T(6);
-      layout::store(NavState<T>{x0.C_ib + h6 * (k1.C_ib + T(2) * (k2.C_ib + k3.C_ib) + k4.C_ib),
-                                x0.r_i + h6 * (k1.r_i + T(2) * (k2.r_i + k3.r_i) + k4.r_i),
-                                x0.v_i + h6 * (k1.v_i + T(2) * (k2.v_i + k3.v_i) + k4.v_i)},
-                    x.data());
+      nominal_step(x, t, h, [&](int i, const NavState<T>& y, T s, NavState<T>& k) {
+        p[std::size_t(i)] = sys.nominal_rates(y, s, k);
+      });
       error_rk4_step(p, sys.inputs(), errors, h);
     } else {
       NavState<T> end;

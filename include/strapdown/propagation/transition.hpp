@@ -237,6 +237,9 @@ void transition_at_nodes(const Trajectory& traj, const std::vector<Interval<type
   std::vector<TransitionNode<T>>& nd = pass.nodes;
   detail::TransitionRows<T> Y;
   nd[0].z = Y.inverse_velocity_columns();
+  std::vector<typename Trajectory::Segment> segments;
+  if constexpr (gives_state_v<Trajectory>)
+    for (const Interval<T>& iv : intervals) segments.push_back(traj.segment(iv));
   for (std::size_t n = 1; n < nd.size(); ++n) {
     const T h = nd[n].t - nd[n - 1].t;
     if (h > T(0)) {
@@ -244,8 +247,7 @@ void transition_at_nodes(const Trajectory& traj, const std::vector<Interval<type
       const std::size_t k = nd[n].interval;
       Matrix3<T> Gm;
       if constexpr (gives_state_v<Trajectory>) {
-        const auto seg = traj.segment(intervals[k]);
-        Gm = gravity(traj.gravity, traj.constants, Vector3<T>(traj.state(seg, mid).nav.r_i)).gradient;
+        Gm = gravity(traj.gravity, traj.constants, Vector3<T>(traj.state(segments[k], mid).nav.r_i)).gradient;
       } else {
         const std::size_t lo = pass.interval_first[k];
         const std::size_t hi = k + 1 < pass.interval_first.size() ? pass.interval_first[k + 1] - 1 : nd.size() - 1;
@@ -379,31 +381,16 @@ NodeFlight<typename Trajectory::Scalar> fly_with_nodes(const Trajectory& traj,
 }
 
 namespace detail {
-/// A (channel, basis function) pair some source needs: function 0 is 1,
-/// 1 + j is w_j, 4 + j is f_j and 7 + j is f_j^2.
+/// A (channel, basis function) pair some source needs: its basis on input
+/// axis j (basis_value), into output channel `channel`.
 struct ForcingSlot {
   int channel;
-  int function;
-};
-
-inline int basis_function(const SourceInput& in) {
-  switch (in.basis) {
-    case Basis::one: return 0;
-    case Basis::rate: return 1 + in.input_axis;
-    case Basis::force: return 4 + in.input_axis;
-    case Basis::force2: return 7 + in.input_axis;
-    case Basis::initial: break;
+  Basis basis;
+  int input_axis;
+  bool operator==(const ForcingSlot& o) const {
+    return channel == o.channel && basis == o.basis && input_axis == o.input_axis;
   }
-  return -1;
-}
-
-template <typename T>
-T basis_at(int function, const Vector3<T>& w, const Vector3<T>& f) {
-  if (function == 0) return T(1);
-  if (function < 4) return w(function - 1);
-  if (function < 7) return f(function - 4);
-  return f(function - 7) * f(function - 7);
-}
+};
 
 /// A source's one non-zero basis weight in an interval.
 template <typename T>
@@ -434,9 +421,8 @@ std::vector<ErrorState<typename Trajectory::Scalar>> transition_source_errors(
   for (std::size_t s = 0; s < sources.size(); ++s) {
     input[s] = input_of(sources[s], traj);
     if (lanes.of[s] == Lanes::none || input[s].basis == Basis::initial) continue;
-    const detail::ForcingSlot slot{input[s].channel, detail::basis_function(input[s])};
-    std::size_t i = 0;
-    while (i < slots.size() && !(slots[i].channel == slot.channel && slots[i].function == slot.function)) ++i;
+    const detail::ForcingSlot slot{input[s].channel, input[s].basis, input[s].input_axis};
+    const std::size_t i = std::size_t(std::find(slots.begin(), slots.end(), slot) - slots.begin());
     if (i == slots.size()) slots.push_back(slot);
     slot_of[s] = int(i);
   }
@@ -502,7 +488,7 @@ std::vector<ErrorState<typename Trajectory::Scalar>> transition_source_errors(
       if (any_gyro) Hg.noalias() = Lp[i] * a.C;
       if (any_accel) Ha.noalias() = a.z * a.C;
       for (std::size_t s = 0; s < slots.size(); ++s) {
-        const T v = W[i] * detail::basis_at(slots[s].function, a.w_b, a.f_b);
+        const T v = W[i] * basis_value(slots[s].basis, slots[s].input_axis, a.w_b, a.f_b);
         const int c = slots[s].channel % 3;
         if (slots[s].channel < 3) acc[s] += v * Hg.col(c);
         else acc[s].template tail<6>() += v * Ha.col(c);
@@ -567,21 +553,36 @@ std::vector<ErrorState<typename Trajectory::Scalar>> transition_source_errors(
   return out;
 }
 
+/// The pass of fly_with_nodes with the sources' errors in its propagation:
+/// by the transition method (nodes at most spacing_s apart, from the pass's
+/// nodes, when some source is live) or in their lanes (`direct`); the
+/// random terms' grid nodes grid_s apart (none when 0).
+template <typename Trajectory>
+NodeFlight<typename Trajectory::Scalar> fly_sources(const Trajectory& traj,
+                                                    const std::vector<Source<typename Trajectory::Scalar>>& sources,
+                                                    SourceMethod method, typename Trajectory::Scalar step_s,
+                                                    typename Trajectory::Scalar grid_s,
+                                                    typename Trajectory::Scalar spacing_s) {
+  using T = typename Trajectory::Scalar;
+  const Lanes live = source_lanes(traj, sources);
+  const bool by_transition =
+      method == SourceMethod::transition &&
+      std::any_of(live.of.begin(), live.of.end(), [](std::size_t l) { return l != Lanes::none; });
+  NodeFlight<T> f = fly_with_nodes(traj, sources, method, step_s, by_transition ? spacing_s : T(0), grid_s);
+  if (by_transition)
+    f.propagation.errors = transition_source_errors(traj, sources, live, f.intervals, f.pass, f.propagation.nominal.C_ib);
+  return f;
+}
+
 /// Propagates the nominal and every source to injection, the sources by
-/// the transition method (see the file comment) with nodes spacing_s
-/// apart; the nominal as `propagate` flies it.
+/// the transition method (see the file comment) with nodes at most
+/// spacing_s apart; the nominal as `propagate` flies it.
 template <typename Trajectory>
 Propagation<typename Trajectory::Scalar> propagate_by_transition(
     const Trajectory& traj, const std::vector<Source<typename Trajectory::Scalar>>& sources,
     typename Trajectory::Scalar step_s, typename Trajectory::Scalar spacing_s = typename Trajectory::Scalar(node_spacing_s)) {
   using T = typename Trajectory::Scalar;
-  const Lanes live = source_lanes(traj, sources);
-  const bool any = std::any_of(live.of.begin(), live.of.end(), [](std::size_t l) { return l != Lanes::none; });
-  NodeFlight<typename Trajectory::Scalar> f =
-      fly_with_nodes(traj, sources, SourceMethod::transition, step_s, any ? spacing_s : T(0), T(0));
-  if (any)
-    f.propagation.errors = transition_source_errors(traj, sources, live, f.intervals, f.pass, f.propagation.nominal.C_ib);
-  return std::move(f.propagation);
+  return fly_sources(traj, sources, SourceMethod::transition, step_s, T(0), spacing_s).propagation;
 }
 
 }  // namespace strapdown
