@@ -91,7 +91,7 @@ class System {
     for (int k = 0; k < 2; ++k) {
       const TrueOutputs<double>& o = k == 0 ? in : measured;
       const layout::NavMap<const double> nav(x.data() + 15 * k);
-      nominal_derivative(nav, skew(o.w_b), o.f_b, gravity(m_.gravity, m_.constants, Vector3d(nav.r_i)).g_i,
+      nominal_derivative(nav, o.w_b, o.f_b, gravity(m_.gravity, m_.constants, Vector3d(nav.r_i)).g_i,
                          layout::NavMap<double>(dxdt.data() + 15 * k));
     }
   }

@@ -49,7 +49,7 @@ inline Result propagate(const Missiond& m, const std::vector<Sourced>& src, doub
     const TrueOutputs<double> in = m.outputs(seg, t);
     const NavStated nav = layout::nav_state(s.data());
     NavStated d;
-    nominal_derivative(nav, skew(in.w_b), in.f_b, point_mass_gravity(nav.r_i, m.constants.mu_m3_s2).g_i, d);
+    nominal_derivative(nav, in.w_b, in.f_b, point_mass_gravity(nav.r_i, m.constants.mu_m3_s2).g_i, d);
     layout::store(d, ds.data());
     for (std::size_t k = 0; k < src.size(); ++k) {
       const Eigen::Index o = nb * Eigen::Index(k + 1);

@@ -20,7 +20,7 @@ TEST_CASE("a positive pitch rate lowers the nose toward downrange", "[physics]")
   const Matrix3d C0 = launch_attitude(80.0 * units::rad_per_deg);
   NavStated x, d;
   x.C_ib = C0;
-  nominal_derivative(x, skew(Vector3d(0, 0.01, 0)), Vector3d::Zero().eval(), Vector3d::Zero().eval(), d);
+  nominal_derivative(x, Vector3d(0, 0.01, 0), Vector3d::Zero().eval(), Vector3d::Zero().eval(), d);
   const Vector3d nose_rate = d.C_ib.col(0);
   CHECK(nose_rate(0) > 0);  // toward east (downrange)
   CHECK(nose_rate(2) < 0);  // toward down

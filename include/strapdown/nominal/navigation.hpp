@@ -84,14 +84,20 @@ STRAPDOWN_INLINE NavState<T> advanced(const NavState<T>& x, T h, const NavState<
   return {x.C_ib + h * dxdt.C_ib, x.r_i + h * dxdt.r_i, x.v_i + h * dxdt.v_i};
 }
 
-/// Time derivative of the navigation state given the skew matrix of the
-/// body rates W_b = [w_b] (eq. 16), the specific force f_b and the gravity
-/// g_i at R: C' = C[w] (eq. 14), R'' = C a + g (eqs. 9, 10). `x` and `dxdt`
-/// are NavState or the views of layout::NavMap (members C_ib, r_i, v_i).
+/// Time derivative of the navigation state given the body rates w_b, the
+/// specific force f_b and the gravity g_i at R: C' = C[w] (eqs. 14, 16),
+/// R'' = C a + g (eqs. 9, 10). C[w] is formed component by component, two
+/// products each (column j of [w] is w x e_j), not as a product with the
+/// skew matrix and its zeros. `x` and `dxdt` are NavState or the views of
+/// layout::NavMap (members C_ib, r_i, v_i).
 template <typename T, typename Nav, typename NavOut>
-STRAPDOWN_INLINE void nominal_derivative(const Nav& x, const Matrix3<T>& W_b, const Vector3<T>& f_b,
+STRAPDOWN_INLINE void nominal_derivative(const Nav& x, const Vector3<T>& w_b, const Vector3<T>& f_b,
                                          const Vector3<T>& g_i, NavOut&& dxdt) {
-  dxdt.C_ib.noalias() = x.C_ib * W_b;
+  for (int i = 0; i < 3; ++i) {
+    dxdt.C_ib(i, 0) = x.C_ib(i, 1) * w_b(2) - x.C_ib(i, 2) * w_b(1);
+    dxdt.C_ib(i, 1) = x.C_ib(i, 2) * w_b(0) - x.C_ib(i, 0) * w_b(2);
+    dxdt.C_ib(i, 2) = x.C_ib(i, 0) * w_b(1) - x.C_ib(i, 1) * w_b(0);
+  }
   dxdt.r_i = x.v_i;
   dxdt.v_i.noalias() = x.C_ib * f_b;
   dxdt.v_i += g_i;

@@ -112,7 +112,7 @@ class ErrorMatrixSystem {
     if constexpr (!gives_state_v<Trajectory>) {
       const TrueOutputs<T> in = traj_.outputs(segment_, t);
       const Gravity<T> g = gravity(traj_.gravity, traj_.constants, Vector3<T>(y.r_i));
-      nominal_derivative(y, skew(in.w_b), in.f_b, g.g_i, dydt);
+      nominal_derivative(y, in.w_b, in.f_b, g.g_i, dydt);
       return {Matrix3<T>(y.C_ib), g.gradient, in.w_b, in.f_b};
     } else {
       return given_point(traj_.state(segment_, t), dydt);
@@ -128,7 +128,7 @@ class ErrorMatrixSystem {
     const Vector3<T> r = y.r_i;
     Vector3<T> g;
     gravity_acceleration(traj_.gravity, traj_.constants, r.data(), g.data());
-    nominal_derivative(y, skew(in.w_b), in.f_b, g, dydt);
+    nominal_derivative(y, in.w_b, in.f_b, g, dydt);
   }
 
   /// The whole right-hand side. x and dxdt: any contiguous vectors of
@@ -183,7 +183,7 @@ class ErrorMatrixSystem {
   template <typename NavOut>
   STRAPDOWN_INLINE NominalPoint<T> given_point(const TrajectoryPoint<T>& s, NavOut&& dydt) const {
     const Gravity<T> g = gravity(traj_.gravity, traj_.constants, s.nav.r_i);
-    nominal_derivative(s.nav, skew(s.outputs.w_b), s.outputs.f_b, g.g_i, dydt);
+    nominal_derivative(s.nav, s.outputs.w_b, s.outputs.f_b, g.g_i, dydt);
     return {s.nav.C_ib, g.gradient, s.outputs.w_b, s.outputs.f_b};
   }
 
@@ -235,7 +235,13 @@ struct FusedRk4 {
     T* errors = x.data() + layout::error_offset;
     if constexpr (System::integrates_nominal) {
       if (sys.inputs().blocks == 0) {  // the nominal alone: no nominal points
-        nominal_step(x, t, h, [&](int, const NavState<T>& y, T s, NavState<T>& k) { sys.nominal_only_rates(y, s, k); });
+        struct NominalOnly {  // a lambda's call is not always inlined, and its stages pass through memory
+          const System& sys;
+          STRAPDOWN_INLINE void operator()(int, const NavState<T>& y, T s, NavState<T>& k) const {
+            sys.nominal_only_rates(y, s, k);
+          }
+        };
+        nominal_step(x, t, h, NominalOnly{sys});
         return;
       }
       Rk4Stages<T> p;
