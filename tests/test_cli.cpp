@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <unistd.h>
 #include <filesystem>
@@ -845,4 +846,32 @@ TEST_CASE("targeting: the solved table, every table about the solved nominal, ex
     CHECK(r.err.find("targeting did not converge after") != std::string::npos);
     CHECK(r.err.find("residual") != std::string::npos);
   }
+}
+
+TEST_CASE("a near-circular orbit: the orbit table warns, with the errors' de of its total row, and an elliptic one does not", "[cli]") {
+  // Expected: the warning's de is hypot(dex, dey) of the table's all,total
+  // row (tables.hpp near_circular), at the message's four digits.
+  const Run c = run("--table orbit '" + test::source_path("configs/memo_circular.yaml") + "'");
+  REQUIRE(c.status == 0);
+  const std::vector<std::string> rows = lines(c.out);
+  const std::vector<std::string> total = cells(rows.back()), head = cells(rows.front());
+  REQUIRE(total[0] == "all");
+  const auto column = [&](const std::string& name) {
+    return std::stod(total[std::size_t(std::find(head.begin(), head.end(), name) - head.begin())]);
+  };
+  const double de = std::hypot(column("dex"), column("dey"));
+  const std::size_t at = c.err.find("the errors' de = ");
+  REQUIRE(at != std::string::npos);
+  CHECK(c.err.find("warning: the injection orbit is near-circular") != std::string::npos);
+  CHECK(std::stod(c.err.substr(at + 17)) == Approx(de).epsilon(1e-3));
+  // The memo's orbit (e = 0.0036) with errors a hundredth of the memo's:
+  // e is well above their de, and nothing is said.
+  std::string text = slurp(nominal);
+  const std::size_t inst = text.find("instruments:");
+  REQUIRE(inst != std::string::npos);
+  text = text.substr(0, inst) + "instruments:\n  gyro: {drift_deg_h: [0.001, 0.001, 0.001]}\n";
+  const Run e = run("--table orbit '" + write_config("elliptic.yaml", text).string() + "'");
+  REQUIRE(e.status == 0);
+  CHECK(e.err.find("near-circular") == std::string::npos);
+  CHECK(lines(e.out).size() > 2);
 }

@@ -18,6 +18,14 @@ inline std::string format_number(double x) {
   return r.ec == std::errc() ? std::string(buf, r.ptr) : std::string("nan");
 }
 
+/// x to four significant digits, for a message (not a table: it does not
+/// read back as x).
+inline std::string format_brief(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
 /// A coefficient of `si` SI written in a unit of `si_per_unit` SI (the
 /// config's unit, CoefficientInfo::unit), as format_number writes it. A
 /// value within 2 ulp of a number of 15 significant digits is written as

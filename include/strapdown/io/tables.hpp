@@ -316,10 +316,10 @@ inline std::string config_summary(const Config& cfg, const std::string& method, 
 inline std::vector<std::string> warnings(const TableNotes& notes) {
   std::vector<std::string> out;
   if (const std::optional<OrbitNote>& n = notes.orbit)
-    out.push_back("warning: the injection orbit is near-circular (e = " + format_number(n->e) +
-                  ", not well above the errors' de = " + format_number(n->de) +
+    out.push_back("warning: the injection orbit is near-circular (e = " + format_brief(n->e) +
+                  ", not well above the errors' de = " + format_brief(n->de) +
                   "): dperigee and dapogee, linear in d|e|, are not meaningful; for a circular orbit their RMS is "
-                  "sqrt(da^2 + (a de)^2) = " + format_number(n->circular_rms_km) + " km (docs/csv.md)");
+                  "sqrt(da^2 + (a de)^2) = " + format_brief(n->circular_rms_km) + " km (docs/csv.md)");
   return out;
 }
 

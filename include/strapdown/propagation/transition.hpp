@@ -453,48 +453,62 @@ std::vector<ErrorState<typename Trajectory::Scalar>> transition_source_errors(
   std::vector<V9> acc(slots.size(), V9::Zero());
   M93 Lx = M93::Zero();  // [Q; L]: phi(tf) and eta per unit phi(t)
   Lx.template topRows<3>().setIdentity();
-  std::vector<M93> Lp;
-  std::vector<M63> K;
-  std::vector<T> W;
+  // The sweep keeps only the nodes whose weights are still open (a ring):
+  // sub-interval j's window reaches nodes j - 4 to j + 5, so a node's
+  // weight is final, and its terms are added, once the sweep is six nodes
+  // below it.
+  constexpr std::size_t ring = 16;
+  std::array<M93, ring> Lr;  // L at the node
+  std::array<M63, ring> Kr;  // -z [a x] at the node
+  std::array<T, ring> Wr;    // the node's quadrature weight
   detail::WeightCache<T> weights;
   const auto& impulses = traj.impulses();
   for (std::size_t pi = pieces.size(); pi-- > 0;) {
     const Piece& pc = pieces[pi];
     const std::size_t n = pc.hi - pc.lo + 1;
-    Lp.assign(n, M93::Zero());
-    K.resize(n);
-    W.assign(n, T(0));
-    for (std::size_t i = 0; i < n; ++i) {
-      const Node& a = nd[q[pc.lo + i]];
-      K[i].noalias() = -a.z * skew(Vector3<T>(a.C * a.f_b));
-    }
-    Lp[n - 1] = Lx;
+    const auto node = [&](std::size_t i) -> const Node& { return nd[q[pc.lo + i]]; };
+    std::size_t opened = n;  // nodes [opened, n) have their K and W
+    const auto open = [&](std::size_t down_to) {
+      for (; opened > down_to; --opened) {
+        const Node& a = node(opened - 1);
+        Kr[(opened - 1) % ring].noalias() = -a.z * skew(Vector3<T>(a.C * a.f_b));
+        Wr[(opened - 1) % ring] = T(0);
+      }
+    };
+    std::size_t added = n;  // nodes [added, n) are in acc
+    const auto add = [&](std::size_t down_to) {
+      for (; added > down_to; --added) {
+        const std::size_t i = added - 1;
+        const Node& a = node(i);
+        M93 Hg;
+        M63 Ha;
+        if (any_gyro) Hg.noalias() = Lr[i % ring] * a.C;
+        if (any_accel) Ha.noalias() = a.z * a.C;
+        for (std::size_t s = 0; s < slots.size(); ++s) {
+          const T v = Wr[i % ring] * basis_value(slots[s].basis, slots[s].input_axis, a.w_b, a.f_b);
+          const int c = slots[s].channel % 3;
+          if (slots[s].channel < 3) acc[s] += v * Hg.col(c);
+          else acc[s].template tail<6>() += v * Ha.col(c);
+        }
+      }
+    };
+    open(n - 1);
+    Lr[(n - 1) % ring] = Lx;
     for (std::size_t j = n - 1; j-- > 0;) {
       const std::size_t s0 = detail::window_start(j, 0, n - 1, detail::quadrature_window);
       const std::size_t m = std::min(detail::quadrature_window, n);
+      open(s0);
       T t[detail::quadrature_window];
-      for (std::size_t r = 0; r < m; ++r) t[r] = nd[q[pc.lo + s0 + r]].t;
-      const T(&w)[detail::quadrature_window] = weights(t, m, nd[q[pc.lo + j]].t, nd[q[pc.lo + j + 1]].t);
-      Lp[j] = Lp[j + 1];
+      for (std::size_t r = 0; r < m; ++r) t[r] = node(s0 + r).t;
+      const T(&w)[detail::quadrature_window] = weights(t, m, node(j).t, node(j + 1).t);
       for (std::size_t r = 0; r < m; ++r) {
-        Lp[j].template bottomRows<6>() += w[r] * K[s0 + r];
-        W[s0 + r] += w[r];
+        Lx.template bottomRows<6>() += w[r] * Kr[(s0 + r) % ring];
+        Wr[(s0 + r) % ring] += w[r];
       }
+      Lr[j % ring] = Lx;
+      if (j + 6 < n) add(j + 6);
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      const Node& a = nd[q[pc.lo + i]];
-      M93 Hg;
-      M63 Ha;
-      if (any_gyro) Hg.noalias() = Lp[i] * a.C;
-      if (any_accel) Ha.noalias() = a.z * a.C;
-      for (std::size_t s = 0; s < slots.size(); ++s) {
-        const T v = W[i] * basis_value(slots[s].basis, slots[s].input_axis, a.w_b, a.f_b);
-        const int c = slots[s].channel % 3;
-        if (slots[s].channel < 3) acc[s] += v * Hg.col(c);
-        else acc[s].template tail<6>() += v * Ha.col(c);
-      }
-    }
-    Lx = Lp[0];
+    add(0);
     const std::size_t k = nd[q[pc.lo]].interval;
     const bool first_of_interval = pi == 0 || nd[q[pieces[pi - 1].lo]].interval != k;
     if (!first_of_interval) continue;
