@@ -304,10 +304,24 @@ NodeFlight<typename Trajectory::Scalar> fly_with_nodes(const Trajectory& traj,
     };
     const std::int64_t every_grid = steps_of(grid_s);
     const bool quadrature = quadrature_s > T(0);
+    // Each interval's quadrature spacing, and at most how many nodes are to
+    // come (for a given trajectory an estimate: its pieces place the
+    // quadrature's nodes).
+    std::vector<T> spacings(grid.intervals.size(), T(0));
+    std::size_t expected = 1;
+    for (std::size_t i = 0; i < grid.intervals.size(); ++i) {
+      const Interval<T>& iv = grid.intervals[i];
+      const std::int64_t calls = iv.steps + iv.lead + iv.tail;
+      expected += 2 + std::size_t(every_grid ? calls / every_grid : 0);
+      if (!quadrature) continue;
+      spacings[i] = quadrature_spacing(quadrature_s, traj.peak_outputs(traj.segment(iv)).w_b);
+      const std::int64_t every = steps_of(spacings[i]);
+      // An interval too short for a whole window has a node every step.
+      expected += std::size_t(calls < std::int64_t(detail::quadrature_window - 1) * every ? calls : calls / every);
+    }
+    pass.nodes.reserve(expected);
     std::int64_t every_quad = 0;  // in the interval entered
     T spacing_s = T(0);
-    const std::int64_t densest = std::max<std::int64_t>(1, every_grid ? every_grid : steps_of(quadrature_s));
-    pass.nodes.reserve(std::size_t(grid.total_steps() / densest) + 2 * grid.intervals.size() + 1);
     const std::vector<T> breaks = trajectory_breakpoints(traj);
     std::vector<std::pair<T, bool>> pieces;  // a given trajectory's quadrature nodes in this interval
     std::size_t next = 0, k = 0;
@@ -334,7 +348,7 @@ NodeFlight<typename Trajectory::Scalar> fly_with_nodes(const Trajectory& traj,
       n.quadrature = quadrature;
       pass.nodes.push_back(n);
       if (!quadrature) return;
-      spacing_s = quadrature_spacing(quadrature_s, traj.peak_outputs(traj.segment(iv)).w_b);
+      spacing_s = spacings[interval];
       every_quad = steps_of(spacing_s);
       if constexpr (given) {
         pieces = detail::piece_nodes(iv, breaks, spacing_s);
