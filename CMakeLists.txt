@@ -1,5 +1,9 @@
 cmake_minimum_required(VERSION 3.16)
-project(strapdown VERSION 0.1.0 LANGUAGES CXX)
+# The version is written once, in include/strapdown/version.hpp.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/strapdown/version.hpp" strapdown_version_line
+     REGEX "^#define STRAPDOWN_VERSION_STRING \"[0-9]+\\.[0-9]+\\.[0-9]+\"$")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" strapdown_version "${strapdown_version_line}")
+project(strapdown VERSION ${strapdown_version} LANGUAGES CXX)
 
 # Optimised by default: a budget is ~10^5 RK4 steps of a few hundred states.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -113,7 +117,6 @@ if(STRAPDOWN_BUILD_CLI)
     target_link_libraries(strapdown_budget PRIVATE strapdown::io CLI11::CLI11 $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
   endif()
   target_compile_options(strapdown_budget PRIVATE ${strapdown_flags})
-  target_compile_definitions(strapdown_budget PRIVATE STRAPDOWN_VERSION="${PROJECT_VERSION}")
   install(TARGETS strapdown_budget RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

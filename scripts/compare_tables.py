@@ -57,7 +57,9 @@ def run(binary, root, config, table, extra, tmp):
     p = subprocess.run(args, capture_output=True, text=True, cwd=root)
     out = p.stdout
     if samples is not None and samples.exists():
-        out += "\n#samples\n" + samples.read_text()
+        # The run line (samples.hpp: seed, step, fingerprint) is not compared: the samples are.
+        text = "".join(l for l in samples.read_text().splitlines(keepends=True) if not l.startswith("# strapdown_samples"))
+        out += "\n#samples\n" + text
         samples.unlink()
     # Progress lines come only after a second, with the elapsed time: not behaviour.
     err = re.sub(r"^strapdown_budget: [a-z -]+ [0-9]+/[0-9]+ in [0-9.e+-]+ s\n", "", p.stderr, flags=re.M)

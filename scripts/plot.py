@@ -68,6 +68,8 @@ def read_table(path, required):
         raise PlotError(f"{name}: {e.strerror}")
     if not text.strip():
         raise PlotError(f"{name}: empty input; expected a strapdown_budget CSV table")
+    # A samples file (--samples-out) opens with a comment line: the run.
+    text = "".join(l for l in text.splitlines(keepends=True) if not l.startswith("#"))
     reader = csv.DictReader(io.StringIO(text))
     missing = [c for c in required if c not in (reader.fieldnames or [])]
     if missing:

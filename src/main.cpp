@@ -23,10 +23,6 @@
 #include <string>
 #include <unistd.h>
 
-#ifndef STRAPDOWN_VERSION
-#define STRAPDOWN_VERSION "unknown"
-#endif
-
 namespace {
 
 namespace io = strapdown::io;
@@ -133,13 +129,13 @@ std::string table_help() {
 
 Options parse_args(int argc, char** argv) {
   Options o;
-  std::string integrator, step, every, samples, seed, threads, frame;
+  std::string integrator, step, every, samples, seed, threads, frame, sample_range;
   CLI::App app("Linear error budget of a strapdown inertial package at orbit injection\n"
                "(NAL TM-225, the error-matrix method). Writes one CSV table to stdout or FILE.",
                program);
   app.get_formatter()->column_width(20);
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated flag: the last wins
-  app.set_version_flag("--version", std::string(program) + " " + STRAPDOWN_VERSION);
+  app.set_version_flag("--version", std::string(program) + " " + strapdown::version);
   std::vector<std::string> names;
   for (const io::TableInfo& t : io::tables()) names.push_back(t.name);
   const auto one_of = [](std::vector<std::string> allowed, std::string what) {
@@ -175,7 +171,18 @@ Options parse_args(int argc, char** argv) {
                  "monte-carlo: seed of the random streams (default 1); the\n"
                  "result is the same for a seed whatever the thread count")
       ->type_name("S");
-  app.add_option("--samples-out", o.samples_out, "monte-carlo: also write every sample's errors to F (CSV)")
+  app.add_option("--samples-out", o.samples_out,
+                 "monte-carlo: also write every sample's errors to F (CSV,\n"
+                 "its first line the run: seed, step, a fingerprint)")
+      ->type_name("F");
+  app.add_option("--sample-range", sample_range,
+                 "monte-carlo: fly samples A to B-1 of the seed's sequence\n"
+                 "(a shard, instead of --samples)")
+      ->type_name("A:B");
+  app.add_option("--samples-in", o.request.settings.samples_in,
+                 "monte-carlo: no flights; the table of the samples in F\n"
+                 "(repeatable: shards of --sample-range, together samples\n"
+                 "0 to N-1 of this config, seed and step)")
       ->type_name("F");
   app.add_option("--threads", threads, tables_taking(io::threads_option) + ": threads (default: all cores)")
       ->type_name("T");
@@ -210,8 +217,23 @@ Options parse_args(int argc, char** argv) {
   if (!threads.empty()) o.request.settings.threads = unsigned(whole_number("--threads", threads, 1));
   if (!frame.empty()) o.frame = frame == "local" ? strapdown::Frame::local : strapdown::Frame::inertial;
   const io::TableInfo table = *io::find_table(o.request.table);
-  if (!o.samples_out.empty() && !(table.options & io::samples_option))
-    usage_failure("--samples-out needs --table " + tables_taking(io::samples_option));
+  if (!sample_range.empty()) {
+    const std::size_t colon = sample_range.find(':');
+    if (colon == std::string::npos) usage_failure("--sample-range: '" + sample_range + "' is not A:B");
+    const std::uint64_t a = whole_number("--sample-range", sample_range.substr(0, colon), 0),
+                        b = whole_number("--sample-range", sample_range.substr(colon + 1), 1);
+    if (b <= a) usage_failure("--sample-range: " + sample_range + " is empty (B must be above A)");
+    o.request.settings.sample_range = {a, b};
+  }
+  const io::TableSettings& set = o.request.settings;
+  for (const auto& [given, flag] : {std::pair{!o.samples_out.empty(), "--samples-out"},
+                                    std::pair{bool(set.sample_range), "--sample-range"},
+                                    std::pair{!set.samples_in.empty(), "--samples-in"}})
+    if (given && !(table.options & io::samples_option))
+      usage_failure(std::string(flag) + " needs --table " + tables_taking(io::samples_option));
+  if (set.sample_range && !samples.empty()) usage_failure("--sample-range and --samples: give one");
+  if (!set.samples_in.empty() && (set.sample_range || !samples.empty() || !o.samples_out.empty()))
+    usage_failure("--samples-in builds the table from saved samples: no --samples, --sample-range or --samples-out");
   if (o.frame && !(table.options & io::frame_option))
     usage_failure("--frame applies to " + tables_taking(io::frame_option) + ", not to --table " + o.request.table);
   o.request.settings.frame = o.frame.value_or(strapdown::Frame::local);

@@ -678,7 +678,8 @@ TEST_CASE("the inertial frame (--frame inertial): inertial components instead of
   const fs::path samples = scratch() / "samples_inertial.csv";
   REQUIRE(run("--frame inertial --table monte-carlo --samples 2 --step 0.05 --samples-out '" + samples.string() + "' '" +
               nominal + "'").status == 0);
-  CHECK(lines(slurp(samples))[0] == "sample," + comps);
+  CHECK(lines(slurp(samples))[0].rfind("# strapdown_samples ", 0) == 0);
+  CHECK(lines(slurp(samples))[1] == "sample," + comps);
   const std::vector<std::string> a = cells(lines(run("--frame inertial" + step + " '" + nominal + "'").out).back());
   const std::vector<std::string> b = cells(lines(run(step + " '" + nominal + "'").out).back());
   auto norm = [](const std::vector<std::string>& x, std::size_t from) {
@@ -874,4 +875,80 @@ TEST_CASE("a near-circular orbit: the orbit table warns, with the errors' de of 
   REQUIRE(e.status == 0);
   CHECK(e.err.find("near-circular") == std::string::npos);
   CHECK(lines(e.out).size() > 2);
+}
+
+TEST_CASE("Monte Carlo shards: --sample-range pieces merged by --samples-in give the table of one run", "[cli]") {
+  // Expected: the CLI's own --samples 40 at the same seed and step (issue
+  // 22: the same table to the last digit, and the same sample rows).
+  const std::string step = " --step 0.05 ";
+  const auto shard = [&](const std::string& range, const std::string& extra = "") {
+    const fs::path p = scratch() / ("shard_" + range.substr(0, range.find(':')) + extra.substr(extra.find_last_of(' ') + 1) + ".csv");
+    const Run r = run("--table monte-carlo" + step + extra + " --sample-range " + range + " --samples-out '" + p.string() +
+                      "' '" + nominal + "'");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    return p.string();
+  };
+  const std::string a = shard("0:10"), b = shard("10:25"), c = shard("25:40");
+  const fs::path whole = scratch() / "whole_samples.csv";
+  const Run one = run("--table monte-carlo" + step + "--samples 40 --samples-out '" + whole.string() + "' '" + nominal + "'");
+  REQUIRE(one.status == 0);
+  const auto merged = [&](const std::vector<std::string>& files) {
+    std::string args;
+    for (const std::string& f : files) args += " --samples-in '" + f + "'";
+    return run("--table monte-carlo" + step + args + " '" + nominal + "'");
+  };
+  const Run m = merged({c, a, b});  // in any order
+  INFO(m.err);
+  REQUIRE(m.status == 0);
+  CHECK(m.out == one.out);
+  // Each shard's rows are the whole run's rows of its indices, to the bit.
+  std::vector<std::string> rows;
+  for (const std::string& f : {a, b, c}) {
+    const std::vector<std::string> l = lines(slurp(f));
+    CHECK(l[0] == lines(slurp(whole))[0]);  // the same run line
+    rows.insert(rows.end(), l.begin() + 2, l.end());
+  }
+  const std::vector<std::string> w = lines(slurp(whole));
+  CHECK(rows == std::vector<std::string>(w.begin() + 2, w.end()));
+  CHECK(w[0].find(" seed=1 step_s=0.05 frame=local fingerprint=") != std::string::npos);
+  // A missing shard, a shard given twice, a shard of another seed or of
+  // another package: exit 3, the file named, nothing on stdout.
+  const std::string other_seed = shard("10:25", " --seed 2");
+  std::string text = slurp(nominal);
+  text.replace(text.find("drift_deg_h: [0.1,"), 18, "drift_deg_h: [0.2,");
+  const fs::path other = write_config("other_package.yaml", text);
+  const fs::path other_samples = scratch() / "other_package_samples.csv";
+  REQUIRE(run("--table monte-carlo" + step + "--sample-range 10:25 --samples-out '" + other_samples.string() + "' '" +
+              other.string() + "'").status == 0);
+  const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
+      {{a, c}, c + ":3:1: samples 10 to 24 are missing"},
+      {{a, b, b, c}, b + ":3:1: sample 10 is given twice"},
+      {{a, other_seed, c}, other_seed + ":1:1: drawn with seed 2, this run's is 1"},
+      {{a, other_samples.string(), c}, other_samples.string() + ":1:1: drawn with fingerprint"},
+  };
+  for (const auto& [files, message] : bad) {
+    const Run r = merged(files);
+    INFO(r.err);
+    CHECK(r.status == 3);
+    CHECK(r.out.empty());
+    CHECK(r.err.find(message) != std::string::npos);
+  }
+  // Not a samples file: its line named.
+  const fs::path junk = write_config("junk_samples.csv", "sample,dVv_m_s\n0,1\n");
+  const Run j = merged({junk.string()});
+  CHECK(j.status == 3);
+  CHECK(j.err.find(junk.string() + ":1:1: the first line must be") != std::string::npos);
+  // Usage: an empty range, both --samples and --sample-range, --samples-in
+  // with flights asked for, a table that draws no samples.
+  for (const char* args : {"--table monte-carlo --sample-range 5:5", "--table monte-carlo --sample-range 5",
+                           "--table monte-carlo --samples 4 --sample-range 0:4",
+                           "--table budget --sample-range 0:4"}) {
+    INFO(args);
+    const Run r = run(std::string(args) + " '" + nominal + "'");
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+  }
+  const Run u = run("--table monte-carlo --samples-in '" + a + "' --samples-out x.csv '" + nominal + "'");
+  CHECK(u.status == 2);
 }

@@ -12,6 +12,7 @@
 /// (strapdown/propagation/cvode.hpp, SUNDIALS).
 
 #include "strapdown/types.hpp"
+#include "strapdown/version.hpp"
 #include "strapdown/so3.hpp"
 #include "strapdown/errors.hpp"
 #include "strapdown/parallel.hpp"

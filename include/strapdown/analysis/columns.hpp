@@ -92,9 +92,9 @@ inline std::string columns_header(Frame frame, ColumnSet set = ColumnSet::all) {
   return out;
 }
 
-/// Column c (CSV order) of a row, SI.
+/// Column c (CSV order) of a row, SI, to be written.
 template <typename T>
-T column_value(const ErrorColumns<T>& row, std::size_t c) {
+T& column_ref(ErrorColumns<T>& row, std::size_t c) {
   if (c < 3) return row.dv_m_s(Eigen::Index(c));
   if (c < 6) return row.dr_m(Eigen::Index(c - 3));
   switch (c) {
@@ -104,6 +104,12 @@ T column_value(const ErrorColumns<T>& row, std::size_t c) {
     case 9: return row.de;
     default: return row.dplane_rad;
   }
+}
+
+/// Column c (CSV order) of a row, SI.
+template <typename T>
+T column_value(const ErrorColumns<T>& row, std::size_t c) {
+  return column_ref(const_cast<ErrorColumns<T>&>(row), c);
 }
 
 /// Applies f(out_column, in_column) to every column of a row pair, in CSV order.

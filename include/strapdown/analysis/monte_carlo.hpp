@@ -25,8 +25,8 @@ namespace strapdown {
 /// the exact element differences; or in the inertial axes (components only).
 using MonteCarloSample = ErrorColumns<double>;
 
-/// How many samples are flown side by side: four doubles, one AVX2
-/// vector (two SSE2 ones). A sample's result does not depend on it.
+/// How many samples are flown side by side: eight doubles, two AVX2
+/// vectors (four SSE2 ones). A sample's result does not depend on it.
 constexpr int monte_carlo_lanes = 8;
 
 /// A sample's coefficients from its stream: every configured deterministic
@@ -81,6 +81,38 @@ inline MonteCarloSample sample_errors(const NavState<double>& truth, const NavSt
   s.de = (oi.eccentricity_vector - o.eccentricity_vector).norm();
   s.dplane_rad = (oi.angular_momentum.normalized() - o.angular_momentum.normalized()).norm();
   return s;
+}
+
+/// A fingerprint of what a Monte Carlo's samples depend on besides their
+/// seed and index: the true flight's state at injection (its bits: a
+/// function of the whole nominal and of the step) and the package's
+/// sources and random terms (coefficient, axis, value, window, tau), by
+/// 64-bit FNV-1a. Samples of one fingerprint, seed and step are samples of
+/// one sequence, however they were split.
+inline std::uint64_t monte_carlo_fingerprint(const NavState<double>& truth, const InstrumentErrorsd& sigma,
+                                             double step_s) {
+  std::uint64_t h = 14695981039346656037ull;
+  const auto bytes = [&](const void* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<const unsigned char*>(p)[i]) * 1099511628211ull;
+  };
+  const auto number = [&](double x) { bytes(&x, sizeof x); };
+  const auto integer = [&](std::int64_t x) { bytes(&x, sizeof x); };
+  number(step_s);
+  for (const Vector3d& v : {Vector3d(truth.r_i), Vector3d(truth.v_i)})
+    for (int i = 0; i < 3; ++i) number(v(i));
+  for (int i = 0; i < 9; ++i) number(truth.C_ib.data()[i]);
+  for (const Sourced& s : sources(sigma)) {
+    integer(std::int64_t(s.coefficient));
+    integer(s.axis);
+    integer(s.input);
+    for (double x : {s.value, s.window_begin_s, s.window_end_s}) number(x);
+  }
+  for (const RandomTerm<double>& t : random_terms(sigma)) {
+    integer(std::int64_t(t.coefficient));
+    integer(t.axis);
+    for (double x : {t.value, t.tau_s}) number(x);
+  }
+  return h;
 }
 
 /// Samples first to first + count - 1 of the sequence of `seed`, in order,

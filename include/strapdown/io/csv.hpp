@@ -229,17 +229,6 @@ inline std::string history_csv(const std::vector<HistoryRow>& rows, Frame frame 
   return out;
 }
 
-/// `--samples-out`: every Monte Carlo sample's injection errors, signed.
-inline std::string monte_carlo_samples_csv(const std::vector<MonteCarloSample>& samples, Frame frame = Frame::local) {
-  std::string out = samples_header(frame) + "\n";
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    out += std::to_string(i);
-    detail::error_cells(out, samples[i], frame);
-    out += '\n';
-  }
-  return out;
-}
-
 /// `--table injection`: the nominal injection conditions (the range is
 /// measured from the first sample's position for an imported trajectory).
 inline std::string injection_csv(const InjectionSummary<double>& s, std::optional<double> final_mass_t,

@@ -11,6 +11,7 @@
 #include "strapdown/analysis/requirements.hpp"
 #include "strapdown/analysis/targeting.hpp"
 #include "strapdown/analysis/monte_carlo.hpp"
+#include "strapdown/io/samples.hpp"
 #include "strapdown/analysis/validation.hpp"
 #include "strapdown/errors.hpp"
 #include "strapdown/io/config.hpp"
@@ -54,6 +55,11 @@ struct TableSettings {
   unsigned threads = 0;            ///< 0: all cores
   std::optional<double> every_s;   ///< the table's default when empty
   bool want_samples = false;       ///< monte-carlo: also write every sample (TableOutput::samples)
+  /// monte-carlo: fly samples [first, second) of the seed's sequence
+  /// instead of 0 to samples - 1 (a shard).
+  std::optional<std::pair<std::uint64_t, std::uint64_t>> sample_range;
+  /// monte-carlo: no flights, the table of these samples files (samples.hpp).
+  std::vector<std::string> samples_in;
   /// A progress reporter for a long run named `what`, or none.
   std::function<Progress(const char* what)> progress;
 
@@ -192,10 +198,26 @@ inline const auto& table_registry() {
                   const TableSettings& o = f.settings;
                   // The linear budget first: a bad frame fails before the flights.
                   const BudgetRowd linear = budget(f.trajectory, f.config.instruments, f.propagator, o.frame).back();
-                  const MonteCarlo mc = monte_carlo(f.trajectory, f.config.instruments, o.samples, o.seed, f.step_s,
-                                                    o.threads, o.progress_for("monte-carlo samples"), o.frame);
-                  TableOutput out{monte_carlo_csv(mc.rms, linear, o.frame)};
-                  if (o.want_samples) out.samples = monte_carlo_samples_csv(mc.samples, o.frame);
+                  const NavState<double> truth = fly_truth(f.trajectory, f.step_s);
+                  const SampleRun run{strapdown::version, o.seed, f.step_s, o.frame,
+                                      monte_carlo_fingerprint(truth, f.config.instruments, f.step_s)};
+                  std::vector<MonteCarloSample> samples;
+                  if (!o.samples_in.empty()) {
+                    std::vector<SamplesFile> files;
+                    for (const std::string& path : o.samples_in) files.push_back(read_samples_csv(path));
+                    samples = merge_samples(files, run);
+                  } else {
+                    const auto [first, end] = o.sample_range.value_or(std::pair<std::uint64_t, std::uint64_t>{0, o.samples});
+                    samples = monte_carlo_samples(f.trajectory, truth, f.config.instruments, o.seed, first,
+                                                  std::size_t(end - first), f.step_s, o.threads,
+                                                  o.progress_for("monte-carlo samples"), o.frame);
+                  }
+                  TableOutput out;
+                  if (o.want_samples)
+                    out.samples = monte_carlo_samples_csv(samples, run, o.sample_range ? o.sample_range->first : 0);
+                  // The RMS of the samples as their file holds them (samples.hpp).
+                  for (MonteCarloSample& x : samples) x = as_read_back(x, o.frame);
+                  out.table = monte_carlo_csv(sample_rms(samples), linear, o.frame);
                   return out;
                 }},
       TableSpec{"requirements",

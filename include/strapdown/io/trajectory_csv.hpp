@@ -39,6 +39,36 @@ struct TrajectoryFile {
 };
 
 namespace detail {
+/// A CSV row's cells (no quoting: the numeric files have none) and the
+/// column (1-based character) each starts at.
+inline void split_row(const std::string& row, std::vector<std::string>& cells, std::vector<int>& at) {
+  cells.clear();
+  at.clear();
+  std::size_t b = 0;
+  for (;;) {
+    const std::size_t c = row.find(',', b);
+    cells.push_back(row.substr(b, c == std::string::npos ? std::string::npos : c - b));
+    at.push_back(int(b) + 1);
+    if (c == std::string::npos) break;
+    b = c + 1;
+  }
+}
+
+/// Cell `c` of column `column` as a finite number (strtod: correctly
+/// rounded, so the CSV writer's shortest text reads back to its double);
+/// ConfigError at file:line:col otherwise.
+inline double number_cell(const std::string& c, const std::string& column, const std::string& file, int line,
+                          int col) {
+  char* stop = nullptr;
+  errno = 0;
+  const double x = c.empty() ? 0.0 : std::strtod(c.c_str(), &stop);
+  if (c.empty() || *stop != '\0' || std::isspace(static_cast<unsigned char>(c[0])))
+    throw ConfigError(file, line, col, "'" + column + "' must be a number, not '" + c + "'");
+  if (!std::isfinite(x) || errno == ERANGE)
+    throw ConfigError(file, line, col, "'" + column + "' must be a finite number, not '" + c + "'");
+  return x;
+}
+
 inline std::vector<std::string> split_header() {
   std::vector<std::string> names;
   std::string h = trajectory_header, cell;
@@ -59,19 +89,9 @@ inline TrajectoryFile parse_trajectory_csv(const std::string& text, const std::s
   std::vector<int> qw_columns;  // where each row's qw cell starts
   for_each_line(text, [&](const std::string& row, int number, bool last) {
     line = number;
-    // Cells and the column (1-based character) each starts at.
     std::vector<std::string> cells;
     std::vector<int> at;
-    {
-      std::size_t b = 0;
-      for (;;) {
-        const std::size_t c = row.find(',', b);
-        cells.push_back(row.substr(b, c == std::string::npos ? std::string::npos : c - b));
-        at.push_back(int(b) + 1);
-        if (c == std::string::npos) break;
-        b = c + 1;
-      }
-    }
+    detail::split_row(row, cells, at);
     if (line == 1) {
       for (std::size_t k = 0; k < cells.size() || k < trajectory_state_columns; ++k) {
         if (k >= names.size())
@@ -98,15 +118,7 @@ inline TrajectoryFile parse_trajectory_csv(const std::string& text, const std::s
                                            std::to_string(columns));
     std::array<double, trajectory_columns> v{};
     for (std::size_t k = 0; k < columns; ++k) {
-      const std::string& c = cells[k];
-      char* stop = nullptr;
-      errno = 0;
-      const double x = c.empty() ? 0.0 : std::strtod(c.c_str(), &stop);
-      if (c.empty() || *stop != '\0' || std::isspace(static_cast<unsigned char>(c[0])))
-        throw ConfigError(name, line, at[k], "'" + names[k] + "' must be a number, not '" + c + "'");
-      if (!std::isfinite(x) || errno == ERANGE)
-        throw ConfigError(name, line, at[k], "'" + names[k] + "' must be a finite number, not '" + c + "'");
-      v[k] = x;
+      v[k] = detail::number_cell(cells[k], names[k], name, line, at[k]);
     }
     TrajectorySampled s;
     s.t_s = v[0];
