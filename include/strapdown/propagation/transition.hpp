@@ -21,12 +21,12 @@
 /// on both sides of each event: C, G, w_b, f_b. Phi is then integrated node
 /// to node by RK4 (6 x 6, G at the midpoint by the cubic through the four
 /// nearest nodes of the interval, or from a given trajectory itself), and
-/// a backward sweep forms L and each integral with the cubic through four
-/// nodes of the same piece (weights by two-point Gauss-Legendre, exact for
-/// cubics): an error of order (spacing / time scale)^4. A piece is an event
-/// interval, cut further at a given trajectory's breakpoints (its samples,
-/// where the interpolants' derivatives jump); a given trajectory's pieces
-/// get nodes of their own, at least four each.
+/// a backward sweep forms L and each integral with the quintic through six
+/// nodes of the same piece (weights by three-point Gauss-Legendre, exact
+/// for quintics): an error of order (spacing / time scale)^6. A piece is an
+/// event interval, cut further at a given trajectory's breakpoints (its
+/// samples, where the interpolants' derivatives jump); a given
+/// trajectory's pieces get nodes of their own, at least three parts each.
 ///
 /// Every source's term is its value times one basis function (1, w_j, f_j
 /// or f_j^2) on one output axis, so the sweep integrates each (channel,
