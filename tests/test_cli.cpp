@@ -852,7 +852,7 @@ TEST_CASE("targeting: the solved table, every table about the solved nominal, ex
 TEST_CASE("a near-circular orbit: the orbit table warns, with the errors' de of its total row, and an elliptic one does not", "[cli]") {
   // Expected: the warning's de is hypot(dex, dey) of the table's all,total
   // row (tables.hpp near_circular), at the message's four digits.
-  const Run c = run("--table orbit '" + test::source_path("configs/memo_circular.yaml") + "'");
+  const Run c = run("--table orbit --step 0.1 '" + test::source_path("configs/memo_circular.yaml") + "'");
   REQUIRE(c.status == 0);
   const std::vector<std::string> rows = lines(c.out);
   const std::vector<std::string> total = cells(rows.back()), head = cells(rows.front());
@@ -871,7 +871,7 @@ TEST_CASE("a near-circular orbit: the orbit table warns, with the errors' de of 
   const std::size_t inst = text.find("instruments:");
   REQUIRE(inst != std::string::npos);
   text = text.substr(0, inst) + "instruments:\n  gyro: {drift_deg_h: [0.001, 0.001, 0.001]}\n";
-  const Run e = run("--table orbit '" + write_config("elliptic.yaml", text).string() + "'");
+  const Run e = run("--table orbit --step 0.1 '" + write_config("elliptic.yaml", text).string() + "'");
   REQUIRE(e.status == 0);
   CHECK(e.err.find("near-circular") == std::string::npos);
   CHECK(lines(e.out).size() > 2);
@@ -880,7 +880,7 @@ TEST_CASE("a near-circular orbit: the orbit table warns, with the errors' de of 
 TEST_CASE("Monte Carlo shards: --sample-range pieces merged by --samples-in give the table of one run", "[cli]") {
   // Expected: the CLI's own --samples 40 at the same seed and step (issue
   // 22: the same table to the last digit, and the same sample rows).
-  const std::string step = " --step 0.05 ";
+  const std::string step = " --step 0.1 ";  // coarse: these are the files' checks, not the flights'
   const auto shard = [&](const std::string& range, const std::string& extra = "") {
     const fs::path p = scratch() / ("shard_" + range.substr(0, range.find(':')) + extra.substr(extra.find_last_of(' ') + 1) + ".csv");
     const Run r = run("--table monte-carlo" + step + extra + " --sample-range " + range + " --samples-out '" + p.string() +
@@ -911,7 +911,7 @@ TEST_CASE("Monte Carlo shards: --sample-range pieces merged by --samples-in give
   }
   const std::vector<std::string> w = lines(slurp(whole));
   CHECK(rows == std::vector<std::string>(w.begin() + 2, w.end()));
-  CHECK(w[0].find(" seed=1 step_s=0.05 frame=local fingerprint=") != std::string::npos);
+  CHECK(w[0].find(" seed=1 step_s=0.1 frame=local fingerprint=") != std::string::npos);
   // A missing shard, a shard given twice, a shard of another seed or of
   // another package: exit 3, the file named, nothing on stdout.
   const std::string other_seed = shard("10:25", " --seed 2");
