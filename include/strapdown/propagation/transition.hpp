@@ -469,8 +469,8 @@ std::vector<ErrorState<typename Trajectory::Scalar>> transition_source_errors(
   Lx.template topRows<3>().setIdentity();
   // The sweep keeps only the nodes whose weights are still open (a ring):
   // sub-interval j's window reaches nodes j - 4 to j + 5, so a node's
-  // weight is final, and its terms are added, once the sweep is six nodes
-  // below it.
+  // weight is final, and its terms are added, once the sweep is a window's
+  // width (six nodes) below it.
   constexpr std::size_t ring = 16;
   std::array<M93, ring> Lr;  // L at the node
   std::array<M63, ring> Kr;  // -z [a x] at the node
@@ -520,7 +520,7 @@ std::vector<ErrorState<typename Trajectory::Scalar>> transition_source_errors(
         Wr[(s0 + r) % ring] += w[r];
       }
       Lr[j % ring] = Lx;
-      if (j + 6 < n) add(j + 6);
+      if (j + detail::quadrature_window < n) add(j + detail::quadrature_window);
     }
     add(0);
     const std::size_t k = nd[q[pc.lo]].interval;
