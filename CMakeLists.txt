@@ -16,6 +16,12 @@ option(STRAPDOWN_WITH_CVODE "Build the CVODE integrator (strapdown/propagation/c
 option(STRAPDOWN_FUZZ "Build the libFuzzer targets fuzz_config and fuzz_trajectory (needs clang)" OFF)
 option(STRAPDOWN_NATIVE "Compile this project's executables for the build machine's CPU (-march=native)" ON)
 option(STRAPDOWN_BUILD_BENCHMARKS "Build bench/ (needs Google Benchmark) when it is found" ON)
+if(SKBUILD)  # pip install . (pyproject.toml): the extension, nothing else
+  set(strapdown_python_default ON)
+else()
+  set(strapdown_python_default OFF)
+endif()
+option(STRAPDOWN_BUILD_PYTHON "Build the Python extension (needs nanobind; pip install . builds it)" ${strapdown_python_default})
 option(STRAPDOWN_STATIC_CLI "Link strapdown_budget with the static yaml-cpp, pugixml, SUNDIALS and libstdc++ where they are installed" ON)
 
 include(GNUInstallDirs)
@@ -120,8 +126,17 @@ if(STRAPDOWN_BUILD_CLI)
   install(TARGETS strapdown_budget RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
+if(STRAPDOWN_BUILD_PYTHON)
+  if(NOT TARGET strapdown_io)
+    message(FATAL_ERROR "the Python extension needs yaml-cpp and pugixml (Debian: libyaml-cpp-dev libpugixml-dev)")
+  endif()
+  add_subdirectory(python)
+endif()
+
 # Installation with an exported package: find_package(strapdown) gives
 # strapdown::strapdown (and strapdown::io where yaml-cpp and pugixml were found).
+# A wheel (SKBUILD) holds the Python package only.
+if(NOT SKBUILD)
 install(DIRECTORY include/strapdown DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS ${strapdown_export_targets} EXPORT strapdownTargets)
 set(strapdown_cmake_dir ${CMAKE_INSTALL_DATADIR}/strapdown/cmake)
@@ -134,6 +149,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/strapdownConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/strapdownConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/strapdownConfigVersion.cmake
         DESTINATION ${strapdown_cmake_dir})
+endif()
 
 if(STRAPDOWN_BUILD_BENCHMARKS AND TARGET strapdown_io)
   find_package(benchmark QUIET)

@@ -65,6 +65,9 @@ struct Integration {
 /// Everything a config file defines.
 struct Config {
   std::string path;
+  /// The folder that relative file names in the config resolve against:
+  /// the config file's own (empty: the working directory).
+  std::string base_dir;
   std::string title;
   /// The nominal flown: the built-in vehicle, or an imported trajectory
   /// (`trajectory:`).
@@ -276,6 +279,13 @@ class Reader {
 
 inline int line_of(const YAML::Node& n) { return n.Mark().line + 1; }
 
+/// A file name given in `cfg`, resolved against its base_dir unless absolute.
+inline std::string resolve_path(const Config& cfg, const std::string& name) {
+  return std::filesystem::path(name).is_absolute() || cfg.base_dir.empty()
+             ? name
+             : (std::filesystem::path(cfg.base_dir) / name).string();
+}
+
 /// Largest |value| accepted per coefficient, config units: well past any
 /// real instrument, inside the range where a linear model can mean anything.
 inline double coefficient_limit(Coefficient c) {
@@ -375,6 +385,49 @@ inline GravityModel gravity_model(const Reader& rd, const YAML::Node& n, const s
   rd.fail(n, "unknown " + key + " '" + g + "' (valid: point_mass, j2)");
 }
 
+/// The samples of `f` (read from cfg.trajectory_path, its lines for
+/// messages) as the nominal `cfg` flies, with f and w derived where the
+/// file leaves them out; `dvdt` and `w_given` are what an ephemeris gave.
+/// Throws ConfigError at the file's line for samples that cannot be flown,
+/// OptionError("end_s") for an end_s outside (first, last sample], and
+/// OptionError("max_force_error_m_s2") when the derived specific force is
+/// more uncertain than `max_force_error` (docs/config.md).
+inline void install_trajectory(Config& cfg, TrajectoryFile f, GravityModel model, double end_s, double max_force_error,
+                               std::vector<std::optional<Eigen::Vector3d>> dvdt = {},
+                               std::vector<std::optional<Eigen::Vector3d>> w_given = {}) {
+  cfg.trajectory_derived = !f.has_outputs;
+  try {
+    const Constantsd k = cfg.constants();
+    if (f.has_outputs) cfg.nominal.emplace<SampledTrajectoryd>(std::move(f.samples), k, model, end_s);
+    else
+      cfg.nominal.emplace<SampledTrajectoryd>(
+          SampledTrajectoryd::derived(std::move(f.samples), k, model, end_s, dvdt, w_given));
+  } catch (const TrajectoryError& e) {
+    throw ConfigError(cfg.trajectory_path, e.sample < f.lines.size() ? f.lines[e.sample] : 0, 1, e.text);
+  } catch (const InputError& e) {
+    throw OptionError("end_s", e.what());
+  }
+  // How far the interpolation can be trusted; a derived force beyond the
+  // threshold is refused.
+  cfg.max_force_error_m_s2 = max_force_error;
+  cfg.trajectory_estimate.reset();
+  if (!cfg.trajectory_derived) return;
+  cfg.trajectory_estimate = interpolation_estimate(cfg.trajectory()->samples());
+  const InterpolationEstimate<double>& est = *cfg.trajectory_estimate;
+  if (est.force_m_s2 > max_force_error) {
+    const std::size_t j = est.force_sample;
+    const int line = j < f.lines.size() ? f.lines[j] : 0;
+    std::ostringstream m;
+    m.precision(3);
+    m << "the specific force derived from " << cfg.trajectory_path << " is uncertain by about " << est.force_m_s2
+      << " m/s^2 (leaving out the sample at t = " << est.force_at_s << " s";
+    if (line > 0) m << ", line " << line;
+    m << "; samples up to " << est.spacing_s << " s apart), more than trajectory.max_force_error_m_s2 = " << max_force_error
+      << " m/s^2: give the trajectory more densely sampled or with accelerations, or raise the threshold";
+    throw OptionError("max_force_error_m_s2", m.str());
+  }
+}
+
 /// `trajectory: {file | ephemeris and attitude, gravity, end_s,
 /// max_force_error_m_s2}`: the samples, read relative to the config's
 /// folder, f and w derived when the files leave them out (an 11-column
@@ -386,10 +439,8 @@ inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg)
                                    "g_sensitive_axis"});
   cfg.trajectory_line = line_of(tr);
   cfg.trajectory_column = column_of(tr);
-  const std::filesystem::path base = std::filesystem::path(cfg.path).parent_path();
   auto resolve_node = [&](const YAML::Node& n, const std::string& key) {
-    const std::string rel = rd.text(n, "trajectory." + key);
-    return std::filesystem::path(rel).is_absolute() || base.empty() ? rel : (base / rel).string();
+    return resolve_path(cfg, rd.text(n, "trajectory." + key));
   };
   // ephemeris/oem and attitude/aem: one name each.
   const auto one_of = [&](const char* key, const char* alias) -> std::pair<YAML::Node, std::string> {
@@ -446,42 +497,18 @@ inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg)
     dvdt = std::move(m.dvdt);
     w_given = std::move(m.w_b);
   }
-  cfg.trajectory_derived = !f.has_outputs;
   try {
-    const Constantsd k = cfg.constants();
-    if (f.has_outputs) cfg.nominal.emplace<SampledTrajectoryd>(std::move(f.samples), k, model, end_s);
-    else
-      cfg.nominal.emplace<SampledTrajectoryd>(
-          SampledTrajectoryd::derived(std::move(f.samples), k, model, end_s, dvdt, w_given));
-  } catch (const TrajectoryError& e) {
-    throw ConfigError(cfg.trajectory_path, e.sample < f.lines.size() ? f.lines[e.sample] : 0, 1, e.text);
-  } catch (const InputError& e) {
-    rd.fail(tr["end_s"] ? tr["end_s"] : tr, std::string("'trajectory.end_s': ") + e.what());
+    install_trajectory(cfg, std::move(f), model, end_s, max_force_error, dvdt, w_given);
+  } catch (const OptionError& e) {
+    if (e.option == "end_s") rd.fail(tr["end_s"] ? tr["end_s"] : tr, "'trajectory.end_s': " + e.message);
+    rd.fail(tr["max_force_error_m_s2"] ? tr["max_force_error_m_s2"] : tr, e.message);
   }
-  // How far the interpolation can be trusted; a derived force beyond the
-  // threshold is refused (docs/config.md).
-  cfg.max_force_error_m_s2 = max_force_error;
   if (const YAML::Node a = tr["g_sensitive_axis"]) {
     const std::string v = rd.text(a, "trajectory.g_sensitive_axis");
     const std::pair<const char*, int> named[] = {{"own", own_axis}, {"x", 0}, {"y", 1}, {"z", 2}};
     const auto it = std::find_if(std::begin(named), std::end(named), [&](const auto& n) { return v == n.first; });
     if (it == std::end(named)) rd.fail(a, "unknown trajectory.g_sensitive_axis '" + v + "' (valid: own, x, y, z)");
     std::get<SampledTrajectoryd>(cfg.nominal).g_sensitive_axis = it->second;
-  }
-  if (!cfg.trajectory_derived) return;
-  cfg.trajectory_estimate = interpolation_estimate(cfg.trajectory()->samples());
-  const InterpolationEstimate<double>& est = *cfg.trajectory_estimate;
-  if (est.force_m_s2 > max_force_error) {
-    const std::size_t j = est.force_sample;
-    const int line = j < f.lines.size() ? f.lines[j] : 0;
-    std::ostringstream m;
-    m.precision(3);
-    m << "the specific force derived from " << cfg.trajectory_path << " is uncertain by about " << est.force_m_s2
-      << " m/s^2 (leaving out the sample at t = " << est.force_at_s << " s";
-    if (line > 0) m << ", line " << line;
-    m << "; samples up to " << est.spacing_s << " s apart), more than trajectory.max_force_error_m_s2 = " << max_force_error
-      << " m/s^2: give the trajectory more densely sampled or with accelerations, or raise the threshold";
-    rd.fail(tr["max_force_error_m_s2"] ? tr["max_force_error_m_s2"] : tr, m.str());
   }
 }
 }  // namespace detail
@@ -647,9 +674,7 @@ inline void read_instruments(const Reader& config_reader, const YAML::Node& node
   YAML::Node ins = node;
   std::optional<Reader> file_reader;
   if (node.IsScalar()) {
-    const std::string rel = config_reader.text(node, "instruments");
-    const std::filesystem::path base = std::filesystem::path(cfg.path).parent_path();
-    const std::string path = std::filesystem::path(rel).is_absolute() || base.empty() ? rel : (base / rel).string();
+    const std::string path = resolve_path(cfg, config_reader.text(node, "instruments"));
     ins = load_yaml(read_text_file(path, max_config_bytes, {"instruments file", "; an instruments file is a few kB", "YAML"}),
                     path);
     if (!ins || ins.IsNull()) throw ConfigError(path, 0, 0, "the file is empty; expected the instruments map (gyro, accelerometer)");
@@ -919,11 +944,13 @@ inline std::vector<Tolerance> read_requirements(const Reader& rd, const YAML::No
 }
 }  // namespace detail
 
-/// Parses a configuration from YAML text; `name` is used in messages.
-inline Config parse_config(const std::string& yaml_text, const std::string& name) {
+/// Parses a configuration from YAML text; `name` is used in messages, and
+/// relative file names in it resolve against `base_dir`.
+inline Config parse_config(const std::string& yaml_text, const std::string& name, const std::string& base_dir) {
   detail::Reader rd(name);
   Config cfg;
   cfg.path = name;
+  cfg.base_dir = base_dir;
   const YAML::Node root = detail::load_yaml(yaml_text, name);
   if (!root || root.IsNull()) throw ConfigError(name, 0, 0, "the file is empty; expected a YAML map (see configs/nominal.yaml)");
   if (!root.IsMap()) rd.fail(root, "the document must be a map of sections (title, launch, stages, ...)");
@@ -960,6 +987,50 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
 
   check_events(cfg);
   if (cfg.integration.method == "rk4") check_step(cfg, cfg.integration.step_s);
+  return cfg;
+}
+
+/// Parses a configuration from YAML text; `name` is used in messages, and
+/// relative file names in it resolve against name's folder.
+inline Config parse_config(const std::string& yaml_text, const std::string& name) {
+  return parse_config(yaml_text, name, std::filesystem::path(name).parent_path().string());
+}
+
+/// `cfg` with its instruments replaced by `yaml_text`'s: the map of a
+/// config's `instruments` section (or the name of a YAML file that holds
+/// it, resolved against `base_dir`), in the config's units. `name` is
+/// used in messages. The nominal, integration and requirements stay.
+inline Config with_instruments(Config cfg, const std::string& yaml_text, const std::string& name,
+                               const std::string& base_dir) {
+  const YAML::Node node = detail::load_yaml(yaml_text, name);
+  if (!node || node.IsNull()) throw ConfigError(name, 0, 0, "empty; expected the instruments map (gyro, accelerometer)");
+  Config in;  // the reader's context: the name, the folder, the constants
+  in.path = name;
+  in.base_dir = base_dir;
+  in.nominal = cfg.nominal;
+  detail::read_instruments(detail::Reader(name), node, in);
+  cfg.instruments = from_config_units(in.instruments, cfg.constants().g0_m_s2);
+  return cfg;
+}
+
+/// `cfg` flying the trajectory of `f` (samples read from `name`, with the
+/// line of each for messages) instead of its own nominal, in `model`'s
+/// gravity: the built-in vehicle, its events and its targeting go; the
+/// constants, instruments, integration and requirements stay. end_s:
+/// injection (NaN: the last sample); g_sensitive_axis as the config's
+/// trajectory.g_sensitive_axis (own_axis, or 0, 1, 2 for x, y, z). Throws
+/// as install_trajectory.
+inline Config with_trajectory(Config cfg, TrajectoryFile f, const std::string& name, GravityModel model,
+                              double end_s = std::numeric_limits<double>::quiet_NaN(),
+                              double max_force_error = default_max_force_error_m_s2, int g_sensitive_axis = own_axis) {
+  cfg.targeting.reset();
+  cfg.event_keys.clear();
+  cfg.trajectory_path = name;
+  cfg.attitude_path.clear();
+  cfg.trajectory_velocity_derived = false;
+  cfg.trajectory_line = cfg.trajectory_column = 0;
+  detail::install_trajectory(cfg, std::move(f), model, end_s, max_force_error);
+  std::get<SampledTrajectoryd>(cfg.nominal).g_sensitive_axis = g_sensitive_axis;
   return cfg;
 }
 

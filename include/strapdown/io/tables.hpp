@@ -58,8 +58,10 @@ struct TableSettings {
   /// monte-carlo: fly samples [first, second) of the seed's sequence
   /// instead of 0 to samples - 1 (a shard).
   std::optional<std::pair<std::uint64_t, std::uint64_t>> sample_range;
-  /// monte-carlo: no flights, the table of these samples files (samples.hpp).
+  /// monte-carlo: no flights, the table of these samples files (samples.hpp)
+  /// and of these samples already read (the Python package's).
   std::vector<std::string> samples_in;
+  std::vector<SamplesFile> samples_read;
   /// A progress reporter for a long run named `what`, or none.
   std::function<Progress(const char* what)> progress;
 
@@ -86,6 +88,13 @@ struct Flight {
   double step_s;
   const TableSettings& settings;
 };
+
+/// The run line of a Monte Carlo of `config`'s instruments about `truth`
+/// (fly_truth at step_s): what its samples file records.
+inline SampleRun sample_run(const Config& config, const NavState<double>& truth, std::uint64_t seed, double step_s,
+                            Frame frame) {
+  return SampleRun{strapdown::version, seed, step_s, frame, monte_carlo_fingerprint(truth, config.instruments, step_s)};
+}
 
 /// The near-circular orbit's dperigee and dapogee: what the orbit table's
 /// writer tells the user beside it (a front end decides how).
@@ -199,11 +208,10 @@ inline const auto& table_registry() {
                   // The linear budget first: a bad frame fails before the flights.
                   const BudgetRowd linear = budget(f.trajectory, f.config.instruments, f.propagator, o.frame).back();
                   const NavState<double> truth = fly_truth(f.trajectory, f.step_s);
-                  const SampleRun run{strapdown::version, o.seed, f.step_s, o.frame,
-                                      monte_carlo_fingerprint(truth, f.config.instruments, f.step_s)};
+                  const SampleRun run = sample_run(f.config, truth, o.seed, f.step_s, o.frame);
                   std::vector<MonteCarloSample> samples;
-                  if (!o.samples_in.empty()) {
-                    std::vector<SamplesFile> files;
+                  if (!o.samples_in.empty() || !o.samples_read.empty()) {
+                    std::vector<SamplesFile> files = o.samples_read;
                     for (const std::string& path : o.samples_in) files.push_back(read_samples_csv(path));
                     samples = merge_samples(files, run);
                   } else {
@@ -372,6 +380,14 @@ struct TableRequest {
   TableSettings settings;
 };
 
+/// The config's `targeting` solved with RK4 at `step_s`, or none for a
+/// config without it.
+inline std::optional<TargetingResult> solve_targeting(const Config& config, double step_s) {
+  if (!config.targeting) return std::nullopt;
+  check_step(config, step_s);
+  return target(config.mission(), *config.targeting, step_s);
+}
+
 /// The table `request` names for `config`: about the targeted nominal when
 /// the config has `targeting` (solved with RK4 at the step), flown with the
 /// request's integrator, else the config's. InputError (ConfigError at the
@@ -382,12 +398,10 @@ inline TableOutput make_table(const Config& config, const TableRequest& request,
   if (!table) throw std::invalid_argument("make_table: no table '" + request.table + "'");
   const double step_s = request.step_s.value_or(config.integration.step_s);
   std::optional<Config> targeted;  // a copy only when the nominal changes
-  if (config.targeting) {
-    check_step(config, step_s);
-    const TargetingResult t = target(config.mission(), *config.targeting, step_s);
-    if (request.table == "targeting") return {targeting_csv(t.rows), {}};
+  if (const std::optional<TargetingResult> t = solve_targeting(config, step_s)) {
+    if (request.table == "targeting") return {targeting_csv(t->rows), {}};
     targeted = config;
-    targeted->mission() = t.mission;
+    targeted->mission() = t->mission;
   } else if (request.table == "targeting") {
     throw ConfigError(config.path, 0, 0,
                       "the targeting table needs a 'targeting' section, e.g. targeting: {orbit: "
@@ -422,6 +436,40 @@ inline TableOutput make_table(const Config& config, const TableRequest& request,
   }
 #endif
   return with(Rk4Propagatord{step_s, cfg.integration.sources});
+}
+
+/// A Monte Carlo of a config made ready once, so that a front end can fly
+/// its samples in blocks (the Python package does, to show progress and
+/// stop between blocks): the nominal flown (the targeted one when the
+/// config has `targeting`), the truth at injection and the run line. A
+/// block of samples is the same bits as in one run of the monte-carlo
+/// table (monte_carlo_samples).
+struct MonteCarloRun {
+  Config config;
+  NavState<double> truth;
+  SampleRun run;
+
+  /// Samples first to first + count - 1 of the run's seed, on `threads`
+  /// threads (0: all cores).
+  std::vector<MonteCarloSample> fly(std::uint64_t first, std::size_t count, unsigned threads) const {
+    return config.visit([&](const auto& trajectory) {
+      return monte_carlo_samples(trajectory, truth, config.instruments, run.seed, first, count, run.step_s, threads, {},
+                                 run.frame);
+    });
+  }
+};
+
+/// The Monte Carlo of `config` at the RK4 step `step_s` (the config's when
+/// empty). Throws what make_table throws for the monte-carlo table.
+inline MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<double> step_s, std::uint64_t seed,
+                                         Frame frame) {
+  const double h = step_s.value_or(config.integration.step_s);
+  MonteCarloRun r{config, {}, {}};
+  if (const std::optional<TargetingResult> t = solve_targeting(config, h)) r.config.mission() = t->mission;
+  check_step(r.config, h);
+  r.truth = r.config.visit([&](const auto& trajectory) { return fly_truth(trajectory, h); });
+  r.run = sample_run(r.config, r.truth, seed, h, frame);
+  return r;
 }
 
 }  // namespace strapdown::io
