@@ -374,10 +374,15 @@ NB_MODULE(_strapdown, m) {
       const auto a = std::find_if(std::begin(axes), std::end(axes), [&](const auto& x) { return axis == x.first; });
       if (a == std::end(axes))
         throw strapdown::OptionError("g_sensitive_axis", "unknown g_sensitive_axis '" + axis + "' (own, x, y, z)");
-      return io::with_trajectory(cfg, f, name,
-                                 gravity == "j2" ? strapdown::GravityModel::j2 : strapdown::GravityModel::point_mass,
-                                 end_s.value_or(std::numeric_limits<double>::quiet_NaN()),
-                                 max_force_error.value_or(strapdown::default_max_force_error_m_s2), a->second);
+      try {
+        return io::with_trajectory(cfg, f, name,
+                                   gravity == "j2" ? strapdown::GravityModel::j2 : strapdown::GravityModel::point_mass,
+                                   end_s.value_or(std::numeric_limits<double>::quiet_NaN()),
+                                   max_force_error.value_or(strapdown::default_max_force_error_m_s2), a->second);
+      } catch (const strapdown::OptionError& e) {
+        if (e.option == "end_s") throw;
+        throw strapdown::ConfigError(name, 0, 0, e.message);  // the samples' fault, as in a config
+      }
     });
   });
   m.def("config_summary", [](const io::Config& cfg, std::optional<std::string> integrator, std::optional<double> step_s) {

@@ -516,7 +516,7 @@ def _monte_carlo_dask(cfg, a, b, seed, step, threads, client, progress, frame, s
         workers = sum(client.nthreads().values()) or 1
         shard_size = max(1, -(-(b - a) // (4 * workers)))
     shard_size = _whole("shard_size", shard_size, 1)
-    [remote] = client.scatter([cfg], broadcast=True)
+    [remote] = client.scatter([cfg], broadcast=True, hash=False)  # a key of its own: another call may release its copy
     starts = list(range(a, b, shard_size))
     futures = [
         client.submit(_shard, remote, s, min(s + shard_size, b), seed, step, threads, frame, pure=False)
@@ -556,7 +556,7 @@ def _summary(cfg: Config, samples_df: pd.DataFrame, args: "_core.TableArgs") -> 
         raise ConfigError("'sample' must hold whole numbers >= 0", cfg.path)
     names = [c for c in samples_df.columns if c != "sample"]
     values = [np.ascontiguousarray(samples_df[c].to_numpy(), dtype=np.float64) for c in names]
-    columns = _core.monte_carlo_summary(cfg._core, "samples", run, np.ascontiguousarray(index, dtype=np.uint64),
+    columns = _core.monte_carlo_summary(cfg._core, "samples_df", run, np.ascontiguousarray(index, dtype=np.uint64),
                                         values, args)
     return _frame(columns)
 
