@@ -310,6 +310,45 @@ io::SampleRun run_of(const nb::dict& d) {
   return r;
 }
 
+/// The package of `cfg` as the `instruments` section of a config would
+/// give it: every term that is not zero under its base key, in its config
+/// unit (format_in_unit's text read back), and each Gauss-Markov term's
+/// correlation time.
+nb::dict instruments_dict(const io::Config& cfg) {
+  const double g0 = cfg.constants().g0_m_s2;
+  const auto value = [](double si, double per_unit) { return std::strtod(io::format_in_unit(si, per_unit).c_str(), nullptr); };
+  nb::dict out;
+  for (strapdown::Coefficient c : strapdown::all_coefficients()) {
+    if (!cfg.instruments.configured(c)) continue;
+    const strapdown::CoefficientInfo& in = strapdown::info(c);
+    const double f = strapdown::si_per_unit(c, g0);
+    nb::list v;
+    if (in.shape == strapdown::Shape::matrix) {
+      for (int i = 0; i < 3; ++i) {
+        nb::list row;
+        for (int j = 0; j < 3; ++j) row.append(value(cfg.instruments.matrix(c)(i, j), f));
+        v.append(row);
+      }
+    } else {
+      for (int i = 0; i < 3; ++i) v.append(value(cfg.instruments[c](i), f));
+    }
+    if (in.group == strapdown::Group::alignment) {
+      out[in.key] = v;
+      continue;
+    }
+    const char* group = strapdown::group_name(in.group);
+    if (!out.contains(group)) out[group] = nb::dict();
+    nb::dict g = nb::cast<nb::dict>(out[group]);
+    g[in.key] = v;
+    if (in.kind == strapdown::Kind::gauss_markov) {
+      nb::list tau;
+      for (int i = 0; i < 3; ++i) tau.append(cfg.instruments.tau(c)(i));
+      g["bias_correlation_s"] = tau;
+    }
+  }
+  return out;
+}
+
 struct TableArgs {
   std::string frame;  // empty: the default
   std::optional<std::string> integrator;
@@ -385,6 +424,7 @@ NB_MODULE(_strapdown, m) {
       }
     });
   });
+  m.def("instruments", [](const io::Config& cfg) { return instruments_dict(cfg); });
   m.def("config_summary", [](const io::Config& cfg, std::optional<std::string> integrator, std::optional<double> step_s) {
     return guarded(cfg.path, "", [&] {
       return io::config_summary(cfg, integrator.value_or(cfg.integration.method), step_s.value_or(cfg.integration.step_s));

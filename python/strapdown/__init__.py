@@ -217,6 +217,14 @@ class Config:
         return float(self._core.step_s)
 
     @property
+    def instruments(self) -> Dict[str, Any]:
+        """The instrument package as a config's ``instruments`` section
+        gives it (docs/config.md): every term that is not zero, under its
+        base key in its config unit (drift_deg_h, bias_g, ...), a fresh dict
+        to edit and hand to with_instruments."""
+        return _core.instruments(self._core)
+
+    @property
     def warnings(self) -> List[str]:
         """The reader's caveats (also issued as StrapdownWarning at load)."""
         return list(self._core.warnings)
