@@ -2,6 +2,7 @@
 // not run by ctest; scripts/bench.sh runs it and prints the figures.
 
 #include "strapdown/io/config.hpp"
+#include "strapdown/io/tables.hpp"
 #include "strapdown/strapdown.hpp"
 #include "strapdown/analysis/export.hpp"
 
@@ -197,5 +198,23 @@ static void scaling_step(benchmark::State& state) {
   set_counters(state, 810.0 / h, src);
 }
 BENCHMARK(scaling_step)->Arg(40000)->Arg(20000)->Arg(10000)->Arg(5000)->Unit(benchmark::kMillisecond);
+
+// A table as a front end asks for it (io::make_table: the flight and its
+// CSV text), the call the Python package makes: scripts/bench_python.py
+// sets strapdown.table against these. The monte-carlo case flies 256
+// samples on two threads at the config's step.
+static void make_table(benchmark::State& state, const char* name) {
+  io::TableRequest request;
+  request.table = name;
+  request.settings.samples = 256;
+  request.settings.threads = 2;
+  for (auto _ : state) {
+    io::TableNotes notes;
+    benchmark::DoNotOptimize(io::make_table(nominal(), request, notes));
+  }
+}
+BENCHMARK_CAPTURE(make_table, budget, "budget")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(make_table, per_source, "per-source")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(make_table, monte_carlo, "monte-carlo")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
