@@ -129,3 +129,31 @@ def test_a_workers_error_reaches_the_caller(client, cfg):
         strapdown.monte_carlo(cfg, 4, step=1e-6, client=client)
     assert str(remote.value) == str(local.value)
     assert (remote.value.file, remote.value.line) == (local.value.file, local.value.line)
+
+
+def test_progress_changes_nothing(cfg, one_process):
+    # A tqdm bar when tqdm is installed; without it, nothing: the samples are the same.
+    assert strapdown.monte_carlo(cfg, 64, seed=3, step=STEP, progress=True).equals(one_process)
+
+
+def test_ctrl_c_stops_a_long_monte_carlo_between_blocks():
+    # 10^5 samples would take minutes here; SIGINT once the flights have
+    # begun must end the call with KeyboardInterrupt after the block in
+    # flight (128 samples a thread), not at the end of the run.
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    code = ("import sys, strapdown\n"
+            f"cfg = strapdown.load({str(NOMINAL)!r})\n"
+            "print('flying', flush=True)\n"
+            "strapdown.monte_carlo(cfg, 100_000, threads=1)\n"
+            "print('finished', flush=True)\n")
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "flying"
+    time.sleep(0.5)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)  # the whole run: more than 100 s on one thread
+    assert p.returncode != 0 and "KeyboardInterrupt" in err
+    assert "finished" not in out
