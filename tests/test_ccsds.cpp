@@ -129,6 +129,38 @@ TEST_CASE("GMAT's one attitude as Euler angles and as quaternions: the same rota
   }
 }
 
+TEST_CASE("GMAT's day of orbit with its shorter attitude: merged up to trajectory.end_s, the burn at the cut left out", "[io]") {
+  // tests/data/gmat_CCSDSEphemFile.oem covers 0 to 24000 s with an
+  // impulsive burn at 12000 s (its second segment's COMMENT); the AEMs
+  // GMAT wrote beside it cover 0 to 12000 s. Without end_s the spans must
+  // agree (refused); with end_s = 12000 the orbit is cut after the last
+  // sample the attitude covers, the burn's second sample left out.
+  const std::string dir = test::source_path("tests/data/");
+  const io::OrbitEphemeris oem = io::read_ephemeris_file(dir + "gmat_CCSDSEphemFile.oem").orbit;
+  const io::AttitudeEphemeris aem = io::read_attitude_file(dir + "gmat_CCSDS_BasicQuatFile.aem");
+  CHECK_THROWS_WITH(io::merge_ephemerides(oem, "o.oem", aem, "a.aem"),
+                    Catch::Contains("covers 0.000000 s to 12000.000000 s") && Catch::Contains("or both up to trajectory.end_s"));
+  CHECK_THROWS_WITH(io::merge_ephemerides(oem, "o.oem", aem, "a.aem", 12001.0), Catch::Contains("must cover the same span"));
+  std::size_t before_cut = 0, at_cut = 0;
+  for (const io::Epoch& e : oem.epochs) {
+    const double t = io::seconds_between(oem.epochs.front(), e);
+    before_cut += t < 12000.0 - 1e-6;
+    at_cut += std::abs(t - 12000.0) <= 1e-6;
+  }
+  CHECK(at_cut == 2);  // the burn: a repeated epoch
+  for (double end_s : {12000.0, 6000.0}) {
+    const io::MergedEphemeris m = io::merge_ephemerides(oem, "o.oem", aem, "a.aem", end_s);
+    const std::vector<TrajectorySampled>& s = m.file.samples;
+    CHECK(s.back().t_s == 12000.0);
+    CHECK(s[s.size() - 2].t_s < 12000.0);  // one sample at the cut: the one before the burn
+    std::size_t from_oem = 0;
+    for (int line : m.file.lines) from_oem += line > 0;
+    CHECK(from_oem == before_cut + 1);
+    CHECK((s.back().r_i - oem.r_m[before_cut]).norm() == 0.0);
+    CHECK((s.back().v_i - oem.v_m_s[before_cut]).norm() == 0.0);  // before the burn's dv
+  }
+}
+
 TEST_CASE("Euler-angle rates give the body rate of the rotation they describe, for all twelve sequences", "[io]") {
   // Expected: the body rate by finite differences of the rotation itself,
   // Log(C(t)^T C(t + dt)) / dt at the midpoint (independent of euler_rate's

@@ -22,6 +22,7 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -695,13 +696,53 @@ struct MergedEphemeris {
   std::vector<std::optional<Vector3d>> w_b;   ///< the AEM's body rates, where given
 };
 
-inline MergedEphemeris merge_ephemerides(const OrbitEphemeris& oem, const std::string& oem_name,
-                                         const AttitudeEphemeris& aem, const std::string& aem_name) {
+namespace detail {
+/// The first n samples of an ephemeris (every per-sample vector cut).
+inline OrbitEphemeris first_samples(OrbitEphemeris e, std::size_t n) {
+  e.epochs.resize(n), e.r_m.resize(n), e.v_m_s.resize(n), e.lines.resize(n);
+  if (e.a_m_s2.size() > n) e.a_m_s2.resize(n);
+  return e;
+}
+inline AttitudeEphemeris first_samples(AttitudeEphemeris e, std::size_t n) {
+  e.epochs.resize(n), e.q_ib.resize(n), e.lines.resize(n);
+  if (e.w_b.size() > n) e.w_b.resize(n);
+  if (e.columns.size() > n) e.columns.resize(n);
+  return e;
+}
+}  // namespace detail
+
+/// With `end_s` (injection, s from the orbit's first epoch; NaN: the last
+/// sample), the two files need only cover the flight up to it: the one
+/// that runs on is cut after its last sample within the other's span
+/// (GMAT writes a day's orbit and a shorter attitude, say). Without it,
+/// both must end together.
+inline MergedEphemeris merge_ephemerides(const OrbitEphemeris& oem_in, const std::string& oem_name,
+                                         const AttitudeEphemeris& aem_in, const std::string& aem_name,
+                                         double end_s = std::numeric_limits<double>::quiet_NaN()) {
   // Each file's own checks first, at its own lines.
   std::vector<double> to, ta;
-  if (oem.epochs.empty()) throw ConfigError(oem_name, 0, 0, "the file has no data lines");
-  if (aem.epochs.empty()) throw ConfigError(aem_name, 0, 0, "the file has no data lines");
-  const Epoch origin = oem.epochs.front();
+  if (oem_in.epochs.empty()) throw ConfigError(oem_name, 0, 0, "the file has no data lines");
+  if (aem_in.epochs.empty()) throw ConfigError(aem_name, 0, 0, "the file has no data lines");
+  constexpr double same_time_s = 1e-6;
+  const Epoch origin = oem_in.epochs.front();
+  std::size_t keep_o = oem_in.epochs.size(), keep_a = aem_in.epochs.size();
+  if (!std::isnan(end_s)) {  // cut each file after the other's last sample
+    const double last_o = seconds_between(origin, oem_in.epochs.back()), last_a = seconds_between(origin, aem_in.epochs.back());
+    // An event at the cut (GMAT's orbit has its impulsive burn where the
+    // attitude ends) keeps the sample before it: the flight ends there.
+    const auto within = [&](const std::vector<Epoch>& e, double last) {
+      std::size_t n = 0;
+      while (n < e.size() && seconds_between(origin, e[n]) <= last + same_time_s) ++n;
+      if (n < e.size() && n >= 2 && std::abs(seconds_between(e[n - 2], e[n - 1])) <= same_time_s) --n;
+      return n;
+    };
+    if (end_s <= std::min(last_o, last_a) + same_time_s) {
+      keep_o = within(oem_in.epochs, last_a);
+      keep_a = within(aem_in.epochs, last_o);
+    }
+  }
+  const OrbitEphemeris oem = detail::first_samples(oem_in, keep_o);
+  const AttitudeEphemeris aem = detail::first_samples(aem_in, keep_a);
   std::vector<TrajectorySampled> so(oem.epochs.size()), sa(aem.epochs.size());
   for (std::size_t i = 0; i < so.size(); ++i)
     so[i].t_s = seconds_between(origin, oem.epochs[i]), so[i].r_i = oem.r_m[i], so[i].v_i = oem.v_m_s[i], to.push_back(so[i].t_s);
@@ -717,11 +758,10 @@ inline MergedEphemeris merge_ephemerides(const OrbitEphemeris& oem, const std::s
   if (oem.time_system != aem.time_system)
     throw ConfigError(aem_name, 0, 0, "TIME_SYSTEM is " + aem.time_system + " here and " + oem.time_system + " in " +
                                           oem_name + "; both must use the same");
-  constexpr double same_time_s = 1e-6;
   if (std::abs(to.front() - ta.front()) > same_time_s || std::abs(to.back() - ta.back()) > same_time_s) {
-    char m[256];
+    char m[320];
     std::snprintf(m, sizeof m, "covers %.6f s to %.6f s from the orbit's first epoch, the orbit (%s) 0 s to %.6f s; "
-                               "the two files must cover the same span",
+                               "the two files must cover the same span (or both up to trajectory.end_s)",
                   ta.front(), ta.back(), oem_name.c_str(), to.back());
     throw ConfigError(aem_name, aem.lines.back(), 1, m);
   }

@@ -492,7 +492,7 @@ inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg)
       cfg.attitude_path = resolve_node(att, att_key);
       a = read_attitude_file(cfg.attitude_path);
     }
-    MergedEphemeris m = merge_ephemerides(e.orbit, cfg.trajectory_path, a, cfg.attitude_path);
+    MergedEphemeris m = merge_ephemerides(e.orbit, cfg.trajectory_path, a, cfg.attitude_path, end_s);
     f = std::move(m.file);
     dvdt = std::move(m.dvdt);
     w_given = std::move(m.w_b);
