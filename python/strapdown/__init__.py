@@ -531,18 +531,19 @@ def _monte_carlo_dask(cfg, a, b, seed, step, threads, client, progress, frame, s
         for s in starts
     ]
     bar = _progress_bar(progress, b - a)
+    done: Dict[str, pd.DataFrame] = {}
     try:
         for future in as_completed(futures):
-            future.result()  # a worker's error is raised here, with its message
+            done[future.key] = future.result()  # a worker's error is raised here, with its message
             if bar is not None:
-                bar.update(len(future.result()))
+                bar.update(len(done[future.key]))
     except BaseException:
         client.cancel(futures)
         raise
     finally:
         if bar is not None:
             bar.close()
-    shards = client.gather(futures)
+    shards = [done[f.key] for f in futures]  # index order
     runs = {json.dumps(s.attrs["run"], sort_keys=True) for s in shards}
     if len(runs) != 1:  # a worker read other files under the same names
         raise ConfigError(f"{cfg.path}: the workers' shards are of different runs: {sorted(runs)}", cfg.path)
@@ -569,14 +570,13 @@ def _summary(cfg: Config, samples_df: pd.DataFrame, args: "_core.TableArgs") -> 
     return _frame(columns)
 
 
-def monte_carlo_summary(cfg: Config, samples_df: pd.DataFrame, threads: Optional[int] = None) -> pd.DataFrame:
+def monte_carlo_summary(cfg: Config, samples_df: pd.DataFrame) -> pd.DataFrame:
     """The monte-carlo table of saved samples (the CLI's --samples-in): the
     samples' RMS against the linear budget. The samples (from monte_carlo
     or read_samples, in any order, possibly concatenated from shards) must
     be samples 0 to N-1 of one run of this config, each once: another
     seed, step, frame, config or version is a ConfigError, as is a missing
     or repeated index."""
-    del threads  # the summary flies no samples
     return _summary(cfg, samples_df, _core.TableArgs())
 
 
