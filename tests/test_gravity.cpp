@@ -43,8 +43,9 @@ SampledTrajectoryd j2_free_fall(GravityModel model) {
   x << r, 0, 0, 0, v * std::cos(i), v * std::sin(i);
   std::vector<TrajectorySampled> s;
   const auto rate = [&](const Eigen::Matrix<double, 6, 1>& y) {
-    Eigen::Matrix<double, 6, 1> d;
-    d << y.tail<3>(), gravity(GravityModel::j2, k, Vector3d(y.head<3>())).g_i;
+    Eigen::Matrix<double, 6, 1> d;  // halves assigned apart: GCC 12 took the comma initializer's packet load for an overrun
+    d.head<3>() = y.tail<3>();
+    d.tail<3>() = gravity(GravityModel::j2, k, Vector3d(y.head<3>())).g_i;
     return d;
   };
   for (int step = 0; step <= 6000; ++step) {
