@@ -4,6 +4,7 @@ vehicle with configs/imu/hg1700.yaml) at that step (issue 22)."""
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 
@@ -14,6 +15,8 @@ import strapdown
 from conftest import CONFIGS, ROOT, cli_table
 
 
+@pytest.mark.skipif(os.environ.get("STRAPDOWN_NO_PLOT") == "1",
+                    reason="STRAPDOWN_NO_PLOT=1: an environment without matplotlib (the README's NumPy 2 run)")
 def test_the_trade_study_runs_and_writes_its_plot(tmp_path):
     plot = tmp_path / "trade.png"
     r = subprocess.run([sys.executable, str(ROOT / "examples" / "python" / "imu_trade.py"), "--step", "0.1",
