@@ -103,7 +103,7 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> row;
   std::string cell;
-  bool quoted = false, any = false;
+  bool quoted = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char ch = text[i];
     if (quoted) {
@@ -111,7 +111,7 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
       else if (ch == '"') quoted = false;
       else cell += ch;
     } else if (ch == '"') {
-      quoted = any = true;
+      quoted = true;
     } else if (ch == ',') {
       row.push_back(std::move(cell)), cell.clear();
     } else if (ch == '\n') {
@@ -122,7 +122,6 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
     }
   }
   if (!cell.empty() || !row.empty()) row.push_back(std::move(cell)), rows.push_back(std::move(row));
-  (void)any;
   return rows;
 }
 

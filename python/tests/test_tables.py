@@ -95,3 +95,14 @@ def test_help_lists_the_tables():
     for name in strapdown.tables():
         assert f"\n    {name}" in doc
     assert len(strapdown.tables()) == 13
+
+
+def test_quoted_cells_read_as_the_csv_gives_them(tmp_path):
+    # A stage named with a comma and a quote: the phases table's CSV quotes
+    # that cell (RFC 4180); the DataFrame holds the name itself.
+    text = (CONFIGS / "nominal.yaml").read_text().replace('{name: "1",', "{name: 'first, \"big\" one',", 1)
+    path = tmp_path / "quoted.yaml"
+    path.write_text(text)
+    got = strapdown.table(strapdown.load(path), "phases")
+    assert 'first, "big" one burn' in set(got["phase"])
+    assert_same_table(got, cli_table("--table", "phases", path))
