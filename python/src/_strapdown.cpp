@@ -462,15 +462,6 @@ NB_MODULE(_strapdown, m) {
   });
   m.def("read_trajectory_csv",
         [](const std::string& path) { return guarded(path, "", [&] { return io::read_trajectory_csv(path); }); });
-  m.def("flown_trajectory", [](const io::Config& cfg, double step_s, double every_s) {
-    // The nominal as trajectory samples (the trajectory table's).
-    return guarded(cfg.path, "trajectory", [&] {
-      io::TrajectoryFile f;
-      f.samples = cfg.visit([&](const auto& tr) { return strapdown::sample_trajectory(tr, step_s, every_s); });
-      return f;
-    });
-  });
-
   m.def("tables", [] {
     std::vector<std::tuple<std::string, std::string, unsigned, bool>> out;
     for (const io::TableInfo& t : io::tables()) out.emplace_back(t.name, t.help, t.options, t.flies_rk4);

@@ -113,6 +113,19 @@ class Trajectory:
         p = os.fspath(path)
         return cls(_core.read_trajectory_csv(p), p)
 
+    @classmethod
+    def from_config(cls, cfg: "Config", every: float = 0.1, step: Optional[float] = None) -> "Trajectory":
+        """The nominal `cfg` flies (the targeted one when it has
+        `targeting`) as samples every `every` seconds, with a repeated
+        pair at each event: the trajectory table's (``--table
+        trajectory``), f and w included."""
+        df = table(cfg, "trajectory", every=every, step=step)
+        columns = lambda *names: df[list(names)].to_numpy()  # noqa: E731
+        return cls.from_arrays(df["t_s"].to_numpy(), columns("x_m", "y_m", "z_m"),
+                               columns("vx_m_s", "vy_m_s", "vz_m_s"), columns("qw", "qx", "qy", "qz"),
+                               columns("fx_m_s2", "fy_m_s2", "fz_m_s2"), columns("wx_rad_s", "wy_rad_s", "wz_rad_s"),
+                               name=f"{cfg.path} (flown)")
+
     def to_arrays(self) -> Dict[str, np.ndarray]:
         """The samples as arrays: t, r, v, q, and f, w when they were given
         (a quaternion as the reader normalised it)."""

@@ -91,3 +91,17 @@ def test_bad_arrays_name_the_argument_and_the_index():
     q = a["q"].copy()
     q[5] *= 1.01
     bad("q", 5, "the quaternion's norm is 1.01", q=q)
+
+
+def test_a_vehicles_flown_nominal_as_a_trajectory_flies_its_budget_back():
+    # docs/trajectory.md: the memo's nominal sampled every 0.1 s and flown
+    # back gives its budget to about 1e-10; the bar here 1e-8 of each column.
+    vehicle = strapdown.load(CONFIGS / "nominal.yaml")
+    traj = strapdown.Trajectory.from_config(vehicle, every=0.1)
+    cells = cli_table("--table", "trajectory", "--every", "0.1", CONFIGS / "nominal.yaml")
+    assert np.array_equal(traj.to_arrays()["r"], cells[["x_m", "y_m", "z_m"]].to_numpy(dtype=float))
+    a = strapdown.table(vehicle)
+    b = strapdown.table(vehicle.with_trajectory(traj, g_sensitive_axis="x"))
+    x, y = a.select_dtypes("number").to_numpy(), b.select_dtypes("number").to_numpy()
+    worst = np.nanmax(np.abs(x - y), axis=0) / np.nanmax(np.abs(x), axis=0)
+    assert np.nanmax(worst[3:]) < 1e-8, worst  # the error columns (after the three value columns)
