@@ -16,9 +16,7 @@
 #include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
-#include <algorithm>
 #include <charconv>
-#include <iterator>
 #include <limits>
 #include <cmath>
 #include <cstdint>
@@ -181,14 +179,6 @@ strapdown::Frame frame_of(const std::string& f) {
   throw strapdown::OptionError("frame", "unknown frame '" + f + "' (local, inertial)");
 }
 
-/// The error columns of `frame` a samples file holds, after `sample`.
-std::vector<std::size_t> sample_columns(strapdown::Frame frame) {
-  std::vector<std::size_t> out;
-  for (std::size_t c = 0; c < strapdown::column_count; ++c)
-    if (strapdown::has_column(c, frame, strapdown::ColumnSet::all)) out.push_back(c);
-  return out;
-}
-
 /// Samples as a samples file holds them (in each column's unit): (names,
 /// index array, one array per column).
 nb::tuple samples_columns(const std::vector<strapdown::MonteCarloSample>& samples, std::uint64_t first,
@@ -196,7 +186,7 @@ nb::tuple samples_columns(const std::vector<strapdown::MonteCarloSample>& sample
   std::vector<std::uint64_t> index(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) index[i] = first + i;
   nb::list names, values;
-  for (std::size_t c : sample_columns(frame)) {
+  for (std::size_t c : io::sample_columns(frame)) {
     std::vector<double> v(samples.size());
     for (std::size_t i = 0; i < samples.size(); ++i)
       v[i] = strapdown::column_value(samples[i], c) / strapdown::columns()[c].si_per_unit;
@@ -275,7 +265,7 @@ io::TrajectoryFile trajectory_from_arrays(const std::string& name, Vector t, Row
 io::SamplesFile samples_file(const std::string& name, const io::SampleRun& run,
                              nb::ndarray<const std::uint64_t, nb::ndim<1>, nb::c_contig, nb::device::cpu> index,
                              const std::vector<Vector>& values) {
-  const std::vector<std::size_t> cols = sample_columns(run.frame);
+  const std::vector<std::size_t> cols = io::sample_columns(run.frame);
   if (values.size() != cols.size())
     throw strapdown::ConfigError(name, 0, 0, "the samples have " + std::to_string(values.size()) + " error columns; frame " +
                                                  io::frame_name(run.frame) + " has " + std::to_string(cols.size()) +
@@ -406,17 +396,13 @@ NB_MODULE(_strapdown, m) {
                               const std::string& gravity, std::optional<double> end_s,
                               std::optional<double> max_force_error, const std::string& axis) {
     return guarded(name, "", [&] {
-      if (gravity != "point_mass" && gravity != "j2")
-        throw strapdown::OptionError("gravity", "unknown gravity '" + gravity + "' (point_mass, j2)");
-      const std::pair<const char*, int> axes[] = {{"own", strapdown::own_axis}, {"x", 0}, {"y", 1}, {"z", 2}};
-      const auto a = std::find_if(std::begin(axes), std::end(axes), [&](const auto& x) { return axis == x.first; });
-      if (a == std::end(axes))
-        throw strapdown::OptionError("g_sensitive_axis", "unknown g_sensitive_axis '" + axis + "' (own, x, y, z)");
+      const std::optional<strapdown::GravityModel> model = io::gravity_model_named(gravity);
+      if (!model) throw strapdown::OptionError("gravity", "unknown gravity '" + gravity + "' (point_mass, j2)");
+      const std::optional<int> a = io::g_sensitive_axis_named(axis);
+      if (!a) throw strapdown::OptionError("g_sensitive_axis", "unknown g_sensitive_axis '" + axis + "' (own, x, y, z)");
       try {
-        return io::with_trajectory(cfg, f, name,
-                                   gravity == "j2" ? strapdown::GravityModel::j2 : strapdown::GravityModel::point_mass,
-                                   end_s.value_or(std::numeric_limits<double>::quiet_NaN()),
-                                   max_force_error.value_or(strapdown::default_max_force_error_m_s2), a->second);
+        return io::with_trajectory(cfg, f, name, *model, end_s.value_or(std::numeric_limits<double>::quiet_NaN()),
+                                   max_force_error.value_or(strapdown::default_max_force_error_m_s2), *a);
       } catch (const strapdown::OptionError& e) {
         if (e.option == "end_s") throw;
         throw strapdown::ConfigError(name, 0, 0, e.message);  // the samples' fault, as in a config

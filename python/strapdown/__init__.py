@@ -427,14 +427,12 @@ _runs: Dict[Any, "_core.MonteCarloRun"] = {}
 def _prepared(cfg: Config, step: Optional[float], seed: int, frame: str) -> "_core.MonteCarloRun":
     """The run made ready (the truth flown once), kept for the config's
     recipe: a Dask worker flies many shards of one run."""
-    key = (id(cfg._core), step, seed, frame)
-    run = _runs.get(key)
-    if run is None or run[0] is not cfg._core:
+    key = (id(cfg._core), step, seed, frame)  # the entry keeps the config alive: its id is not reused
+    if key not in _runs:
         if len(_runs) >= 8:
             _runs.clear()
-        run = (cfg._core, _core.prepare_monte_carlo(cfg._core, step, seed, frame))
-        _runs[key] = run
-    return run[1]
+        _runs[key] = (cfg._core, _core.prepare_monte_carlo(cfg._core, step, seed, frame))
+    return _runs[key][1]
 
 
 def _samples_frame(run: Dict[str, Any], index: np.ndarray, names: List[str], values: List[np.ndarray]) -> pd.DataFrame:

@@ -22,6 +22,8 @@ def test_the_trade_study_runs_and_writes_its_plot(tmp_path):
     r = subprocess.run([sys.executable, str(ROOT / "examples" / "python" / "imu_trade.py"), "--step", "0.1",
                         "--points", "3", "--plot", str(plot)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+    # A PNG (its 8-byte signature), not an empty canvas: the two panels with
+    # curves, grids and legend took 52 kB at 1000 x 400 px; two empty axes 8.7 kB.
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and plot.stat().st_size > 10_000
     rows = {line.split()[0]: line.split() for line in r.stdout.splitlines()[1:4]}
     assert list(rows) == ["memo", "HG9900", "HG1700"]

@@ -741,8 +741,12 @@ inline MergedEphemeris merge_ephemerides(const OrbitEphemeris& oem_in, const std
       keep_a = within(aem_in.epochs, last_o);
     }
   }
-  const OrbitEphemeris oem = detail::first_samples(oem_in, keep_o);
-  const AttitudeEphemeris aem = detail::first_samples(aem_in, keep_a);
+  std::optional<OrbitEphemeris> oem_cut;  // a copy only of a file that is cut
+  std::optional<AttitudeEphemeris> aem_cut;
+  if (keep_o < oem_in.epochs.size()) oem_cut = detail::first_samples(oem_in, keep_o);
+  if (keep_a < aem_in.epochs.size()) aem_cut = detail::first_samples(aem_in, keep_a);
+  const OrbitEphemeris& oem = oem_cut ? *oem_cut : oem_in;
+  const AttitudeEphemeris& aem = aem_cut ? *aem_cut : aem_in;
   std::vector<TrajectorySampled> so(oem.epochs.size()), sa(aem.epochs.size());
   for (std::size_t i = 0; i < so.size(); ++i)
     so[i].t_s = seconds_between(origin, oem.epochs[i]), so[i].r_i = oem.r_m[i], so[i].v_i = oem.v_m_s[i], to.push_back(so[i].t_s);

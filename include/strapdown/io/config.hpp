@@ -377,11 +377,26 @@ inline std::pair<int, int> too_deep(const std::string& text, int limit) {
 }
 }  // namespace detail
 
+/// The gravity model a config names (point_mass, j2), or none.
+inline std::optional<GravityModel> gravity_model_named(const std::string& name) {
+  if (name == "point_mass") return GravityModel::point_mass;
+  if (name == "j2") return GravityModel::j2;
+  return std::nullopt;
+}
+
+/// The g-sensitive axis a config names (own: own_axis; x, y, z: 0, 1, 2),
+/// or none.
+inline std::optional<int> g_sensitive_axis_named(const std::string& name) {
+  const std::pair<const char*, int> named[] = {{"own", own_axis}, {"x", 0}, {"y", 1}, {"z", 2}};
+  for (const auto& [n, axis] : named)
+    if (name == n) return axis;
+  return std::nullopt;
+}
+
 namespace detail {
 inline GravityModel gravity_model(const Reader& rd, const YAML::Node& n, const std::string& key) {
   const std::string g = rd.text(n, key);
-  if (g == "point_mass") return GravityModel::point_mass;
-  if (g == "j2") return GravityModel::j2;
+  if (const std::optional<GravityModel> m = gravity_model_named(g)) return *m;
   rd.fail(n, "unknown " + key + " '" + g + "' (valid: point_mass, j2)");
 }
 
@@ -505,10 +520,9 @@ inline void read_trajectory(const Reader& rd, const YAML::Node& tr, Config& cfg)
   }
   if (const YAML::Node a = tr["g_sensitive_axis"]) {
     const std::string v = rd.text(a, "trajectory.g_sensitive_axis");
-    const std::pair<const char*, int> named[] = {{"own", own_axis}, {"x", 0}, {"y", 1}, {"z", 2}};
-    const auto it = std::find_if(std::begin(named), std::end(named), [&](const auto& n) { return v == n.first; });
-    if (it == std::end(named)) rd.fail(a, "unknown trajectory.g_sensitive_axis '" + v + "' (valid: own, x, y, z)");
-    std::get<SampledTrajectoryd>(cfg.nominal).g_sensitive_axis = it->second;
+    const std::optional<int> axis = g_sensitive_axis_named(v);
+    if (!axis) rd.fail(a, "unknown trajectory.g_sensitive_axis '" + v + "' (valid: own, x, y, z)");
+    std::get<SampledTrajectoryd>(cfg.nominal).g_sensitive_axis = *axis;
   }
 }
 }  // namespace detail

@@ -68,15 +68,23 @@ inline std::string monte_carlo_samples_csv(const std::vector<MonteCarloSample>& 
   return out;
 }
 
+/// The error columns (ErrorColumns indices) a samples file of `frame`
+/// holds after `sample`, in order.
+inline std::vector<std::size_t> sample_columns(Frame frame) {
+  std::vector<std::size_t> out;
+  for (std::size_t c = 0; c < column_count; ++c)
+    if (has_column(c, frame, ColumnSet::all)) out.push_back(c);
+  return out;
+}
+
 /// A sample as its file gives it back: each column of `frame` divided by
 /// its unit, as written (the shortest text that reads back exactly), and
 /// multiplied by it again.
 inline MonteCarloSample as_read_back(MonteCarloSample s, Frame frame) {
-  for (std::size_t c = 0; c < column_count; ++c)
-    if (has_column(c, frame, ColumnSet::all)) {
-      double& x = column_ref(s, c);
-      x = (x / columns()[c].si_per_unit) * columns()[c].si_per_unit;
-    }
+  for (std::size_t c : sample_columns(frame)) {
+    double& x = column_ref(s, c);
+    x = (x / columns()[c].si_per_unit) * columns()[c].si_per_unit;
+  }
   return s;
 }
 
@@ -151,8 +159,7 @@ inline SamplesFile parse_samples_csv(const std::string& text, const std::string&
       if (row != expected)
         throw ConfigError(name, 2, 1, "the header must be '" + expected + "' (frame " + frame_name(out.run.frame) + ")");
       detail::split_row(row, head, at);
-      for (std::size_t c = 0; c < column_count; ++c)
-        if (has_column(c, out.run.frame, ColumnSet::all)) column.push_back(c);
+      column = sample_columns(out.run.frame);
       return;
     }
     if (row.empty() && last) return;  // an empty line at the end
