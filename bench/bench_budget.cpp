@@ -166,6 +166,22 @@ static void monte_carlo_batch_of(benchmark::State& state, const io::Config& cfg)
 static void monte_carlo_batch(benchmark::State& state) { monte_carlo_batch_of(state, nominal()); }
 BENCHMARK(monte_carlo_batch)->Unit(benchmark::kMillisecond);
 
+// One batch of monte_carlo_single_lanes samples in single precision
+// (integration.monte_carlo: single), the truth's track recorded beforehand.
+static void monte_carlo_single_batch_of(benchmark::State& state, const io::Config& cfg) {
+  const NavStated truth = fly_truth(cfg.mission(), default_step_s);
+  const TruthTrack track = record_truth(cfg.mission(), default_step_s);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(monte_carlo_samples(cfg.mission(), truth, cfg.instruments, 1, 0,
+                                                 monte_carlo_single_lanes, default_step_s, 1, {}, Frame::local,
+                                                 &track));
+  set_counters(state, 81000, {});
+  state.counters["samples_per_s"] =
+      benchmark::Counter(monte_carlo_single_lanes, benchmark::Counter::kIsIterationInvariantRate);
+}
+static void monte_carlo_single_batch(benchmark::State& state) { monte_carlo_single_batch_of(state, nominal()); }
+BENCHMARK(monte_carlo_single_batch)->Unit(benchmark::kMillisecond);
+
 static void monte_carlo_batch_noise(benchmark::State& state) {
   // The HG1700 preset (configs/memo_hg1700.yaml): its six white-noise
   // terms draw six numbers per step and sample.
@@ -173,6 +189,11 @@ static void monte_carlo_batch_noise(benchmark::State& state) {
   monte_carlo_batch_of(state, cfg);
 }
 BENCHMARK(monte_carlo_batch_noise)->Unit(benchmark::kMillisecond);
+static void monte_carlo_single_batch_noise(benchmark::State& state) {
+  static const io::Config cfg = io::load_config(std::string(STRAPDOWN_SOURCE_DIR) + "/configs/memo_hg1700.yaml");
+  monte_carlo_single_batch_of(state, cfg);
+}
+BENCHMARK(monte_carlo_single_batch_noise)->Unit(benchmark::kMillisecond);
 
 // The sources by the default propagator (the transition method), and each
 // in its lane (the direct propagation, the default before issue 21).

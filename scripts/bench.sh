@@ -29,7 +29,7 @@ echo "== library (median of $reps repetitions; ns_per_step_source = time / steps
 
 echo
 python3 - "$build/strapdown_budget" <<'PY'
-import statistics, subprocess, sys, time
+import os, statistics, subprocess, sys, tempfile, time
 exe = sys.argv[1]
 
 
@@ -51,10 +51,21 @@ print("\n== CLI fixed costs: --version (the process start) and --check (the conf
 for args in (["--version"], ["configs/nominal.yaml", "--check"]):
     print(f"{' '.join(args)}: median {1e3 * statistics.median(seconds(args, 41)):.2f} ms")
 
-print("\n== Monte Carlo end to end: --table monte-carlo --samples 2000 (median of 3)")
+print("\n== Monte Carlo end to end: --table monte-carlo --samples 2000 (median of 3); 'single': the same config")
+print("   with integration.monte_carlo: single (a copy beside it in configs/, removed after)")
 for config in ("nominal", "memo_hg1700"):
-    for threads in (1, 2):
-        med = statistics.median(seconds([f"configs/{config}.yaml", "--table", "monte-carlo", "--samples", "2000",
-                                         "--threads", str(threads)], 3))
-        print(f"configs/{config}.yaml --threads {threads}: {2000 / med:.0f} samples/s (whole CLI run, median {med:.2f} s)")
+    text = open(f"configs/{config}.yaml").read()
+    assert "integration: {" in text, config
+    single = tempfile.NamedTemporaryFile("w", suffix=".yaml", dir="configs", delete=False)
+    single.write(text.replace("integration: {", "integration: {monte_carlo: single, ", 1))
+    single.close()
+    try:
+        for arithmetic, path in (("double", f"configs/{config}.yaml"), ("single", single.name)):
+            for threads in (1, 2):
+                med = statistics.median(seconds([path, "--table", "monte-carlo", "--samples", "2000",
+                                                 "--threads", str(threads)], 3))
+                print(f"configs/{config}.yaml {arithmetic} --threads {threads}: {2000 / med:.0f} samples/s"
+                      f" (whole CLI run, median {med:.2f} s)")
+    finally:
+        os.unlink(single.name)
 PY

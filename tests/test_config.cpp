@@ -134,6 +134,20 @@ TEST_CASE("bad configs name the line and the key", "[config]") {
     expect_error(good + "integration: {sources: lanes}\n", 9, "unknown integration.sources 'lanes' (valid: transition, direct)");
     CHECK(test::parse_config(good + "integration: {sources: direct}\n", "t.yaml").integration.sources == SourceMethod::direct);
   }
+  SECTION("integration.monte_carlo") {
+    expect_error(good + "integration: {monte_carlo: half}\n", 9,
+                 "unknown integration.monte_carlo 'half' (valid: double, single)");
+    CHECK(test::parse_config(good + "integration: {monte_carlo: single}\n", "t.yaml").integration.monte_carlo ==
+          SampleArithmetic::single_difference);
+    CHECK(test::parse_config(good, "t.yaml").integration.monte_carlo == SampleArithmetic::double_precision);
+    // The difference of J2 is not written out: refused at the key.
+    expect_error(with_line(2, "launch: {elevation_deg: 80.0, gravity: j2}") + "integration: {monte_carlo: single}\n",
+                 9, "integration.monte_carlo: single supports the point-mass gravity only (this flight's is j2)");
+    // A record of the truth beyond 2 GiB: 1e-4 s steps over 70 s are
+    // 700,000 steps of 352 bytes, 235 MB, accepted; 1e-6 s, 70 million, refused.
+    CHECK_NOTHROW(test::parse_config(good + "integration: {monte_carlo: single, step_s: 1e-4}\n", "t.yaml"));
+    expect_error(good + "integration: {monte_carlo: single, step_s: 1e-6}\n", 9, "MB allowed (use a longer step)");
+  }
   SECTION("not a map, not YAML, empty") {
     expect_error("- 1\n- 2\n", 1, "must be a map");
     expect_error("launch: {elevation_deg: [1, 2\n", 2, "not valid YAML");

@@ -271,6 +271,7 @@ TEST_CASE("Monte Carlo with noise sequences matches the linear covariance (tacti
   // dH and E are compared with their exact RMS, sqrt of the quadratic form
   // of the covariance; the memo's formula from the 1-sigma values (the
   // budget's dH) adds two terms' magnitudes and is not an RMS.
+  // Both terms together also in single precision, the same bar.
   // Under the sanitizers (ten times slower) both terms together only, N =
   // 60 at 0.1 s: spread 9 %, bar 40 %, which still catches a wrong unit,
   // axis or PSD convention (a factor 2 in the PSD is 41 % in the RMS).
@@ -301,16 +302,24 @@ TEST_CASE("Monte Carlo with noise sequences matches the linear covariance (tacti
         expected.E = std::sqrt((J * rc.total() * J.transpose()).trace());
         expected.dH_m = r * expected.E;
       }
-      const ErrorColumns<double> ratio = column_ratio(mc.rms, expected);
-      int checked = 0;
-      INFO("arw " << with_arw << ", vrw " << with_vrw);
-      for (std::size_t c = 0; c < column_count; ++c) {
-        if (column_value(expected, c) == 0) continue;
-        INFO(columns()[c].name << ": ratio " << column_value(ratio, c));
-        CHECK(std::abs(column_value(ratio, c) - 1) < bar);
-        ++checked;
+      std::vector<std::pair<const char*, BudgetRowd>> runs = {{"double", mc.rms}};
+      if (with_arw && with_vrw) {  // and the same samples in single precision (integration.monte_carlo: single)
+        const TruthTrack track = record_truth(cfg.mission(), step_s);
+        runs.emplace_back("single", sample_rms(monte_carlo_samples(cfg.mission(), track.end, cfg.instruments, 20261214,
+                                                                   0, n, step_s, 0, {}, Frame::local, &track)));
       }
-      CHECK(checked >= 9);
+      for (const auto& [arithmetic, rms] : runs) {
+        const ErrorColumns<double> ratio = column_ratio(rms, expected);
+        int checked = 0;
+        INFO("arw " << with_arw << ", vrw " << with_vrw << ", " << arithmetic);
+        for (std::size_t c = 0; c < column_count; ++c) {
+          if (column_value(expected, c) == 0) continue;
+          INFO(columns()[c].name << ": ratio " << column_value(ratio, c));
+          CHECK(std::abs(column_value(ratio, c) - 1) < bar);
+          ++checked;
+        }
+        CHECK(checked >= 9);
+      }
     }
 }
 

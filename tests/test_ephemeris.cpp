@@ -411,6 +411,34 @@ TEST_CASE("an impulsive burn: the instruments sense it, and the error after it f
   CHECK(d <= 1e-9);
 }
 
+TEST_CASE("single precision across an impulsive burn: each sample its double flight to 2e-4", "[physics]") {
+  // The coast, 50 m/s burn and coast above, 8 samples of a package whose
+  // scale factor and g-sensitive drift act on the burn (the jump,
+  // apply_impulse, taken in double on the truth plus each difference):
+  // integration.monte_carlo: single against the double flights of the
+  // same samples, bar 2e-4 as for the memo's ascent (test_monte_carlo).
+  Vector3d r_burn, dv_burn;
+  const io::OrbitEphemeris o = io::parse_stk_ephemeris(burn_ephemeris(r_burn, dv_burn), "burn.e");
+  const io::MergedEphemeris m = io::merge_ephemerides(o, "burn.e", io::rule_attitude(o, "burn.e", std::nullopt), "velocity");
+  SampledTrajectoryd tr = SampledTrajectoryd::derived(m.file.samples, {}, GravityModel::point_mass, std::nan(""), m.dvdt);
+  tr.g_sensitive_axis = thrust_axis;
+  InstrumentErrorsd sigma;
+  sigma[Coefficient::accel_scale_factor] << 1e-4, 1e-4, 1e-4;
+  sigma[Coefficient::g_drift] << 0, 1.0 * units::rad_per_deg / 3600.0 / Constantsd{}.g0_m_s2, 0;
+  sigma[Coefficient::drift] << 1e-7, 1e-7, 1e-7;
+  const TruthTrack track = record_truth(tr, 1.0);
+  const auto exact = monte_carlo_samples(tr, track.end, sigma, 3, 0, 8, 1.0, 1, {}, Frame::inertial);
+  const auto single = monte_carlo_samples(tr, track.end, sigma, 3, 0, 8, 1.0, 1, {}, Frame::inertial, &track);
+  double worst = 0;
+  for (std::size_t i = 0; i < exact.size(); ++i) {
+    worst = std::max(worst, (single[i].dr_m - exact[i].dr_m).norm() / exact[i].dr_m.norm());
+    worst = std::max(worst, (single[i].dv_m_s - exact[i].dv_m_s).norm() / exact[i].dv_m_s.norm());
+  }
+  INFO("largest relative difference " << worst << "; sample 0's dV " << exact[0].dv_m_s.norm() << " m/s");
+  CHECK(worst < 2e-4);
+  CHECK(exact[0].dv_m_s.norm() > 1e-3);  // the burn's s dV_burn is in it: 50 m/s times 1e-4
+}
+
 TEST_CASE("CCSDS XML: the same content as KVN gives the same samples, errors at the XML's line", "[io]") {
   // Written here after the NDM/XML layout (CCSDS 505.0): an OEM of the
   // first three states of tests/data/bradsease_LEO_10s.oem, qualified and

@@ -111,3 +111,71 @@ TEST_CASE("flights side by side must share their random terms", "[physics]") {
   CHECK_NOTHROW((IndicatedSystem<Missiond, Pack<4>>(
       cfg.mission(), {&cfg.instruments, &cfg.instruments, &cfg.instruments, &cfg.instruments}, &noise)));
 }
+
+namespace {
+// The largest relative difference of dR and dV (inertial) between two
+// runs of the same samples.
+double largest_difference(const std::vector<MonteCarloSample>& a, const std::vector<MonteCarloSample>& b) {
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    worst = std::max(worst, (a[i].dr_m - b[i].dr_m).norm() / b[i].dr_m.norm());
+    worst = std::max(worst, (a[i].dv_m_s - b[i].dv_m_s).norm() / b[i].dv_m_s.norm());
+  }
+  return worst;
+}
+}  // namespace
+
+TEST_CASE("single precision: each sample is its double flight to 2e-4, the same bits in any lane and thread count",
+          "[physics]") {
+  // integration.monte_carlo: single flies each sample's difference from
+  // the truth in floats (propagation/difference_flight.hpp) from the same
+  // streams. Expected values: the double flights of the same samples
+  // (which the test above holds to the one-at-a-time reference). Floats
+  // carry 24 bits (6e-8); a step adds a ten-thousandth of dC or less, so
+  // its sum rounds away the increment's last bits every step, and over
+  // 40,500 steps (at 0.02 s) each sample's dR and dV come within 2e-4 of
+  // the double flight's (bar; measured 9.2e-5 for the memo's package, 9.0e-5
+  // with noise; with the sums compensated, 1.3e-5, but 20 % slower). A sample
+  // RMS of N = 10^6 spreads by 7e-4. A wrong sign or a term left out of
+  // the difference's rates is 1e-3 or more.
+  const double step_s = test::sanitized ? 0.1 : 0.02;
+  const std::size_t n = 13;
+  for (const io::Config* cfg : {&test::nominal_config(), &noisy_config()}) {
+    const Missiond& m = cfg->mission();
+    const NavStated truth = fly_truth(m, step_s);
+    const TruthTrack track = record_truth(m, step_s);
+    CHECK(track.end.r_i == truth.r_i);  // the same flight, the same bits
+    CHECK(track.end.v_i == truth.v_i);
+    CHECK(track.end.C_ib == truth.C_ib);
+    const auto exact = monte_carlo_samples(m, truth, cfg->instruments, 5, 0, n, step_s, 2, {}, Frame::inertial);
+    const auto one = monte_carlo_samples(m, truth, cfg->instruments, 5, 0, n, step_s, 1, {}, Frame::inertial, &track);
+    const auto part = monte_carlo_samples(m, truth, cfg->instruments, 5, 3, 7, step_s, 2, {}, Frame::inertial, &track);
+    const double d = largest_difference(one, exact);
+    INFO(cfg->title << ": largest relative difference from the double flights " << d);
+    CHECK(d < 2e-4);
+    CHECK(d > 0);  // other arithmetic indeed
+    for (std::size_t i = 3; i < 10; ++i) CHECK(same(one[i], part[i - 3]));
+    // Samples files of the two arithmetics do not merge: other fingerprints.
+    CHECK(monte_carlo_fingerprint(truth, cfg->instruments, step_s, SampleArithmetic::single_difference) !=
+          monte_carlo_fingerprint(truth, cfg->instruments, step_s));
+  }
+}
+
+TEST_CASE("single precision: the point mass's difference by its series and in double", "[physics]") {
+  // gravity_factor's a = (1 + q)^(-3/2) - 1 against the exact value in
+  // long double: the binomial series for |q| <= 0.02 (relative bar 2^-22,
+  // a float's rounding of the series' five terms), the logarithm in
+  // double beyond it (one lane out of range takes every lane there).
+  using System = DifferenceSystem<Missiond, 8>;
+  for (float q0 : {-0.02f, -1e-3f, -1e-7f, 1e-9f, 3e-4f, 0.0199f, 0.02f, 0.05f, 0.5f, 3.0f}) {
+    System::F q;
+    for (int l = 0; l < 8; ++l) lane(q, l) = l == 7 ? 1e-4f : q0 * float(l + 1) / 8.0f;
+    const System::F a = System::gravity_factor(q);
+    for (int l = 0; l < 8; ++l) {
+      const long double ql = lane(q, l);
+      const long double exact = std::pow(1.0L + ql, -1.5L) - 1.0L;
+      INFO("q " << lane(q, l) << ": a " << lane(a, l) << " against " << double(exact));
+      CHECK(std::abs(lane(a, l) - exact) <= std::ldexp(1.0L, -22) * std::abs(exact));
+    }
+  }
+}

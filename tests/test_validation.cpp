@@ -33,7 +33,7 @@ TEST_CASE("validation: linear within 1e-3 at the configured values, worse as the
   }
 }
 
-TEST_CASE("Monte Carlo: 400 samples match the linear RSS within 15 %", "[physics]") {
+TEST_CASE("Monte Carlo: 400 samples match the linear RSS within 15 %, in double and single precision", "[physics]") {
   // Sample RMS of N = 400 has a statistical spread of about 1/sqrt(2N) =
   // 3.5 %; the bar is 15 %. dH and E come out near 0.92: the memo's
   // formula adds the row magnitudes of 2 dVh/V and dRv/r, which overstates
@@ -45,17 +45,24 @@ TEST_CASE("Monte Carlo: 400 samples match the linear RSS within 15 %", "[physics
   const double bar = test::sanitized ? 0.40 : 0.15;
   const io::Config& cfg = test::nominal_config();
   const double step_s = test::flight_step(cfg.integration.step_s);
-  const MonteCarlo mc = monte_carlo(cfg.mission(), cfg.instruments, n, 20261213, step_s);
+  // The same samples in single precision (integration.monte_carlo:
+  // single) hold the same bar.
   const BudgetRowd linear = budget(cfg.mission(), cfg.instruments, step_s).back();
-  ErrorColumns<double> ratio = column_ratio(mc.rms, linear);
-  int checked = 0;
-  for_each_column(ratio, linear, [&](double& r, double lin) {
-    if (lin == 0) return;
-    INFO("ratio " << r);
-    CHECK(std::abs(r - 1) < bar);
-    ++checked;
-  });
-  CHECK(checked == 11);
+  const TruthTrack track = record_truth(cfg.mission(), step_s);
+  for (const TruthTrack* single : {static_cast<const TruthTrack*>(nullptr), &track}) {
+    const BudgetRowd rms = sample_rms(monte_carlo_samples(cfg.mission(), fly_truth(cfg.mission(), step_s),
+                                                          cfg.instruments, 20261213, 0, n, step_s, 0, {},
+                                                          Frame::local, single));
+    ErrorColumns<double> ratio = column_ratio(rms, linear);
+    int checked = 0;
+    for_each_column(ratio, linear, [&](double& r, double lin) {
+      if (lin == 0) return;
+      INFO((single ? "single" : "double") << ": ratio " << r);
+      CHECK(std::abs(r - 1) < bar);
+      ++checked;
+    });
+    CHECK(checked == 11);
+  }
 }
 
 TEST_CASE("Monte Carlo is bit-identical for a seed whatever the thread count", "[physics]") {

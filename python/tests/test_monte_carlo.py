@@ -41,6 +41,30 @@ def test_samples_are_the_clis_file(tmp_path, one_process):
     assert r["version"] == strapdown.__version__ and r["seed"] == 3
 
 
+def test_single_precision_samples_are_the_clis_and_near_the_double_ones(tmp_path, one_process):
+    # integration.monte_carlo: single (docs/config.md): the CLI's samples
+    # file cell for cell, blocks and threads to the bit, another
+    # fingerprint, and every sample within 2e-4 relative of the double
+    # flight's (the C++ tests' bar; the RMS of 64 samples spreads by 9 %).
+    text = NOMINAL.read_text().replace("integration: {", "integration: {monte_carlo: single, ", 1)
+    path = tmp_path / "single.yaml"
+    path.write_text(text)
+    single_cfg = strapdown.load(path)
+    single = strapdown.monte_carlo(single_cfg, 64, seed=3, step=STEP)
+    out = tmp_path / "single_samples.csv"
+    r = run_cli("--table", "monte-carlo", "--step", str(STEP), "--samples", "64", "--seed", "3",
+                "--samples-out", out, path)
+    assert r.status == 0, r.err
+    assert_same_table(single, read_csv_text(out.read_text().split("\n", 1)[1]))
+    assert strapdown.monte_carlo(single_cfg, sample_range=(5, 64), seed=3, step=STEP, threads=1).reset_index(
+        drop=True).equals(single.iloc[5:].reset_index(drop=True))
+    assert single.attrs["run"]["fingerprint"] != one_process.attrs["run"]["fingerprint"]
+    for columns in (["dRv_km", "dRh_km", "dRc_km"], ["dVv_m_s", "dVh_m_s", "dVc_m_s"]):
+        a, b = single[columns].to_numpy(), one_process[columns].to_numpy()
+        rel = ((a - b) ** 2).sum(axis=1) ** 0.5 / (b ** 2).sum(axis=1) ** 0.5
+        assert 0 < rel.max() < 2e-4, rel.max()
+
+
 def test_threads_blocks_and_ranges_do_not_change_a_bit(cfg, one_process):
     assert strapdown.monte_carlo(cfg, 64, seed=3, step=STEP, threads=1).equals(one_process)
     pieces = [strapdown.monte_carlo(cfg, sample_range=(a, b), seed=3, step=STEP) for a, b in [(0, 5), (5, 40), (40, 64)]]

@@ -9,6 +9,7 @@
 #include "strapdown/analysis/budget.hpp"
 #include "strapdown/pack.hpp"
 #include "strapdown/parallel.hpp"
+#include "strapdown/propagation/difference_flight.hpp"
 #include "strapdown/propagation/nonlinear_flight.hpp"
 #include "strapdown/random.hpp"
 
@@ -28,6 +29,9 @@ using MonteCarloSample = ErrorColumns<double>;
 /// How many samples are flown side by side: eight doubles, two AVX2
 /// vectors (four SSE2 ones). A sample's result does not depend on it.
 constexpr int monte_carlo_lanes = 8;
+/// How many samples the single-precision flights carry side by side
+/// (floats: one AVX2 vector; 16 lanes measured slower).
+constexpr int monte_carlo_single_lanes = 8;
 
 /// A sample's coefficients from its stream: every configured deterministic
 /// axis or element drawn from N(0, value^2), in budget order; random terms
@@ -87,10 +91,12 @@ inline MonteCarloSample sample_errors(const NavState<double>& truth, const NavSt
 /// seed and index: the true flight's state at injection (its bits: a
 /// function of the whole nominal and of the step) and the package's
 /// sources and random terms (coefficient, axis, value, window, tau), by
-/// 64-bit FNV-1a. Samples of one fingerprint, seed and step are samples of
+/// 64-bit FNV-1a, and the single-precision flights' mark where they are
+/// asked for. Samples of one fingerprint, seed and step are samples of
 /// one sequence, however they were split.
 inline std::uint64_t monte_carlo_fingerprint(const NavState<double>& truth, const InstrumentErrorsd& sigma,
-                                             double step_s) {
+                                             double step_s,
+                                             SampleArithmetic arithmetic = SampleArithmetic::double_precision) {
   std::uint64_t h = 14695981039346656037ull;
   const auto bytes = [&](const void* p, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<const unsigned char*>(p)[i]) * 1099511628211ull;
@@ -112,20 +118,20 @@ inline std::uint64_t monte_carlo_fingerprint(const NavState<double>& truth, cons
     integer(t.axis);
     for (double x : {t.value, t.tau_s}) number(x);
   }
+  if (arithmetic == SampleArithmetic::single_difference) integer(0x73696e676c65 /* "single" */);
   return h;
 }
 
-/// Samples first to first + count - 1 of the sequence of `seed`, in order,
-/// given the true state at injection (fly_truth): lanes_of<T> at a time,
-/// each from its own streams (coefficients, then noise), so that a sample
-/// is the same bits whatever its lane, its batch or the thread count.
-template <typename T = Pack<monte_carlo_lanes>, typename Trajectory>
-std::vector<MonteCarloSample> monte_carlo_samples(const Trajectory& mission, const NavState<double>& truth,
-                                                  const InstrumentErrorsd& sigma, std::uint64_t seed,
-                                                  std::uint64_t first, std::size_t count, double step_s,
-                                                  unsigned threads = 0, const Progress& progress = {},
-                                                  Frame frame = Frame::local) {
-  constexpr std::size_t width = std::size_t(lanes_of<T>);
+namespace detail {
+
+/// Samples first to first + count - 1 of the sequence of `seed`, `width`
+/// at a time, each batch's drawn coefficients flown by fly(errors, start)
+/// (its samples' navigation states at injection).
+template <typename Fly>
+std::vector<MonteCarloSample> samples_in_batches(std::size_t width, const NavState<double>& truth, double mu,
+                                                 const InstrumentErrorsd& sigma, std::uint64_t seed,
+                                                 std::uint64_t first, std::size_t count, unsigned threads,
+                                                 const Progress& progress, Frame frame, Fly&& fly) {
   std::vector<MonteCarloSample> out(count);
   const std::size_t batches = (count + width - 1) / width;
   Progress in_samples;
@@ -140,12 +146,46 @@ std::vector<MonteCarloSample> monte_carlo_samples(const Trajectory& mission, con
       drawn[l] = draw_errors(sigma, seed, start + l);
       errors[l] = &drawn[l];
     }
-    NoiseStreams<T> noise(seed, start);
-    const NavLanes<T> x = fly_navigation<T>(mission, errors, &noise, step_s);
+    const std::vector<NavState<double>> x = fly(errors, start);
     for (std::size_t l = 0; l < width && b * width + l < count; ++l)
-      out[b * width + l] = sample_errors(truth, nav_state(x, int(l)), mission.constants.mu_m3_s2, frame);
+      out[b * width + l] = sample_errors(truth, x[l], mu, frame);
   }, in_samples);
   return out;
+}
+
+}  // namespace detail
+
+/// Samples first to first + count - 1 of the sequence of `seed`, in order,
+/// given the true state at injection (fly_truth): lanes_of<T> at a time,
+/// each from its own streams (coefficients, then noise), so that a sample
+/// is the same bits whatever its lane, its batch or the thread count. With
+/// `single` (the truth's track, record_truth), each sample's difference
+/// from the truth in single precision instead (difference_flight.hpp),
+/// monte_carlo_single_lanes at a time: the same streams, other bits.
+template <typename T = Pack<monte_carlo_lanes>, typename Trajectory>
+std::vector<MonteCarloSample> monte_carlo_samples(const Trajectory& mission, const NavState<double>& truth,
+                                                  const InstrumentErrorsd& sigma, std::uint64_t seed,
+                                                  std::uint64_t first, std::size_t count, double step_s,
+                                                  unsigned threads = 0, const Progress& progress = {},
+                                                  Frame frame = Frame::local, const TruthTrack* single = nullptr) {
+  const double mu = mission.constants.mu_m3_s2;
+  using Errors = std::vector<const InstrumentErrorsd*>;
+  if (single) {
+    constexpr int N = monte_carlo_single_lanes;
+    return detail::samples_in_batches(N, truth, mu, sigma, seed, first, count, threads, progress, frame,
+                                      [&](const Errors& errors, std::uint64_t start) {
+                                        NoiseStreams<Pack<N>> noise(seed, start);
+                                        return fly_differences<N>(mission, *single, errors, &noise, step_s);
+                                      });
+  }
+  return detail::samples_in_batches(std::size_t(lanes_of<T>), truth, mu, sigma, seed, first, count, threads, progress,
+                                    frame, [&](const Errors& errors, std::uint64_t start) {
+                                      NoiseStreams<T> noise(seed, start);
+                                      const NavLanes<T> x = fly_navigation<T>(mission, errors, &noise, step_s);
+                                      std::vector<NavState<double>> states;
+                                      for (int l = 0; l < lanes_of<T>; ++l) states.push_back(nav_state(x, l));
+                                      return states;
+                                    });
 }
 
 /// Flies sample `index` of the sequence of `seed`: the same bits as in

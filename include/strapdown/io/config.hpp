@@ -15,6 +15,7 @@
 #include "strapdown/io/trajectory_csv.hpp"
 #include "strapdown/nominal/mission.hpp"
 #include "strapdown/nominal/sampled.hpp"
+#include "strapdown/propagation/difference_flight.hpp"
 #include "strapdown/propagation/timeline.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -58,6 +59,12 @@ struct Integration {
   /// transition matrix and a quadrature of each source's forcing) or
   /// direct (each source in a lane of its own); docs/config.md.
   SourceMethod sources = SourceMethod::transition;
+  /// The Monte Carlo's flights: each sample's navigation state in double
+  /// (the default), or its difference from the truth in single precision
+  /// (difference_flight.hpp; point-mass gravity only).
+  SampleArithmetic monte_carlo = SampleArithmetic::double_precision;
+  int monte_carlo_line = 0;  ///< where `integration.monte_carlo` was given (0: default)
+  int monte_carlo_column = 0;
   double rtol = 1e-10;            ///< CVODE relative tolerance
   double atol = 1e-12;            ///< CVODE absolute tolerance
 };
@@ -326,6 +333,30 @@ inline void check_step(const Config& config, double step_s) {
                           " RK4 steps of " + format_number(step_s) + " s; the limit is " +
                           format_number(max_rk4_steps) + " (use a longer step, or cvode)");
   }
+}
+
+/// Most memory the single-precision Monte Carlo's record of the truth
+/// (TruthTrack) may take, bytes.
+constexpr double max_truth_track_bytes = 2.0 * 1024 * 1024 * 1024;
+
+/// Checks that `integration.monte_carlo: single` can serve `config` at the
+/// RK4 step `step_s`: point-mass gravity, and a record of the truth within
+/// max_truth_track_bytes; throws ConfigError at the key otherwise.
+inline void check_monte_carlo_arithmetic(const Config& config, double step_s) {
+  if (config.integration.monte_carlo != SampleArithmetic::single_difference) return;
+  const auto fail = [&](const std::string& why) {
+    throw ConfigError(config.path, config.integration.monte_carlo_line, config.integration.monte_carlo_column,
+                      "integration.monte_carlo: single " + why + "; use double");
+  };
+  const GravityModel g = config.visit([](const auto& traj) { return traj.gravity; });
+  if (g != GravityModel::point_mass)
+    fail(std::string("supports the point-mass gravity only (this flight's is ") + name(g) + ")");
+  const double steps = (config.injection_time_s() - config.start_time_s()) / step_s;
+  const double bytes = steps * double(truth_track_bytes_per_step);
+  if (bytes > max_truth_track_bytes)
+    fail("would record the truth's " + format_number(std::round(steps)) + " RK4 steps in " +
+         format_number(std::round(bytes / 1048576.0)) + " MB, more than the " +
+         format_number(max_truth_track_bytes / 1048576.0) + " MB allowed (use a longer step)");
 }
 
 /// Checks that no two event times of the built-in vehicle are closer than
@@ -784,7 +815,7 @@ inline Constantsd read_constants(const Reader& rd, const YAML::Node& c) {
 inline Integration read_integration(const Reader& rd, const YAML::Node& in) {
   Integration integration;
   rd.expect_map(in, "integration");
-  rd.only_keys(in, "integration", {"method", "step_s", "sources", "rtol", "atol"});
+  rd.only_keys(in, "integration", {"method", "step_s", "sources", "monte_carlo", "rtol", "atol"});
   if (const YAML::Node m = in["method"]) {
     integration.method = rd.text(m, "integration.method");
     if (integration.method != "rk4" && integration.method != "cvode")
@@ -798,6 +829,14 @@ inline Integration read_integration(const Reader& rd, const YAML::Node& in) {
     if (v != "transition" && v != "direct")
       rd.fail(m, "unknown integration.sources '" + v + "' (valid: transition, direct)");
     integration.sources = v == "direct" ? SourceMethod::direct : SourceMethod::transition;
+  }
+  if (const YAML::Node m = in["monte_carlo"]) {
+    const std::string v = rd.text(m, "integration.monte_carlo");
+    if (v != "double" && v != "single")
+      rd.fail(m, "unknown integration.monte_carlo '" + v + "' (valid: double, single)");
+    integration.monte_carlo = v == "single" ? SampleArithmetic::single_difference : SampleArithmetic::double_precision;
+    integration.monte_carlo_line = line_of(m);
+    integration.monte_carlo_column = column_of(m);
   }
   if (in["rtol"]) integration.rtol = rd.positive(in["rtol"], "integration.rtol", 1e-2);
   if (in["atol"]) integration.atol = rd.positive(in["atol"], "integration.atol", 1.0);
@@ -1001,6 +1040,7 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
 
   check_events(cfg);
   if (cfg.integration.method == "rk4") check_step(cfg, cfg.integration.step_s);
+  check_monte_carlo_arithmetic(cfg, cfg.integration.step_s);
   return cfg;
 }
 

@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <sstream>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -93,7 +94,18 @@ struct Flight {
 /// (fly_truth at step_s): what its samples file records.
 inline SampleRun sample_run(const Config& config, const NavState<double>& truth, std::uint64_t seed, double step_s,
                             Frame frame) {
-  return SampleRun{strapdown::version, seed, step_s, frame, monte_carlo_fingerprint(truth, config.instruments, step_s)};
+  return SampleRun{strapdown::version, seed, step_s, frame,
+                   monte_carlo_fingerprint(truth, config.instruments, step_s, config.integration.monte_carlo)};
+}
+
+/// The truth's record for the single-precision Monte Carlo when `config`
+/// asks for it (integration.monte_carlo: single), at the RK4 step step_s;
+/// throws ConfigError where it cannot serve (check_monte_carlo_arithmetic).
+template <typename Trajectory>
+std::optional<TruthTrack> truth_track(const Config& config, const Trajectory& trajectory, double step_s) {
+  if (config.integration.monte_carlo != SampleArithmetic::single_difference) return std::nullopt;
+  check_monte_carlo_arithmetic(config, step_s);
+  return record_truth(trajectory, step_s);
 }
 
 /// The near-circular orbit's dperigee and dapogee: what the orbit table's
@@ -216,9 +228,11 @@ inline const auto& table_registry() {
                     samples = merge_samples(files, run);
                   } else {
                     const auto [first, end] = o.sample_range.value_or(std::pair<std::uint64_t, std::uint64_t>{0, o.samples});
+                    const std::optional<TruthTrack> track = truth_track(f.config, f.trajectory, f.step_s);
                     samples = monte_carlo_samples(f.trajectory, truth, f.config.instruments, o.seed, first,
                                                   std::size_t(end - first), f.step_s, o.threads,
-                                                  o.progress_for("monte-carlo samples"), o.frame);
+                                                  o.progress_for("monte-carlo samples"), o.frame,
+                                                  track ? &*track : nullptr);
                   }
                   TableOutput out;
                   if (o.want_samples)
@@ -448,13 +462,15 @@ struct MonteCarloRun {
   Config config;
   NavState<double> truth;
   SampleRun run;
+  /// The truth's record for integration.monte_carlo: single (truth_track).
+  std::shared_ptr<const TruthTrack> track;
 
   /// Samples first to first + count - 1 of the run's seed, on `threads`
   /// threads (0: all cores).
   std::vector<MonteCarloSample> fly(std::uint64_t first, std::size_t count, unsigned threads) const {
     return config.visit([&](const auto& trajectory) {
       return monte_carlo_samples(trajectory, truth, config.instruments, run.seed, first, count, run.step_s, threads, {},
-                                 run.frame);
+                                 run.frame, track.get());
     });
   }
 };
@@ -464,11 +480,15 @@ struct MonteCarloRun {
 inline MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<double> step_s, std::uint64_t seed,
                                          Frame frame) {
   const double h = step_s.value_or(config.integration.step_s);
-  MonteCarloRun r{config, {}, {}};
+  MonteCarloRun r{config, {}, {}, {}};
   if (const std::optional<TargetingResult> t = solve_targeting(config, h)) r.config.mission() = t->mission;
   check_step(r.config, h);
   r.truth = r.config.visit([&](const auto& trajectory) { return fly_truth(trajectory, h); });
   r.run = sample_run(r.config, r.truth, seed, h, frame);
+  r.config.visit([&](const auto& trajectory) {
+    if (std::optional<TruthTrack> t = truth_track(r.config, trajectory, h))
+      r.track = std::make_shared<const TruthTrack>(std::move(*t));
+  });
   return r;
 }
 

@@ -166,6 +166,131 @@ STRAPDOWN_INLINE void navigation_rates(const NavLanes<T>& x, const T (&w)[3], co
   for (int i = 0; i < 3; ++i) put(std::size_t(12 + i), (C(i, 0) * f[0] + C(i, 1) * f[1] + C(i, 2) * f[2]) + g[i]);
 }
 
+/// Every lane's package as weights on the basis functions 1, w_j, f_j,
+/// f_j^2 of the true outputs, interval by interval: the output errors
+/// (eqs. 2-7 and a datasheet's deterministic terms) of the flights in the
+/// lanes of T, lane l with package errors[l] (none, or nullptr: no errors).
+/// IndicatedSystem and DifferenceSystem share it.
+template <typename T>
+class LanePackages {
+ public:
+  static constexpr int lanes = lanes_of<T>;
+  using Scalar = scalar_of_t<T>;
+
+  LanePackages() = default;
+  explicit LanePackages(const std::vector<const InstrumentErrorsd*>& errors) {
+    for (int l = 0; l < lanes; ++l)
+      if (const InstrumentErrorsd* e = package(errors, l)) sources_[std::size_t(l)] = sources(*e);
+  }
+
+  /// The package of lane l (nullptr: none).
+  static const InstrumentErrorsd* package(const std::vector<const InstrumentErrorsd*>& errors, int l) {
+    return std::size_t(l) < errors.size() ? errors[std::size_t(l)] : nullptr;
+  }
+
+  /// The package whose random terms every lane flies (nullptr: none has
+  /// any). Every lane with a package must have the same random terms: a
+  /// Monte Carlo draws only the deterministic coefficients.
+  static const InstrumentErrorsd* shared_random_terms(const std::vector<const InstrumentErrorsd*>& errors) {
+    const InstrumentErrorsd* noisy = nullptr;
+    for (int l = 0; l < lanes; ++l)
+      if (!noisy && package(errors, l) && !random_terms(*package(errors, l)).empty()) noisy = package(errors, l);
+    if (!noisy) return nullptr;
+    for (int l = 0; l < lanes; ++l)
+      if (!package(errors, l) || !same_random_terms(*noisy, *package(errors, l)))
+        throw std::invalid_argument("the flights side by side must share their random terms");
+    return noisy;
+  }
+
+  /// Enters an interval of traj, whose segment is seg: each lane's package
+  /// as one map of the basis functions (the sum of its sources'), and the
+  /// entries that any lane has.
+  template <typename Trajectory>
+  void set_interval(const Trajectory& traj, const typename Trajectory::Segment& seg, const Interval<double>& iv) {
+    for (int l = 0; l < lanes; ++l) {
+      ChannelMap<double>& m = maps_[std::size_t(l)];
+      m = ChannelMap<double>{};
+      for (const Sourced& s : sources_[std::size_t(l)]) {
+        const SourceInput in = input_of(s, traj);
+        m.add(in, source_weights_in(s, in, iv));
+      }
+    }
+    // A basis function that is zero all through the interval (by the
+    // trajectory's peak outputs) adds exact zeros: left out.
+    const TrueOutputs<double> peak = traj.peak_outputs(seg);
+    const auto zero = [&](int b) { return b > 0 && (b < 4 ? peak.w_b(b - 1) : peak.f_b((b - 4) % 3)) == 0.0; };
+    weights_.clear();
+    basis_.clear();
+    for (int c = 0; c < 6; ++c) {
+      first_[std::size_t(c)] = weights_.size();
+      for (int b = 0; b < 10; ++b) {
+        if (zero(b)) continue;
+        T k(0);
+        bool any = false;
+        for (int l = 0; l < lanes; ++l) {
+          const ChannelMap<double>& m = maps_[std::size_t(l)];
+          const double v = b == 0 ? m.one(c) : b < 4 ? m.rate(c, b - 1) : b < 7 ? m.force(c, b - 4) : m.force2(c, b - 7);
+          lane(k, l) = Scalar(v);
+          any = any || v != 0.0;
+        }
+        if (!any) continue;
+        weights_.push_back(k);
+        basis_.push_back(b);
+      }
+    }
+    first_[6] = weights_.size();
+  }
+
+  /// Lane l's map of the current interval.
+  const ChannelMap<double>& map(int l) const { return maps_[std::size_t(l)]; }
+
+  /// Every lane's output errors dw_b (0-2) and df_b (3-5) at the basis
+  /// functions' values (1, w_b, f_b, f_b^2).
+  STRAPDOWN_INLINE void errors(const Scalar (&basis)[10], T (&e)[6]) const {
+    for (std::size_t c = 0; c < 6; ++c) {  // a register per channel, not a chain through memory
+      T sum(0);
+      for (std::size_t i = first_[c]; i < first_[c + 1]; ++i) sum += weights_[i] * basis[basis_[i]];
+      e[c] = sum;
+    }
+  }
+
+ private:
+  std::array<std::vector<Sourced>, std::size_t(lanes)> sources_;
+  std::array<ChannelMap<double>, std::size_t(lanes)> maps_;
+  // The entries that some lane has, channel by channel: channel c's are
+  // [first_[c], first_[c + 1]), each a basis function (0: 1, 1-3: w_j,
+  // 4-6: f_j, 7-9: f_j^2) and every lane's weight on it.
+  std::vector<T> weights_;
+  std::vector<int> basis_;
+  std::array<std::size_t, 7> first_{};
+};
+
+/// The basis functions 1, w_b, f_b, f_b^2 of true outputs.
+template <typename S>
+STRAPDOWN_INLINE void basis_functions(const S (&w)[3], const S (&f)[3], S (&basis)[10]) {
+  basis[0] = S(1);
+  for (int i = 0; i < 3; ++i) {
+    basis[1 + i] = w[i];
+    basis[4 + i] = f[i];
+    basis[7 + i] = f[i] * f[i];
+  }
+}
+
+/// Across an impulsive burn of dv_b, a computer whose package is `map`:
+/// its velocity gains C' J (dv_b + df) with its attitude turned by dtheta =
+/// (its force terms) dv_b over the burn, J = int_0^1 Exp(s dtheta) ds (the
+/// burn's direction held); R does not jump. The force^2 terms have no limit
+/// for an impulse and are left out, as in the linear jump
+/// (ErrorMatrixSystem::at_event). With no package, the truth's C dv_b.
+inline void apply_impulse(NavState<double>& nav, const ChannelMap<double>& map, const Vector3d& dv_b) {
+  const Eigen::Matrix<double, 6, 1> e = map.force * dv_b;
+  const Vector3d dtheta = e.head<3>();
+  const Matrix3d K = skew(dtheta);
+  const Matrix3d J = Matrix3d::Identity() + K / 2.0 + K * K / 6.0;  // dtheta is small
+  nav.v_i += nav.C_ib * (J * (dv_b + e.tail<3>()));
+  nav.C_ib = nav.C_ib * so3::exp(dtheta);
+}
+
 /// The navigation computer's equations for the flights in the lanes of T,
 /// each fed with the true outputs plus its own package's errors:
 /// C' = C'[w + dw], R'' = C'(f + df) + g(R'), with dw and df from eqs. 2-7
@@ -183,79 +308,29 @@ class IndicatedSystem {
   /// Lane l flies errors[l] (none, or nullptr: the truth), the noise of
   /// the random terms from lane l of `streams` (needed when there are
   /// random terms). Every lane with a package must have the same random
-  /// terms: a Monte Carlo draws only the deterministic coefficients.
+  /// terms (LanePackages::shared_random_terms).
   IndicatedSystem(const Trajectory& traj, const std::vector<const InstrumentErrorsd*>& errors,
                   NoiseStreams<T>* streams = nullptr)
-      : traj_(traj) {
+      : traj_(traj), packages_(errors) {
     static_assert(std::is_same_v<typename Trajectory::Scalar, double>, "the nonlinear flight is flown in double");
-    const auto package = [&](int l) { return std::size_t(l) < errors.size() ? errors[std::size_t(l)] : nullptr; };
-    const InstrumentErrorsd* noisy = nullptr;
-    for (int l = 0; l < lanes; ++l) {
-      if (!package(l)) continue;
-      sources_[std::size_t(l)] = sources(*package(l));
-      if (!noisy && !random_terms(*package(l)).empty()) noisy = package(l);
-    }
-    if (!noisy) return;
-    for (int l = 0; l < lanes; ++l)
-      if (!package(l) || !same_random_terms(*noisy, *package(l)))
-        throw std::invalid_argument("the flights side by side must share their random terms");
-    noise_ = InstrumentNoise<T>(*noisy, streams);
+    if (const InstrumentErrorsd* noisy = LanePackages<T>::shared_random_terms(errors))
+      noise_ = InstrumentNoise<T>(*noisy, streams);
   }
 
-  /// Enters an interval: each lane's package as one map of the basis
-  /// functions (the sum of its sources'), and the entries that any lane has.
+  /// Enters an interval (LanePackages::set_interval).
   void set_interval(const Interval<double>& iv) {
     segment_ = traj_.segment(iv);
-    for (int l = 0; l < lanes; ++l) {
-      ChannelMap<double>& m = maps_[std::size_t(l)];
-      m = ChannelMap<double>{};
-      for (const Sourced& s : sources_[std::size_t(l)]) {
-        const SourceInput in = input_of(s, traj_);
-        m.add(in, source_weights_in(s, in, iv));
-      }
-    }
-    // A basis function that is zero all through the interval (by the
-    // trajectory's peak outputs) adds exact zeros: left out.
-    const TrueOutputs<double> peak = traj_.peak_outputs(segment_);
-    const auto zero = [&](int b) { return b > 0 && (b < 4 ? peak.w_b(b - 1) : peak.f_b((b - 4) % 3)) == 0.0; };
-    weights_.clear();
-    basis_.clear();
-    for (int c = 0; c < 6; ++c) {
-      first_[std::size_t(c)] = weights_.size();
-      for (int b = 0; b < 10; ++b) {
-        if (zero(b)) continue;
-        T k(0);
-        bool any = false;
-        for (int l = 0; l < lanes; ++l) {
-          const ChannelMap<double>& m = maps_[std::size_t(l)];
-          lane(k, l) = b == 0 ? m.one(c) : b < 4 ? m.rate(c, b - 1) : b < 7 ? m.force(c, b - 4) : m.force2(c, b - 7);
-          any = any || lane(k, l) != 0.0;
-        }
-        if (!any) continue;
-        weights_.push_back(k);
-        basis_.push_back(b);
-      }
-    }
-    first_[6] = weights_.size();
+    packages_.set_interval(traj_, segment_, iv);
   }
 
-  /// At the event t: across an impulsive burn there, the truth's velocity
-  /// gains C dv_b and the computer's C' J (dv_b + df) with its attitude
-  /// turned by dtheta = (its force terms) dv_b over the burn, J = int_0^1
-  /// Exp(s dtheta) ds (the burn's direction held); R does not jump. The
-  /// force^2 terms have no limit for an impulse and are left out, as in
-  /// the linear jump (ErrorMatrixSystem::at_event). Lane by lane.
+  /// At the event t: each lane across an impulsive burn there
+  /// (apply_impulse).
   void at_event(State& x, double t) const {
     for (const Impulse<double>& imp : traj_.impulses()) {
       if (!same_event(imp.time_s, t)) continue;
       for (int l = 0; l < lanes; ++l) {
         NavState<double> nav = nav_state(x, l);
-        const Eigen::Matrix<double, 6, 1> e = maps_[std::size_t(l)].force * imp.dv_b;
-        const Vector3d dtheta = e.head<3>();
-        const Matrix3d K = skew(dtheta);
-        const Matrix3d J = Matrix3d::Identity() + K / 2.0 + K * K / 6.0;  // dtheta is small
-        nav.v_i += nav.C_ib * (J * (imp.dv_b + e.tail<3>()));
-        nav.C_ib = nav.C_ib * so3::exp(dtheta);
+        apply_impulse(nav, packages_.map(l), imp.dv_b);
         set_nav_state(x, l, nav);
       }
     }
@@ -273,47 +348,36 @@ class IndicatedSystem {
     T f[3];
   };
 
-  /// What every lane measures at t (the true outputs depend on t alone).
-  STRAPDOWN_INLINE Measured measured(double t) const {
+  /// What every lane measures at t, the step's stage time `k` (0: its
+  /// start, 1: its middle, 2: its end). The true outputs depend on t alone.
+  STRAPDOWN_INLINE Measured measured(double t, int /*k*/) const {
     const TrueOutputs<double> in = traj_.outputs(segment_, t);
-    const double basis[10] = {1.0,
-                              in.w_b(0), in.w_b(1), in.w_b(2),
-                              in.f_b(0), in.f_b(1), in.f_b(2),
-                              in.f_b(0) * in.f_b(0), in.f_b(1) * in.f_b(1), in.f_b(2) * in.f_b(2)};
+    const double w[3] = {in.w_b(0), in.w_b(1), in.w_b(2)}, f[3] = {in.f_b(0), in.f_b(1), in.f_b(2)};
+    double basis[10];
+    basis_functions(w, f, basis);
     T e[6];
-    for (std::size_t c = 0; c < 6; ++c) {  // a register per channel, not a chain through memory
-      T sum(0);
-      for (std::size_t i = first_[c]; i < first_[c + 1]; ++i) sum += weights_[i] * basis[basis_[i]];
-      e[c] = sum;
-    }
+    packages_.errors(basis, e);
     if (!noise_.empty())
       for (int c = 0; c < 6; ++c) e[c] += noise_.outputs()[std::size_t(c)];
     Measured m;
     for (int i = 0; i < 3; ++i) {
-      m.w[i] = in.w_b(i) + e[i];
-      m.f[i] = in.f_b(i) + e[3 + i];
+      m.w[i] = w[i] + e[i];
+      m.f[i] = f[i] + e[3 + i];
     }
     return m;
   }
 
-  /// Every lane's rates at x, measuring m, component by component to
-  /// put(i, d) (put must not write x).
+  /// Every lane's rates at x, RK4 stage `stage` (0-3), measuring m,
+  /// component by component to put(i, d) (put must not write x).
   template <typename Put>
-  STRAPDOWN_INLINE void rates(const State& x, const Measured& m, Put&& put) const {
+  STRAPDOWN_INLINE void rates(const State& x, const Measured& m, int /*stage*/, Put&& put) const {
     navigation_rates(x, m.w, m.f, traj_.gravity, traj_.constants, std::forward<Put>(put));
   }
 
  private:
   const Trajectory& traj_;
-  std::array<std::vector<Sourced>, std::size_t(lanes)> sources_;
+  LanePackages<T> packages_;
   InstrumentNoise<T> noise_;
-  std::array<ChannelMap<double>, std::size_t(lanes)> maps_;
-  // The entries that some lane has, channel by channel: channel c's are
-  // [first_[c], first_[c + 1]), each a basis function (0: 1, 1-3: w_j,
-  // 4-6: f_j, 7-9: f_j^2) and every lane's weight on it.
-  std::vector<T> weights_;
-  std::vector<int> basis_;
-  std::array<std::size_t, 7> first_{};
   typename Trajectory::Segment segment_{};
 };
 
@@ -329,23 +393,24 @@ struct IndicatedRk4 {
   template <typename System, typename State>
   void do_step(System& sys, State& x, double t, double h) const {
     using T = typename State::value_type;
+    using S = scalar_of_t<T>;
     sys.begin_step(h);
-    const double h2 = h / 2.0, h6 = h / 6.0;
-    const auto o1 = sys.measured(t), o2 = sys.measured(t + h2), o4 = sys.measured(t + h);
+    const S h2 = S(h / 2.0), h6 = S(h / 6.0), hs = S(h), two = S(2);
+    const auto o1 = sys.measured(t, 0), o2 = sys.measured(t + h2, 1), o4 = sys.measured(t + h, 2);
     State y1, y2, k1, k23;
-    sys.rates(x, o1, [&](std::size_t i, const T& d) {
+    sys.rates(x, o1, 0, [&](std::size_t i, const T& d) {
       k1[i] = d;
       y1[i] = x[i] + h2 * d;
     });
-    sys.rates(y1, o2, [&](std::size_t i, const T& d) {
+    sys.rates(y1, o2, 1, [&](std::size_t i, const T& d) {
       k23[i] = d;
       y2[i] = x[i] + h2 * d;
     });
-    sys.rates(y2, o2, [&](std::size_t i, const T& d) {
+    sys.rates(y2, o2, 2, [&](std::size_t i, const T& d) {
       k23[i] += d;
-      y1[i] = x[i] + h * d;
+      y1[i] = x[i] + hs * d;
     });
-    sys.rates(y1, o4, [&](std::size_t i, const T& d) { x[i] += h6 * (k1[i] + 2.0 * k23[i] + d); });
+    sys.rates(y1, o4, 3, [&](std::size_t i, const T& d) { x[i] += h6 * (k1[i] + two * k23[i] + d); });
   }
 };
 
@@ -365,6 +430,17 @@ struct NavigationCheck : Observer {
   }
 };
 
+/// A navigation computer's state at the start: the true initial state with
+/// its attitude misaligned, C0 exp([phi]), by the package's alignment
+/// errors (none: the truth's).
+template <typename Trajectory>
+NavState<double> initial_navigation(const Trajectory& traj, const InstrumentErrorsd* errors) {
+  NavState<double> s = traj.initial_state();
+  const Vector3d phi = errors ? initial_attitude_error(*errors) : Vector3d::Zero();
+  if (phi.norm() > 0.0) s.C_ib = s.C_ib * Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix();
+  return s;
+}
+
 /// Flies the navigation computer with RK4 at step_s for each lane of T,
 /// lane l with package errors[l] (none: the truth) and its noise from
 /// lane l of `streams`. Each computer starts from the true initial state with its
@@ -374,15 +450,8 @@ template <typename T, typename Trajectory>
 NavLanes<T> fly_navigation(const Trajectory& traj, const std::vector<const InstrumentErrorsd*>& errors,
                            NoiseStreams<T>* streams, double step_s, double surface_radius_m = 0.0) {
   const Timeline<double> grid = make_timeline(traj, step_s);
-  const NavState<double> start = traj.initial_state();
   NavLanes<T> x;
-  for (int l = 0; l < lanes_of<T>; ++l) {
-    NavState<double> s = start;
-    const InstrumentErrorsd* e = std::size_t(l) < errors.size() ? errors[std::size_t(l)] : nullptr;
-    const Vector3d phi = e ? initial_attitude_error(*e) : Vector3d::Zero();
-    if (phi.norm() > 0.0) s.C_ib = s.C_ib * Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix();
-    set_nav_state(x, l, s);
-  }
+  for (int l = 0; l < lanes_of<T>; ++l) set_nav_state(x, l, initial_navigation(traj, LanePackages<T>::package(errors, l)));
   IndicatedSystem<Trajectory, T> sys(traj, errors, streams);
   NavigationCheck<T> check;
   check.surface_radius_m = surface_radius_m;

@@ -25,6 +25,11 @@ constexpr double default_step_s = 0.01;
 /// memo's way; the check the tests hold the other to).
 enum class SourceMethod { transition, direct };
 
+/// How a Monte Carlo flies its samples (`integration.monte_carlo`): each
+/// sample's navigation state in double (the default), or its difference
+/// from the truth in single precision (propagation/difference_flight.hpp).
+enum class SampleArithmetic { double_precision, single_difference };
+
 /// An event closer to a grid point than this fraction of a step is taken
 /// as on it.
 constexpr double grid_tolerance = 1e-6;
