@@ -129,7 +129,7 @@ std::string table_help() {
 
 Options parse_args(int argc, char** argv) {
   Options o;
-  std::string integrator, step, every, samples, seed, threads, frame, sample_range;
+  std::string integrator, step, every, samples, seed, threads, frame, sample_range, aiding;
   CLI::App app("Linear error budget of a strapdown inertial package at orbit injection\n"
                "(NAL TM-225, the error-matrix method). Writes one CSV table to stdout or FILE.",
                program);
@@ -190,6 +190,12 @@ Options parse_args(int argc, char** argv) {
                  "history, trajectory: interval in seconds (default 10 for\n"
                  "history, 0.1 for trajectory), whole RK4 steps")
       ->type_name("S");
+  app.add_option("--aiding", aiding,
+                 "on   use the config's `aiding` (the default; the aided\n"
+                 "     filter is not built yet: a config with aiding is refused)\n"
+                 "off  fly the config unaided, as if it had no `aiding`")
+      ->type_name("A")
+      ->check(one_of({"on", "off"}, "aiding"));
   app.add_option("-o,--output", o.output, "write the table to FILE (created only on success)")->type_name("FILE");
   app.add_flag("--check", o.check, "validate CONFIG and print a one-line summary; no integration");
   app.add_option("config", o.config, "the YAML config")->type_name("CONFIG.yaml")->required();
@@ -216,6 +222,7 @@ Options parse_args(int argc, char** argv) {
   if (!seed.empty()) o.request.settings.seed = whole_number("--seed", seed, 0);
   if (!threads.empty()) o.request.settings.threads = unsigned(whole_number("--threads", threads, 1));
   if (!frame.empty()) o.frame = frame == "local" ? strapdown::Frame::local : strapdown::Frame::inertial;
+  o.request.settings.aiding = aiding != "off";
   const io::TableInfo table = *io::find_table(o.request.table);
   if (!sample_range.empty()) {
     const std::size_t colon = sample_range.find(':');

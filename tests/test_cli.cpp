@@ -952,3 +952,29 @@ TEST_CASE("Monte Carlo shards: --sample-range pieces merged by --samples-in give
   const Run u = run("--table monte-carlo --samples-in '" + a + "' --samples-out x.csv '" + nominal + "'");
   CHECK(u.status == 2);
 }
+
+TEST_CASE("aiding: checked by --check, refused by the tables until the filter exists, --aiding off flies it unaided",
+          "[cli]") {
+  // Issue 23's limit "--aiding off equals the config without aiding, to
+  // the bit", for the budget and the Monte Carlo; and the aided config,
+  // whose filter is not built yet, refused with exit 3 at the section.
+  const std::string text = slurp(nominal);
+  const fs::path aided =
+      write_config("aided.yaml", text + "aiding:\n  gnss: {position_sigma_m: 5.0, interval_s: 1.0}\n  estimate: [gyro.drift]\n");
+  const int line = int(lines(text).size()) + 2;  // the map's first key
+  CHECK(run("--check '" + aided.string() + "'").status == 0);
+  const Run refused = run("'" + aided.string() + "'");
+  CHECK(refused.status == 3);
+  CHECK(refused.out.empty());
+  CHECK(refused.err.find(aided.string() + ":" + std::to_string(line) + ":") != std::string::npos);
+  CHECK(refused.err.find("the aided covariance filter is not built yet") != std::string::npos);
+  for (const std::string table : {"budget", "monte-carlo --samples 16 --step 0.05"}) {
+    const Run off = run("--table " + table + " --aiding off '" + aided.string() + "'");
+    const Run plain = run("--table " + table + " '" + nominal + "'");
+    INFO(table << ": " << off.err);
+    CHECK(off.status == 0);
+    CHECK(!off.out.empty());
+    CHECK(off.out == plain.out);
+  }
+  CHECK(run("--aiding maybe '" + nominal + "'").status == 2);
+}

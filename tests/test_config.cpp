@@ -258,3 +258,65 @@ TEST_CASE("a datasheet's terms: bad shapes, diagonals, PSDs and correlation time
                             " misalignment_arcsec: [[0, 1, 0], [0, 0, 0], [0, 0, 0]]}"),
                8, "give the same term (gyro misalignment) in two units");
 }
+
+TEST_CASE("aiding: the issue's example reads as written, and each bad key is refused at its line", "[config]") {
+  // The keys and their rules are issue 23's (docs/config.md, `aiding`); the
+  // flight of `good` is 0 to 70 s, its gyro drift the one term configured.
+  const std::string aided = good +
+                            "aiding:\n"                                                        // 9
+                            "  gnss:\n"                                                        // 10
+                            "    position_sigma_m: 3.0\n"                                      // 11
+                            "    velocity_sigma_m_s: 0.05\n"                                   // 12
+                            "    interval_s: 1.0\n"                                            // 13
+                            "    windows: [[0, 30], [42, 70]]\n"                               // 14
+                            "  star_tracker: {sigma_arcsec: [5, 5, 40], interval_s: 2.5, windows: [[60, 70]]}\n"  // 15
+                            "  estimate: [gyro.drift]\n";                                      // 16
+  const io::Config cfg = test::parse_config(aided, "t.yaml");
+  REQUIRE(cfg.aiding.gnss);
+  REQUIRE(cfg.aiding.star_tracker);
+  CHECK(cfg.aiding.line == 10);  // the map's first key: where yaml-cpp marks a block map
+  CHECK(cfg.aiding.gnss->position_sigma_m == 3.0);
+  CHECK(cfg.aiding.gnss->velocity_sigma_m_s == 0.05);
+  // t = k * 1 s, k >= 1, inside [0, 30] or [42, 70], ends included: 1..30 and 42..70.
+  const std::vector<double> t = cfg.aiding.gnss->schedule.times(0.0, 70.0);
+  CHECK(t.size() == 30 + 29);
+  CHECK(t.front() == 1.0);
+  CHECK(t[29] == 30.0);
+  CHECK(t[30] == 42.0);
+  CHECK(t.back() == 70.0);
+  // 2.5 s steps inside [60, 70]: 60, 62.5, 65, 67.5, 70 (injection's included).
+  CHECK(cfg.aiding.star_tracker->schedule.times(0.0, 70.0) == std::vector<double>{60, 62.5, 65, 67.5, 70});
+  CHECK(std::abs(cfg.aiding.star_tracker->sigma_rad(2) - 40.0 / 206264.80624709636) < 1e-18);
+  CHECK(cfg.aiding.estimate == std::vector<Coefficient>{Coefficient::drift});
+  CHECK(estimate_coefficient("gyro.e0") == Coefficient::drift);
+  CHECK(estimate_coefficient("accelerometer.bias") == Coefficient::bias);
+  CHECK(!estimate_coefficient("gyro.arw"));
+  // No windows: the whole flight, every interval_s.
+  CHECK(MeasurementSchedule{10.0, {}}.times(0.0, 70.0) == std::vector<double>{10, 20, 30, 40, 50, 60, 70});
+
+  const auto with = [&](const std::string& aiding) { return good + "aiding:\n" + aiding; };
+  const std::string g = "  gnss: {position_sigma_m: 3.0, interval_s: 1.0";
+  expect_error(with("  gnss: {position_sigma_m: 0, interval_s: 1.0}\n"), 10,
+               "'aiding.gnss.position_sigma_m' must be positive, not 0");
+  expect_error(with("  gnss: {position_sigma_m: 3, velocity_sigma_m_s: -1, interval_s: 1.0}\n"), 10,
+               "'aiding.gnss.velocity_sigma_m_s' must be positive");
+  expect_error(with("  gnss: {position_sigma_m: 3.0, interval_s: 0}\n"), 10, "'aiding.gnss.interval_s' must be positive");
+  expect_error(with("  gnss: {position_sigma_m: 3.0}\n"), 10, "missing required key 'interval_s'");
+  expect_error(with(g + ", windows: [[0, 80]]}\n"), 10, "is outside the flight, 0 to 70 s");
+  expect_error(with(g + ", windows: [[-5, 10]]}\n"), 10, "is outside the flight");
+  expect_error(with(g + ", windows: [[30, 20]]}\n"), 10, "'aiding.gnss.windows[0]' runs backwards");
+  expect_error(with(g + ", windows: [[0, 30], [20, 40]]}\n"), 10,
+               "'aiding.gnss.windows[1]' overlaps or precedes aiding.gnss.windows[0]");
+  expect_error(with(g + ", windows: [[0, 30, 40]]}\n"), 10, "must be [begin_s, end_s]");
+  expect_error(with("  star_tracker: {sigma_arcsec: [5, 5], interval_s: 1}\n"), 10,
+               "'aiding.star_tracker.sigma_arcsec' must be a list of 3 numbers [x, y, z], not 2");
+  expect_error(with("  star_tracker: {sigma_arcsec: [5, 0, 5], interval_s: 1}\n"), 10,
+               "'aiding.star_tracker.sigma_arcsec[1]' must be positive");
+  expect_error(with(g + "}\n  estimate: [gyro.arw]\n"), 11,
+               "'gyro.arw' in aiding.estimate is not a deterministic instrument term (valid: gyro.e0,");
+  expect_error(with(g + "}\n  estimate: [accelerometer.bias]\n"), 11,
+               "'accelerometer.bias' in aiding.estimate is not configured in 'instruments'");
+  expect_error(with(g + "}\n  estimate: [gyro.e0, gyro.drift]\n"), 11, "'gyro.drift' is named twice");
+  expect_error(with("  estimate: [gyro.e0]\n"), 10, "'aiding' needs a sensor: gnss or star_tracker");
+  expect_error(with("  gps: {position_sigma_m: 3.0}\n"), 10, "unknown key 'gps' in 'aiding'");
+}

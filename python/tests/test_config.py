@@ -180,3 +180,18 @@ def test_a_config_pickles_to_the_same_tables():
     e = strapdown.ConfigError("f.yaml:3:4: x", "f.yaml", 3, 4)
     back = pickle.loads(pickle.dumps(e))
     assert (str(back), back.file, back.line, back.column) == ("f.yaml:3:4: x", "f.yaml", 3, 4)
+
+
+def test_an_aided_config_is_read_and_then_refused_as_the_cli_refuses_it(tmp_path):
+    # docs/config.md "Aiding": read and checked, but the aided filter is not
+    # built yet, so every table and the Monte Carlo refuse it (never flown
+    # unaided as if it had no aiding).
+    path = tmp_path / "aided.yaml"
+    path.write_text((CONFIGS / "nominal.yaml").read_text() + "aiding:\n  gnss: {position_sigma_m: 5.0, interval_s: 1.0}\n")
+    cfg = strapdown.load(path)
+    r = run_cli(path)
+    assert r.status == 3 and "the aided covariance filter is not built yet" in r.err
+    for call in (lambda: strapdown.table(cfg), lambda: strapdown.monte_carlo(cfg, 8, step=0.05)):
+        with pytest.raises(strapdown.ConfigError) as e:
+            call()
+        assert str(e.value) == r.err.strip().removeprefix("strapdown_budget: ")

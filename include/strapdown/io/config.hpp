@@ -4,6 +4,7 @@
 /// instrument package, with errors that name the file, line, column and key.
 /// This is the only header that depends on yaml-cpp.
 
+#include "strapdown/analysis/aiding.hpp"
 #include "strapdown/analysis/columns.hpp"
 #include "strapdown/analysis/target.hpp"
 #include "strapdown/errors.hpp"
@@ -80,6 +81,9 @@ struct Config {
   /// (`trajectory:`).
   std::variant<Missiond, SampledTrajectoryd> nominal;
   InstrumentErrorsd instruments;
+  /// `aiding:` (analysis/aiding.hpp): read and checked; the tables refuse
+  /// it until the aided filter is built, unless flown unaided.
+  Aiding aiding;
   Integration integration;
   std::vector<Tolerance> requirements;  ///< `requirements:`, SI; empty when absent
   /// `targeting:`, solved before any table (the front end) and not by the reader.
@@ -995,6 +999,89 @@ inline std::vector<Tolerance> read_requirements(const Reader& rd, const YAML::No
   if (requirements.empty()) rd.fail(req, "'requirements' must give at least one tolerance");
   return requirements;
 }
+/// A schedule of `aiding.<sensor>` (interval_s, windows) inside the flight
+/// [t0, tf].
+inline MeasurementSchedule read_schedule(const Reader& rd, const YAML::Node& in, const std::string& where, double t0,
+                                         double tf) {
+  MeasurementSchedule s;
+  s.interval_s = rd.positive(rd.require(in, "interval_s", where), where + ".interval_s", 1e6, "s");
+  const YAML::Node ws = in["windows"];
+  if (!ws) return s;
+  const std::string key = where + ".windows";
+  rd.expect_list(ws, key);
+  if (ws.size() == 0) rd.fail(ws, "'" + key + "' is empty; leave it out for the whole flight");
+  for (std::size_t i = 0; i < ws.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    const YAML::Node w = ws[i];
+    if (!w.IsSequence() || w.size() != 2) rd.fail(w, "'" + k + "' must be [begin_s, end_s]");
+    const double a = rd.number(w[0], k + "[0]"), b = rd.number(w[1], k + "[1]");
+    if (!(b > a)) rd.fail(w, "'" + k + "' runs backwards or is empty: " + format_number(a) + " to " + format_number(b) + " s");
+    if (a < t0 || b > tf)
+      rd.fail(w, "'" + k + "' (" + format_number(a) + " to " + format_number(b) + " s) is outside the flight, " +
+                     format_number(t0) + " to " + format_number(tf) + " s");
+    if (!s.windows.empty() && a <= s.windows.back()[1])
+      rd.fail(w, "'" + k + "' overlaps or precedes " + key + "[" + std::to_string(i - 1) +
+                     "]: windows must be disjoint and in increasing time");
+    s.windows.push_back({a, b});
+  }
+  return s;
+}
+
+/// `aiding:` (docs/config.md), for the flight [t0, tf] and the configured
+/// instruments (what `estimate` may name).
+inline Aiding read_aiding(const Reader& rd, const YAML::Node& in, double t0, double tf, const InstrumentErrorsd& ins) {
+  Aiding a;
+  rd.expect_map(in, "aiding");
+  rd.only_keys(in, "aiding", {"gnss", "star_tracker", "estimate"});
+  a.line = line_of(in);
+  a.column = column_of(in);
+  if (const YAML::Node g = in["gnss"]) {
+    rd.expect_map(g, "aiding.gnss");
+    rd.only_keys(g, "aiding.gnss", {"position_sigma_m", "velocity_sigma_m_s", "interval_s", "windows"});
+    GnssAiding gnss;
+    gnss.position_sigma_m =
+        rd.positive(rd.require(g, "position_sigma_m", "aiding.gnss"), "aiding.gnss.position_sigma_m", 1e9, "m");
+    if (const YAML::Node v = g["velocity_sigma_m_s"])
+      gnss.velocity_sigma_m_s = rd.positive(v, "aiding.gnss.velocity_sigma_m_s", 1e6, "m/s");
+    gnss.schedule = read_schedule(rd, g, "aiding.gnss", t0, tf);
+    a.gnss = gnss;
+  }
+  if (const YAML::Node st = in["star_tracker"]) {
+    rd.expect_map(st, "aiding.star_tracker");
+    rd.only_keys(st, "aiding.star_tracker", {"sigma_arcsec", "interval_s", "windows"});
+    StarTrackerAiding tracker;
+    const YAML::Node sig = rd.require(st, "sigma_arcsec", "aiding.star_tracker");
+    const Vector3d arcsec = rd.axes(sig, "aiding.star_tracker.sigma_arcsec", 1e6, "arcsec");
+    for (int i = 0; i < 3; ++i)
+      if (!(arcsec(i) > 0))
+        rd.fail(sig[std::size_t(i)], "'aiding.star_tracker.sigma_arcsec[" + std::to_string(i) + "]' must be positive, not " +
+                                          format_number(arcsec(i)));
+    tracker.sigma_rad = arcsec * (units::rad_per_deg / 3600.0);
+    tracker.schedule = read_schedule(rd, st, "aiding.star_tracker", t0, tf);
+    a.star_tracker = tracker;
+  }
+  if (const YAML::Node es = in["estimate"]) {
+    rd.expect_list(es, "aiding.estimate");
+    for (std::size_t i = 0; i < es.size(); ++i) {
+      const std::string name = rd.text(es[i], "aiding.estimate[" + std::to_string(i) + "]");
+      const std::optional<Coefficient> c = estimate_coefficient(name);
+      if (!c) {
+        std::string valid;
+        for (Coefficient k : all_coefficients())
+          if (!is_random(k)) valid += (valid.empty() ? "" : ", ") + estimate_name(k);
+        rd.fail(es[i], "'" + name + "' in aiding.estimate is not a deterministic instrument term (valid: " + valid +
+                           "; gyro.drift, gyro.g_drift, gyro.g2_drift for e0, e1, e2; random terms are states anyway)");
+      }
+      if (!ins.configured(*c))
+        rd.fail(es[i], "'" + name + "' in aiding.estimate is not configured in 'instruments' (its values are all 0)");
+      if (std::find(a.estimate.begin(), a.estimate.end(), *c) != a.estimate.end())
+        rd.fail(es[i], "'" + name + "' is named twice in aiding.estimate");
+      a.estimate.push_back(*c);
+    }
+  }
+  if (!a.any()) rd.fail(in, "'aiding' needs a sensor: gnss or star_tracker");
+  return a;
+}
 }  // namespace detail
 
 /// Parses a configuration from YAML text; `name` is used in messages, and
@@ -1009,7 +1096,7 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
   if (!root.IsMap()) rd.fail(root, "the document must be a map of sections (title, launch, stages, ...)");
   rd.only_keys(root, "top level",
                {"title", "constants", "launch", "integration", "stages", "attitude_program",
-                "instruments", "requirements", "trajectory", "targeting"});
+                "instruments", "requirements", "trajectory", "targeting", "aiding"});
 
   if (root["title"]) cfg.title = rd.text(root["title"], "title");
   Missiond mission;
@@ -1037,6 +1124,8 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
   // The file's units (instrument_errors.hpp: CoefficientInfo::unit) to SI.
   cfg.instruments = from_config_units(cfg.instruments, cfg.constants().g0_m_s2);
   if (const YAML::Node req = root["requirements"]) cfg.requirements = detail::read_requirements(rd, req);
+  if (const YAML::Node aid = root["aiding"])
+    cfg.aiding = detail::read_aiding(rd, aid, cfg.start_time_s(), cfg.injection_time_s(), cfg.instruments);
 
   check_events(cfg);
   if (cfg.integration.method == "rk4") check_step(cfg, cfg.integration.step_s);

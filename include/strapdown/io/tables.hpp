@@ -63,6 +63,8 @@ struct TableSettings {
   /// and of these samples already read (the Python package's).
   std::vector<std::string> samples_in;
   std::vector<SamplesFile> samples_read;
+  /// false: fly the config unaided, as if it had no `aiding` (--aiding off).
+  bool aiding = true;
   /// A progress reporter for a long run named `what`, or none.
   std::function<Progress(const char* what)> progress;
 
@@ -96,6 +98,16 @@ inline SampleRun sample_run(const Config& config, const NavState<double>& truth,
                             Frame frame) {
   return SampleRun{strapdown::version, seed, step_s, frame,
                    monte_carlo_fingerprint(truth, config.instruments, step_s, config.integration.monte_carlo)};
+}
+
+/// Throws ConfigError at `aiding` when `config` has it: the aided
+/// covariance filter is not built yet (issue 23), and no table may fly an
+/// aided config as if it were not.
+inline void refuse_aiding(const Config& config) {
+  if (config.aiding.any())
+    throw ConfigError(config.path, config.aiding.line, config.aiding.column,
+                      "'aiding' is read and checked, but the aided covariance filter is not built yet, so no table "
+                      "can use it: fly the config unaided (--aiding off) or remove 'aiding'");
 }
 
 /// The truth's record for the single-precision Monte Carlo when `config`
@@ -411,6 +423,7 @@ inline TableOutput make_table(const Config& config, const TableRequest& request,
   const std::optional<TableInfo> table = find_table(request.table);
   if (!table) throw std::invalid_argument("make_table: no table '" + request.table + "'");
   const double step_s = request.step_s.value_or(config.integration.step_s);
+  if (request.settings.aiding) refuse_aiding(config);
   std::optional<Config> targeted;  // a copy only when the nominal changes
   if (const std::optional<TargetingResult> t = solve_targeting(config, step_s)) {
     if (request.table == "targeting") return {targeting_csv(t->rows), {}};
@@ -479,6 +492,7 @@ struct MonteCarloRun {
 /// empty). Throws what make_table throws for the monte-carlo table.
 inline MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<double> step_s, std::uint64_t seed,
                                          Frame frame) {
+  refuse_aiding(config);
   const double h = step_s.value_or(config.integration.step_s);
   MonteCarloRun r{config, {}, {}, {}};
   if (const std::optional<TargetingResult> t = solve_targeting(config, h)) r.config.mission() = t->mission;
