@@ -131,6 +131,42 @@ static void budget_rk4_random(benchmark::State& state) {
 }
 BENCHMARK(budget_rk4_random)->Unit(benchmark::kMillisecond);
 
+const io::Config& config(const char* name) {
+  static std::vector<std::pair<std::string, io::Config>> loaded;
+  for (const auto& [n, c] : loaded)
+    if (n == name) return c;
+  loaded.emplace_back(name, io::load_config(std::string(STRAPDOWN_SOURCE_DIR) + "/configs/" + name));
+  return loaded.back().second;
+}
+
+static void budget_of(benchmark::State& state, const char* name) {
+  // The budget of a config as the CLI computes it: aided when the config
+  // has `aiding` (analysis/aided.hpp). The cost of aiding is
+  // memo_hg1700_gnss against memo_hg1700 (issue 23's goal: at most 2x).
+  const io::Config& cfg = config(name);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(budget(cfg.mission(), cfg.instruments, default_step_s, Frame::local, cfg.aiding));
+  set_counters(state, 81000, sources(cfg.instruments));
+}
+BENCHMARK_CAPTURE(budget_of, memo_hg1700, "memo_hg1700.yaml")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(budget_of, memo_hg1700_gnss, "memo_hg1700_gnss.yaml")->Unit(benchmark::kMillisecond);
+
+static void budget_random_gnss(benchmark::State& state) {
+  // budget_rk4_random's package (17 sources, 15 random terms, six of them
+  // Gauss-Markov and three rate random walks: 9 + 17 + 9 filter states)
+  // with GNSS position at 1 Hz and every bias estimated.
+  const io::Config& cfg = nominal();
+  InstrumentErrorsd e = every_random_term();
+  for (Coefficient c : memo_coefficients()) e[c] = cfg.instruments[c];
+  Aiding a;
+  a.gnss = GnssAiding{5.0, 0.0, {}};
+  a.estimate = {Coefficient::drift, Coefficient::bias};
+  for (auto _ : state) benchmark::DoNotOptimize(budget(cfg.mission(), e, default_step_s, Frame::local, a));
+  set_counters(state, 81000, sources(e));
+  state.counters["terms"] = double(random_terms(e).size());
+}
+BENCHMARK(budget_random_gnss)->Unit(benchmark::kMillisecond);
+
 #ifdef STRAPDOWN_HAVE_CVODE
 static void budget_cvode(benchmark::State& state) {
   const io::Config& cfg = nominal();

@@ -14,7 +14,7 @@ target_compile_definitions(strapdown_test_support PUBLIC STRAPDOWN_SOURCE_DIR="$
 
 set(strapdown_test_names paper rk4 vehicle propagate navigation instrument_errors error_matrix injection budget
     requirements breakdown validation config cli sampled gravity ccsds covariance datasheet launch_site
-    targeting ephemeris random monte_carlo)
+    targeting ephemeris random monte_carlo aided)
 if(TARGET strapdown_cvode)
   list(APPEND strapdown_test_names cvode)
 endif()

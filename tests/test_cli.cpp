@@ -953,21 +953,38 @@ TEST_CASE("Monte Carlo shards: --sample-range pieces merged by --samples-in give
   CHECK(u.status == 2);
 }
 
-TEST_CASE("aiding: checked by --check, refused by the tables until the filter exists, --aiding off flies it unaided",
+TEST_CASE("aiding: the budget tables fly the filter, the others refuse it at the section, --aiding off flies "
+          "it unaided",
           "[cli]") {
   // Issue 23's limit "--aiding off equals the config without aiding, to
-  // the bit", for the budget and the Monte Carlo; and the aided config,
-  // whose filter is not built yet, refused with exit 3 at the section.
+  // the bit", for the budget and the Monte Carlo; the aided budget has the
+  // sensor's row; a table that cannot fly the filter (the Monte Carlo, the
+  // requirements) exits 3 at the section, saying why.
   const std::string text = slurp(nominal);
   const fs::path aided =
       write_config("aided.yaml", text + "aiding:\n  gnss: {position_sigma_m: 5.0, interval_s: 1.0}\n  estimate: [gyro.drift]\n");
   const int line = int(lines(text).size()) + 2;  // the map's first key
-  CHECK(run("--check '" + aided.string() + "'").status == 0);
-  const Run refused = run("'" + aided.string() + "'");
-  CHECK(refused.status == 3);
-  CHECK(refused.out.empty());
-  CHECK(refused.err.find(aided.string() + ":" + std::to_string(line) + ":") != std::string::npos);
-  CHECK(refused.err.find("the aided covariance filter is not built yet") != std::string::npos);
+  const Run check = run("--check '" + aided.string() + "'");
+  CHECK(check.status == 0);
+  CHECK(check.out.find(", aiding: gnss 810 measurements, ") != std::string::npos);  // 1 s to 810 s
+  const Run budget = run("'" + aided.string() + "'");
+  CHECK(budget.status == 0);
+  CHECK(budget.out.find("\naiding,gnss,5,5,5,m,") != std::string::npos);
+  CHECK(budget.out.find("\naiding,total,") != std::string::npos);
+  // The history: the filter's 1 sigma before and after the update at 1 s.
+  const Run history = run("--table history --every 100 '" + aided.string() + "'");
+  CHECK(history.status == 0);
+  const std::size_t at_1 = history.out.find("\n1,all,total,");
+  CHECK(at_1 != std::string::npos);
+  CHECK(history.out.find("\n1,all,total,", at_1 + 1) != std::string::npos);
+  for (const std::string table : {"monte-carlo --samples 16 --step 0.05", "requirements"}) {
+    const Run refused = run("--table " + table + " '" + aided.string() + "'");
+    INFO(table << ": " << refused.err);
+    CHECK(refused.status == 3);
+    CHECK(refused.out.empty());
+    CHECK(refused.err.find(aided.string() + ":" + std::to_string(line) + ":") != std::string::npos);
+    CHECK(refused.err.find("cannot use 'aiding'") != std::string::npos);
+  }
   for (const std::string table : {"budget", "monte-carlo --samples 16 --step 0.05"}) {
     const Run off = run("--table " + table + " --aiding off '" + aided.string() + "'");
     const Run plain = run("--table " + table + " '" + nominal + "'");

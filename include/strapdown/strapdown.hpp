@@ -42,6 +42,8 @@
 #include "strapdown/analysis/injection.hpp"
 #include "strapdown/analysis/columns.hpp"
 #include "strapdown/analysis/covariance.hpp"
+#include "strapdown/analysis/aiding.hpp"
+#include "strapdown/analysis/aided.hpp"
 #include "strapdown/analysis/budget.hpp"
 #include "strapdown/analysis/breakdown.hpp"
 #include "strapdown/analysis/requirements.hpp"

@@ -346,6 +346,7 @@ struct TableArgs {
   std::optional<std::uint64_t> seed;
   std::optional<double> every_s;
   std::optional<unsigned> threads;
+  bool aiding = true;  // false: the config flown unaided (--aiding off)
 };
 
 io::TableRequest request_of(const std::string& table, const TableArgs& a) {
@@ -358,6 +359,7 @@ io::TableRequest request_of(const std::string& table, const TableArgs& a) {
   if (a.seed) q.settings.seed = *a.seed;
   q.settings.every_s = a.every_s;
   q.settings.threads = a.threads.value_or(0);
+  q.settings.aiding = a.aiding;
   return q;
 }
 
@@ -466,7 +468,8 @@ NB_MODULE(_strapdown, m) {
       .def_rw("samples", &TableArgs::samples, nb::arg().none())
       .def_rw("seed", &TableArgs::seed, nb::arg().none())
       .def_rw("every_s", &TableArgs::every_s, nb::arg().none())
-      .def_rw("threads", &TableArgs::threads, nb::arg().none());
+      .def_rw("threads", &TableArgs::threads, nb::arg().none())
+      .def_rw("aiding", &TableArgs::aiding);
 
   // (columns, warnings): the table's CSV as typed columns, and what the CLI
   // would print on stderr beside it.

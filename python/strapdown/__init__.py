@@ -387,6 +387,7 @@ def table(
     every: Optional[float] = None,
     threads: Optional[int] = None,
     progress: bool = False,
+    aiding: bool = True,
 ) -> pd.DataFrame:
     """The table `name` of `cfg` as a DataFrame: the CLI's CSV
     (``strapdown_budget --table NAME``), the same columns, rows and numbers.
@@ -396,7 +397,9 @@ def table(
     'cvode'), step (RK4 step, s; default the config's), samples and seed
     (monte-carlo), every (history and trajectory, s), threads (validation
     and monte-carlo; default all cores). progress: a tqdm bar for the
-    monte-carlo's samples, when tqdm is installed.
+    monte-carlo's samples, when tqdm is installed. aiding=False flies a
+    config with `aiding` unaided (the CLI's --aiding off; not for the
+    monte-carlo: drop 'aiding' from the config instead).
 
     Raises ConfigError (the CLI's exit 3), NumericalError (exit 4), or
     ValueError for an option the CLI would refuse (exit 2). Warnings the CLI
@@ -405,7 +408,13 @@ def table(
     The tables:
     """
     args = _args(name, frame, integrator, step, samples, seed, every, threads)
+    if not isinstance(aiding, bool):
+        raise ValueError(f"aiding needs True or False, not {aiding!r}")
+    args.aiding = aiding
     if name == "monte-carlo":
+        if not aiding:
+            raise ValueError("aiding=False applies to every table but monte-carlo: give monte_carlo a config "
+                             "without 'aiding' (Config.from_dict without the key)")
         drawn = monte_carlo(cfg, 1000 if samples is None else args.samples, seed=1 if seed is None else args.seed,
                             step=step, threads=threads, progress=progress, frame=frame or "local")
         return _summary(cfg, drawn, args)

@@ -182,16 +182,20 @@ def test_a_config_pickles_to_the_same_tables():
     assert (str(back), back.file, back.line, back.column) == ("f.yaml:3:4: x", "f.yaml", 3, 4)
 
 
-def test_an_aided_config_is_read_and_then_refused_as_the_cli_refuses_it(tmp_path):
-    # docs/config.md "Aiding": read and checked, but the aided filter is not
-    # built yet, so every table and the Monte Carlo refuse it (never flown
-    # unaided as if it had no aiding).
+def test_an_aided_config_gives_the_clis_aided_budget_and_its_refusals(tmp_path):
+    # docs/config.md "Aiding": the budget tables fly the filter (the same
+    # CSV as the CLI's), the Monte Carlo refuses it as the CLI does.
     path = tmp_path / "aided.yaml"
     path.write_text((CONFIGS / "nominal.yaml").read_text() + "aiding:\n  gnss: {position_sigma_m: 5.0, interval_s: 1.0}\n")
     cfg = strapdown.load(path)
-    r = run_cli(path)
-    assert r.status == 3 and "the aided covariance filter is not built yet" in r.err
-    for call in (lambda: strapdown.table(cfg), lambda: strapdown.monte_carlo(cfg, 8, step=0.05)):
-        with pytest.raises(strapdown.ConfigError) as e:
-            call()
-        assert str(e.value) == r.err.strip().removeprefix("strapdown_budget: ")
+    table = strapdown.table(cfg)
+    assert_same_table(table, cli_table(path))
+    assert ("aiding", "gnss") in set(zip(table["group"], table["coefficient"]))
+    r = run_cli(path, "--table", "monte-carlo", "--samples", "8", "--step", "0.05")
+    assert r.status == 3 and "cannot use 'aiding'" in r.err
+    with pytest.raises(strapdown.ConfigError) as e:
+        strapdown.monte_carlo(cfg, 8, step=0.05)
+    assert str(e.value) == r.err.strip().removeprefix("strapdown_budget: ")
+    # aiding=False is the CLI's --aiding off: the unaided budget.
+    assert_same_table(strapdown.table(cfg, aiding=False), cli_table(path, "--aiding", "off"))
+    assert_same_table(strapdown.table(cfg, aiding=False), cli_table(CONFIGS / "nominal.yaml"))

@@ -76,8 +76,9 @@ PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrors
 /// the local frame of the nominal state at t, or in the inertial axes (only
 /// the components are set).
 struct HistoryRow : ErrorColumns<double> {
-  double t_s;
-  Coefficient coefficient;
+  double t_s = 0;
+  Coefficient coefficient = Coefficient::drift;
+  bool total = false;  ///< an aided history's `all,total` row (aided_history): not a coefficient's
 };
 
 /// The cross-track direction of the launch plane, from the trajectory: at
@@ -149,6 +150,42 @@ std::vector<HistoryRow> history(const Trajectory& mission, const InstrumentError
     const std::int64_t n = grid_index(t, step_s);
     if ((n >= 0 && n % stride == 0) || std::abs(t - end_s) <= grid_tolerance * step_s) record(x, t);
   });
+  return rows;
+}
+
+/// The history with `aiding` (docs/model.md section 8): the filter's 1
+/// sigma of the navigation error, rows `all,total`, at the start, at each
+/// measurement time twice (before and after its update: the saw-tooth), at
+/// every multiple of every_s and at injection. RK4 at step_s (every_s a
+/// whole number of steps, as `history`); the last row is the budget's
+/// total.
+template <typename Trajectory>
+std::vector<HistoryRow> aided_history(const Trajectory& mission, const InstrumentErrorsd& errors,
+                                      const Aiding& aiding, double step_s, double every_s,
+                                      Frame frame = Frame::local) {
+  const std::int64_t stride = whole_steps(every_s, step_s, std::string("the history interval"));
+  if (stride <= 0) throw TimelineError("the history interval must be at least one step");
+  const double end_s = injection_time_s(mission);
+  std::vector<double> record;
+  for (std::int64_t k = 1;; ++k) {
+    const double t = double(k * stride) * step_s;
+    if (t > end_s + grid_tolerance * step_s) break;
+    record.push_back(t);
+  }
+  const AidedCovariance<double> a = aided_covariance(mission, errors, aiding, {}, step_s,
+                                                     std::max(aided_node_spacing_s, step_s), record);
+  const Vector3d cross_track = launch_cross_track(mission);
+  std::vector<HistoryRow> rows;
+  for (const auto& e : a.epochs) {
+    const Matrix3d L =
+        frame == Frame::local ? local_frame_in_flight(e.r_i, e.v_i, cross_track) : Matrix3d::Identity();
+    HistoryRow row;
+    row.t_s = e.t_s;
+    row.total = true;
+    row.dr_m = (L * e.covariance.topLeftCorner<3, 3>() * L.transpose()).diagonal().cwiseMax(0.0).cwiseSqrt();
+    row.dv_m_s = (L * e.covariance.bottomRightCorner<3, 3>() * L.transpose()).diagonal().cwiseMax(0.0).cwiseSqrt();
+    rows.push_back(row);
+  }
   return rows;
 }
 

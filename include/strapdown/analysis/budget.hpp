@@ -4,6 +4,7 @@
 /// per-coefficient RSS rows (eq. 27), the group totals and the memo's orbit
 /// error (Table 5), plus the per-unit tables (Table 3 and per source).
 
+#include "strapdown/analysis/aided.hpp"
 #include "strapdown/analysis/columns.hpp"
 #include "strapdown/analysis/covariance.hpp"
 #include "strapdown/analysis/injection.hpp"
@@ -52,8 +53,8 @@ std::vector<SourceImpact<T>> source_impacts(const Propagation<T>& p, const std::
 /// of its covariance) or a total.
 template <typename T>
 struct BudgetRow : ErrorColumns<T> {
-  Group group = Group::all;  ///< gyro | accelerometer | alignment | all
-  std::string coefficient;  ///< e0 ... scale_factor, or total
+  Group group = Group::all;  ///< gyro | accelerometer | alignment | aiding | all
+  std::string coefficient;  ///< e0 ... scale_factor, a sensor of `aiding`, or total
   bool total = false;
   Vector3<T> value = Vector3<T>::Zero();  ///< configured per axis, SI (a 3x3 term: row maxima)
   std::string unit;          ///< the unit the CSV writes `value` in (CoefficientInfo::unit)
@@ -129,14 +130,29 @@ bool has_row(Coefficient c, const InstrumentErrors<T>& values) {
 /// in the local frame dH and E from each row's magnitudes. A random term's
 /// row holds the 1-sigma of its covariance in `random` (covariance_columns).
 /// `values` fills the value cells; `k` gives g0 for their unit and mu for
-/// a random term's orbit error.
+/// a random term's orbit error. With aiding, each sensor's measurement
+/// noise follows as a row of group `aiding` (its 1-sigma, as a random
+/// term's).
 template <typename T>
 std::vector<BudgetRow<T>> coefficient_rows(const InstrumentErrors<T>& values,
                                            const std::vector<SourceImpact<T>>& impacts,
                                            T speed_m_s, T radius_m, const Constants<T>& k, Frame frame = Frame::local,
-                                           const RandomCovariance<T>& random = {}) {
+                                           const RandomCovariance<T>& random = {},
+                                           const std::vector<AidingNoise<T>>& noise = {}) {
   const T mu = k.mu_m3_s2;
   std::vector<BudgetRow<T>> rows;
+  const auto noise_rows = [&]() {
+    for (const AidingNoise<T>& n : noise) {
+      BudgetRow<T> row;
+      row.group = Group::aiding;
+      row.coefficient = n.sensor;
+      row.value = n.value;
+      row.unit = n.unit;
+      row.si_per_unit = n.si_per_unit;
+      static_cast<ErrorColumns<T>&>(row) = covariance_columns(n.covariance, random.nominal.r_i, random.nominal.v_i, mu, frame);
+      rows.push_back(row);
+    }
+  };
   for (Coefficient c : all_coefficients()) {
     if (!has_row(c, values)) continue;
     BudgetRow<T> row;
@@ -162,41 +178,90 @@ std::vector<BudgetRow<T>> coefficient_rows(const InstrumentErrors<T>& values,
     }
     rows.push_back(row);
   }
+  noise_rows();
   return rows;
 }
 
-/// Appends `gyro,total`, `accelerometer,total`, `alignment,total` and
-/// `all,total` (RSS of the rows, E and dH included, as the memo's Table 5
-/// totals; the memo has no alignment errors, so its all-instruments row is
-/// the RSS of the first two).
+/// Appends `gyro,total`, `accelerometer,total`, `alignment,total`, with
+/// aiding rows `aiding,total`, and `all,total` (RSS of the rows, E and dH
+/// included, as the memo's Table 5 totals; the memo has no alignment
+/// errors, so its all-instruments row is the RSS of the first two).
 template <typename Row>
 void append_totals(std::vector<Row>& rows) {
   std::vector<Row> totals;
   for (const Group group : {Group::gyro, Group::accelerometer, Group::alignment})
     totals.push_back(detail::rss_total(rows, group));
+  if (std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.group == Group::aiding; }))
+    totals.push_back(detail::rss_total(rows, Group::aiding));
   rows.insert(rows.end(), totals.begin(), totals.end());
   rows.push_back(detail::rss_total(totals, Group::all));
 }
 
 /// Everything a budget is made of: the deterministic sources' propagation
-/// and the random terms' covariance.
+/// and the random terms' covariance; with aiding, each through the
+/// filter's gains, and each sensor's measurement noise.
 template <typename T>
 struct BudgetParts {
   std::vector<Source<T>> sources;
   Propagation<T> propagation;
   std::vector<SourceImpact<T>> impacts;
   RandomCovariance<T> random;
+  std::vector<AidingNoise<T>> noise;
 };
+
+/// The RK4 step at which a propagator's budget flies the aided filter (and
+/// the random terms): its own RK4 step, else its random_step_s.
+template <typename T, typename P>
+T aided_step_s(const P& propagator) {
+  if (const std::optional<T> step_s = propagator.rk4_step_s()) return *step_s;
+  return T(propagator.random_step_s());
+}
+
+/// The parts of a budget with `aiding` (aided_covariance): the filter of
+/// `errors`; through its gains each of `report` and each random term of
+/// `report_errors` that the filter carries (a term of `errors` at another
+/// value: the covariance scales with the value's square; one it does not
+/// carry has no part).
+template <typename Trajectory, typename T>
+BudgetParts<T> aided_parts(const Trajectory& mission, const InstrumentErrors<T>& errors, const Aiding& aiding,
+                           const std::vector<Source<T>>& report, const InstrumentErrors<T>& report_errors, T step_s,
+                           Frame frame) {
+  AidedCovariance<T> a = aided_covariance(mission, errors, aiding, report, step_s);
+  BudgetParts<T> b;
+  b.sources = report;
+  b.propagation = std::move(a.flight);
+  b.propagation.errors = std::move(a.errors);
+  const std::vector<RandomTerm<T>> wanted = random_terms(report_errors);
+  std::vector<RandomTerm<T>> terms;
+  for (const RandomTerm<T>& w : wanted) {
+    const auto it = std::find_if(a.random.terms.begin(), a.random.terms.end(), [&](const RandomTerm<T>& t) {
+      return t.coefficient == w.coefficient && t.axis == w.axis && t.tau_s == w.tau_s;
+    });
+    if (it == a.random.terms.end()) continue;
+    RandomTerm<T> t = w;
+    t.covariance = it->covariance * ((w.value / it->value) * (w.value / it->value));
+    terms.push_back(t);
+  }
+  b.random.terms = std::move(terms);
+  b.random.nominal = a.random.nominal;
+  b.noise = std::move(a.noise);
+  b.impacts = source_impacts(b.propagation, b.sources, mission.constants.mu_m3_s2, frame);
+  return b;
+}
 
 /// The parts of a budget, with `step_or_propagator` (as_propagator). A
 /// propagator that flies RK4 (rk4_step_s) gives the sources and the random
 /// terms from one pass (propagate_with_covariance); another's sources are
 /// its own, and the random terms get an RK4 pass at its random_step_s.
+/// With `aiding` (any sensor), the parts through the filter (aided_parts)
+/// at the propagator's aided_step_s.
 template <typename Trajectory, typename T, typename P>
 BudgetParts<T> budget_parts(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                            const P& step_or_propagator, Frame frame) {
+                            const P& step_or_propagator, Frame frame, const Aiding& aiding = {}) {
   const auto propagator = as_propagator<T>(step_or_propagator);
   check_propagator<decltype(propagator), Trajectory>();
+  if (aiding.any())
+    return aided_parts(mission, errors, aiding, sources(errors), errors, aided_step_s<T>(propagator), frame);
   BudgetParts<T> b;
   b.sources = sources(errors);
   if (const std::optional<T> step_s = propagator.rk4_step_s()) {
@@ -218,19 +283,29 @@ BudgetParts<T> budget_parts(const Trajectory& mission, const InstrumentErrors<T>
 #define STRAPDOWN_PROPAGATOR_ARG(T) \
   typename Propagator = Rk4Propagator<T>, typename = std::enable_if_t<is_step_or_propagator_v<Propagator, T>>
 
+/// The rows and totals of a budget's parts (`values` fills the value cells).
+template <typename Trajectory, typename T>
+std::vector<BudgetRow<T>> budget_rows(const Trajectory& mission, const InstrumentErrors<T>& values,
+                                      const BudgetParts<T>& b, Frame frame) {
+  const Propagation<T>& p = b.propagation;
+  std::vector<BudgetRow<T>> rows = coefficient_rows(values, b.impacts, p.nominal.v_i.norm(), p.nominal.r_i.norm(),
+                                                    mission.constants, frame, b.random, b.noise);
+  append_totals(rows);
+  return rows;
+}
+
 /// The memo's Table 5 for an instrument package: the coefficient rows and
 /// the three totals, propagated by `propagator`, with the components in
 /// `frame`. Random terms' rows are 1-sigma and add to the totals as the
-/// deterministic rows do (taken as 1 sigma, as the memo does).
+/// deterministic rows do (taken as 1 sigma, as the memo does). With
+/// `aiding`, every row is through the aided filter's gains (aided.hpp),
+/// each sensor's noise has a row, and the totals are the roots of the
+/// filter's covariance.
 template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 std::vector<BudgetRow<T>> budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                 const Propagator& propagator = {}, Frame frame = Frame::local) {
-  const BudgetParts<T> b = budget_parts(mission, errors, propagator, frame);
-  const Propagation<T>& p = b.propagation;
-  std::vector<BudgetRow<T>> rows = coefficient_rows(errors, b.impacts, p.nominal.v_i.norm(), p.nominal.r_i.norm(),
-                                                    mission.constants, frame, b.random);
-  append_totals(rows);
-  return rows;
+                                 const Propagator& propagator = {}, Frame frame = Frame::local,
+                                 const Aiding& aiding = {}) {
+  return budget_rows(mission, errors, budget_parts(mission, errors, propagator, frame, aiding), frame);
 }
 
 /// `--table orbit`'s rows and the nominal injection orbit's elements they
@@ -249,8 +324,8 @@ struct OrbitBudget {
 /// plane).
 template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                            const Propagator& propagator = {}) {
-  const BudgetParts<T> b = budget_parts(mission, errors, propagator, Frame::inertial);
+                            const Propagator& propagator = {}, const Aiding& aiding = {}) {
+  const BudgetParts<T> b = budget_parts(mission, errors, propagator, Frame::inertial, aiding);
   const NavState<T>& x = b.propagation.nominal;
   if (!(x.r_i.cross(x.v_i).norm() > T(1e-12) * x.r_i.norm() * x.v_i.norm()))
     throw FrameError("the final velocity is zero or parallel to R: the orbit plane, and so the orbit elements "
@@ -280,6 +355,13 @@ OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>
     row.change = detail::element_roots(variance);
     rows.push_back(row);
   }
+  for (const AidingNoise<T>& n : b.noise) {
+    OrbitRow<T> row;
+    row.group = Group::aiding;
+    row.coefficient = n.sensor;
+    row.change = detail::element_roots(Elements<T>(undefined + (J * n.covariance * J.transpose()).diagonal().cwiseMax(T(0))));
+    rows.push_back(row);
+  }
   append_totals(rows);
   return {rows, orbit_elements(x.r_i, x.v_i, mission.constants.mu_m3_s2, mission.constants.earth_radius_m)};
 }
@@ -289,10 +371,12 @@ OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>
 /// deterministic source as 1 sigma (y y') plus every random term's.
 template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 Matrix6<T> injection_covariance(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                const Propagator& propagator = {}, Frame frame = Frame::local) {
-  const BudgetParts<T> b = budget_parts(mission, errors, propagator, Frame::inertial);
+                                const Propagator& propagator = {}, Frame frame = Frame::local,
+                                const Aiding& aiding = {}) {
+  const BudgetParts<T> b = budget_parts(mission, errors, propagator, Frame::inertial, aiding);
   Matrix6<T> P = b.random.total();
   for (const ErrorState<T>& e : b.propagation.errors) P += outer_covariance(e.dr_i, e.dv_i);
+  for (const AidingNoise<T>& n : b.noise) P += n.covariance;
   if (frame == Frame::inertial) return P;
   return local_covariance(P, b.propagation.nominal.r_i, b.propagation.nominal.v_i);
 }
@@ -314,11 +398,23 @@ InstrumentErrors<T> unit_errors(const InstrumentErrors<T>& errors, T g0) {
 }
 
 /// The memo's Table 3: each coefficient at one unit where the package
-/// applies it, no totals.
+/// applies it, no totals. With `aiding`, through the gains of the filter
+/// of `errors` (so linear in each coefficient: the budget's row divided by
+/// the value), without the sensors' rows.
 template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 std::vector<BudgetRow<T>> sensitivity(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                      const Propagator& propagator = {}, Frame frame = Frame::local) {
-  std::vector<BudgetRow<T>> rows = budget(mission, unit_errors(errors, mission.constants.g0_m_s2), propagator, frame);
+                                      const Propagator& propagator = {}, Frame frame = Frame::local,
+                                      const Aiding& aiding = {}) {
+  const InstrumentErrors<T> unit = unit_errors(errors, mission.constants.g0_m_s2);
+  std::vector<BudgetRow<T>> rows;
+  if (aiding.any()) {
+    BudgetParts<T> b = aided_parts(mission, errors, aiding, sources(unit), unit,
+                                   aided_step_s<T>(as_propagator<T>(propagator)), frame);
+    b.noise.clear();
+    rows = budget_rows(mission, unit, b, frame);
+  } else {
+    rows = budget(mission, unit, propagator, frame);
+  }
   rows.erase(std::remove_if(rows.begin(), rows.end(), [](const BudgetRow<T>& r) { return r.total; }), rows.end());
   return rows;
 }
@@ -367,14 +463,25 @@ std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Propaga
 /// 1-sigma per unit of its PSD root (or sigma), by axis.
 template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
 std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                                        const Propagator& step_or_propagator = {}, Frame frame = Frame::local) {
+                                        const Propagator& step_or_propagator = {}, Frame frame = Frame::local,
+                                        const Aiding& aiding = {}) {
   const auto propagator = as_propagator<T>(step_or_propagator);
   const T g0 = mission.constants.g0_m_s2;
   const InstrumentErrors<T> unit = unit_datasheet_terms(errors, g0);
   std::vector<Source<T>> src = unit_sources(g0);
   for (const Source<T>& s : sources(unit)) src.push_back(s);
-  std::vector<SourceImpact<T>> out = source_impacts(propagator(mission, src), src, mission.constants.mu_m3_s2, frame);
-  const RandomCovariance<T> random = random_covariance(mission, unit, T(propagator.random_step_s()));
+  std::vector<SourceImpact<T>> out;
+  RandomCovariance<T> random;
+  if (aiding.any()) {
+    // Through the gains of the filter of `errors`: a term it does not
+    // carry is an error it does not know of.
+    BudgetParts<T> b = aided_parts(mission, errors, aiding, src, unit, aided_step_s<T>(propagator), frame);
+    out = std::move(b.impacts);
+    random = std::move(b.random);
+  } else {
+    out = source_impacts(propagator(mission, src), src, mission.constants.mu_m3_s2, frame);
+    random = random_covariance(mission, unit, T(propagator.random_step_s()));
+  }
   for (const RandomTerm<T>& t : random.terms) {
     SourceImpact<T> s;
     static_cast<ErrorColumns<T>&>(s) =

@@ -15,7 +15,7 @@ namespace strapdown {
 
 /// The groups of the budget's rows: the instruments' and the alignment's
 /// terms, and `all` for the all-instruments total.
-enum class Group { gyro, accelerometer, alignment, all };
+enum class Group { gyro, accelerometer, alignment, aiding, all };
 
 /// A group's name, as the CSV `group` column writes it.
 inline const char* group_name(Group g) {
@@ -23,6 +23,7 @@ inline const char* group_name(Group g) {
     case Group::gyro: return "gyro";
     case Group::accelerometer: return "accelerometer";
     case Group::alignment: return "alignment";
+    case Group::aiding: return "aiding";
     case Group::all: return "all";
   }
   return "all";

@@ -222,7 +222,8 @@ inline std::string history_csv(const std::vector<HistoryRow>& rows, Frame frame 
   std::string out = history_header(frame) + "\n";
   for (const HistoryRow& r : rows) {
     const CoefficientInfo& c = info(r.coefficient);
-    out += format_number(r.t_s) + "," + group_name(c.group) + "," + c.name;
+    out += format_number(r.t_s) + "," + (r.total ? std::string("all,total")
+                                                  : std::string(group_name(c.group)) + "," + c.name);
     detail::error_cells(out, r, frame, ColumnSet::components);
     out += '\n';
   }

@@ -22,6 +22,7 @@
 #include "strapdown/propagation/cvode.hpp"
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -100,14 +101,33 @@ inline SampleRun sample_run(const Config& config, const NavState<double>& truth,
                    monte_carlo_fingerprint(truth, config.instruments, step_s, config.integration.monte_carlo)};
 }
 
-/// Throws ConfigError at `aiding` when `config` has it: the aided
-/// covariance filter is not built yet (issue 23), and no table may fly an
-/// aided config as if it were not.
-inline void refuse_aiding(const Config& config) {
-  if (config.aiding.any())
+/// The aiding a table flies: the config's, none when the settings say off
+/// (--aiding off).
+inline const Aiding& aiding_of(const Config& config, const TableSettings& settings) {
+  static const Aiding none;
+  return settings.aiding ? config.aiding : none;
+}
+
+/// Why table `name` cannot fly a config with aiding, or nothing when it can
+/// (it flies the filter, or does not depend on the instruments).
+inline const char* aiding_refusal(const std::string& name) {
+  if (name == "requirements")
+    return "the aided filter's gains depend on the instruments' priors, so the injection errors are not linear in "
+           "the coefficients and the requirements table's scaling would not be honest";
+  if (name == "monte-carlo") return "the Monte Carlo with the filter in the loop is not built yet";
+  if (name == "validation") return "the validation table checks the unaided linear model against the nonlinear flight";
+  if (name == "phases") return "the phases table is not built with aiding yet";
+  return nullptr;
+}
+
+/// Throws ConfigError at `aiding` when `config` has it and table `name`
+/// cannot fly it (aiding_refusal), saying why.
+inline void refuse_aiding(const Config& config, const std::string& name) {
+  if (!config.aiding.any()) return;
+  if (const char* why = aiding_refusal(name))
     throw ConfigError(config.path, config.aiding.line, config.aiding.column,
-                      "'aiding' is read and checked, but the aided covariance filter is not built yet, so no table "
-                      "can use it: fly the config unaided (--aiding off) or remove 'aiding'");
+                      "the " + name + " table cannot use 'aiding': " + why +
+                          "; fly the config unaided (--aiding off) or remove 'aiding'");
 }
 
 /// The truth's record for the single-precision Monte Carlo when `config`
@@ -167,13 +187,13 @@ inline const auto& table_registry() {
       TableSpec{"budget", "per-coefficient injection errors and totals (memo Table 5; default)", frame_option, false,
                 [](const auto& f, TableNotes&) {
                   return TableOutput{budget_csv(budget(f.trajectory, f.config.instruments, f.propagator,
-                                                       f.settings.frame),
+                                                       f.settings.frame, aiding_of(f.config, f.settings)),
                                                 f.settings.frame)};
                 }},
       TableSpec{"sensitivity", "the same per unit coefficient, no totals (memo Table 3)", frame_option, false,
                 [](const auto& f, TableNotes&) {
                   return TableOutput{budget_csv(sensitivity(f.trajectory, f.config.instruments, f.propagator,
-                                                            f.settings.frame),
+                                                            f.settings.frame, aiding_of(f.config, f.settings)),
                                                 f.settings.frame)};
                 }},
       TableSpec{"per-source",
@@ -181,7 +201,7 @@ inline const auto& table_registry() {
                 frame_option, false,
                 [](const auto& f, TableNotes&) {
                   return TableOutput{per_source_csv(per_source(f.trajectory, f.config.instruments, f.propagator,
-                                                               f.settings.frame),
+                                                               f.settings.frame, aiding_of(f.config, f.settings)),
                                                     f.settings.frame)};
                 }},
       TableSpec{"covariance",
@@ -189,7 +209,8 @@ inline const auto& table_registry() {
                 frame_option, false,
                 [](const auto& f, TableNotes&) {
                   return TableOutput{covariance_csv(injection_covariance(f.trajectory, f.config.instruments,
-                                                                         f.propagator, f.settings.frame),
+                                                                         f.propagator, f.settings.frame,
+                                                                         aiding_of(f.config, f.settings)),
                                                     f.settings.frame)};
                 }},
       TableSpec{"injection", "the nominal injection state", 0u, false,
@@ -206,7 +227,8 @@ inline const auto& table_registry() {
                 "dperigee, dapogee (inertial elements)",
                 0u, false,
                 [](const auto& f, TableNotes& notes) {
-                  const OrbitBudget<double> ob = orbit_budget(f.trajectory, f.config.instruments, f.propagator);
+                  const OrbitBudget<double> ob =
+                      orbit_budget(f.trajectory, f.config.instruments, f.propagator, aiding_of(f.config, f.settings));
                   notes.orbit = near_circular(ob);
                   return TableOutput{orbit_csv(ob.rows)};
                 }},
@@ -273,10 +295,15 @@ inline const auto& table_registry() {
                       phase_breakdown(f.trajectory, f.config.instruments, f.propagator, f.settings.frame).rows,
                       f.settings.frame)};
                 }},
-      TableSpec{"history", "RSS errors per coefficient over time (RK4)", frame_option | every_option, true,
+      TableSpec{"history", "RSS errors per coefficient over time (RK4); with aiding\nthe filter's 1 sigma before and after each update", frame_option | every_option, true,
                 [](const auto& f, TableNotes&) {
-                  return TableOutput{history_csv(history(f.trajectory, f.config.instruments, f.step_s,
-                                                         f.settings.every_s.value_or(10.0), f.settings.frame),
+                  const Aiding& aiding = aiding_of(f.config, f.settings);
+                  const double every_s = f.settings.every_s.value_or(10.0);
+                  return TableOutput{history_csv(aiding.any() ? aided_history(f.trajectory, f.config.instruments,
+                                                                              aiding, f.step_s, every_s,
+                                                                              f.settings.frame)
+                                                              : history(f.trajectory, f.config.instruments, f.step_s,
+                                                                        every_s, f.settings.frame),
                                                  f.settings.frame)};
                 }},
       TableSpec{"trajectory",
@@ -362,6 +389,18 @@ inline std::string config_summary(const Config& cfg, const std::string& method, 
     }
   }
   if (!cfg.requirements.empty()) s << ", " << cfg.requirements.size() << " tolerances";
+  if (cfg.aiding.any()) {
+    const double t0 = cfg.trajectory() ? cfg.trajectory()->samples().front().t_s : 0.0, tf = cfg.injection_time_s();
+    s << ", aiding:";
+    if (cfg.aiding.gnss) s << " gnss " << cfg.aiding.gnss->schedule.times(t0, tf).size() << " measurements";
+    if (cfg.aiding.star_tracker)
+      s << (cfg.aiding.gnss ? "," : "") << " star tracker " << cfg.aiding.star_tracker->schedule.times(t0, tf).size()
+        << " measurements";
+    std::size_t estimated = 0;
+    for (const Source<double>& src : sources(cfg.instruments))
+      estimated += std::count(cfg.aiding.estimate.begin(), cfg.aiding.estimate.end(), src.coefficient) > 0;
+    s << ", " << estimated << " sources estimated, " << sources(cfg.instruments).size() - estimated << " considered";
+  }
   if (cfg.targeting)
     s << ", targeting " << cfg.targeting->orbit.condition_count() << " orbit conditions with "
       << cfg.targeting->free.size() << " free parameters (not solved by the check)";
@@ -423,7 +462,7 @@ inline TableOutput make_table(const Config& config, const TableRequest& request,
   const std::optional<TableInfo> table = find_table(request.table);
   if (!table) throw std::invalid_argument("make_table: no table '" + request.table + "'");
   const double step_s = request.step_s.value_or(config.integration.step_s);
-  if (request.settings.aiding) refuse_aiding(config);
+  if (request.settings.aiding) refuse_aiding(config, request.table);
   std::optional<Config> targeted;  // a copy only when the nominal changes
   if (const std::optional<TargetingResult> t = solve_targeting(config, step_s)) {
     if (request.table == "targeting") return {targeting_csv(t->rows), {}};
@@ -441,8 +480,10 @@ inline TableOutput make_table(const Config& config, const TableRequest& request,
     throw ConfigError(cfg.path, cfg.integration.method_line, cfg.integration.method_column,
                       "integration.method 'cvode' is not available: this build has no SUNDIALS");
 #endif
-  // The random terms' covariance is RK4 whatever the integrator.
-  if (method == "rk4" || table->flies_rk4 || !random_terms(cfg.instruments).empty()) check_step(cfg, step_s);
+  // The random terms' covariance and the aided filter are RK4 whatever the integrator.
+  if (method == "rk4" || table->flies_rk4 || !random_terms(cfg.instruments).empty() ||
+      aiding_of(cfg, request.settings).any())
+    check_step(cfg, step_s);
   const auto with = [&](const auto& propagator) {
     return cfg.visit([&](const auto& trajectory) {
       const Flight<std::decay_t<decltype(trajectory)>, std::decay_t<decltype(propagator)>> f{
@@ -492,7 +533,7 @@ struct MonteCarloRun {
 /// empty). Throws what make_table throws for the monte-carlo table.
 inline MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<double> step_s, std::uint64_t seed,
                                          Frame frame) {
-  refuse_aiding(config);
+  refuse_aiding(config, "monte-carlo");
   const double h = step_s.value_or(config.integration.step_s);
   MonteCarloRun r{config, {}, {}, {}};
   if (const std::optional<TargetingResult> t = solve_targeting(config, h)) r.config.mission() = t->mission;

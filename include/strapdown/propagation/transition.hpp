@@ -90,6 +90,7 @@ struct TransitionNode {
   Matrix3<T> G;              ///< gravity gradient
   Vector3<T> w_b, f_b;
   Eigen::Matrix<T, 6, 3> z;  ///< Phi(t, 0)^-1 (0; I)
+  Vector3<T> r_i, v_i;       ///< the nominal's position and velocity
 };
 
 /// The nodes of a pass and the transition matrix at its end.
@@ -98,6 +99,8 @@ struct TransitionPass {
   std::vector<TransitionNode<T>> nodes;
   std::vector<std::size_t> interval_first;  ///< index of each event interval's first node
   Matrix6<T> phi = Matrix6<T>::Identity();  ///< Phi(tf, 0)
+  bool keep_phi = false;               ///< also keep Phi(t, 0) at every node (phi_at), for the aided filter
+  std::vector<Matrix6<T>> phi_at;      ///< Phi(t, 0) at each node when keep_phi
 };
 
 namespace detail {
@@ -237,6 +240,11 @@ void transition_at_nodes(const Trajectory& traj, const std::vector<Interval<type
   std::vector<TransitionNode<T>>& nd = pass.nodes;
   detail::TransitionRows<T> Y;
   nd[0].z = Y.inverse_velocity_columns();
+  pass.phi_at.clear();
+  if (pass.keep_phi) {
+    pass.phi_at.reserve(nd.size());
+    pass.phi_at.push_back(Y.matrix());
+  }
   std::vector<typename Trajectory::Segment> segments;
   if constexpr (gives_state_v<Trajectory>)
     for (const Interval<T>& iv : intervals) segments.push_back(traj.segment(iv));
@@ -262,13 +270,15 @@ void transition_at_nodes(const Trajectory& traj, const std::vector<Interval<type
       Y.step(h, nd[n - 1].G, Gm, nd[n].G);
     }
     nd[n].z = Y.inverse_velocity_columns();
+    if (pass.keep_phi) pass.phi_at.push_back(Y.matrix());
   }
   pass.phi = Y.matrix();
 }
 
 /// The nominal (and, by `direct`, every source in its lane) flown by RK4
 /// at step_s, with nodes: the sources' quadrature nodes quadrature_s apart
-/// and the random terms' grid_s apart (covariance.hpp), either none when 0.
+/// and the random terms' grid_s apart (covariance.hpp), either none when 0;
+/// keep_phi keeps Phi(t, 0) at every node (TransitionPass::phi_at).
 template <typename T>
 struct NodeFlight {
   Propagation<T> propagation;
@@ -281,7 +291,7 @@ NodeFlight<typename Trajectory::Scalar> fly_with_nodes(const Trajectory& traj,
                                                        const std::vector<Source<typename Trajectory::Scalar>>& sources,
                                                        SourceMethod method, typename Trajectory::Scalar step_s,
                                                        typename Trajectory::Scalar quadrature_s,
-                                                       typename Trajectory::Scalar grid_s) {
+                                                       typename Trajectory::Scalar grid_s, bool keep_phi = false) {
   using T = typename Trajectory::Scalar;
   using State = Eigen::Matrix<T, Eigen::Dynamic, 1>;
   using Node = TransitionNode<T>;
@@ -298,6 +308,7 @@ NodeFlight<typename Trajectory::Scalar> fly_with_nodes(const Trajectory& traj,
     integrate_timeline(grid, stepper, sys, x, FlightCheck<T>(surface_radius(traj)));
   } else {
     TransitionPass<T>& pass = out.pass;
+    pass.keep_phi = keep_phi;
     // Steps between nodes (at least one), 0 for none.
     const auto steps_of = [&](T s) {
       return s > T(0) ? std::max<std::int64_t>(1, std::int64_t(std::floor(s / step_s * (1 + 1e-9)))) : 0;
@@ -336,6 +347,9 @@ NodeFlight<typename Trajectory::Scalar> fly_with_nodes(const Trajectory& traj,
       n.G = p.G_i;
       n.w_b = p.w_b;
       n.f_b = p.f_b;
+      const layout::NavMap<const T> nav(xs.data());
+      n.r_i = nav.r_i;
+      n.v_i = nav.v_i;
       return n;
     };
     const auto enter = [&](const Interval<T>& iv, std::size_t interval, const State& xs) {

@@ -1,0 +1,740 @@
+#pragma once
+/// @file analysis/aided.hpp
+/// Aided navigation in the linear covariance (docs/model.md section 8): the
+/// navigation error with GNSS and star-tracker updates (analysis/aiding.hpp),
+/// the deterministic terms named in `aiding.estimate` as filter states, the
+/// other deterministic terms considered (Schmidt: carried, never updated),
+/// every Gauss-Markov and rate-random-walk term a state, angle and velocity
+/// random walk process noise. The design model is the truth model (eqs. 11,
+/// 12, 15, as covariance.hpp writes them), so the filter is the optimal
+/// consider filter for it; updates are in the Joseph form.
+///
+/// Coordinates. With psi = C theta the attitude error in inertial axes and
+/// Phi(t, 0) the transition matrix of (dR, dV) (transition.hpp), the filter
+/// carries e = Phi(t, 0)^-1 (dR, dV) in place of (dR, dV): then
+///   psi' = C dw_b,  e' = K psi + z C df_b,  K = -z [a x],  z = Phi^-1 (0; I),
+/// with no drift of its own, and GNSS measures dR = Phi_R(t) e, dV = Phi_V(t) e,
+/// a star tracker theta_b = C' psi. Between measurement times the state
+/// transition is the identity but for the nav rows (N, S, R below), each
+/// accumulated node to node by the trapezoidal rule (second order: on the
+/// memo's flight at 0.05 s about 1e-6 of each term, as covariance.hpp), and
+/// the process noise of each random term the same way.
+///
+/// The per-source budget through the filter. With the gains K_k of the full
+/// filter fixed, the error is linear in its causes: each deterministic
+/// source's signed error, each random term's covariance and each sensor's
+/// measurement noise are propagated separately through x_{k+1} =
+/// (I - K H)(Phi x_k + g_k), and they add up to the filter's covariance. A
+/// backward sweep of the map from each measurement interval to injection
+/// (Gamma) gives them all in one pass.
+
+#include "strapdown/analysis/aiding.hpp"
+#include "strapdown/analysis/covariance.hpp"
+#include "strapdown/errors.hpp"
+#include "strapdown/propagation/transition.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace strapdown {
+
+/// One sensor's measurement noise share of the aided injection covariance.
+template <typename T>
+struct AidingNoise {
+  std::string sensor;  ///< gnss | star_tracker
+  Matrix6<T> covariance = Matrix6<T>::Zero();  ///< of (dR, dV), inertial, SI
+  Vector3<T> value = Vector3<T>::Zero();       ///< its 1 sigma per axis (GNSS: of position), SI
+  std::string unit;                            ///< the unit a table writes `value` in
+  T si_per_unit = T(1);
+};
+
+/// The aided injection error: the filter's covariance and its causes, each
+/// through the filter's gains. They add up: total = sum of errors' y y' +
+/// terms' covariances + noise's covariances.
+template <typename T>
+struct AidedCovariance {
+  Matrix6<T> total = Matrix6<T>::Zero();  ///< of (dR, dV) at injection after the filter, inertial, SI
+  std::vector<ErrorState<T>> errors;      ///< each reported source's signed error
+  RandomCovariance<T> random;             ///< each random term's share
+  std::vector<AidingNoise<T>> noise;      ///< each sensor's share (those configured)
+  Propagation<T> flight;                  ///< the nominal flown (no errors)
+  NavState<T> nominal;                    ///< at injection
+  std::size_t updates = 0;                ///< measurement times processed
+  std::vector<T> update_times_s;          ///< those times
+  /// The filter's covariance of (dR, dV) (inertial, SI) at the start, at
+  /// each measurement time before and after its update, at each time asked
+  /// for and at injection, with the nominal's R and V there.
+  struct Epoch {
+    T t_s;
+    Vector3<T> r_i, v_i;
+    Matrix6<T> covariance;
+    bool updated;  ///< after an update at t_s
+  };
+  std::vector<Epoch> epochs;
+};
+
+/// Spacing of the aided filter's nodes, s (the RK4 step if longer): as the
+/// random terms' covariance (covariance_quadrature_s).
+constexpr double aided_node_spacing_s = covariance_quadrature_s;
+
+namespace detail {
+
+template <typename T>
+using Matrix9 = Eigen::Matrix<T, 9, 9>;
+template <typename T>
+using MatrixX = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+template <typename T>
+using VectorX = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+/// A random term's process noise over (psi, e, its own state): the last
+/// row and column zero for a white term.
+template <typename T>
+using Matrix10 = Eigen::Matrix<T, 10, 10>;
+
+/// The nominal at one node of the aided pass.
+template <typename T>
+struct AidedNode {
+  T t = T(0);
+  std::size_t interval = 0;
+  Matrix3<T> C;
+  Vector3<T> w_b, f_b;
+  Eigen::Matrix<T, 6, 3> z;
+  Matrix6<T> phi;  ///< Phi(t, 0)
+  Vector3<T> r_i, v_i;
+  bool gnss = false, star = false;  ///< measured here
+  bool record = false;              ///< the covariance recorded here (AidedCovariance::epochs)
+};
+
+/// A forcing column of the filter's nav rows: a deterministic source (its
+/// basis function times its weight in the interval) or a random state
+/// (basis one, times its decay since the measurement interval began).
+struct ForcingColumn {
+  int channel = 0;  ///< 0-2 gyro, 3-5 accelerometer
+  int input_axis = 0;
+  Basis basis = Basis::one;
+};
+
+/// One random term of the filter: white (process noise on psi or e), or a
+/// state of its own (Gauss-Markov, rate random walk).
+template <typename T>
+struct AidedRandom {
+  bool gyro = true;
+  int axis = 0;
+  bool state = false;     ///< has a filter state (index `index` among the random states)
+  std::size_t index = 0;
+  T q = T(0);             ///< PSD of its white noise (of the state's driving noise)
+  T tau = T(0);           ///< Gauss-Markov correlation time; 0: none (white or random walk)
+  T prior = T(0);         ///< the state's initial variance (sigma^2 for Gauss-Markov)
+};
+
+/// What one measurement interval leaves for the sweep: the nav rows of
+/// its transition (psi' = R psi, e' = e + L psi + S s + X x + Rr r), the
+/// random states' decay, each random term's process noise, and the update
+/// at its end.
+template <typename T>
+struct AidedInterval {
+  Matrix3<T> R = Matrix3<T>::Identity();
+  Eigen::Matrix<T, 6, 3> L = Eigen::Matrix<T, 6, 3>::Zero();
+  MatrixX<T> S, X, Rr;    ///< 9 x (filter sources), (external sources), (random states)
+  VectorX<T> D;           ///< random states' decay over the interval
+  std::vector<Matrix10<T>> Q;  ///< per random term (Matrix10)
+  bool update = false;
+  MatrixX<T> H;           ///< p x 9
+  MatrixX<T> K;           ///< n x p
+  VectorX<T> r;           ///< measurement variances
+  std::vector<int> sensor;  ///< per row: 0 gnss, 1 star tracker
+  T t_end = T(0);
+};
+
+/// The nav block [[R, 0], [L, I]] as a 9 x 9 matrix.
+template <typename T>
+Matrix9<T> nav_block(const AidedInterval<T>& iv) {
+  Matrix9<T> N = Matrix9<T>::Identity();
+  N.template topLeftCorner<3, 3>() = iv.R;
+  N.template block<6, 3>(3, 0) = iv.L;
+  return N;
+}
+
+/// P <- Phi P Phi' + Q for the filter's state (nav 9, m sources, q random states).
+template <typename T>
+void propagate_covariance(MatrixX<T>& P, const AidedInterval<T>& iv, std::size_t m,
+                          const std::vector<AidedRandom<T>>& random) {
+  const Eigen::Index q = Eigen::Index(iv.D.size()), mm = Eigen::Index(m);
+  const Matrix9<T> N = nav_block(iv);
+  // A = Phi P: the nav rows mixed, the random rows decayed.
+  MatrixX<T> A = P;
+  A.topRows(9) = N * P.topRows(9);
+  if (mm) A.topRows(9) += iv.S * P.middleRows(9, mm);
+  if (q) {
+    A.topRows(9) += iv.Rr * P.bottomRows(q);
+    A.bottomRows(q) = iv.D.asDiagonal() * P.bottomRows(q);
+  }
+  // P = A Phi'.
+  MatrixX<T> B = A;
+  B.leftCols(9) = A.leftCols(9) * N.transpose();
+  if (mm) B.leftCols(9) += A.middleCols(9, mm) * iv.S.transpose();
+  if (q) {
+    B.leftCols(9) += A.rightCols(q) * iv.Rr.transpose();
+    B.rightCols(q) = A.rightCols(q) * iv.D.asDiagonal();
+  }
+  for (std::size_t t = 0; t < random.size(); ++t) {
+    const Matrix10<T>& Qt = iv.Q[t];
+    B.template topLeftCorner<9, 9>() += Qt.template topLeftCorner<9, 9>();
+    if (random[t].state) {
+      const Eigen::Index s = 9 + mm + Eigen::Index(random[t].index);
+      B.block(0, s, 9, 1) += Qt.template block<9, 1>(0, 9);
+      B.block(s, 0, 1, 9) += Qt.template block<1, 9>(9, 0);
+      B(s, s) += Qt(9, 9);
+    }
+  }
+  P = (B + B.transpose()) / T(2);
+}
+
+/// The Joseph update of P with the gain of the optimal consider filter
+/// (rows of the considered states zero); the gain.
+template <typename T>
+MatrixX<T> joseph_update(MatrixX<T>& P, const MatrixX<T>& H, const VectorX<T>& r,
+                         const std::vector<bool>& considered) {
+  const MatrixX<T> Hh = H * P.topRows(9);                       // p x n
+  MatrixX<T> S = Hh.leftCols(9) * H.transpose();
+  S.diagonal() += r;
+  const Eigen::LLT<MatrixX<T>> llt(S);
+  MatrixX<T> K = llt.solve(Hh).transpose();                     // n x p
+  for (std::size_t i = 0; i < considered.size(); ++i)
+    if (considered[i]) K.row(Eigen::Index(9 + i)).setZero();
+  const MatrixX<T> KHh = K * Hh;
+  const MatrixX<T> next = P - KHh - KHh.transpose() + K * S * K.transpose();
+  P = (next + next.transpose()) / T(2);
+  return K;
+}
+
+/// One node-to-node step (of h, the nav's e += Lj psi) of a random term's
+/// process noise Q since the measurement interval began: Q <- A Q A' + the
+/// noise entering in the step by Simpson's rule, h q / 6 (b0 b0' + 4 bm
+/// bm' + b1 b1') with b the noise's input at the step's start, middle and
+/// end carried to its end (the trapezoidal rule here would be first order
+/// in the noise's own cross terms: h^3 / 2 for h^3 / 3). A white term
+/// writes the nav blocks out (A = [[I, 0], [Lj, I]]; a velocity random walk
+/// never reaches psi); a state of its own takes the whole 10 x 10 step.
+template <typename T>
+void noise_step(Matrix10<T>& Q, const AidedRandom<T>& rt, const AidedNode<T>& a, const AidedNode<T>& b, T h,
+                const Eigen::Matrix<T, 6, 3>& Ka, const Eigen::Matrix<T, 6, 3>& Kb, T tau) {
+  using V9 = Eigen::Matrix<T, 9, 1>;
+  using M63 = Eigen::Matrix<T, 6, 3>;
+  const T w = h / T(6) * rt.q;
+  const M63 Lj = h / T(2) * (Ka + Kb);
+  const Vector3<T> ca = a.C.col(rt.axis), cb = b.C.col(rt.axis), cm = (ca + cb) / T(2);
+  if (!rt.state && !rt.gyro) {
+    const Vector6<T> b0 = a.z * ca, b1 = b.z * cb, bm = (b0 + b1) / T(2);
+    Q.template block<6, 6>(3, 3) += w * (b0 * b0.transpose() + T(4) * bm * bm.transpose() + b1 * b1.transpose());
+    return;
+  }
+  if (!rt.state) {
+    const Matrix3<T> Qpp = Q.template topLeftCorner<3, 3>();
+    const M63 Qep = Q.template block<6, 3>(3, 0), LQ = Lj * Qpp;
+    Q.template block<6, 6>(3, 3) += LQ * Lj.transpose() + Lj * Qep.transpose() + Qep * Lj.transpose();
+    Q.template block<6, 3>(3, 0) += LQ;
+    Q.template block<3, 6>(0, 3) = Q.template block<6, 3>(3, 0).transpose();
+    // Fixed-size segments: GCC 12 takes the comma initializer's copy of a
+    // 3-vector into a 9-vector for a read past its end (-Warray-bounds).
+    V9 b0, bm, b1 = V9::Zero();
+    b0.template head<3>() = ca;
+    b0.template tail<6>() = Lj * ca;
+    bm.template head<3>() = cm;
+    bm.template tail<6>() = h / T(8) * ((Ka + T(3) * Kb) * cm);  // int from the middle to the end of K, K linear
+    b1.template head<3>() = cb;
+    Q.template topLeftCorner<9, 9>() +=
+        w * (b0 * b0.transpose() + T(4) * bm * bm.transpose() + b1 * b1.transpose());
+    return;
+  }
+  // The state's own column over a step of d from u (per unit state at u),
+  // its rate c and the e's rate per unit state zc at the ends.
+  const auto column = [&](T d, const Vector3<T>& c0, const Vector3<T>& c1, const Vector6<T>& zc0,
+                          const Vector6<T>& zc1, const M63& K1, T decay) {
+    V9 g = V9::Zero();
+    if (rt.gyro) {
+      const Vector3<T> p = d / T(2) * (c0 + decay * c1);
+      g.template head<3>() = p;
+      g.template tail<6>() = d / T(2) * (K1 * p);
+    } else {
+      g.template tail<6>() = d / T(2) * (zc0 + decay * zc1);
+    }
+    return g;
+  };
+  const T dr = tau > T(0) ? std::exp(-h / tau) : T(1), dh = tau > T(0) ? std::exp(-h / (T(2) * tau)) : T(1);
+  const Vector6<T> zca = a.z * ca, zcb = b.z * cb, zcm = (zca + zcb) / T(2);
+  Matrix10<T> A = Matrix10<T>::Identity();
+  A.template block<6, 3>(3, 0) = Lj;
+  A.template block<9, 1>(0, 9) = column(h, ca, cb, zca, zcb, Kb, dr);
+  A(9, 9) = dr;
+  Eigen::Matrix<T, 10, 1> bm;
+  bm.template head<9>() = column(h / T(2), cm, cb, zcm, zcb, Kb, dh);
+  bm(9) = dh;
+  const Eigen::Matrix<T, 10, 1> b0 = A.col(9);
+  Q = A * Q * A.transpose();
+  Q += w * (b0 * b0.transpose() + T(4) * bm * bm.transpose());
+  Q(9, 9) += w;
+}
+
+/// The pass's nodes for the filter, with a node at each measurement time
+/// (gnss, star: increasing): a time on a node marks the last node at it
+/// (after an event there), one between two nodes of an interval gets a node
+/// of its own, by the cubic through the four nearest of the interval.
+template <typename T>
+std::vector<AidedNode<T>> aided_nodes(const TransitionPass<T>& pass, const std::vector<T>& gnss,
+                                      const std::vector<T>& star, const std::vector<T>& record) {
+  const std::vector<TransitionNode<T>>& pn = pass.nodes;
+  const auto node = [&](std::size_t i) {
+    const TransitionNode<T>& a = pn[i];
+    AidedNode<T> n;
+    n.t = a.t;
+    n.interval = a.interval;
+    n.C = a.C;
+    n.w_b = a.w_b;
+    n.f_b = a.f_b;
+    n.z = a.z;
+    n.phi = pass.phi_at[i];
+    n.r_i = a.r_i;
+    n.v_i = a.v_i;
+    return n;
+  };
+  const auto between = [&](std::size_t j, std::size_t lo, std::size_t hi, T t) {
+    const std::size_t s0 = window_start(j, lo, hi, gravity_window);
+    const std::size_t m = std::min(gravity_window, hi - lo + 1);
+    T ts[quadrature_window], l[quadrature_window];
+    for (std::size_t q = 0; q < m; ++q) ts[q] = pn[s0 + q].t;
+    lagrange_basis(ts, m, t, l);
+    AidedNode<T> out;
+    out.t = t;
+    out.interval = pn[j].interval;
+    out.C.setZero();
+    out.w_b.setZero();
+    out.f_b.setZero();
+    out.z.setZero();
+    out.phi.setZero();
+    out.r_i.setZero();
+    out.v_i.setZero();
+    for (std::size_t q = 0; q < m; ++q) {
+      const TransitionNode<T>& a = pn[s0 + q];
+      out.C += l[q] * a.C;
+      out.w_b += l[q] * a.w_b;
+      out.f_b += l[q] * a.f_b;
+      out.z += l[q] * a.z;
+      out.phi += l[q] * pass.phi_at[s0 + q];
+      out.r_i += l[q] * a.r_i;
+      out.v_i += l[q] * a.v_i;
+    }
+    return out;
+  };
+  // The measurement and record times, merged (times within same_event
+  // of each other are one).
+  struct Time {
+    T t;
+    bool gnss, star, record;
+  };
+  std::vector<Time> times;
+  for (const T t : gnss) times.push_back({t, true, false, false});
+  for (const T t : star) times.push_back({t, false, true, false});
+  for (const T t : record) times.push_back({t, false, false, true});
+  std::stable_sort(times.begin(), times.end(), [](const Time& a, const Time& b) { return a.t < b.t; });
+  std::vector<Time> merged;
+  for (const Time& t : times) {
+    if (!merged.empty() && same_event(merged.back().t, t.t)) {
+      merged.back().gnss = merged.back().gnss || t.gnss;
+      merged.back().star = merged.back().star || t.star;
+      merged.back().record = merged.back().record || t.record;
+    } else {
+      merged.push_back(t);
+    }
+  }
+  times = std::move(merged);
+  std::vector<AidedNode<T>> out;
+  out.reserve(pn.size() + times.size());
+  std::size_t lo = 0, hi = 0, next = 0;
+  for (std::size_t i = 0; i < pn.size(); ++i) {
+    if (i == 0 || pn[i].interval != pn[i - 1].interval) {
+      lo = hi = i;
+      while (hi + 1 < pn.size() && pn[hi + 1].interval == pn[i].interval) ++hi;
+    } else {
+      for (; next < times.size() && times[next].t < pn[i].t && !same_event(times[next].t, pn[i].t); ++next) {
+        out.push_back(between(i - 1, lo, hi, times[next].t));
+        out.back().gnss = times[next].gnss;
+        out.back().star = times[next].star;
+        out.back().record = times[next].record;
+      }
+    }
+    out.push_back(node(i));
+    const bool last_at_time = i + 1 == pn.size() || !same_event(pn[i + 1].t, pn[i].t);
+    if (last_at_time)
+      for (; next < times.size() && (same_event(times[next].t, pn[i].t) || times[next].t < pn[i].t); ++next) {
+        out.back().gnss = out.back().gnss || times[next].gnss;
+        out.back().star = out.back().star || times[next].star;
+        out.back().record = out.back().record || times[next].record;
+      }
+  }
+  return out;
+}
+
+}  // namespace detail
+
+/// The aided injection error of `errors` (the filter's package) with
+/// `aiding`, flown by RK4 at step_s, nodes at most spacing_s apart: the
+/// filter's covariance, and through its gains the signed error of each of
+/// `report` (a source of `errors`, at any value, shares its filter state;
+/// another is an error the filter does not know of, carried as considered),
+/// each random term's covariance and each sensor's noise.
+template <typename Trajectory>
+AidedCovariance<typename Trajectory::Scalar> aided_covariance(
+    const Trajectory& traj, const InstrumentErrors<typename Trajectory::Scalar>& errors, const Aiding& aiding,
+    const std::vector<Source<typename Trajectory::Scalar>>& report, typename Trajectory::Scalar step_s,
+    typename Trajectory::Scalar spacing_s = typename Trajectory::Scalar(aided_node_spacing_s),
+    const std::vector<typename Trajectory::Scalar>& record_s = {}) {
+  using T = typename Trajectory::Scalar;
+  using Node = detail::AidedNode<T>;
+  using MatrixX = detail::MatrixX<T>;
+  using VectorX = detail::VectorX<T>;
+  using M63 = Eigen::Matrix<T, 6, 3>;
+  using V9 = Eigen::Matrix<T, 9, 1>;
+
+  // The nominal and its nodes, with Phi(t, 0) at each.
+  NodeFlight<T> f = fly_with_nodes(traj, std::vector<Source<T>>{}, SourceMethod::transition, step_s, T(0),
+                                   std::max(spacing_s, step_s), true);
+  const T t0 = f.pass.nodes.front().t, tf = f.pass.nodes.back().t;
+  const auto times = [&](const auto& sensor) {
+    std::vector<T> out;
+    if (sensor)
+      for (const double t : sensor->schedule.times(double(t0), double(tf))) out.push_back(T(t));
+    return out;
+  };
+  const std::vector<Node> nd = detail::aided_nodes(f.pass, times(aiding.gnss), times(aiding.star_tracker), record_s);
+
+  // The filter's states: nav (psi, e), the deterministic sources, the random states.
+  const std::vector<Source<T>> src = sources(errors);
+  const std::size_t m = src.size();
+  std::vector<bool> considered(m);
+  for (std::size_t s = 0; s < m; ++s)
+    considered[s] =
+        std::find(aiding.estimate.begin(), aiding.estimate.end(), src[s].coefficient) == aiding.estimate.end();
+  std::vector<SourceInput> in(m);
+  for (std::size_t s = 0; s < m; ++s) in[s] = input_of(src[s], traj);
+  // The reported sources: a filter state's index, or an external column.
+  std::vector<std::size_t> state_of(report.size(), std::size_t(-1));
+  std::vector<std::size_t> external_of(report.size(), std::size_t(-1));
+  std::vector<Source<T>> ext;
+  for (std::size_t r = 0; r < report.size(); ++r) {
+    const Source<T>& a = report[r];
+    for (std::size_t s = 0; s < m; ++s)
+      if (src[s].coefficient == a.coefficient && src[s].axis == a.axis && src[s].input == a.input &&
+          src[s].window_begin_s == a.window_begin_s && src[s].window_end_s == a.window_end_s)
+        state_of[r] = s;
+    if (state_of[r] == std::size_t(-1)) {
+      external_of[r] = ext.size();
+      ext.push_back(a);
+    }
+  }
+  const std::size_t me = ext.size();
+  std::vector<SourceInput> in_ext(me);
+  for (std::size_t s = 0; s < me; ++s) in_ext[s] = input_of(ext[s], traj);
+
+  RandomCovariance<T> rc;
+  rc.terms = random_terms(errors);
+  std::vector<detail::AidedRandom<T>> random;
+  std::size_t q = 0;
+  for (const RandomTerm<T>& t : rc.terms) {
+    detail::AidedRandom<T> a;
+    a.gyro = source_input(t.coefficient, t.axis, own_axis).channel < 3;
+    a.axis = t.axis;
+    const Kind kind = info(t.coefficient).kind;
+    a.state = kind == Kind::gauss_markov || kind == Kind::random_walk;
+    a.q = kind == Kind::gauss_markov ? T(2) * t.value * t.value / t.tau_s : t.value * t.value;
+    a.tau = kind == Kind::gauss_markov ? t.tau_s : T(0);
+    a.prior = kind == Kind::gauss_markov ? t.value * t.value : T(0);
+    if (a.state) a.index = q++;
+    random.push_back(a);
+  }
+  const std::size_t n = 9 + m + q;
+
+  // The forcing columns: filter sources, external sources, random states.
+  const std::size_t cols = m + me + q;
+  std::vector<detail::ForcingColumn> column(cols);
+  for (std::size_t s = 0; s < m; ++s) column[s] = {in[s].channel, in[s].input_axis, in[s].basis};
+  for (std::size_t s = 0; s < me; ++s) column[m + s] = {in_ext[s].channel, in_ext[s].input_axis, in_ext[s].basis};
+  for (const detail::AidedRandom<T>& a : random)
+    if (a.state) column[m + me + a.index] = {a.gyro ? a.axis : 3 + a.axis, a.axis, Basis::one};
+  std::vector<T> tau_of(q, T(0));
+  for (const detail::AidedRandom<T>& a : random)
+    if (a.state) tau_of[a.index] = a.tau;
+  const std::vector<Interval<T>>& intervals = f.intervals;
+  // Each column's weight in each event interval (a random state's: 1).
+  std::vector<std::vector<T>> weight(intervals.size(), std::vector<T>(cols, T(1)));
+  for (std::size_t k = 0; k < intervals.size(); ++k) {
+    for (std::size_t s = 0; s < m; ++s)
+      weight[k][s] = detail::single_weight(source_weights_in(src[s], in[s], intervals[k]));
+    for (std::size_t s = 0; s < me; ++s)
+      weight[k][m + s] = detail::single_weight(source_weights_in(ext[s], in_ext[s], intervals[k]));
+  }
+
+  // The forcing of every column at a node (9 x cols), the random states
+  // decayed by `decay` (since the measurement interval began).
+  const auto forcing = [&](const Node& a, const VectorX& decay, MatrixX& F) {
+    F.setZero(9, Eigen::Index(cols));
+    const M63 zC = a.z * a.C;
+    for (std::size_t c = 0; c < cols; ++c) {
+      const detail::ForcingColumn& fc = column[c];
+      if (fc.basis == Basis::initial) continue;
+      T v = weight[a.interval][c] * basis_value(fc.basis, fc.input_axis, a.w_b, a.f_b);
+      if (c >= m + me) v *= decay(Eigen::Index(c - m - me));
+      if (v == T(0)) continue;
+      if (fc.channel < 3) F.col(Eigen::Index(c)).template head<3>() = v * a.C.col(fc.channel);
+      else F.col(Eigen::Index(c)).template tail<6>() = v * zC.col(fc.channel - 3);
+    }
+  };
+
+  // The prior: psi(0) from the alignment sources (per unit state), the
+  // sources' states of unit variance, the Gauss-Markov states stationary.
+  MatrixX J = MatrixX::Zero(9, Eigen::Index(m + me));  // nav at t0 per unit source
+  const auto initial = [&](const Source<T>& s, const SourceInput& i) {
+    V9 x = V9::Zero();
+    if (i.basis == Basis::initial && s.active_at_launch()) x.template head<3>() = s.value * nd.front().C.col(s.axis);
+    return x;
+  };
+  for (std::size_t s = 0; s < m; ++s) J.col(Eigen::Index(s)) = initial(src[s], in[s]);
+  for (std::size_t s = 0; s < me; ++s) J.col(Eigen::Index(m + s)) = initial(ext[s], in_ext[s]);
+  MatrixX P = MatrixX::Zero(Eigen::Index(n), Eigen::Index(n));
+  if (m) {
+    const MatrixX Js = J.leftCols(Eigen::Index(m));
+    P.topLeftCorner(9, 9) = Js * Js.transpose();
+    P.block(0, 9, 9, Eigen::Index(m)) = Js;
+    P.block(9, 0, Eigen::Index(m), 9) = Js.transpose();
+    P.block(9, 9, Eigen::Index(m), Eigen::Index(m)).setIdentity();
+  }
+  for (const detail::AidedRandom<T>& a : random)
+    if (a.state) P(Eigen::Index(9 + m + a.index), Eigen::Index(9 + m + a.index)) = a.prior;
+
+  AidedCovariance<T> result;
+  // The covariance at node a (updated: after an update there).
+  const auto record = [&](const Node& a, bool updated) {
+    const Matrix6<T> Pm = a.phi * P.template block<6, 6>(3, 3) * a.phi.transpose();
+    result.epochs.push_back({a.t, a.r_i, a.v_i, Matrix6<T>((Pm + Pm.transpose()) / T(2)), updated});
+  };
+  record(nd.front(), false);
+  // The forward pass: node to node, a measurement interval at a time.
+  std::vector<detail::AidedInterval<T>> out;
+  const auto fresh = [&]() {
+    detail::AidedInterval<T> iv;
+    iv.S = MatrixX::Zero(9, Eigen::Index(m));
+    iv.X = MatrixX::Zero(9, Eigen::Index(me));
+    iv.Rr = MatrixX::Zero(9, Eigen::Index(q));
+    iv.D = VectorX::Ones(Eigen::Index(q));
+    iv.Q.assign(random.size(), detail::Matrix10<T>::Zero());
+    return iv;
+  };
+  detail::AidedInterval<T> cur = fresh();
+  MatrixX W = MatrixX::Zero(9, Eigen::Index(cols));  // the columns' nav since the interval began
+  MatrixX F0, F1;
+  forcing(nd.front(), cur.D, F0);
+  const auto& impulses = traj.impulses();
+  for (std::size_t i = 1; i < nd.size(); ++i) {
+    const Node& a = nd[i - 1];
+    const Node& b = nd[i];
+    if (b.interval != a.interval) {
+      // An event: the attitude's jump, then each impulsive burn there.
+      const Matrix3<T> Rj = b.C * a.C.transpose();
+      if (!(b.C == a.C)) {
+        cur.R = Rj * cur.R;
+        W.topRows(3) = Rj * W.topRows(3);
+        detail::Matrix10<T> Tm = detail::Matrix10<T>::Identity();
+        Tm.template topLeftCorner<3, 3>() = Rj;
+        for (detail::Matrix10<T>& Qt : cur.Q) Qt = Tm * Qt * Tm.transpose();
+      }
+      for (const Impulse<T>& imp : impulses) {
+        if (!same_event(imp.time_s, intervals[b.interval].begin_s)) continue;
+        const Vector3<T> dv_i = imp.C_ib * imp.dv_b;
+        const M63 Kb = -b.z * skew(dv_i);
+        cur.L += Kb * cur.R;
+        for (std::size_t c = 0; c < cols; ++c) {
+          const detail::ForcingColumn& fc = column[c];
+          if (c >= m + me || fc.basis != Basis::force) {
+            W.col(Eigen::Index(c)).template tail<6>() += Kb * W.col(Eigen::Index(c)).template head<3>();
+            continue;
+          }
+          const T du = weight[b.interval][c] * imp.dv_b(fc.input_axis);
+          Vector3<T> dpsi = Vector3<T>::Zero();
+          if (fc.channel < 3) dpsi = du * imp.C_ib.col(fc.channel);
+          auto w = W.col(Eigen::Index(c));
+          w.template tail<6>() += Kb * (w.template head<3>() + dpsi / T(2));
+          if (fc.channel >= 3) w.template tail<6>() += du * (b.z * imp.C_ib.col(fc.channel - 3));
+          w.template head<3>() += dpsi;
+        }
+        detail::Matrix10<T> Tm = detail::Matrix10<T>::Identity();
+        Tm.template block<6, 3>(3, 0) = Kb;
+        for (detail::Matrix10<T>& Qt : cur.Q) Qt = Tm * Qt * Tm.transpose();
+      }
+      forcing(b, cur.D, F0);
+    } else if (b.t > a.t) {
+      const T h = b.t - a.t;
+      const M63 Ka = -a.z * skew(Vector3<T>(a.C * a.f_b));
+      const M63 Kb = -b.z * skew(Vector3<T>(b.C * b.f_b));
+      const M63 Lj = h / T(2) * (Ka + Kb);
+      // The random states' decay over the step.
+      VectorX d = VectorX::Ones(Eigen::Index(q));
+      for (std::size_t r = 0; r < q; ++r)
+        if (tau_of[r] > T(0)) d(Eigen::Index(r)) = std::exp(-h / tau_of[r]);
+      const VectorX D1 = cur.D.cwiseProduct(d);
+      forcing(b, D1, F1);
+      // The columns, by the trapezoidal rule.
+      const MatrixX dpsi = h / T(2) * (F0.topRows(3) + F1.topRows(3));
+      W.bottomRows(6) += Lj * W.topRows(3) + h / T(2) * (Kb * dpsi + F0.bottomRows(6) + F1.bottomRows(6));
+      W.topRows(3) += dpsi;
+      cur.L += Lj * cur.R;
+      // Each random term's process noise.
+      for (std::size_t t = 0; t < random.size(); ++t)
+        detail::noise_step(cur.Q[t], random[t], a, b, h, Ka, Kb, random[t].state ? tau_of[random[t].index] : T(0));
+      cur.D = D1;
+      F0 = F1;
+    }
+    const bool last = i + 1 == nd.size();
+    if (!(b.gnss || b.star || b.record) && !last) continue;
+    // The measurement interval ends here: its transition, the filter's
+    // propagation and update.
+    cur.S = W.leftCols(Eigen::Index(m));
+    cur.X = W.middleCols(Eigen::Index(m), Eigen::Index(me));
+    cur.Rr = W.rightCols(Eigen::Index(q));
+    cur.t_end = b.t;
+    detail::propagate_covariance(P, cur, m, random);
+    record(b, false);
+    if (b.gnss || b.star) {
+      std::vector<Eigen::Matrix<T, 1, 9>> rows;
+      std::vector<T> var;
+      std::vector<int> sensor;
+      if (b.gnss) {
+        const GnssAiding& g = *aiding.gnss;
+        for (int k = 0; k < 3; ++k) {
+          Eigen::Matrix<T, 1, 9> h = Eigen::Matrix<T, 1, 9>::Zero();
+          h.template tail<6>() = b.phi.row(k);
+          rows.push_back(h);
+          var.push_back(T(g.position_sigma_m * g.position_sigma_m));
+          sensor.push_back(0);
+        }
+        if (g.velocity_sigma_m_s > 0)
+          for (int k = 0; k < 3; ++k) {
+            Eigen::Matrix<T, 1, 9> h = Eigen::Matrix<T, 1, 9>::Zero();
+            h.template tail<6>() = b.phi.row(3 + k);
+            rows.push_back(h);
+            var.push_back(T(g.velocity_sigma_m_s * g.velocity_sigma_m_s));
+            sensor.push_back(0);
+          }
+      }
+      if (b.star) {
+        const StarTrackerAiding& s = *aiding.star_tracker;
+        for (int k = 0; k < 3; ++k) {
+          Eigen::Matrix<T, 1, 9> h = Eigen::Matrix<T, 1, 9>::Zero();
+          h.template head<3>() = b.C.col(k).transpose();  // theta_b = C' psi
+          rows.push_back(h);
+          var.push_back(T(s.sigma_rad(k) * s.sigma_rad(k)));
+          sensor.push_back(1);
+        }
+      }
+      cur.update = true;
+      cur.H = MatrixX(Eigen::Index(rows.size()), 9);
+      cur.r = VectorX(Eigen::Index(rows.size()));
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        cur.H.row(Eigen::Index(k)) = rows[k];
+        cur.r(Eigen::Index(k)) = var[k];
+      }
+      cur.sensor = sensor;
+      cur.K = detail::joseph_update(P, cur.H, cur.r, considered);
+      ++result.updates;
+      result.update_times_s.push_back(b.t);
+      record(b, true);
+    }
+    out.push_back(std::move(cur));
+    if (!last) {
+      cur = fresh();
+      W.setZero();
+      forcing(b, cur.D, F0);
+    }
+  }
+
+  // The backward sweep: Gamma maps the state after each interval's update
+  // to the nav at injection.
+  MatrixX G = MatrixX::Zero(9, Eigen::Index(n));
+  G.leftCols(9).setIdentity();
+  MatrixX Yext = MatrixX::Zero(9, Eigen::Index(me));
+  std::vector<detail::Matrix9<T>> Mterm(random.size(), detail::Matrix9<T>::Zero());
+  std::array<detail::Matrix9<T>, 2> Mnoise{detail::Matrix9<T>::Zero(), detail::Matrix9<T>::Zero()};
+  for (std::size_t k = out.size(); k-- > 0;) {
+    const detail::AidedInterval<T>& iv = out[k];
+    if (iv.update) {
+      const MatrixX GK = G * iv.K;  // 9 x p
+      for (Eigen::Index r = 0; r < GK.cols(); ++r)
+        Mnoise[std::size_t(iv.sensor[std::size_t(r)])] += iv.r(r) * GK.col(r) * GK.col(r).transpose();
+      G.leftCols(9) -= GK * iv.H;
+    }
+    for (std::size_t t = 0; t < random.size(); ++t) {
+      Eigen::Matrix<T, 9, 10> Gs = Eigen::Matrix<T, 9, 10>::Zero();
+      Gs.template leftCols<9>() = G.leftCols(9);
+      if (random[t].state) Gs.col(9) = G.col(Eigen::Index(9 + m + random[t].index));
+      Mterm[t] += Gs * iv.Q[t] * Gs.transpose();
+    }
+    if (me) Yext += G.leftCols(9) * iv.X;
+    const detail::Matrix9<T> N = detail::nav_block(iv);
+    const MatrixX Gn = G.leftCols(9);
+    G.leftCols(9) = Gn * N;
+    if (m) G.middleCols(9, Eigen::Index(m)) += Gn * iv.S;
+    if (q) G.rightCols(Eigen::Index(q)) = G.rightCols(Eigen::Index(q)) * iv.D.asDiagonal() + Gn * iv.Rr;
+  }
+  for (std::size_t t = 0; t < random.size(); ++t)
+    if (random[t].state) {
+      const V9 g = G.col(Eigen::Index(9 + m + random[t].index));
+      Mterm[t] += random[t].prior * g * g.transpose();
+    }
+
+  // To injection's coordinates: theta_b = C' psi, (dR, dV) = Phi(tf, 0) e.
+  const Node& end = nd.back();
+  const auto to_injection = [&](const detail::Matrix9<T>& M) {
+    const Matrix6<T> Pm = end.phi * M.template bottomRightCorner<6, 6>() * end.phi.transpose();
+    return Matrix6<T>((Pm + Pm.transpose()) / T(2));
+  };
+  const auto error_of = [&](const V9& y) {
+    ErrorState<T> e;
+    const Vector6<T> x = end.phi * y.template tail<6>();
+    e.dr_i = x.template head<3>();
+    e.dv_i = x.template tail<3>();
+    e.theta_b = end.C.transpose() * y.template head<3>();
+    e.dC = end.C * skew(e.theta_b);
+    return e;
+  };
+  result.total = to_injection(P.template topLeftCorner<9, 9>());
+  for (std::size_t r = 0; r < report.size(); ++r) {
+    V9 y;
+    if (state_of[r] != std::size_t(-1)) {
+      const std::size_t s = state_of[r];
+      y = (G.leftCols(9) * J.col(Eigen::Index(s)) + G.col(Eigen::Index(9 + s))) * (report[r].value / src[s].value);
+    } else {
+      const std::size_t s = external_of[r];
+      y = Yext.col(Eigen::Index(s)) + G.leftCols(9) * J.col(Eigen::Index(m + s));
+    }
+    result.errors.push_back(error_of(y));
+  }
+  for (std::size_t t = 0; t < random.size(); ++t) rc.terms[t].covariance = to_injection(Mterm[t]);
+  rc.nominal = f.propagation.nominal;
+  result.random = std::move(rc);
+  if (aiding.gnss)
+    result.noise.push_back(
+        {"gnss", to_injection(Mnoise[0]), Vector3<T>::Constant(T(aiding.gnss->position_sigma_m)), "m", T(1)});
+  if (aiding.star_tracker)
+    result.noise.push_back({"star_tracker", to_injection(Mnoise[1]), aiding.star_tracker->sigma_rad.template cast<T>(),
+                            "arcsec", T(units::rad_per_deg / 3600)});
+  result.nominal = f.propagation.nominal;
+  result.flight = std::move(f.propagation);
+  return result;
+}
+
+}  // namespace strapdown
