@@ -40,9 +40,11 @@ MatrixX exp_matrix(const MatrixX& A) {
 
 /// The exact reference for a vehicle standing still (support.hpp: body
 /// axes inertial, R = (0, 0, Re), f = (0, 0, g)): the state (psi, dR, dV,
-/// b) with b an accelerometer bias on every axis (constant), the error
-/// dynamics constant,
-///   psi' = n_g,  dR' = dV,  dV' = G dR - [a x] psi + b + n_a,
+/// b, d) with b an accelerometer bias on every axis (constant, or
+/// Gauss-Markov of time tau: b' = -b / tau + n_b, PSD 2 sigma^2 / tau) and
+/// d a gyro bias (a rate random walk, d' = n_d of PSD q_rrw, from 0), the
+/// error dynamics constant,
+///   psi' = d + n_g,  dR' = dV,  dV' = G dR - [a x] psi + b + n_a,
 /// G = ws^2 diag(-1, -1, 2), a = (0, 0, g); n_g, n_a white of PSD q_g, q_a
 /// per axis. Over each interval of d the transition and the process noise
 /// come from Van Loan's exponential (Van Loan 1978): exp([-F Q; 0 F'] d) =
@@ -55,18 +57,26 @@ struct StillReference {
   bool considered = false;
   double r_pos = 0, r_vel = 0;   // measurement variances (0: not measured)
   double r_att = 0;              // a star tracker's, about the body axes (= inertial here)
+  double bias_tau = 0;           // b's correlation time (0: constant)
+  double q_rrw = 0;              // d's PSD
 
   MatrixX run(double span_s, double interval_s, double gnss_until_s) const {
     const Constantsd k;
     const double ws2 = k.mu_m3_s2 / std::pow(k.earth_radius_m, 3), g = ws2 * k.earth_radius_m;
-    const int n = 12;
+    const int n = 15;
     MatrixX F = MatrixX::Zero(n, n), Q = MatrixX::Zero(n, n);
     F.block(3, 6, 3, 3).setIdentity();
     F.block(6, 3, 3, 3) = Eigen::Vector3d(-ws2, -ws2, 2 * ws2).asDiagonal();
     F.block(6, 0, 3, 3) = -skew(Eigen::Vector3d(0, 0, g));
     F.block(6, 9, 3, 3).setIdentity();
+    F.block(0, 12, 3, 3).setIdentity();
     Q.block(0, 0, 3, 3) = q_g * Eigen::Matrix3d::Identity();
     Q.block(6, 6, 3, 3) = q_a * Eigen::Matrix3d::Identity();
+    Q.block(12, 12, 3, 3) = q_rrw * Eigen::Matrix3d::Identity();
+    if (bias_tau > 0) {
+      F.block(9, 9, 3, 3) = -Eigen::Matrix3d::Identity() / bias_tau;
+      Q.block(9, 9, 3, 3) = 2 * bias_sigma * bias_sigma / bias_tau * Eigen::Matrix3d::Identity();
+    }
     MatrixX A = MatrixX::Zero(2 * n, 2 * n);
     A.topLeftCorner(n, n) = -F * interval_s;
     A.topRightCorner(n, n) = Q * interval_s;
@@ -74,7 +84,7 @@ struct StillReference {
     const MatrixX E = exp_matrix(A);
     const MatrixX Phi = E.bottomRightCorner(n, n).transpose(), Qd = Phi * E.topRightCorner(n, n);
     MatrixX P = MatrixX::Zero(n, n);
-    P.bottomRightCorner(3, 3) = bias_sigma * bias_sigma * Eigen::Matrix3d::Identity();
+    P.block(9, 9, 3, 3) = bias_sigma * bias_sigma * Eigen::Matrix3d::Identity();
     std::vector<int> rows;
     for (int i = 0; i < 3; ++i)
       if (r_att > 0) rows.push_back(i);
@@ -95,7 +105,7 @@ struct StillReference {
       MatrixX S = H * P * H.transpose();
       S.diagonal() += r;
       MatrixX K = S.llt().solve(H * P).transpose();
-      if (considered) K.bottomRows(3).setZero();
+      if (considered) K.middleRows(9, 3).setZero();
       const MatrixX I_KH = MatrixX::Identity(n, n) - K * H;
       P = I_KH * P * I_KH.transpose() + K * r.asDiagonal() * K.transpose();
     }
@@ -179,6 +189,21 @@ TEST_CASE("standing still with GNSS: the aided covariance against exact exponent
     // The star tracker holds the tilt, and with it the velocity.
     const AidedCovariance<double> gnss_only = aided_covariance(still, e, gnss_aiding(3.0), sources(e), step);
     CHECK(tool.total(3, 3) < 0.9 * gnss_only.total(3, 3));
+  }
+  SECTION("a Gauss-Markov accelerometer bias (100 ug, 300 s) and a gyro rate random walk, GNSS position and "
+          "velocity") {
+    InstrumentErrorsd e = still_package(arw, vrw);
+    const double g0 = Constantsd{}.g0_m_s2, sigma = 100e-6 * g0, rrw = 1.0;  // deg/h/sqrt(h)
+    e[Coefficient::accel_bias_instability].setConstant(sigma);
+    e.tau(Coefficient::accel_bias_instability).setConstant(300.0);
+    e[Coefficient::rate_random_walk].setConstant(rrw * si_per_unit(Coefficient::rate_random_walk, g0));
+    const AidedCovariance<double> tool = aided_covariance(still, e, gnss_aiding(3.0, 0.05), sources(e), step);
+    StillReference ref{q_g, q_a, sigma};
+    ref.r_pos = 9.0;
+    ref.r_vel = 0.0025;
+    ref.bias_tau = 300.0;
+    ref.q_rrw = std::pow(e[Coefficient::rate_random_walk](0), 2);
+    compare(tool, ref, span);
   }
   SECTION("an outage: GNSS until 300 s, free inertial to 600 s") {
     const InstrumentErrorsd e = still_package(arw, vrw);

@@ -199,3 +199,19 @@ def test_an_aided_config_gives_the_clis_aided_budget_and_its_refusals(tmp_path):
     # aiding=False is the CLI's --aiding off: the unaided budget.
     assert_same_table(strapdown.table(cfg, aiding=False), cli_table(path, "--aiding", "off"))
     assert_same_table(strapdown.table(cfg, aiding=False), cli_table(CONFIGS / "nominal.yaml"))
+
+
+def test_aiding_windows_are_checked_against_a_trajectory_given_later(tmp_path):
+    # A window read inside the config's own flight (0 to 810 s) but outside
+    # the trajectory flown instead (injection at 500 s) is a ConfigError at
+    # `aiding`, not measurements silently dropped.
+    path = tmp_path / "aided.yaml"
+    text = (CONFIGS / "nominal.yaml").read_text()
+    path.write_text(text + "aiding:\n  gnss: {position_sigma_m: 5.0, interval_s: 1.0, windows: [[0, 300], [420, 810]]}\n")
+    cfg = strapdown.load(path)
+    traj = strapdown.Trajectory.from_file(CONFIGS / "memo_trajectory.csv")
+    line = len(text.splitlines()) + 2
+    with pytest.raises(strapdown.ConfigError, match=r"aiding.gnss.windows\[1\] \(420 to 810 s\) is outside the flight") as e:
+        cfg.with_trajectory(traj, end_s=500, g_sensitive_axis="x")
+    assert e.value.line == line
+    assert not strapdown.table(cfg.with_trajectory(traj, g_sensitive_axis="x")).empty

@@ -269,15 +269,26 @@ void noise_step(Matrix10<T>& Q, const AidedRandom<T>& rt, const AidedNode<T>& a,
   };
   const T dr = tau > T(0) ? std::exp(-h / tau) : T(1), dh = tau > T(0) ? std::exp(-h / (T(2) * tau)) : T(1);
   const Vector6<T> zca = a.z * ca, zcb = b.z * cb, zcm = (zca + zcb) / T(2);
-  Matrix10<T> A = Matrix10<T>::Identity();
-  A.template block<6, 3>(3, 0) = Lj;
-  A.template block<9, 1>(0, 9) = column(h, ca, cb, zca, zcb, Kb, dr);
-  A(9, 9) = dr;
-  Eigen::Matrix<T, 10, 1> bm;
+  // A = [[I, 0, g_p], [Lj, I, g_e], [0, 0, dr]], by its blocks: Q <- A Q,
+  // then Q <- Q A'.
+  const V9 g = column(h, ca, cb, zca, zcb, Kb, dr);
+  const Vector3<T> gp = g.template head<3>();
+  const Vector6<T> ge = g.template tail<6>();
+  const Eigen::Matrix<T, 1, 10> s = Q.row(9);
+  const Eigen::Matrix<T, 3, 10> p = Q.template topRows<3>();
+  Q.template topRows<3>() += gp * s;
+  Q.template middleRows<6>(3) += Lj * p + ge * s;
+  Q.row(9) *= dr;
+  const Eigen::Matrix<T, 10, 1> sc = Q.col(9);
+  const Eigen::Matrix<T, 10, 3> pc = Q.template leftCols<3>();
+  Q.template leftCols<3>() += sc * gp.transpose();
+  Q.template middleCols<6>(3) += pc * Lj.transpose() + sc * ge.transpose();
+  Q.col(9) *= dr;
+  Eigen::Matrix<T, 10, 1> b0, bm;
+  b0.template head<9>() = g;
+  b0(9) = dr;
   bm.template head<9>() = column(h / T(2), cm, cb, zcm, zcb, Kb, dh);
   bm(9) = dh;
-  const Eigen::Matrix<T, 10, 1> b0 = A.col(9);
-  Q = A * Q * A.transpose();
   Q += w * (b0 * b0.transpose() + T(4) * bm * bm.transpose());
   Q(9, 9) += w;
 }
@@ -537,7 +548,7 @@ AidedCovariance<typename Trajectory::Scalar> aided_covariance(
   };
   detail::AidedInterval<T> cur = fresh();
   MatrixX W = MatrixX::Zero(9, Eigen::Index(cols));  // the columns' nav since the interval began
-  MatrixX F0, F1;
+  MatrixX F0, F1, dpsi(3, Eigen::Index(cols));
   forcing(nd.front(), cur.D, F0);
   const auto& impulses = traj.impulses();
   for (std::size_t i = 1; i < nd.size(); ++i) {
@@ -548,7 +559,7 @@ AidedCovariance<typename Trajectory::Scalar> aided_covariance(
       const Matrix3<T> Rj = b.C * a.C.transpose();
       if (!(b.C == a.C)) {
         cur.R = Rj * cur.R;
-        W.topRows(3) = Rj * W.topRows(3);
+        W.topRows(3) = (Rj.lazyProduct(W.topRows(3))).eval();
         detail::Matrix10<T> Tm = detail::Matrix10<T>::Identity();
         Tm.template topLeftCorner<3, 3>() = Rj;
         for (detail::Matrix10<T>& Qt : cur.Q) Qt = Tm * Qt * Tm.transpose();
@@ -589,8 +600,11 @@ AidedCovariance<typename Trajectory::Scalar> aided_covariance(
       const VectorX D1 = cur.D.cwiseProduct(d);
       forcing(b, D1, F1);
       // The columns, by the trapezoidal rule.
-      const MatrixX dpsi = h / T(2) * (F0.topRows(3) + F1.topRows(3));
-      W.bottomRows(6) += Lj * W.topRows(3) + h / T(2) * (Kb * dpsi + F0.bottomRows(6) + F1.bottomRows(6));
+      // (Products by coefficients: a 6 x 3 by a 3 x cols block is too small
+      // for the blocked product's packing.)
+      dpsi.noalias() = h / T(2) * (F0.topRows(3) + F1.topRows(3));
+      W.bottomRows(6) += Lj.lazyProduct(W.topRows(3)) +
+                         h / T(2) * (Kb.lazyProduct(dpsi) + F0.bottomRows(6) + F1.bottomRows(6));
       W.topRows(3) += dpsi;
       cur.L += Lj * cur.R;
       // Each random term's process noise.

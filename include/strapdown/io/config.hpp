@@ -1162,7 +1162,8 @@ inline Config with_instruments(Config cfg, const std::string& yaml_text, const s
 /// constants, instruments, integration and requirements stay. end_s:
 /// injection (NaN: the last sample); g_sensitive_axis as the config's
 /// trajectory.g_sensitive_axis (own_axis, or 0, 1, 2 for x, y, z). Throws
-/// as install_trajectory.
+/// as install_trajectory, and ConfigError at `aiding` for a window of it
+/// outside the new flight.
 inline Config with_trajectory(Config cfg, TrajectoryFile f, const std::string& name, GravityModel model,
                               double end_s = std::numeric_limits<double>::quiet_NaN(),
                               double max_force_error = default_max_force_error_m_s2, int g_sensitive_axis = own_axis) {
@@ -1174,6 +1175,19 @@ inline Config with_trajectory(Config cfg, TrajectoryFile f, const std::string& n
   cfg.trajectory_line = cfg.trajectory_column = 0;
   detail::install_trajectory(cfg, std::move(f), model, end_s, max_force_error);
   std::get<SampledTrajectoryd>(cfg.nominal).g_sensitive_axis = g_sensitive_axis;
+  // The aiding windows, read against the config's own flight, against this one.
+  const double t0 = cfg.trajectory()->samples().front().t_s, tf = cfg.injection_time_s();
+  const auto check = [&](const MeasurementSchedule& s, const char* sensor) {
+    for (std::size_t i = 0; i < s.windows.size(); ++i)
+      if (s.windows[i][0] < t0 || s.windows[i][1] > tf)
+        throw ConfigError(cfg.path, cfg.aiding.line, cfg.aiding.column,
+                          std::string("aiding.") + sensor + ".windows[" + std::to_string(i) + "] (" +
+                              format_number(s.windows[i][0]) + " to " + format_number(s.windows[i][1]) +
+                              " s) is outside the flight of " + name + ", " + format_number(t0) + " to " +
+                              format_number(tf) + " s");
+  };
+  if (cfg.aiding.gnss) check(cfg.aiding.gnss->schedule, "gnss");
+  if (cfg.aiding.star_tracker) check(cfg.aiding.star_tracker->schedule, "star_tracker");
   return cfg;
 }
 
