@@ -303,7 +303,9 @@ TEST_CASE("aided on the memo's flight: without measurements the unaided budget, 
     }
     INFO("sources " << d << ", random terms " << dr << " (covariance.hpp at 0.05 s: " << dr_default << ")");
     CHECK(d < 1e-6);
-    CHECK(dr < 1e-6);
+    // Under the sanitizers the step is 0.05 s, and the reference's
+    // quadrature no finer than covariance.hpp's default: its own 1e-6.
+    CHECK(dr < (test::sanitized ? 3e-6 : 1e-6));
   }
   SECTION("GNSS position 5 m at 1 Hz: the rows add up to the filter's covariance, 1e-9") {
     const AidedCovariance<double> aided = aided_covariance(memo, e, gnss_aiding(5.0), src, step);
@@ -323,6 +325,21 @@ TEST_CASE("aided on the memo's flight: without measurements the unaided budget, 
     const Eigen::Vector3d a = alone.errors[0].dr_i, b = aided.errors[0].dr_i;
     INFO("alone " << a.transpose() << ", in the budget " << b.transpose());
     CHECK((a - b).norm() < 1e-9 * b.norm());
+    // So the phases of a considered coefficient, each an error the filter
+    // does not know of, add up to its signed error through the filter.
+    const PhaseBreakdown pb = phase_breakdown(memo, e, as_propagator<double>(step), Frame::inertial, gnss_aiding(5.0));
+    for (const Coefficient c : {Coefficient::drift, Coefficient::bias}) {
+      Eigen::Vector3d whole = Eigen::Vector3d::Zero(), phases = Eigen::Vector3d::Zero();
+      for (std::size_t k = 0; k < src.size(); ++k)
+        if (src[k].coefficient == c) whole += aided.errors[k].dr_i;
+      for (const PhaseRow& r : pb.rows)
+        if (r.coefficient == c) phases += r.dr_m;
+      INFO(info(c).name << ": whole " << whole.transpose() << ", phases " << phases.transpose());
+      CHECK((phases - whole).norm() < 1e-9 * whole.norm());
+    }
+    Aiding estimating = gnss_aiding(5.0);
+    estimating.estimate = {Coefficient::bias};
+    CHECK_THROWS_AS(phase_breakdown(memo, e, as_propagator<double>(step), Frame::inertial, estimating), std::invalid_argument);
   }
 }
 

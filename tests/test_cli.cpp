@@ -959,7 +959,8 @@ TEST_CASE("aiding: the budget tables fly the filter, the others refuse it at the
   // Issue 23's limit "--aiding off equals the config without aiding, to
   // the bit", for the budget and the Monte Carlo; the aided budget has the
   // sensor's row; a table that cannot fly the filter (the Monte Carlo, the
-  // requirements) exits 3 at the section, saying why.
+  // requirements, the phases of an estimated term) exits 3 at the section,
+  // saying why.
   const std::string text = slurp(nominal);
   const fs::path aided =
       write_config("aided.yaml", text + "aiding:\n  gnss: {position_sigma_m: 5.0, interval_s: 1.0}\n  estimate: [gyro.drift]\n");
@@ -977,7 +978,7 @@ TEST_CASE("aiding: the budget tables fly the filter, the others refuse it at the
   const std::size_t at_1 = history.out.find("\n1,all,total,");
   CHECK(at_1 != std::string::npos);
   CHECK(history.out.find("\n1,all,total,", at_1 + 1) != std::string::npos);
-  for (const std::string table : {"monte-carlo --samples 16 --step 0.05", "requirements"}) {
+  for (const std::string table : {"monte-carlo --samples 16 --step 0.05", "requirements", "phases"}) {
     const Run refused = run("--table " + table + " '" + aided.string() + "'");
     INFO(table << ": " << refused.err);
     CHECK(refused.status == 3);

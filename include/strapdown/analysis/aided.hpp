@@ -41,6 +41,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace strapdown {
@@ -394,28 +395,20 @@ std::vector<AidedNode<T>> aided_nodes(const TransitionPass<T>& pass, const std::
 
 }  // namespace detail
 
-/// The aided injection error of `errors` (the filter's package) with
-/// `aiding`, flown by RK4 at step_s, nodes at most spacing_s apart: the
-/// filter's covariance, and through its gains the signed error of each of
-/// `report` (a source of `errors`, at any value, shares its filter state;
-/// another is an error the filter does not know of, carried as considered),
-/// each random term's covariance and each sensor's noise.
-template <typename Trajectory>
-AidedCovariance<typename Trajectory::Scalar> aided_covariance(
-    const Trajectory& traj, const InstrumentErrors<typename Trajectory::Scalar>& errors, const Aiding& aiding,
-    const std::vector<Source<typename Trajectory::Scalar>>& report, typename Trajectory::Scalar step_s,
-    typename Trajectory::Scalar spacing_s = typename Trajectory::Scalar(aided_node_spacing_s),
-    const std::vector<typename Trajectory::Scalar>& record_s = {}) {
-  using T = typename Trajectory::Scalar;
+namespace detail {
+/// aided_covariance after the nominal's flight `f` (its nodes, Phi at
+/// each): in double, and not a template of the trajectory, so that each
+/// translation unit compiles the filter once. g_axis and impulses are the
+/// trajectory's.
+inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, const std::vector<Impulse<double>>& impulses,
+                                            const InstrumentErrorsd& errors, const Aiding& aiding,
+                                            const std::vector<Sourced>& report, const std::vector<double>& record_s) {
+  using T = double;
   using Node = detail::AidedNode<T>;
   using MatrixX = detail::MatrixX<T>;
   using VectorX = detail::VectorX<T>;
   using M63 = Eigen::Matrix<T, 6, 3>;
   using V9 = Eigen::Matrix<T, 9, 1>;
-
-  // The nominal and its nodes, with Phi(t, 0) at each.
-  NodeFlight<T> f = fly_with_nodes(traj, std::vector<Source<T>>{}, SourceMethod::transition, step_s, T(0),
-                                   std::max(spacing_s, step_s), true);
   const T t0 = f.pass.nodes.front().t, tf = f.pass.nodes.back().t;
   const auto times = [&](const auto& sensor) {
     std::vector<T> out;
@@ -433,7 +426,7 @@ AidedCovariance<typename Trajectory::Scalar> aided_covariance(
     considered[s] =
         std::find(aiding.estimate.begin(), aiding.estimate.end(), src[s].coefficient) == aiding.estimate.end();
   std::vector<SourceInput> in(m);
-  for (std::size_t s = 0; s < m; ++s) in[s] = input_of(src[s], traj);
+  for (std::size_t s = 0; s < m; ++s) in[s] = source_input(src[s], g_axis);
   // The reported sources: a filter state's index, or an external column.
   std::vector<std::size_t> state_of(report.size(), std::size_t(-1));
   std::vector<std::size_t> external_of(report.size(), std::size_t(-1));
@@ -451,7 +444,7 @@ AidedCovariance<typename Trajectory::Scalar> aided_covariance(
   }
   const std::size_t me = ext.size();
   std::vector<SourceInput> in_ext(me);
-  for (std::size_t s = 0; s < me; ++s) in_ext[s] = input_of(ext[s], traj);
+  for (std::size_t s = 0; s < me; ++s) in_ext[s] = source_input(ext[s], g_axis);
 
   RandomCovariance<T> rc;
   rc.terms = random_terms(errors);
@@ -550,7 +543,6 @@ AidedCovariance<typename Trajectory::Scalar> aided_covariance(
   MatrixX W = MatrixX::Zero(9, Eigen::Index(cols));  // the columns' nav since the interval began
   MatrixX F0, F1, dpsi(3, Eigen::Index(cols));
   forcing(nd.front(), cur.D, F0);
-  const auto& impulses = traj.impulses();
   for (std::size_t i = 1; i < nd.size(); ++i) {
     const Node& a = nd[i - 1];
     const Node& b = nd[i];
@@ -695,7 +687,8 @@ AidedCovariance<typename Trajectory::Scalar> aided_covariance(
       Eigen::Matrix<T, 9, 10> Gs = Eigen::Matrix<T, 9, 10>::Zero();
       Gs.template leftCols<9>() = G.leftCols(9);
       if (random[t].state) Gs.col(9) = G.col(Eigen::Index(9 + m + random[t].index));
-      Mterm[t] += Gs * iv.Q[t] * Gs.transpose();
+      const Eigen::Matrix<T, 9, 10> GQ = Gs * iv.Q[t];
+      Mterm[t].noalias() += GQ * Gs.transpose();
     }
     if (me) Yext += G.leftCols(9) * iv.X;
     const detail::Matrix9<T> N = detail::nav_block(iv);
@@ -749,6 +742,25 @@ AidedCovariance<typename Trajectory::Scalar> aided_covariance(
   result.nominal = f.propagation.nominal;
   result.flight = std::move(f.propagation);
   return result;
+}
+}  // namespace detail
+
+/// The aided injection error of `errors` (the filter's package) with
+/// `aiding`, flown by RK4 at step_s, nodes at most spacing_s apart: the
+/// filter's covariance, and through its gains the signed error of each of
+/// `report` (a source of `errors`, at any value, shares its filter state;
+/// another is an error the filter does not know of, carried as considered),
+/// each random term's covariance and each sensor's noise; with record_s,
+/// the covariance at those times too (AidedCovariance::epochs). In double.
+template <typename Trajectory>
+AidedCovariance<double> aided_covariance(const Trajectory& traj, const InstrumentErrorsd& errors, const Aiding& aiding,
+                                         const std::vector<Sourced>& report, double step_s,
+                                         double spacing_s = aided_node_spacing_s,
+                                         const std::vector<double>& record_s = {}) {
+  static_assert(std::is_same_v<typename Trajectory::Scalar, double>, "the aided filter is computed in double");
+  return detail::aided_filter(fly_with_nodes(traj, std::vector<Sourced>{}, SourceMethod::transition, step_s, 0.0,
+                                             std::max(spacing_s, step_s), true),
+                              traj.g_sensitive_axis, traj.impulses(), errors, aiding, report, record_s);
 }
 
 }  // namespace strapdown

@@ -10,6 +10,7 @@
 #include "strapdown/propagation/propagator.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,14 @@ struct PhaseBreakdown {
   std::vector<PhaseRow> rows;           ///< coefficient-major, phases in time order
 };
 
+/// With `aiding`, through the gains of the config's filter, each phase's
+/// windowed source an error the filter does not know of; that is the
+/// coefficient's own error only for a considered one (the filter never
+/// updates it), so `aiding.estimate` must be empty (std::invalid_argument).
 template <typename Trajectory, typename Propagator>
 PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrorsd& errors,
-                               const Propagator& propagator, Frame frame = Frame::local) {
+                               const Propagator& propagator, Frame frame = Frame::local,
+                               const Aiding& aiding = {}) {
   PhaseBreakdown out;
   out.phases = mission.phases();
   for (const Sourced& s : sources(errors))
@@ -47,7 +53,17 @@ PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrors
       w.window_end_s = p.end_s;
       out.sources.push_back(w);
     }
-  const Propagationd prop = propagator(mission, out.sources);
+  Propagationd prop;
+  if (aiding.any()) {
+    if (!aiding.estimate.empty())
+      throw std::invalid_argument("phase_breakdown: an estimated term's error has no split by phase");
+    AidedCovariance<double> a =
+        aided_covariance(mission, errors, aiding, out.sources, aided_step_s<double>(as_propagator<double>(propagator)));
+    prop = std::move(a.flight);
+    prop.errors = std::move(a.errors);
+  } else {
+    prop = propagator(mission, out.sources);
+  }
   out.errors = prop.errors;
   const Vector3d& r = prop.nominal.r_i;
   const Vector3d& v = prop.nominal.v_i;

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -260,8 +261,12 @@ BudgetParts<T> budget_parts(const Trajectory& mission, const InstrumentErrors<T>
                             const P& step_or_propagator, Frame frame, const Aiding& aiding = {}) {
   const auto propagator = as_propagator<T>(step_or_propagator);
   check_propagator<decltype(propagator), Trajectory>();
-  if (aiding.any())
-    return aided_parts(mission, errors, aiding, sources(errors), errors, aided_step_s<T>(propagator), frame);
+  if (aiding.any()) {
+    if constexpr (std::is_same_v<T, double>)
+      return aided_parts(mission, errors, aiding, sources(errors), errors, aided_step_s<T>(propagator), frame);
+    else
+      throw std::invalid_argument("the aided filter is computed in double only");
+  }
   BudgetParts<T> b;
   b.sources = sources(errors);
   if (const std::optional<T> step_s = propagator.rk4_step_s()) {
@@ -408,10 +413,14 @@ std::vector<BudgetRow<T>> sensitivity(const Trajectory& mission, const Instrumen
   const InstrumentErrors<T> unit = unit_errors(errors, mission.constants.g0_m_s2);
   std::vector<BudgetRow<T>> rows;
   if (aiding.any()) {
-    BudgetParts<T> b = aided_parts(mission, errors, aiding, sources(unit), unit,
-                                   aided_step_s<T>(as_propagator<T>(propagator)), frame);
-    b.noise.clear();
-    rows = budget_rows(mission, unit, b, frame);
+    if constexpr (std::is_same_v<T, double>) {
+      BudgetParts<T> b = aided_parts(mission, errors, aiding, sources(unit), unit,
+                                     aided_step_s<T>(as_propagator<T>(propagator)), frame);
+      b.noise.clear();
+      rows = budget_rows(mission, unit, b, frame);
+    } else {
+      throw std::invalid_argument("the aided filter is computed in double only");
+    }
   } else {
     rows = budget(mission, unit, propagator, frame);
   }
@@ -475,9 +484,13 @@ std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Instrum
   if (aiding.any()) {
     // Through the gains of the filter of `errors`: a term it does not
     // carry is an error it does not know of.
-    BudgetParts<T> b = aided_parts(mission, errors, aiding, src, unit, aided_step_s<T>(propagator), frame);
-    out = std::move(b.impacts);
-    random = std::move(b.random);
+    if constexpr (std::is_same_v<T, double>) {
+      BudgetParts<T> b = aided_parts(mission, errors, aiding, src, unit, aided_step_s<T>(propagator), frame);
+      out = std::move(b.impacts);
+      random = std::move(b.random);
+    } else {
+      throw std::invalid_argument("the aided filter is computed in double only");
+    }
   } else {
     out = source_impacts(propagator(mission, src), src, mission.constants.mu_m3_s2, frame);
     random = random_covariance(mission, unit, T(propagator.random_step_s()));

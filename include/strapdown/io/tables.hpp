@@ -108,15 +108,17 @@ inline const Aiding& aiding_of(const Config& config, const TableSettings& settin
   return settings.aiding ? config.aiding : none;
 }
 
-/// Why table `name` cannot fly a config with aiding, or nothing when it can
-/// (it flies the filter, or does not depend on the instruments).
-inline const char* aiding_refusal(const std::string& name) {
+/// Why table `name` cannot fly `aiding`, or nothing when it can (it flies
+/// the filter, or does not depend on the instruments).
+inline const char* aiding_refusal(const std::string& name, const Aiding& aiding) {
   if (name == "requirements")
     return "the aided filter's gains depend on the instruments' priors, so the injection errors are not linear in "
            "the coefficients and the requirements table's scaling would not be honest";
   if (name == "monte-carlo") return "the Monte Carlo with the filter in the loop is not built yet";
   if (name == "validation") return "the validation table checks the unaided linear model against the nonlinear flight";
-  if (name == "phases") return "the phases table is not built with aiding yet";
+  if (name == "phases" && !aiding.estimate.empty())
+    return "an estimated term's error through the filter has no split by phase (the filter corrects it with "
+           "what it learnt in every phase); with 'estimate' empty the phases of the considered terms add up";
   return nullptr;
 }
 
@@ -124,7 +126,7 @@ inline const char* aiding_refusal(const std::string& name) {
 /// cannot fly it (aiding_refusal), saying why.
 inline void refuse_aiding(const Config& config, const std::string& name) {
   if (!config.aiding.any()) return;
-  if (const char* why = aiding_refusal(name))
+  if (const char* why = aiding_refusal(name, config.aiding))
     throw ConfigError(config.path, config.aiding.line, config.aiding.column,
                       "the " + name + " table cannot use 'aiding': " + why +
                           "; fly the config unaided (--aiding off) or remove 'aiding'");
@@ -291,9 +293,10 @@ inline const auto& table_registry() {
       TableSpec{"phases", "signed contribution of each coefficient during each\nstage burn and coast", frame_option,
                 false,
                 [](const auto& f, TableNotes&) {
-                  return TableOutput{phases_csv(
-                      phase_breakdown(f.trajectory, f.config.instruments, f.propagator, f.settings.frame).rows,
-                      f.settings.frame)};
+                  return TableOutput{phases_csv(phase_breakdown(f.trajectory, f.config.instruments, f.propagator,
+                                                                f.settings.frame, aiding_of(f.config, f.settings))
+                                                    .rows,
+                                                f.settings.frame)};
                 }},
       TableSpec{"history", "RSS errors per coefficient over time (RK4); with aiding\nthe filter's 1 sigma before and after each update", frame_option | every_option, true,
                 [](const auto& f, TableNotes&) {
