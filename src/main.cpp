@@ -191,8 +191,8 @@ Options parse_args(int argc, char** argv) {
                  "history, 0.1 for trajectory), whole RK4 steps")
       ->type_name("S");
   app.add_option("--aiding", aiding,
-                 "on   use the config's `aiding` (the default; the aided\n"
-                 "     filter is not built yet: a config with aiding is refused)\n"
+                 "on   use the config's `aiding` (the default): the aided\n"
+                 "     filter (requirements and validation refuse it)\n"
                  "off  fly the config unaided, as if it had no `aiding`")
       ->type_name("A")
       ->check(one_of({"on", "off"}, "aiding"));

@@ -75,6 +75,26 @@ inline strapdown::Missiond one_stage(double elevation_deg, double total_t, doubl
   return m;
 }
 
+/// A linear budget's total row as the RMS a Monte Carlo's samples should
+/// have: dH and E replaced by their exact RMS, the square root of the
+/// quadratic form of the injection covariance `P` of (dR, dV) (inertial)
+/// about `nominal` (E of the signed components, (dVv/V, 2 dVh/V + dRv/r),
+/// is linear in (dR, dV)); the memo's formula from the 1-sigma values (the
+/// budget's dH) adds two terms' magnitudes and is not an RMS.
+inline strapdown::BudgetRowd expected_rms(strapdown::BudgetRowd linear, const strapdown::Matrix6<double>& P,
+                                          const strapdown::NavState<double>& nominal) {
+  using namespace strapdown;
+  const Matrix3d L = local_frame(nominal.r_i, nominal.v_i);
+  const double V = nominal.v_i.norm(), r = nominal.r_i.norm();
+  Eigen::Matrix<double, 2, 6> J = Eigen::Matrix<double, 2, 6>::Zero();
+  J.block<1, 3>(0, 3) = L.row(0) / V;
+  J.block<1, 3>(1, 3) = 2 * L.row(1) / V;
+  J.block<1, 3>(1, 0) = L.row(0) / r;
+  linear.E = std::sqrt((J * P * J.transpose()).trace());
+  linear.dH_m = r * linear.E;
+  return linear;
+}
+
 /// The memo's vehicle (configs/nominal.yaml) with another `instruments:`
 /// section, given as YAML text.
 strapdown::io::Config memo_with(const std::string& instruments_yaml);

@@ -5,6 +5,7 @@
 
 #include "strapdown/analysis/aided.hpp"
 #include "strapdown/analysis/breakdown.hpp"
+#include "strapdown/analysis/monte_carlo.hpp"
 #include "support.hpp"
 
 #include <catch2/catch.hpp>
@@ -377,4 +378,72 @@ TEST_CASE("the aided history: the saw-tooth, an outage's growth, and the budget'
   CHECK(rows.back().t_s == span);
   CHECK(rows.back().dr_m(1) == Approx(std::sqrt(total(1, 1))).epsilon(1e-12));
   CHECK(rows.back().dv_m_s(2) == Approx(std::sqrt(total(5, 5))).epsilon(1e-12));
+}
+
+TEST_CASE("Monte Carlo with the filter in the loop: the samples' RMS against the aided linear covariance",
+          "[physics]") {
+  // Issue 23: the memo vehicle with the HG1700 (configs/memo_hg1700_gnss.yaml:
+  // GNSS position 5 m at 1 Hz the whole flight, drifts and biases
+  // estimated). Each nonlinear sample runs the error-state filter with the
+  // measurement noise of its own stream; the RMS of N = 1000 samples
+  // against the 1 sigma of the linear covariance (aided_covariance), 10 % in
+  // every column (the RMS's sampling spread is 1 / sqrt(2 N) = 2.2 %).
+  const io::Config cfg = test::load_config(test::source_path("configs/memo_hg1700_gnss.yaml"));
+  REQUIRE(cfg.aiding.gnss);
+  const std::size_t n = test::sanitized ? 64 : 1000;
+  const double bar = test::sanitized ? 0.40 : 0.10, step_s = test::sanitized ? 0.05 : 0.01;
+  const AidedSampling aided = aided_sampling(cfg.mission(), cfg.instruments, cfg.aiding, step_s);
+  CHECK(aided.gains.updates.size() == std::size_t(810 * 0.01 / 0.01));
+  const std::vector<MonteCarloSample> samples = monte_carlo_samples(
+      cfg.mission(), aided.truth, cfg.instruments, 20261220, 0, n, step_s, 0, {}, Frame::local, nullptr, &aided);
+  const BudgetRowd rms = sample_rms(samples);
+  const AidedCovariance<double> cov = aided_covariance(cfg.mission(), cfg.instruments, cfg.aiding, {}, step_s);
+  const BudgetRowd linear = test::expected_rms(
+      budget(cfg.mission(), cfg.instruments, step_s, Frame::local, cfg.aiding).back(), cov.total, cov.flight.nominal);
+  const ErrorColumns<double> ratio = column_ratio(rms, linear);
+  for (std::size_t c = 0; c < column_count; ++c) {
+    INFO(columns()[c].name << " (SI): rms " << column_value(rms, c) << " linear " << column_value(linear, c) << " ratio "
+                           << column_value(ratio, c));
+    CHECK(std::abs(column_value(ratio, c) - 1) < bar);
+  }
+}
+
+TEST_CASE("Monte Carlo with the filter in the loop: a star tracker, GNSS velocity, stateful and considered terms",
+          "[physics]") {
+  // The paths the HG1700 case above does not take: star-tracker updates
+  // (about the body axes, from 600 s), GNSS velocity, a Gauss-Markov
+  // accelerometer bias and a gyro rate random walk as filter states (each
+  // sample's estimate fed back to its outputs, decaying with its
+  // correlation time), an accelerometer scale factor considered. The
+  // samples' RMS against the linear covariance's 1 sigma: N = 300 at
+  // 0.05 s, sampling spread 1 / sqrt(2 N) = 4.1 %, bar 15 %; under the
+  // sanitizers N = 64, 8.8 %, bar 40 %.
+  const io::Config cfg = test::memo_with(
+      "instruments:\n"
+      "  gyro: {drift_deg_h: [1, 1, 1], arw_deg_rt_h: [0.125, 0.125, 0.125],"
+      " rate_random_walk_deg_h_rt_h: [1, 1, 1]}\n"
+      "  accelerometer: {bias_mg: [1, 1, 1], scale_factor_ppm: [300, 300, 300], vrw_m_s_rt_h: [0.02, 0.02, 0.02],"
+      " bias_instability_ug: [100, 100, 100], bias_correlation_s: [300, 300, 300]}\n");
+  Aiding aiding = gnss_aiding(5.0, 0.05);
+  StarTrackerAiding star;
+  star.sigma_rad = Vector3d(5, 5, 40) * (units::rad_per_deg / 3600);
+  star.schedule.windows = {{600, 810}};
+  aiding.star_tracker = star;
+  aiding.estimate = {Coefficient::drift, Coefficient::bias};
+  const std::size_t n = test::sanitized ? 64 : 300;
+  const double bar = test::sanitized ? 0.40 : 0.15, step_s = 0.05;
+  const AidedSampling aided = aided_sampling(cfg.mission(), cfg.instruments, aiding, step_s);
+  REQUIRE(aided.gains.random.size() == 6);
+  const std::vector<MonteCarloSample> samples = monte_carlo_samples(
+      cfg.mission(), aided.truth, cfg.instruments, 20261221, 0, n, step_s, 0, {}, Frame::local, nullptr, &aided);
+  const BudgetRowd rms = sample_rms(samples);
+  const AidedCovariance<double> cov = aided_covariance(cfg.mission(), cfg.instruments, aiding, {}, step_s);
+  const BudgetRowd linear = test::expected_rms(
+      budget(cfg.mission(), cfg.instruments, step_s, Frame::local, aiding).back(), cov.total, cov.flight.nominal);
+  const ErrorColumns<double> ratio = column_ratio(rms, linear);
+  for (std::size_t c = 0; c < column_count; ++c) {
+    INFO(columns()[c].name << " (SI): rms " << column_value(rms, c) << " linear " << column_value(linear, c)
+                           << " ratio " << column_value(ratio, c));
+    CHECK(std::abs(column_value(ratio, c) - 1) < bar);
+  }
 }

@@ -953,14 +953,15 @@ TEST_CASE("Monte Carlo shards: --sample-range pieces merged by --samples-in give
   CHECK(u.status == 2);
 }
 
-TEST_CASE("aiding: the budget tables fly the filter, the others refuse it at the section, --aiding off flies "
-          "it unaided",
+TEST_CASE("aiding: the budget tables and the Monte Carlo fly the filter, the others refuse it at the section, "
+          "--aiding off flies it unaided",
           "[cli]") {
   // Issue 23's limit "--aiding off equals the config without aiding, to
   // the bit", for the budget and the Monte Carlo; the aided budget has the
-  // sensor's row; a table that cannot fly the filter (the Monte Carlo, the
-  // requirements, the phases of an estimated term) exits 3 at the section,
-  // saying why.
+  // sensor's row; the aided Monte Carlo is another run (its samples file's
+  // fingerprint), refused in single precision at integration.monte_carlo;
+  // a table that cannot fly the filter (the requirements, the phases of an
+  // estimated term) exits 3 at the section, saying why.
   const std::string text = slurp(nominal);
   const fs::path aided =
       write_config("aided.yaml", text + "aiding:\n  gnss: {position_sigma_m: 5.0, interval_s: 1.0}\n  estimate: [gyro.drift]\n");
@@ -978,7 +979,27 @@ TEST_CASE("aiding: the budget tables fly the filter, the others refuse it at the
   const std::size_t at_1 = history.out.find("\n1,all,total,");
   CHECK(at_1 != std::string::npos);
   CHECK(history.out.find("\n1,all,total,", at_1 + 1) != std::string::npos);
-  for (const std::string table : {"monte-carlo --samples 16 --step 0.05", "requirements", "phases"}) {
+  const Run mc = run("--table monte-carlo --samples 16 --step 0.05 '" + aided.string() + "'");
+  CHECK(mc.status == 0);
+  CHECK(mc.out.find("\nall,ratio,") != std::string::npos);
+  CHECK(mc.out != run("--table monte-carlo --samples 16 --step 0.05 '" + nominal + "'").out);
+  {
+    std::string single_text = text;
+    const std::string plain_integration = "integration: {method: rk4, step_s: 0.01}";
+    REQUIRE(single_text.find(plain_integration) != std::string::npos);
+    single_text.replace(single_text.find(plain_integration), plain_integration.size(),
+                        "integration: {method: rk4, step_s: 0.01, monte_carlo: single}");
+    const fs::path single =
+        write_config("aided_single.yaml", single_text + "aiding:\n  gnss: {position_sigma_m: 5.0, interval_s: 1.0}\n");
+    const Run refused = run("--table monte-carlo --samples 16 --step 0.05 '" + single.string() + "'");
+    INFO(refused.err);
+    CHECK(refused.status == 3);
+    CHECK(refused.out.empty());
+    CHECK(refused.err.find(single.string() + ":4:") != std::string::npos);
+    CHECK(refused.err.find("integration.monte_carlo: single does not fly the aided filter") != std::string::npos);
+    CHECK(run("--table monte-carlo --samples 16 --step 0.05 --aiding off '" + single.string() + "'").status == 0);
+  }
+  for (const std::string table : {"requirements", "phases"}) {
     const Run refused = run("--table " + table + " '" + aided.string() + "'");
     INFO(table << ": " << refused.err);
     CHECK(refused.status == 3);

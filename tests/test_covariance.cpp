@@ -268,9 +268,7 @@ TEST_CASE("Monte Carlo with noise sequences matches the linear covariance (tacti
   // each 0.05 s RK4 step, against the 1-sigma rows at the same step. The
   // sample RMS of N Gaussian draws spreads by 1/sqrt(2N) = 2.2 %; the
   // bar is 10 %.
-  // dH and E are compared with their exact RMS, sqrt of the quadratic form
-  // of the covariance; the memo's formula from the 1-sigma values (the
-  // budget's dH) adds two terms' magnitudes and is not an RMS.
+  // dH and E are compared with their exact RMS (test::expected_rms).
   // Both terms together also in single precision, the same bar.
   // Under the sanitizers (ten times slower) both terms together only, N =
   // 60 at 0.1 s: spread 9 %, bar 40 %, which still catches a wrong unit,
@@ -291,17 +289,7 @@ TEST_CASE("Monte Carlo with noise sequences matches the linear covariance (tacti
       const MonteCarlo mc = monte_carlo(cfg.mission(), cfg.instruments, n, 20261214, step_s);
       const BudgetRowd linear = budget(cfg.mission(), cfg.instruments, step_s).back();
       const RandomCovariance<double> rc = random_covariance(cfg.mission(), cfg.instruments, step_s);
-      BudgetRowd expected = linear;
-      {  // E of the signed components: (dVv/V, 2 dVh/V + dRv/r) is linear in (dR, dV)
-        const Matrix3d L = local_frame(rc.nominal.r_i, rc.nominal.v_i);
-        const double V = rc.nominal.v_i.norm(), r = rc.nominal.r_i.norm();
-        Eigen::Matrix<double, 2, 6> J = Eigen::Matrix<double, 2, 6>::Zero();
-        J.block<1, 3>(0, 3) = L.row(0) / V;
-        J.block<1, 3>(1, 3) = 2 * L.row(1) / V;
-        J.block<1, 3>(1, 0) = L.row(0) / r;
-        expected.E = std::sqrt((J * rc.total() * J.transpose()).trace());
-        expected.dH_m = r * expected.E;
-      }
+      const BudgetRowd expected = test::expected_rms(linear, rc.total(), rc.nominal);
       std::vector<std::pair<const char*, BudgetRowd>> runs = {{"double", mc.rms}};
       if (with_arw && with_vrw) {  // and the same samples in single precision (integration.monte_carlo: single)
         const TruthTrack track = record_truth(cfg.mission(), step_s);

@@ -34,6 +34,15 @@ const io::Config& noisy_config() {
 bool same(const MonteCarloSample& a, const MonteCarloSample& b) {
   return a.dr_m == b.dr_m && a.dv_m_s == b.dv_m_s && a.dH_m == b.dH_m && a.da_m == b.da_m;
 }
+
+/// Sample b (flown as `how`) is sample a to 1e-12 of dR and of dV.
+void check_close(const MonteCarloSample& a, const MonteCarloSample& b, const char* how) {
+  const double dr = (a.dr_m - b.dr_m).norm() / a.dr_m.norm();
+  const double dv = (a.dv_m_s - b.dv_m_s).norm() / a.dv_m_s.norm();
+  INFO(how << ": dR " << dr << ", dV " << dv);
+  CHECK(dr < 1e-12);
+  CHECK(dv < 1e-12);
+}
 }  // namespace
 
 TEST_CASE("a sample is the same bits in any lane, any batch and at any thread count", "[physics]") {
@@ -54,11 +63,7 @@ TEST_CASE("a sample is the same bits in any lane, any batch and at any thread co
   REQUIRE(part.size() == 7);
   for (std::size_t i = 0; i < 13; ++i) {
     INFO("sample " << i);
-    const double dr = (all[i].dr_m - single[i].dr_m).norm() / single[i].dr_m.norm();
-    const double dv = (all[i].dv_m_s - single[i].dv_m_s).norm() / single[i].dv_m_s.norm();
-    INFO("in a double: dR " << dr << ", dV " << dv);
-    CHECK(dr < 1e-12);
-    CHECK(dv < 1e-12);
+    check_close(single[i], all[i], "in a double");
     CHECK(same(all[i], four[i]));
     if (i >= 3 && i < 10) CHECK(same(all[i], part[i - 3]));
   }
@@ -178,4 +183,50 @@ TEST_CASE("single precision: the point mass's difference by its series and in do
       CHECK(std::abs(lane(a, l) - exact) <= std::ldexp(1.0L, -22) * std::abs(exact));
     }
   }
+}
+
+TEST_CASE("with the filter in the loop a sample is the same bits in any lane, any batch and at any thread count",
+          "[physics]") {
+  // As above, each sample running the aided filter (analysis/monte_carlo.hpp,
+  // AidedIndicatedSystem): GNSS position and velocity every second, a star
+  // tracker from 600 s, the drifts, biases and gyro misalignments
+  // estimated, the Gauss-Markov and random-walk terms as states. The
+  // measurement noise is the sample's own stream: the filter's samples are
+  // other numbers than the unaided ones, and the same bits in any lane of
+  // the eight, any batch and thread count. In lanes of four, the same to
+  // 1e-12 (measured: up to 5e-14): there the compiler fuses the
+  // compensated package's a b + c (LanePackages::errors, inlined into the
+  // filter's system) into other multiply-adds.
+  const io::Config& cfg = noisy_config();
+  const double step_s = 0.1;
+  Aiding aiding;
+  GnssAiding gnss;
+  gnss.position_sigma_m = 5.0;
+  gnss.velocity_sigma_m_s = 0.05;
+  aiding.gnss = gnss;
+  StarTrackerAiding star;
+  star.sigma_rad = Vector3d(5, 5, 40) * (units::rad_per_deg / 3600);
+  star.schedule.windows = {{600, 810}};
+  aiding.star_tracker = star;
+  aiding.estimate = {Coefficient::drift, Coefficient::bias, Coefficient::gyro_misalignment};
+  const AidedSampling aided = aided_sampling(cfg.mission(), cfg.instruments, aiding, step_s);
+  REQUIRE(aided.gains.random.size() == 9);  // the three stateful terms on three axes
+  const NavStated truth = fly_truth(cfg.mission(), step_s);
+  const auto fly = [&](auto lanes, std::uint64_t first, std::size_t count, unsigned threads) {
+    return monte_carlo_samples<decltype(lanes)>(cfg.mission(), truth, cfg.instruments, 5, first, count, step_s,
+                                                threads, {}, Frame::local, nullptr, &aided);
+  };
+  const auto all = fly(Pack<8>{}, 0, 13, 1);
+  const auto part = fly(Pack<8>{}, 3, 7, 2);
+  const auto four = fly(Pack<4>{}, 0, 13, 2);
+  const auto unaided = monte_carlo_samples<Pack<8>>(cfg.mission(), truth, cfg.instruments, 5, 0, 13, step_s, 1);
+  REQUIRE(all.size() == 13);
+  for (std::size_t i = 0; i < 13; ++i) {
+    INFO("sample " << i);
+    check_close(all[i], four[i], "in lanes of four");
+    if (i >= 3 && i < 10) CHECK(same(all[i], part[i - 3]));
+    // The filter holds the position to tens of metres; unaided it is km.
+    CHECK(all[i].dr_m.norm() < 0.02 * unaided[i].dr_m.norm());
+  }
+  CHECK(!same(all[0], all[1]));
 }

@@ -107,6 +107,11 @@ inline const Ziggurat& ziggurat() {
 }
 }  // namespace detail
 
+/// The purposes of a sample's streams of N(0, 1) numbers (NoiseStreams):
+/// its instruments' noise, its aiding sensors' measurement noise.
+constexpr std::uint64_t noise_stream = 0x6e6f697365000000ull;   // "noise"
+constexpr std::uint64_t aiding_stream = 0x616964696e670000ull;  // "aiding"
+
 /// N(0, 1) numbers by the ziggurat from xoshiro256++ for the samples in
 /// the lanes of T (double: one sample; Pack<N>: N), lane l seeded by
 /// (seed, first + l): a Monte Carlo sample's noise. Every draw gives each
@@ -122,9 +127,12 @@ class NoiseStreams {
  public:
   static constexpr int lanes = lanes_of<T>;
 
-  NoiseStreams(std::uint64_t seed, std::uint64_t first) {
+  /// Lane l draws from sample first + l's stream of `purpose` (the
+  /// instruments' noise by default; another purpose, e.g. aiding_stream,
+  /// gives other numbers from the same seed and sample).
+  NoiseStreams(std::uint64_t seed, std::uint64_t first, std::uint64_t purpose = noise_stream) {
     for (int l = 0; l < lanes; ++l) {
-      Xoshiro256pp g(seed, (first + std::uint64_t(l)) ^ 0x6e6f697365000000ull /* "noise" */);
+      Xoshiro256pp g(seed, (first + std::uint64_t(l)) ^ purpose);
       for (int w = 0; w < 4; ++w) s_[std::size_t(w)][std::size_t(l)] = g.state()[std::size_t(w)];
     }
   }

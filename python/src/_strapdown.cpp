@@ -490,8 +490,9 @@ NB_MODULE(_strapdown, m) {
         return samples_columns(samples, first, r.run.frame);
       });
   m.def("prepare_monte_carlo", [](const io::Config& cfg, std::optional<double> step_s, std::uint64_t seed,
-                                  const std::string& frame) {
-    return guarded(cfg.path, "monte-carlo", [&] { return io::prepare_monte_carlo(cfg, step_s, seed, frame_of(frame)); });
+                                  const std::string& frame, bool aiding) {
+    return guarded(cfg.path, "monte-carlo",
+                   [&] { return io::prepare_monte_carlo(cfg, step_s, seed, frame_of(frame), aiding); });
   });
   // The monte-carlo table of saved samples (--samples-in's): (columns, warnings).
   // The monte-carlo table of saved samples (--samples-in's), flown as

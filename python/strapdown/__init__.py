@@ -398,8 +398,7 @@ def table(
     (monte-carlo), every (history and trajectory, s), threads (validation
     and monte-carlo; default all cores). progress: a tqdm bar for the
     monte-carlo's samples, when tqdm is installed. aiding=False flies a
-    config with `aiding` unaided (the CLI's --aiding off; not for the
-    monte-carlo: drop 'aiding' from the config instead).
+    config with `aiding` unaided (the CLI's --aiding off).
 
     Raises ConfigError (the CLI's exit 3), NumericalError (exit 4), or
     ValueError for an option the CLI would refuse (exit 2). Warnings the CLI
@@ -412,11 +411,8 @@ def table(
         raise ValueError(f"aiding needs True or False, not {aiding!r}")
     args.aiding = aiding
     if name == "monte-carlo":
-        if not aiding:
-            raise ValueError("aiding=False applies to every table but monte-carlo: give monte_carlo a config "
-                             "without 'aiding' (Config.from_dict without the key)")
         drawn = monte_carlo(cfg, 1000 if samples is None else args.samples, seed=1 if seed is None else args.seed,
-                            step=step, threads=threads, progress=progress, frame=frame or "local")
+                            step=step, threads=threads, progress=progress, frame=frame or "local", aiding=aiding)
         return _summary(cfg, drawn, args)
     columns, notes = _core.table(cfg._core, name, args)
     _warn(notes)
@@ -433,14 +429,15 @@ table.__doc__ = (table.__doc__ or "") + "".join(
 _runs: Dict[Any, "_core.MonteCarloRun"] = {}
 
 
-def _prepared(cfg: Config, step: Optional[float], seed: int, frame: str) -> "_core.MonteCarloRun":
-    """The run made ready (the truth flown once), kept for the config's
-    recipe: a Dask worker flies many shards of one run."""
-    key = (id(cfg._core), step, seed, frame)  # the entry keeps the config alive: its id is not reused
+def _prepared(cfg: Config, step: Optional[float], seed: int, frame: str, aiding: bool) -> "_core.MonteCarloRun":
+    """The run made ready (the truth flown once, the filter's gains
+    computed), kept for the config's recipe: a Dask worker flies many
+    shards of one run."""
+    key = (id(cfg._core), step, seed, frame, aiding)  # the entry keeps the config alive: its id is not reused
     if key not in _runs:
         if len(_runs) >= 8:
             _runs.clear()
-        _runs[key] = (cfg._core, _core.prepare_monte_carlo(cfg._core, step, seed, frame))
+        _runs[key] = (cfg._core, _core.prepare_monte_carlo(cfg._core, step, seed, frame, aiding))
     return _runs[key][1]
 
 
@@ -473,9 +470,12 @@ def monte_carlo(
     progress: bool = False,
     frame: str = "local",
     shard_size: Optional[int] = None,
+    aiding: bool = True,
 ) -> pd.DataFrame:
     """Samples of the Monte Carlo (every coefficient drawn from N(0,
-    value^2), each sample a nonlinear flight), as ``--samples-out`` writes
+    value^2), each sample a nonlinear flight, with the filter in the loop
+    when the config has `aiding`; aiding=False: unaided, the CLI's
+    --aiding off), as ``--samples-out`` writes
     them: one row per sample, its index in the seed's sequence in column
     'sample', the errors in their units. ``df.attrs['run']`` is the file's
     run line (version, seed, step_s, frame, fingerprint).
@@ -510,10 +510,12 @@ def monte_carlo(
         raise ValueError(f"unknown frame {frame!r} (local, inertial)")
     if threads is not None:
         threads = _whole("threads", threads, 1)
+    if not isinstance(aiding, bool):
+        raise ValueError(f"aiding needs True or False, not {aiding!r}")
     if client is not None:
-        return _monte_carlo_dask(cfg, a, b, seed, step, threads, client, progress, frame, shard_size)
+        return _monte_carlo_dask(cfg, a, b, seed, step, threads, client, progress, frame, shard_size, aiding)
 
-    run = _prepared(cfg, step, seed, frame)
+    run = _prepared(cfg, step, seed, frame, aiding)
     n_threads = threads or os.cpu_count() or 1
     block = 128 * n_threads
     bar = _progress_bar(progress, b - a)
@@ -533,11 +535,13 @@ def monte_carlo(
     return _samples_frame(run.run, index, names, values)
 
 
-def _shard(cfg: Config, a: int, b: int, seed: int, step: Optional[float], threads: Optional[int], frame: str):
-    return monte_carlo(cfg, sample_range=(a, b), seed=seed, step=step, threads=threads or 1, frame=frame)
+def _shard(cfg: Config, a: int, b: int, seed: int, step: Optional[float], threads: Optional[int], frame: str,
+           aiding: bool):
+    return monte_carlo(cfg, sample_range=(a, b), seed=seed, step=step, threads=threads or 1, frame=frame,
+                       aiding=aiding)
 
 
-def _monte_carlo_dask(cfg, a, b, seed, step, threads, client, progress, frame, shard_size) -> pd.DataFrame:
+def _monte_carlo_dask(cfg, a, b, seed, step, threads, client, progress, frame, shard_size, aiding) -> pd.DataFrame:
     from distributed import as_completed  # optional: pip install dask[distributed]
 
     if shard_size is None:
@@ -547,7 +551,7 @@ def _monte_carlo_dask(cfg, a, b, seed, step, threads, client, progress, frame, s
     [remote] = client.scatter([cfg], broadcast=True, hash=False)  # a key of its own: another call may release its copy
     starts = list(range(a, b, shard_size))
     futures = [
-        client.submit(_shard, remote, s, min(s + shard_size, b), seed, step, threads, frame, pure=False)
+        client.submit(_shard, remote, s, min(s + shard_size, b), seed, step, threads, frame, aiding, pure=False)
         for s in starts
     ]
     bar = _progress_bar(progress, b - a)

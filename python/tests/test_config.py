@@ -182,23 +182,35 @@ def test_a_config_pickles_to_the_same_tables():
     assert (str(back), back.file, back.line, back.column) == ("f.yaml:3:4: x", "f.yaml", 3, 4)
 
 
-def test_an_aided_config_gives_the_clis_aided_budget_and_its_refusals(tmp_path):
-    # docs/config.md "Aiding": the budget tables fly the filter (the same
-    # CSV as the CLI's), the Monte Carlo refuses it as the CLI does.
+def test_an_aided_config_gives_the_clis_aided_tables_and_its_refusals(tmp_path):
+    # docs/config.md "Aiding": the budget tables and the Monte Carlo fly the
+    # filter (the same CSV as the CLI's), the requirements refuse it as the
+    # CLI does.
     path = tmp_path / "aided.yaml"
     path.write_text((CONFIGS / "nominal.yaml").read_text() + "aiding:\n  gnss: {position_sigma_m: 5.0, interval_s: 1.0}\n")
     cfg = strapdown.load(path)
     table = strapdown.table(cfg)
     assert_same_table(table, cli_table(path))
     assert ("aiding", "gnss") in set(zip(table["group"], table["coefficient"]))
-    r = run_cli(path, "--table", "monte-carlo", "--samples", "8", "--step", "0.05")
+    mc = ("--table", "monte-carlo", "--samples", "8", "--step", "0.05")
+    assert_same_table(strapdown.table(cfg, "monte-carlo", samples=8, step=0.05), cli_table(path, *mc))
+    aided = strapdown.monte_carlo(cfg, 8, step=0.05)
+    unaided = strapdown.monte_carlo(cfg, 8, step=0.05, aiding=False)
+    plain = strapdown.monte_carlo(strapdown.load(CONFIGS / "nominal.yaml"), 8, step=0.05)
+    assert aided.attrs["run"]["fingerprint"] != unaided.attrs["run"]["fingerprint"]
+    assert unaided.equals(plain) and unaided.attrs["run"] == plain.attrs["run"]
+    # The filter holds the radial position to metres; unaided it is km.
+    assert (aided["dRv_km"].abs() < 0.05).all() and (unaided["dRv_km"].abs() > 0.05).any()
+    r = run_cli(path, "--table", "requirements")
     assert r.status == 3 and "cannot use 'aiding'" in r.err
     with pytest.raises(strapdown.ConfigError) as e:
-        strapdown.monte_carlo(cfg, 8, step=0.05)
+        strapdown.table(cfg, "requirements")
     assert str(e.value) == r.err.strip().removeprefix("strapdown_budget: ")
-    # aiding=False is the CLI's --aiding off: the unaided budget.
+    # aiding=False is the CLI's --aiding off: the unaided tables.
     assert_same_table(strapdown.table(cfg, aiding=False), cli_table(path, "--aiding", "off"))
     assert_same_table(strapdown.table(cfg, aiding=False), cli_table(CONFIGS / "nominal.yaml"))
+    assert_same_table(strapdown.table(cfg, "monte-carlo", samples=8, step=0.05, aiding=False),
+                      cli_table(CONFIGS / "nominal.yaml", *mc))
 
 
 def test_aiding_windows_are_checked_against_a_trajectory_given_later(tmp_path):

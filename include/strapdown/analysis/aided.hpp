@@ -56,6 +56,42 @@ struct AidingNoise {
   T si_per_unit = T(1);
 };
 
+/// One row of an update's measurement: what it measures, on which axis,
+/// with which 1 sigma.
+struct MeasurementRow {
+  enum class Kind { position, velocity, attitude } kind = Kind::position;
+  int axis = 0;        ///< inertial axis (position, velocity), body axis (attitude)
+  double sigma = 0.0;  ///< SI: m, m/s, rad
+};
+
+/// One update of the filter along the nominal: its time, the rows it
+/// measures and its gain on the filter's states (AidedGains), and Phi(t, 0)
+/// (the filter's e to (dR, dV)).
+struct AidedUpdate {
+  double t_s = 0.0;
+  std::vector<MeasurementRow> rows;
+  Eigen::MatrixXd K;  ///< states x rows; a considered state's row zero
+  Matrix6<double> phi;
+};
+
+/// The filter's gain sequence and what its states are, so that a flight
+/// can run it: the states are psi (inertial attitude error, 3), e =
+/// Phi(t, 0)^-1 (dR, dV) (6), the package's deterministic sources in the
+/// order of sources() (estimated, or considered), then its Gauss-Markov
+/// and rate-random-walk terms in the order of random_terms().
+struct AidedGains {
+  std::vector<Sourced> sources;
+  std::vector<bool> estimated;
+  /// A random term with a state of its own: its output channel (0-2 gyro,
+  /// 3-5 accelerometer) and its correlation time (0: a random walk).
+  struct RandomState {
+    int channel = 0;
+    double tau_s = 0.0;
+  };
+  std::vector<RandomState> random;
+  std::vector<AidedUpdate> updates;
+};
+
 /// The aided injection error: the filter's covariance and its causes, each
 /// through the filter's gains. They add up: total = sum of errors' y y' +
 /// terms' covariances + noise's covariances.
@@ -65,10 +101,10 @@ struct AidedCovariance {
   std::vector<ErrorState<T>> errors;      ///< each reported source's signed error
   RandomCovariance<T> random;             ///< each random term's share
   std::vector<AidingNoise<T>> noise;      ///< each sensor's share (those configured)
-  Propagation<T> flight;                  ///< the nominal flown (no errors)
-  NavState<T> nominal;                    ///< at injection
+  Propagation<T> flight;                  ///< the nominal flown (no errors); its nominal at injection
   std::size_t updates = 0;                ///< measurement times processed
   std::vector<T> update_times_s;          ///< those times
+  AidedGains gains;                       ///< the gain at each of them
   /// The filter's covariance of (dR, dV) (inertial, SI) at the start, at
   /// each measurement time before and after its update, at each time asked
   /// for and at injection, with the nominal's R and V there.
@@ -410,12 +446,7 @@ inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, co
   using M63 = Eigen::Matrix<T, 6, 3>;
   using V9 = Eigen::Matrix<T, 9, 1>;
   const T t0 = f.pass.nodes.front().t, tf = f.pass.nodes.back().t;
-  const auto times = [&](const auto& sensor) {
-    std::vector<T> out;
-    if (sensor)
-      for (const double t : sensor->schedule.times(double(t0), double(tf))) out.push_back(T(t));
-    return out;
-  };
+  const auto times = [&](const auto& sensor) { return sensor ? sensor->schedule.times(t0, tf) : std::vector<T>{}; };
   const std::vector<Node> nd = detail::aided_nodes(f.pass, times(aiding.gnss), times(aiding.star_tracker), record_s);
 
   // The filter's states: nav (psi, e), the deterministic sources, the random states.
@@ -434,9 +465,7 @@ inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, co
   for (std::size_t r = 0; r < report.size(); ++r) {
     const Source<T>& a = report[r];
     for (std::size_t s = 0; s < m; ++s)
-      if (src[s].coefficient == a.coefficient && src[s].axis == a.axis && src[s].input == a.input &&
-          src[s].window_begin_s == a.window_begin_s && src[s].window_end_s == a.window_end_s)
-        state_of[r] = s;
+      if (same_source(src[s], a)) state_of[r] = s;
     if (state_of[r] == std::size_t(-1)) {
       external_of[r] = ext.size();
       ext.push_back(a);
@@ -463,6 +492,11 @@ inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, co
     random.push_back(a);
   }
   const std::size_t n = 9 + m + q;
+  AidedCovariance<T> result;
+  result.gains.sources = src;
+  for (std::size_t s = 0; s < m; ++s) result.gains.estimated.push_back(!considered[s]);
+  for (const detail::AidedRandom<T>& a : random)
+    if (a.state) result.gains.random.push_back({a.gyro ? a.axis : 3 + a.axis, a.tau});
 
   // The forcing columns: filter sources, external sources, random states.
   const std::size_t cols = m + me + q;
@@ -521,7 +555,6 @@ inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, co
   for (const detail::AidedRandom<T>& a : random)
     if (a.state) P(Eigen::Index(9 + m + a.index), Eigen::Index(9 + m + a.index)) = a.prior;
 
-  AidedCovariance<T> result;
   // The covariance at node a (updated: after an update there).
   const auto record = [&](const Node& a, bool updated) {
     const Matrix6<T> Pm = a.phi * P.template block<6, 6>(3, 3) * a.phi.transpose();
@@ -616,46 +649,36 @@ inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, co
     detail::propagate_covariance(P, cur, m, random);
     record(b, false);
     if (b.gnss || b.star) {
-      std::vector<Eigen::Matrix<T, 1, 9>> rows;
-      std::vector<T> var;
-      std::vector<int> sensor;
+      AidedUpdate u;
+      u.t_s = b.t;
+      u.phi = b.phi;
       if (b.gnss) {
         const GnssAiding& g = *aiding.gnss;
-        for (int k = 0; k < 3; ++k) {
-          Eigen::Matrix<T, 1, 9> h = Eigen::Matrix<T, 1, 9>::Zero();
-          h.template tail<6>() = b.phi.row(k);
-          rows.push_back(h);
-          var.push_back(T(g.position_sigma_m * g.position_sigma_m));
-          sensor.push_back(0);
-        }
+        for (int k = 0; k < 3; ++k) u.rows.push_back({MeasurementRow::Kind::position, k, g.position_sigma_m});
         if (g.velocity_sigma_m_s > 0)
-          for (int k = 0; k < 3; ++k) {
-            Eigen::Matrix<T, 1, 9> h = Eigen::Matrix<T, 1, 9>::Zero();
-            h.template tail<6>() = b.phi.row(3 + k);
-            rows.push_back(h);
-            var.push_back(T(g.velocity_sigma_m_s * g.velocity_sigma_m_s));
-            sensor.push_back(0);
-          }
+          for (int k = 0; k < 3; ++k) u.rows.push_back({MeasurementRow::Kind::velocity, k, g.velocity_sigma_m_s});
       }
-      if (b.star) {
-        const StarTrackerAiding& s = *aiding.star_tracker;
-        for (int k = 0; k < 3; ++k) {
-          Eigen::Matrix<T, 1, 9> h = Eigen::Matrix<T, 1, 9>::Zero();
-          h.template head<3>() = b.C.col(k).transpose();  // theta_b = C' psi
-          rows.push_back(h);
-          var.push_back(T(s.sigma_rad(k) * s.sigma_rad(k)));
-          sensor.push_back(1);
+      if (b.star)
+        for (int k = 0; k < 3; ++k)
+          u.rows.push_back({MeasurementRow::Kind::attitude, k, aiding.star_tracker->sigma_rad(k)});
+      const Eigen::Index p = Eigen::Index(u.rows.size());
+      cur.H = MatrixX::Zero(p, 9);
+      cur.r = VectorX(p);
+      cur.sensor.clear();
+      for (Eigen::Index k = 0; k < p; ++k) {
+        const MeasurementRow& row = u.rows[std::size_t(k)];
+        switch (row.kind) {
+          case MeasurementRow::Kind::position: cur.H.row(k).template tail<6>() = b.phi.row(row.axis); break;
+          case MeasurementRow::Kind::velocity: cur.H.row(k).template tail<6>() = b.phi.row(3 + row.axis); break;
+          case MeasurementRow::Kind::attitude: cur.H.row(k).template head<3>() = b.C.col(row.axis).transpose(); break;  // theta_b = C' psi
         }
+        cur.r(k) = row.sigma * row.sigma;
+        cur.sensor.push_back(row.kind == MeasurementRow::Kind::attitude ? 1 : 0);
       }
       cur.update = true;
-      cur.H = MatrixX(Eigen::Index(rows.size()), 9);
-      cur.r = VectorX(Eigen::Index(rows.size()));
-      for (std::size_t k = 0; k < rows.size(); ++k) {
-        cur.H.row(Eigen::Index(k)) = rows[k];
-        cur.r(Eigen::Index(k)) = var[k];
-      }
-      cur.sensor = sensor;
       cur.K = detail::joseph_update(P, cur.H, cur.r, considered);
+      u.K = cur.K;
+      result.gains.updates.push_back(std::move(u));
       ++result.updates;
       result.update_times_s.push_back(b.t);
       record(b, true);
@@ -739,7 +762,6 @@ inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, co
   if (aiding.star_tracker)
     result.noise.push_back({"star_tracker", to_injection(Mnoise[1]), aiding.star_tracker->sigma_rad.template cast<T>(),
                             "arcsec", T(units::rad_per_deg / 3600)});
-  result.nominal = f.propagation.nominal;
   result.flight = std::move(f.propagation);
   return result;
 }

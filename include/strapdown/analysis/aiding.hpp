@@ -3,9 +3,9 @@
 /// Aiding sensors (the config's `aiding:`, docs/config.md): GNSS position
 /// (and velocity) and a star tracker's attitude, each on its own schedule,
 /// and the deterministic instrument terms that a filter would estimate.
-/// What is read and checked here; the aided covariance filter that would
-/// use it is not built yet (issue 23), so the tables refuse a config with
-/// aiding unless it is flown unaided (`--aiding off`).
+/// What is read and checked here; the aided covariance filter that uses
+/// it is analysis/aided.hpp, the Monte Carlo's filter in the loop
+/// analysis/monte_carlo.hpp.
 
 #include "strapdown/instruments/instrument_errors.hpp"
 #include "strapdown/types.hpp"

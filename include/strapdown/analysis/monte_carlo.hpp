@@ -5,6 +5,9 @@
 /// configured coefficient drawn and every random term's noise, against the
 /// linear budget. The samples share the nominal and its events, so they are
 /// flown monte_carlo_lanes at a time side by side (Pack), and the truth once.
+/// With aiding, each sample runs the aided filter in its loop
+/// (AidedIndicatedSystem: the linear covariance's gains, its own
+/// measurements and feedback; docs/model.md section 8).
 
 #include "strapdown/analysis/budget.hpp"
 #include "strapdown/pack.hpp"
@@ -90,13 +93,15 @@ inline MonteCarloSample sample_errors(const NavState<double>& truth, const NavSt
 /// A fingerprint of what a Monte Carlo's samples depend on besides their
 /// seed and index: the true flight's state at injection (its bits: a
 /// function of the whole nominal and of the step) and the package's
-/// sources and random terms (coefficient, axis, value, window, tau), by
-/// 64-bit FNV-1a, and the single-precision flights' mark where they are
-/// asked for. Samples of one fingerprint, seed and step are samples of
+/// sources and random terms (coefficient, axis, value, window, tau), the
+/// single-precision flights' mark where they are asked for, and the aiding
+/// the samples' filter flies (its sensors, schedules and estimate list), by
+/// 64-bit FNV-1a. Samples of one fingerprint, seed and step are samples of
 /// one sequence, however they were split.
 inline std::uint64_t monte_carlo_fingerprint(const NavState<double>& truth, const InstrumentErrorsd& sigma,
                                              double step_s,
-                                             SampleArithmetic arithmetic = SampleArithmetic::double_precision) {
+                                             SampleArithmetic arithmetic = SampleArithmetic::double_precision,
+                                             const Aiding& aiding = Aiding{}) {
   std::uint64_t h = 14695981039346656037ull;
   const auto bytes = [&](const void* p, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<const unsigned char*>(p)[i]) * 1099511628211ull;
@@ -119,10 +124,225 @@ inline std::uint64_t monte_carlo_fingerprint(const NavState<double>& truth, cons
     for (double x : {t.value, t.tau_s}) number(x);
   }
   if (arithmetic == SampleArithmetic::single_difference) integer(0x73696e676c65 /* "single" */);
+  const auto schedule = [&](const MeasurementSchedule& s) {
+    number(s.interval_s);
+    for (const auto& w : s.windows) number(w[0]), number(w[1]);
+  };
+  if (aiding.gnss) {
+    integer(0x676e7373 /* "gnss" */);
+    number(aiding.gnss->position_sigma_m);
+    number(aiding.gnss->velocity_sigma_m_s);
+    schedule(aiding.gnss->schedule);
+  }
+  if (aiding.star_tracker) {
+    integer(0x73746172 /* "star" */);
+    for (int i = 0; i < 3; ++i) number(aiding.star_tracker->sigma_rad(i));
+    schedule(aiding.star_tracker->schedule);
+  }
+  if (aiding.any())
+    for (Coefficient c : aiding.estimate) integer(std::int64_t(c));
   return h;
 }
 
+/// What every sample of an aided Monte Carlo shares: the filter's gains
+/// along the nominal (aided_covariance), the trajectory's event intervals
+/// cut at the update times (each update an event of the flight, after any
+/// impulsive burn there), and the truth, flown on that grid, at each
+/// update and at injection.
+struct AidedSampling {
+  Aiding aiding;
+  AidedGains gains;
+  std::vector<Interval<double>> intervals;
+  std::vector<NavState<double>> truth_at_update;
+  NavState<double> truth;  ///< at injection
+};
+
+/// The aided Monte Carlo's shared part for the package `sigma` (the
+/// filter's) with `aiding`, flown by RK4 at step_s.
+template <typename Trajectory>
+AidedSampling aided_sampling(const Trajectory& traj, const InstrumentErrorsd& sigma, const Aiding& aiding,
+                             double step_s) {
+  AidedSampling a;
+  a.aiding = aiding;
+  a.gains = aided_covariance(traj, sigma, aiding, {}, step_s).gains;
+  std::vector<double> times;
+  for (const AidedUpdate& u : a.gains.updates) times.push_back(u.t_s);
+  a.intervals = split_intervals(event_intervals(traj), times);
+  // The truth entering each interval that begins at an update (after the
+  // event's jump), and at injection.
+  struct Record : Observer {
+    const std::vector<double>& times;
+    std::vector<NavState<double>>& out;
+    Record(const std::vector<double>& t, std::vector<NavState<double>>& o) : times(t), out(o) {}
+    void enter(const Interval<double>& iv, std::size_t k, const NavLanes<double>& x) {
+      if (k > 0 && out.size() < times.size() && same_event(times[out.size()], iv.begin_s)) out.push_back(nav_state(x, 0));
+    }
+  } record(times, a.truth_at_update);
+  NavLanes<double> x;
+  set_nav_state(x, 0, initial_navigation(traj, nullptr));
+  IndicatedSystem<Trajectory, double> sys(traj, {nullptr});
+  NavigationCheck<double> check;
+  check.surface_radius_m = surface_radius(traj);
+  IndicatedRk4 stepper;
+  integrate_timeline(make_timeline(a.intervals, step_s), stepper, sys, x, check, record);
+  a.truth = nav_state(x, 0);
+  if (a.truth_at_update.size() + 1 == times.size()) a.truth_at_update.push_back(a.truth);  // one at injection
+  if (a.truth_at_update.size() != times.size())
+    throw std::logic_error("aided_sampling: an update time is not an event of the split flight");
+  return a;
+}
+
+/// The navigation computers of IndicatedSystem, each with the filter of
+/// `aided` in the loop: an error-state Kalman filter whose covariance and
+/// gains are the linear covariance's along the nominal (the Jacobians
+/// about a sample's own estimate differ from the nominal's at second order
+/// in its error: metres and arcseconds against the trajectory's
+/// kilometres), and whose estimate is each sample's own. At each update
+/// (an event of aided.intervals) each lane measures the truth plus noise
+/// from its own aiding stream, takes dx = K (its navigation minus the
+/// measurement) and feeds it back: C <- Exp(-psi) C, (R, V) -= Phi(t, 0) e,
+/// each estimated source's value less its estimate (the package's output
+/// compensated, LanePackages::compensate), each random state's estimate
+/// subtracted from its channel's output (a Gauss-Markov estimate decaying
+/// with its correlation time, held over a step as the noise is). The
+/// filter's error state is then zero again.
+template <typename Trajectory, typename T>
+class AidedIndicatedSystem {
+ public:
+  using Inner = IndicatedSystem<Trajectory, T>;
+  using State = NavLanes<T>;
+  using Measured = typename Inner::Measured;
+  static constexpr int lanes = lanes_of<T>;
+
+  AidedIndicatedSystem(const Trajectory& traj, const std::vector<const InstrumentErrorsd*>& errors,
+                       NoiseStreams<T>* noise, NoiseStreams<T>& measurement, const AidedSampling& aided)
+      : inner_(traj, errors, noise),
+        measurement_(measurement),
+        aided_(aided),
+        estimate_(aided.gains.random.size(), T(0)) {}
+
+  void set_interval(const Interval<double>& iv) { inner_.set_interval(iv); }
+
+  /// At the event t: the trajectory's (an impulsive burn), then the
+  /// update there if there is one.
+  void at_event(State& x, double t) {
+    inner_.at_event(x, t);
+    update_at(x, t);
+  }
+
+  void begin_step(double h) {
+    decay();
+    pending_s_ = h;
+    inner_.begin_step(h);
+  }
+
+  STRAPDOWN_INLINE Measured measured(double t, int k) const {
+    Measured m = inner_.measured(t, k);
+    for (std::size_t r = 0; r < estimate_.size(); ++r) {
+      const int c = aided_.gains.random[r].channel;
+      (c < 3 ? m.w[c] : m.f[c - 3]) -= estimate_[r];
+    }
+    return m;
+  }
+
+  template <typename Put>
+  STRAPDOWN_INLINE void rates(const State& x, const Measured& m, int stage, Put&& put) const {
+    inner_.rates(x, m, stage, std::forward<Put>(put));
+  }
+
+  /// The update at t, if the next one is there (every lane's measurement,
+  /// estimate and feedback).
+  void update_at(State& x, double t) {
+    const std::vector<AidedUpdate>& updates = aided_.gains.updates;
+    if (next_ >= updates.size() || !same_event(updates[next_].t_s, t)) return;
+    const AidedUpdate& u = updates[next_];
+    const NavState<double>& truth = aided_.truth_at_update[next_];
+    ++next_;
+    decay();
+    pending_s_ = 0.0;
+    const Eigen::Index p = Eigen::Index(u.rows.size());
+    std::vector<T> noise(u.rows.size());
+    for (T& n : noise) n = measurement_();
+    const AidedGains& g = aided_.gains;
+    const std::size_t m = g.sources.size();
+    bool compensated = false;
+    for (int l = 0; l < lanes; ++l) {
+      NavState<double> nav = nav_state(x, l);
+      // The attitude error about the body axes, C' C_nav = I + [theta]
+      // (to second order: its antisymmetric part).
+      const Matrix3d D = truth.C_ib.transpose() * nav.C_ib;
+      const Vector3d theta = Vector3d(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1)) / 2.0;
+      Eigen::VectorXd y(p);
+      for (Eigen::Index k = 0; k < p; ++k) {
+        const MeasurementRow& row = u.rows[std::size_t(k)];
+        const double n = row.sigma * lane(noise[std::size_t(k)], l);
+        switch (row.kind) {
+          case MeasurementRow::Kind::position: y(k) = nav.r_i(row.axis) - (truth.r_i(row.axis) + n); break;
+          case MeasurementRow::Kind::velocity: y(k) = nav.v_i(row.axis) - (truth.v_i(row.axis) + n); break;
+          case MeasurementRow::Kind::attitude: y(k) = theta(row.axis) - n; break;
+        }
+      }
+      const Eigen::VectorXd dx = u.K * y;
+      nav.C_ib = so3::exp(Vector3d(-dx.head<3>())) * nav.C_ib;
+      const Vector6<double> d = u.phi * dx.segment<6>(3);
+      nav.r_i -= d.head<3>();
+      nav.v_i -= d.tail<3>();
+      set_nav_state(x, l, nav);
+      for (std::size_t s = 0; s < m; ++s)
+        if (g.estimated[s] && dx(Eigen::Index(9 + s)) != 0.0) {
+          inner_.compensate(l, g.sources[s], dx(Eigen::Index(9 + s)) * g.sources[s].value);
+          compensated = true;
+        }
+      for (std::size_t r = 0; r < estimate_.size(); ++r) lane(estimate_[r], l) += dx(Eigen::Index(9 + m + r));
+    }
+    if (compensated) inner_.refresh();
+  }
+
+ private:
+  /// The Gauss-Markov estimates carried over the step just taken.
+  void decay() {
+    if (pending_s_ <= 0.0) return;
+    for (std::size_t r = 0; r < estimate_.size(); ++r)
+      if (const double tau = aided_.gains.random[r].tau_s; tau > 0.0) estimate_[r] *= std::exp(-pending_s_ / tau);
+    pending_s_ = 0.0;
+  }
+
+  Inner inner_;
+  NoiseStreams<T>& measurement_;
+  const AidedSampling& aided_;
+  std::vector<T> estimate_;  ///< each random state's estimate, every lane
+  std::size_t next_ = 0;     ///< the next update
+  double pending_s_ = 0.0;   ///< the step the estimates have not decayed over
+};
+
+/// Flies the navigation computers of fly_navigation with the filter of
+/// `aided` in the loop (AidedIndicatedSystem), the measurement noise from
+/// `measurement`; an update at injection applied.
+template <typename T, typename Trajectory>
+NavLanes<T> fly_aided_navigation(const Trajectory& traj, const std::vector<const InstrumentErrorsd*>& errors,
+                                 NoiseStreams<T>* streams, NoiseStreams<T>& measurement, const AidedSampling& aided,
+                                 double step_s) {
+  const Timeline<double> grid = make_timeline(aided.intervals, step_s);
+  NavLanes<T> x;
+  for (int l = 0; l < lanes_of<T>; ++l)
+    set_nav_state(x, l, initial_navigation(traj, LanePackages<T>::package(errors, l)));
+  AidedIndicatedSystem<Trajectory, T> sys(traj, errors, streams, measurement, aided);
+  NavigationCheck<T> check;
+  IndicatedRk4 stepper;
+  integrate_timeline(grid, stepper, sys, x, check);
+  sys.update_at(x, grid.intervals.back().end_s);
+  return x;
+}
+
 namespace detail {
+
+/// Every lane's navigation state.
+template <typename T>
+std::vector<NavState<double>> lane_states(const NavLanes<T>& x) {
+  std::vector<NavState<double>> states;
+  for (int l = 0; l < lanes_of<T>; ++l) states.push_back(nav_state(x, l));
+  return states;
+}
 
 /// Samples first to first + count - 1 of the sequence of `seed`, `width`
 /// at a time, each batch's drawn coefficients flown by fly(errors, start)
@@ -161,15 +381,28 @@ std::vector<MonteCarloSample> samples_in_batches(std::size_t width, const NavSta
 /// is the same bits whatever its lane, its batch or the thread count. With
 /// `single` (the truth's track, record_truth), each sample's difference
 /// from the truth in single precision instead (difference_flight.hpp),
-/// monte_carlo_single_lanes at a time: the same streams, other bits.
+/// monte_carlo_single_lanes at a time: the same streams, other bits. With
+/// `aided` (aided_sampling), each sample runs the filter in its loop, its
+/// measurement noise from its own aiding stream (fly_aided_navigation),
+/// and its errors are taken from aided->truth (`truth` is not used).
 template <typename T = Pack<monte_carlo_lanes>, typename Trajectory>
 std::vector<MonteCarloSample> monte_carlo_samples(const Trajectory& mission, const NavState<double>& truth,
                                                   const InstrumentErrorsd& sigma, std::uint64_t seed,
                                                   std::uint64_t first, std::size_t count, double step_s,
                                                   unsigned threads = 0, const Progress& progress = {},
-                                                  Frame frame = Frame::local, const TruthTrack* single = nullptr) {
+                                                  Frame frame = Frame::local, const TruthTrack* single = nullptr,
+                                                  const AidedSampling* aided = nullptr) {
   const double mu = mission.constants.mu_m3_s2;
   using Errors = std::vector<const InstrumentErrorsd*>;
+  if (aided) {
+    if (single) throw std::invalid_argument("the single-precision flights do not fly the aided filter");
+    return detail::samples_in_batches(std::size_t(lanes_of<T>), aided->truth, mu, sigma, seed, first, count, threads,
+                                      progress, frame, [&](const Errors& errors, std::uint64_t start) {
+                                        NoiseStreams<T> noise(seed, start), measurement(seed, start, aiding_stream);
+                                        return detail::lane_states(fly_aided_navigation<T>(
+                                            mission, errors, &noise, measurement, *aided, step_s));
+                                      });
+  }
   if (single) {
     constexpr int N = monte_carlo_single_lanes;
     return detail::samples_in_batches(N, truth, mu, sigma, seed, first, count, threads, progress, frame,
@@ -181,10 +414,7 @@ std::vector<MonteCarloSample> monte_carlo_samples(const Trajectory& mission, con
   return detail::samples_in_batches(std::size_t(lanes_of<T>), truth, mu, sigma, seed, first, count, threads, progress,
                                     frame, [&](const Errors& errors, std::uint64_t start) {
                                       NoiseStreams<T> noise(seed, start);
-                                      const NavLanes<T> x = fly_navigation<T>(mission, errors, &noise, step_s);
-                                      std::vector<NavState<double>> states;
-                                      for (int l = 0; l < lanes_of<T>; ++l) states.push_back(nav_state(x, l));
-                                      return states;
+                                      return detail::lane_states(fly_navigation<T>(mission, errors, &noise, step_s));
                                     });
 }
 

@@ -35,6 +35,14 @@ struct Source {
 };
 using Sourced = Source<double>;
 
+/// The same source of a package whatever its value: coefficient, axis,
+/// input axis and window.
+template <typename T>
+bool same_source(const Source<T>& a, const Source<T>& b) {
+  return a.coefficient == b.coefficient && a.axis == b.axis && a.input == b.input &&
+         a.window_begin_s == b.window_begin_s && a.window_end_s == b.window_end_s;
+}
+
 /// Every non-zero axis or element of a deterministic term, coefficient-major
 /// (elements row-major): the sources the error-matrix method propagates.
 /// Random terms are not sources: their injection error is a covariance

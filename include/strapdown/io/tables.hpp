@@ -94,11 +94,12 @@ struct Flight {
 };
 
 /// The run line of a Monte Carlo of `config`'s instruments about `truth`
-/// (fly_truth at step_s): what its samples file records.
+/// (fly_truth at step_s), its samples' filter flying `aiding`: what its
+/// samples file records.
 inline SampleRun sample_run(const Config& config, const NavState<double>& truth, std::uint64_t seed, double step_s,
-                            Frame frame) {
+                            Frame frame, const Aiding& aiding) {
   return SampleRun{strapdown::version, seed, step_s, frame,
-                   monte_carlo_fingerprint(truth, config.instruments, step_s, config.integration.monte_carlo)};
+                   monte_carlo_fingerprint(truth, config.instruments, step_s, config.integration.monte_carlo, aiding)};
 }
 
 /// The aiding a table flies: the config's, none when the settings say off
@@ -114,7 +115,6 @@ inline const char* aiding_refusal(const std::string& name, const Aiding& aiding)
   if (name == "requirements")
     return "the aided filter's gains depend on the instruments' priors, so the injection errors are not linear in "
            "the coefficients and the requirements table's scaling would not be honest";
-  if (name == "monte-carlo") return "the Monte Carlo with the filter in the loop is not built yet";
   if (name == "validation") return "the validation table checks the unaided linear model against the nonlinear flight";
   if (name == "phases" && !aiding.estimate.empty())
     return "an estimated term's error through the filter has no split by phase (the filter corrects it with "
@@ -140,6 +140,27 @@ std::optional<TruthTrack> truth_track(const Config& config, const Trajectory& tr
   if (config.integration.monte_carlo != SampleArithmetic::single_difference) return std::nullopt;
   check_monte_carlo_arithmetic(config, step_s);
   return record_truth(trajectory, step_s);
+}
+
+/// Throws ConfigError at integration.monte_carlo when a Monte Carlo of
+/// `config` would fly `aiding` in single precision: the difference
+/// flights do not carry the filter.
+inline void check_aided_monte_carlo(const Config& config, const Aiding& aiding) {
+  if (aiding.any() && config.integration.monte_carlo == SampleArithmetic::single_difference)
+    throw ConfigError(config.path, config.integration.monte_carlo_line, config.integration.monte_carlo_column,
+                      "integration.monte_carlo: single does not fly the aided filter (its flights are differences "
+                      "from the truth in single precision); use double, or fly the config unaided (--aiding off)");
+}
+
+/// The part every sample of a Monte Carlo of `config` with `aiding`
+/// shares (aided_sampling: the filter's gains, the truth at the updates);
+/// none without aiding.
+template <typename Trajectory>
+std::shared_ptr<const AidedSampling> aided_sampling_of(const Config& config, const Trajectory& trajectory,
+                                                       const Aiding& aiding, double step_s) {
+  if (!aiding.any()) return nullptr;
+  check_aided_monte_carlo(config, aiding);
+  return std::make_shared<const AidedSampling>(aided_sampling(trajectory, config.instruments, aiding, step_s));
 }
 
 /// The near-circular orbit's dperigee and dapogee: what the orbit table's
@@ -253,10 +274,13 @@ inline const auto& table_registry() {
                 frame_option | samples_option | threads_option, true,
                 [](const auto& f, TableNotes&) {
                   const TableSettings& o = f.settings;
+                  const Aiding& aiding = aiding_of(f.config, o);
+                  check_aided_monte_carlo(f.config, aiding);
                   // The linear budget first: a bad frame fails before the flights.
-                  const BudgetRowd linear = budget(f.trajectory, f.config.instruments, f.propagator, o.frame).back();
+                  const BudgetRowd linear =
+                      budget(f.trajectory, f.config.instruments, f.propagator, o.frame, aiding).back();
                   const NavState<double> truth = fly_truth(f.trajectory, f.step_s);
-                  const SampleRun run = sample_run(f.config, truth, o.seed, f.step_s, o.frame);
+                  const SampleRun run = sample_run(f.config, truth, o.seed, f.step_s, o.frame, aiding);
                   std::vector<MonteCarloSample> samples;
                   if (!o.samples_in.empty() || !o.samples_read.empty()) {
                     std::vector<SamplesFile> files = o.samples_read;
@@ -265,10 +289,11 @@ inline const auto& table_registry() {
                   } else {
                     const auto [first, end] = o.sample_range.value_or(std::pair<std::uint64_t, std::uint64_t>{0, o.samples});
                     const std::optional<TruthTrack> track = truth_track(f.config, f.trajectory, f.step_s);
+                    const auto aided = aided_sampling_of(f.config, f.trajectory, aiding, f.step_s);
                     samples = monte_carlo_samples(f.trajectory, truth, f.config.instruments, o.seed, first,
                                                   std::size_t(end - first), f.step_s, o.threads,
                                                   o.progress_for("monte-carlo samples"), o.frame,
-                                                  track ? &*track : nullptr);
+                                                  track ? &*track : nullptr, aided.get());
                   }
                   TableOutput out;
                   if (o.want_samples)
@@ -521,31 +546,39 @@ struct MonteCarloRun {
   SampleRun run;
   /// The truth's record for integration.monte_carlo: single (truth_track).
   std::shared_ptr<const TruthTrack> track;
+  /// The filter every sample runs when the config has `aiding` (and the
+  /// run flies it: aided_sampling_of).
+  std::shared_ptr<const AidedSampling> aided;
 
   /// Samples first to first + count - 1 of the run's seed, on `threads`
   /// threads (0: all cores).
   std::vector<MonteCarloSample> fly(std::uint64_t first, std::size_t count, unsigned threads) const {
     return config.visit([&](const auto& trajectory) {
       return monte_carlo_samples(trajectory, truth, config.instruments, run.seed, first, count, run.step_s, threads, {},
-                                 run.frame, track.get());
+                                 run.frame, track.get(), aided.get());
     });
   }
 };
 
 /// The Monte Carlo of `config` at the RK4 step `step_s` (the config's when
-/// empty). Throws what make_table throws for the monte-carlo table.
+/// empty), with the filter in the loop when the config has `aiding` and
+/// `aided` (false: --aiding off). Throws what make_table throws for the
+/// monte-carlo table.
 inline MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<double> step_s, std::uint64_t seed,
-                                         Frame frame) {
-  refuse_aiding(config, "monte-carlo");
+                                         Frame frame, bool aided = true) {
+  static const Aiding none;
+  const Aiding& aiding = aided ? config.aiding : none;
+  check_aided_monte_carlo(config, aiding);
   const double h = step_s.value_or(config.integration.step_s);
-  MonteCarloRun r{config, {}, {}, {}};
+  MonteCarloRun r{config, {}, {}, {}, {}};
   if (const std::optional<TargetingResult> t = solve_targeting(config, h)) r.config.mission() = t->mission;
   check_step(r.config, h);
   r.truth = r.config.visit([&](const auto& trajectory) { return fly_truth(trajectory, h); });
-  r.run = sample_run(r.config, r.truth, seed, h, frame);
+  r.run = sample_run(r.config, r.truth, seed, h, frame, aiding);
   r.config.visit([&](const auto& trajectory) {
     if (std::optional<TruthTrack> t = truth_track(r.config, trajectory, h))
       r.track = std::make_shared<const TruthTrack>(std::move(*t));
+    r.aided = aided_sampling_of(r.config, trajectory, aiding, h);
   });
   return r;
 }

@@ -241,6 +241,20 @@ class LanePackages {
     first_[6] = weights_.size();
   }
 
+  /// Lane l's package less `delta` (SI) of source s (same_source; one the
+  /// lane does not have is added at -delta): an estimate's compensation.
+  /// It counts from the next set_interval.
+  void compensate(int l, const Sourced& s, double delta) {
+    std::vector<Sourced>& list = sources_[std::size_t(l)];
+    for (Sourced& x : list)
+      if (same_source(x, s)) {
+        x.value -= delta;
+        return;
+      }
+    list.push_back(s);
+    list.back().value = -delta;
+  }
+
   /// Lane l's map of the current interval.
   const ChannelMap<double>& map(int l) const { return maps_[std::size_t(l)]; }
 
@@ -319,9 +333,16 @@ class IndicatedSystem {
 
   /// Enters an interval (LanePackages::set_interval).
   void set_interval(const Interval<double>& iv) {
+    interval_ = iv;
     segment_ = traj_.segment(iv);
     packages_.set_interval(traj_, segment_, iv);
   }
+
+  /// Lane l's package less `delta` of source s from now on
+  /// (LanePackages::compensate; call refresh after the last).
+  void compensate(int l, const Sourced& s, double delta) { packages_.compensate(l, s, delta); }
+  /// The current interval's maps again, after compensate.
+  void refresh() { packages_.set_interval(traj_, segment_, interval_); }
 
   /// At the event t: each lane across an impulsive burn there
   /// (apply_impulse).
@@ -379,6 +400,7 @@ class IndicatedSystem {
   LanePackages<T> packages_;
   InstrumentNoise<T> noise_;
   typename Trajectory::Segment segment_{};
+  Interval<double> interval_{};
 };
 
 /// Classical RK4 for IndicatedSystem: what the lanes measure taken once per

@@ -74,6 +74,28 @@ std::int64_t grid_index(T t, T step_s) {
   return std::abs(t - T(n) * step_s) <= T(grid_tolerance) * step_s ? n : -1;
 }
 
+/// The intervals cut at each of `times` (increasing) that falls inside one
+/// (not within same_event of its ends): each such time becomes an event
+/// of the flight, where a system's at_event is told of it.
+template <typename T>
+std::vector<Interval<T>> split_intervals(const std::vector<Interval<T>>& intervals, const std::vector<T>& times) {
+  std::vector<Interval<T>> out;
+  std::size_t next = 0;
+  for (const Interval<T>& iv : intervals) {
+    Interval<T> piece = iv;
+    for (; next < times.size() && (times[next] < iv.end_s || same_event(times[next], iv.end_s)); ++next) {
+      const T t = times[next];
+      if (t <= piece.begin_s || same_event(t, piece.begin_s) || same_event(t, iv.end_s)) continue;
+      Interval<T> first = piece;
+      first.end_s = t;
+      out.push_back(first);
+      piece.begin_s = t;
+    }
+    out.push_back(piece);
+  }
+  return out;
+}
+
 /// Lays the grid of step_s over the intervals.
 template <typename T>
 Timeline<T> make_timeline(std::vector<Interval<T>> intervals, T step_s) {
