@@ -261,7 +261,8 @@ MatrixX<T> joseph_update(MatrixX<T>& P, const MatrixX<T>& H, const VectorX<T>& r
 /// never reaches psi); a state of its own takes the whole 10 x 10 step.
 template <typename T>
 void noise_step(Matrix10<T>& Q, const AidedRandom<T>& rt, const AidedNode<T>& a, const AidedNode<T>& b, T h,
-                const Eigen::Matrix<T, 6, 3>& Ka, const Eigen::Matrix<T, 6, 3>& Kb, T tau) {
+                const Eigen::Matrix<T, 6, 3>& Ka, const Eigen::Matrix<T, 6, 3>& Kb) {
+  const T tau = rt.tau;
   using V9 = Eigen::Matrix<T, 9, 1>;
   using M63 = Eigen::Matrix<T, 6, 3>;
   const T w = h / T(6) * rt.q;
@@ -505,9 +506,7 @@ inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, co
   for (std::size_t s = 0; s < me; ++s) column[m + s] = {in_ext[s].channel, in_ext[s].input_axis, in_ext[s].basis};
   for (const detail::AidedRandom<T>& a : random)
     if (a.state) column[m + me + a.index] = {a.gyro ? a.axis : 3 + a.axis, a.axis, Basis::one};
-  std::vector<T> tau_of(q, T(0));
-  for (const detail::AidedRandom<T>& a : random)
-    if (a.state) tau_of[a.index] = a.tau;
+  const std::vector<AidedGains::RandomState>& states = result.gains.random;  // in index order
   const std::vector<Interval<T>>& intervals = f.intervals;
   // Each column's weight in each event interval (a random state's: 1).
   std::vector<std::vector<T>> weight(intervals.size(), std::vector<T>(cols, T(1)));
@@ -621,7 +620,7 @@ inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, co
       // The random states' decay over the step.
       VectorX d = VectorX::Ones(Eigen::Index(q));
       for (std::size_t r = 0; r < q; ++r)
-        if (tau_of[r] > T(0)) d(Eigen::Index(r)) = std::exp(-h / tau_of[r]);
+        if (states[r].tau_s > T(0)) d(Eigen::Index(r)) = std::exp(-h / states[r].tau_s);
       const VectorX D1 = cur.D.cwiseProduct(d);
       forcing(b, D1, F1);
       // The columns, by the trapezoidal rule.
@@ -634,7 +633,7 @@ inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, co
       cur.L += Lj * cur.R;
       // Each random term's process noise.
       for (std::size_t t = 0; t < random.size(); ++t)
-        detail::noise_step(cur.Q[t], random[t], a, b, h, Ka, Kb, random[t].state ? tau_of[random[t].index] : T(0));
+        detail::noise_step(cur.Q[t], random[t], a, b, h, Ka, Kb);
       cur.D = D1;
       F0 = F1;
     }

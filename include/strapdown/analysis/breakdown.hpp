@@ -188,8 +188,7 @@ std::vector<HistoryRow> aided_history(const Trajectory& mission, const Instrumen
     if (t > end_s + grid_tolerance * step_s) break;
     record.push_back(t);
   }
-  const AidedCovariance<double> a = aided_covariance(mission, errors, aiding, {}, step_s,
-                                                     std::max(aided_node_spacing_s, step_s), record);
+  const AidedCovariance<double> a = aided_covariance(mission, errors, aiding, {}, step_s, aided_node_spacing_s, record);
   const Vector3d cross_track = launch_cross_track(mission);
   std::vector<HistoryRow> rows;
   for (const auto& e : a.epochs) {

@@ -150,7 +150,6 @@ inline std::uint64_t monte_carlo_fingerprint(const NavState<double>& truth, cons
 /// impulsive burn there), and the truth, flown on that grid, at each
 /// update and at injection.
 struct AidedSampling {
-  Aiding aiding;
   AidedGains gains;
   std::vector<Interval<double>> intervals;
   std::vector<NavState<double>> truth_at_update;
@@ -163,7 +162,6 @@ template <typename Trajectory>
 AidedSampling aided_sampling(const Trajectory& traj, const InstrumentErrorsd& sigma, const Aiding& aiding,
                              double step_s) {
   AidedSampling a;
-  a.aiding = aiding;
   a.gains = aided_covariance(traj, sigma, aiding, {}, step_s).gains;
   std::vector<double> times;
   for (const AidedUpdate& u : a.gains.updates) times.push_back(u.t_s);
@@ -186,7 +184,8 @@ AidedSampling aided_sampling(const Trajectory& traj, const InstrumentErrorsd& si
   IndicatedRk4 stepper;
   integrate_timeline(make_timeline(a.intervals, step_s), stepper, sys, x, check, record);
   a.truth = nav_state(x, 0);
-  if (a.truth_at_update.size() + 1 == times.size()) a.truth_at_update.push_back(a.truth);  // one at injection
+  if (!times.empty() && same_event(times.back(), a.intervals.back().end_s))
+    a.truth_at_update.push_back(a.truth);  // one at injection
   if (a.truth_at_update.size() != times.size())
     throw std::logic_error("aided_sampling: an update time is not an event of the split flight");
   return a;
