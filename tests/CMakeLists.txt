@@ -70,14 +70,19 @@ add_test(NAME package_install
 add_test(NAME package_configure_example
   COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR}/examples -B ${consumer_dir}/build
           -DCMAKE_PREFIX_PATH=${consumer_dir}/prefix -DCMAKE_BUILD_TYPE=Release)
+# Its two examples compile a budget each at the consumer's -O3 (about a
+# minute apiece, most of it the templates' instantiation): on both cores,
+# and first of the suite (COST), it no longer ends ctest a minute after the
+# other tests (122 s of the 123 s ctest -j2 took, serial and last).
 add_test(NAME package_build_example
-  COMMAND ${CMAKE_COMMAND} --build ${consumer_dir}/build)
+  COMMAND ${CMAKE_COMMAND} --build ${consumer_dir}/build --parallel 2)
 add_test(NAME package_run_example COMMAND ${consumer_dir}/build/memo_budget)
 # A nominal handed over as arrays (examples/own_trajectory.cpp): a coast in
 # LVLH against the Clohessy-Wiltshire closed form.
 add_test(NAME package_run_own_trajectory COMMAND ${consumer_dir}/build/own_trajectory)
 set_tests_properties(package_run_own_trajectory PROPERTIES
   FIXTURES_REQUIRED built PASS_REGULAR_EXPRESSION "Clohessy-Wiltshire .*: match")
+set_tests_properties(package_install package_configure_example package_build_example PROPERTIES COST 1000)
 set_tests_properties(package_install PROPERTIES FIXTURES_SETUP installed)
 set_tests_properties(package_configure_example PROPERTIES
   FIXTURES_REQUIRED installed FIXTURES_SETUP configured)

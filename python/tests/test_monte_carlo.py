@@ -169,7 +169,10 @@ def test_ctrl_c_stops_a_long_monte_carlo_between_blocks():
     import sys
     import time
 
-    code = ("import sys, strapdown\n"
+    # The child sets Python's default SIGINT handler itself: an ignored
+    # SIGINT is inherited through exec, and Python leaves it ignored.
+    code = ("import signal, sys, strapdown\n"
+            "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
             f"cfg = strapdown.load({str(NOMINAL)!r})\n"
             "print('flying', flush=True)\n"
             "strapdown.monte_carlo(cfg, 100_000, threads=1)\n"
@@ -178,6 +181,11 @@ def test_ctrl_c_stops_a_long_monte_carlo_between_blocks():
     assert p.stdout.readline().strip() == "flying"
     time.sleep(0.5)
     p.send_signal(signal.SIGINT)
-    out, err = p.communicate(timeout=60)  # the whole run: more than 100 s on one thread
+    try:
+        out, err = p.communicate(timeout=60)  # the whole run: more than 100 s on one thread
+    except subprocess.TimeoutExpired:
+        p.kill()
+        out, err = p.communicate()
+        pytest.fail(f"SIGINT did not stop the run within 60 s; its stdout {out!r}, stderr {err[-2000:]!r}")
     assert p.returncode != 0 and "KeyboardInterrupt" in err
     assert "finished" not in out
