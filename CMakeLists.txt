@@ -15,7 +15,7 @@ option(STRAPDOWN_BUILD_TESTS "Build the test suite (needs Catch2 v2)" ON)
 option(STRAPDOWN_WITH_CVODE "Build the CVODE integrator (strapdown/propagation/cvode.hpp) when SUNDIALS is found" ON)
 option(STRAPDOWN_FUZZ "Build the libFuzzer targets fuzz_config and fuzz_trajectory (needs clang)" OFF)
 option(STRAPDOWN_NATIVE "Compile this project's executables for the build machine's CPU (-march=native)" ON)
-option(STRAPDOWN_BUILD_BENCHMARKS "Build bench/ (needs Google Benchmark) when it is found" ON)
+option(STRAPDOWN_BUILD_BENCHMARKS "Define the target strapdown_bench, bench/ (needs Google Benchmark), when it is found" ON)
 if(SKBUILD)  # pip install . (pyproject.toml): the extension, nothing else
   set(strapdown_python_default ON)
 else()
@@ -154,7 +154,9 @@ endif()
 if(STRAPDOWN_BUILD_BENCHMARKS AND TARGET strapdown_io)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
-    add_executable(strapdown_bench bench/bench_budget.cpp)
+    # Outside the default build (scripts/bench.sh builds it): it is no test,
+    # and its one TU was a fifth of the build's compile time.
+    add_executable(strapdown_bench EXCLUDE_FROM_ALL bench/bench_budget.cpp)
     target_link_libraries(strapdown_bench PRIVATE strapdown::io benchmark::benchmark
                           $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
     target_compile_options(strapdown_bench PRIVATE ${strapdown_flags})
