@@ -1,6 +1,8 @@
 // strapdown_budget: the command-line front end. Parse flags, load the config,
 // call the library through its table registry (strapdown/io/tables.hpp),
-// write one CSV table. No physics here.
+// write one CSV table. No physics here. Its code is in namespace
+// strapdown_budget, run() its main: tests/test_cli.cpp compiles it into the
+// tests with STRAPDOWN_CLI_NO_MAIN for the sanitizer pass (docs/testing.md).
 
 #include "strapdown/io/config.hpp"
 #include "strapdown/io/tables.hpp"
@@ -23,6 +25,7 @@
 #include <string>
 #include <unistd.h>
 
+namespace strapdown_budget {
 namespace {
 
 namespace io = strapdown::io;
@@ -265,7 +268,9 @@ Options parse_args(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+/// The command line's main: the table asked for on stdout or in a file, or
+/// an exit status (Exit) and a message on stderr.
+inline int run(int argc, char** argv) {
   const Options o = parse_args(argc, argv);
   io::TableOutput out;
   try {
@@ -294,3 +299,9 @@ int main(int argc, char** argv) {
   }
   return ok;
 }
+
+}  // namespace strapdown_budget
+
+#ifndef STRAPDOWN_CLI_NO_MAIN
+int main(int argc, char** argv) { return strapdown_budget::run(argc, argv); }
+#endif

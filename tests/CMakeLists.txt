@@ -33,14 +33,37 @@ endif()
 # one family. -DSTRAPDOWN_TEST_UNITY=OFF builds one executable per file
 # (test_<name>) instead, the quicker rebuild while editing one file.
 option(STRAPDOWN_TEST_UNITY "Build the tests as one unity-built executable, test_all" ON)
+# -DSTRAPDOWN_CLI_IN_TESTS=ON (the sanitizer pass of .ci/run, with
+# -DSTRAPDOWN_BUILD_CLI=OFF): the executable holding test_cli.cpp carries the
+# CLI's code (src/main.cpp, compiled in its unity batch beside make_table's
+# test, which instantiates the same table registry) and test_cli runs it
+# through a link named strapdown_budget (cli_entry.hpp). Without it the CLI
+# was a TU of its own, a quarter of that build's compile.
+option(STRAPDOWN_CLI_IN_TESTS "Run test_cli against the CLI compiled into the tests, not strapdown_budget" OFF)
+if(STRAPDOWN_CLI_IN_TESTS)
+  find_package(CLI11 2 REQUIRED CONFIG)
+elseif(NOT TARGET strapdown_budget)
+  message(FATAL_ERROR "the tests run strapdown_budget: configure with -DSTRAPDOWN_BUILD_CLI=ON, "
+                      "or -DSTRAPDOWN_CLI_IN_TESTS=ON to compile the CLI into the tests")
+endif()
+# strapdown_test_target(target [CARRIES_CLI]): the target holding test_cli.cpp carries the CLI.
 function(strapdown_test_target target)
   target_link_libraries(${target} PRIVATE strapdown_test_support strapdown_catch_main)
   target_compile_options(${target} PRIVATE ${strapdown_flags})
-  # The CLI tests run strapdown_budget, which the default target builds
-  # beside the tests. Not a target dependency: that would hold every test
-  # object back until the CLI is linked (on two cores, 76 s of the build's
-  # critical path).
-  target_compile_definitions(${target} PRIVATE STRAPDOWN_BUDGET_EXE="$<TARGET_FILE:strapdown_budget>")
+  if(STRAPDOWN_CLI_IN_TESTS AND "CARRIES_CLI" IN_LIST ARGN)
+    target_link_libraries(${target} PRIVATE CLI11::CLI11)
+    target_compile_definitions(${target} PRIVATE STRAPDOWN_CLI_IN_TESTS=1
+                               STRAPDOWN_BUDGET_EXE="$<TARGET_FILE_DIR:${target}>/strapdown_budget")
+    add_custom_command(TARGET ${target} POST_BUILD
+                       COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE_NAME:${target}> strapdown_budget
+                       WORKING_DIRECTORY $<TARGET_FILE_DIR:${target}>)
+  elseif(NOT STRAPDOWN_CLI_IN_TESTS)
+    # The CLI tests run strapdown_budget, which the default target builds
+    # beside the tests. Not a target dependency: that would hold every test
+    # object back until the CLI is linked (on two cores, 76 s of the build's
+    # critical path).
+    target_compile_definitions(${target} PRIVATE STRAPDOWN_BUDGET_EXE="$<TARGET_FILE:strapdown_budget>")
+  endif()
 endfunction()
 if(STRAPDOWN_TEST_UNITY)
   list(TRANSFORM strapdown_test_names PREPEND test_ OUTPUT_VARIABLE strapdown_test_files)
@@ -49,15 +72,21 @@ if(STRAPDOWN_TEST_UNITY)
   math(EXPR strapdown_batch "(${strapdown_test_count} + 1) / 2")
   add_executable(test_all ${strapdown_test_files})
   set_target_properties(test_all PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${strapdown_batch})
-  strapdown_test_target(test_all)
+  strapdown_test_target(test_all CARRIES_CLI)
+  set(strapdown_cli_test all)
   foreach(name ${strapdown_test_names})
     catch_discover_tests(test_all TEST_SPEC "-#" "[#test_${name}]" TEST_PREFIX "${name}: "
                          TEST_LIST strapdown_${name}_tests EXTRA_ARGS --warn NoTests)
   endforeach()
 else()
+  set(strapdown_cli_test cli)
   foreach(name ${strapdown_test_names})
     add_executable(test_${name} test_${name}.cpp)
-    strapdown_test_target(test_${name})
+    if(name STREQUAL "cli")
+      strapdown_test_target(test_${name} CARRIES_CLI)
+    else()
+      strapdown_test_target(test_${name})
+    endif()
     catch_discover_tests(test_${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
   endforeach()
 endif()
@@ -104,7 +133,11 @@ endif()
 if(STRAPDOWN_PYTHON AND NOT strapdown_python_missing)
   add_test(NAME plot_pytest
            COMMAND ${STRAPDOWN_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(plot_pytest PROPERTIES ENVIRONMENT "STRAPDOWN_BUDGET=$<TARGET_FILE:strapdown_budget>")
+  if(TARGET strapdown_budget)
+    set_tests_properties(plot_pytest PROPERTIES ENVIRONMENT "STRAPDOWN_BUDGET=$<TARGET_FILE:strapdown_budget>")
+  else()  # STRAPDOWN_CLI_IN_TESTS: the link to the tests' CLI
+    set_tests_properties(plot_pytest PROPERTIES ENVIRONMENT "STRAPDOWN_BUDGET=$<TARGET_FILE_DIR:test_${strapdown_cli_test}>/strapdown_budget")
+  endif()
 else()
   message(STATUS "plot tests off: /usr/bin/python3 with matplotlib, numpy, yaml and pytest not found "
                  "(Debian: python3-matplotlib python3-numpy python3-yaml python3-pytest)")

@@ -22,6 +22,19 @@
 #include <tuple>
 #include <vector>
 
+#ifdef STRAPDOWN_CLI_IN_TESTS
+// The CLI's code in this executable, run as strapdown_budget through a link
+// (cli_entry.hpp): in a unity batch beside this file, it shares the table
+// registry's templates that make_table's test below instantiates anyway.
+#include "cli_entry.hpp"
+#define STRAPDOWN_CLI_NO_MAIN
+#include "../src/main.cpp"
+#undef STRAPDOWN_CLI_NO_MAIN
+namespace {
+[[maybe_unused]] const bool cli_registered = (test::cli_main = &strapdown_budget::run, true);
+}  // namespace
+#endif
+
 namespace fs = std::filesystem;
 
 namespace {
