@@ -1,16 +1,15 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-add_library(strapdown_catch_main STATIC catch_main.cpp)
-target_link_libraries(strapdown_catch_main PUBLIC Catch2::Catch2)
-
-# The config reader compiled once for every test file (support.hpp): it was
-# 22 of the 29 s a test file took to compile at -O3.
-add_library(strapdown_test_support STATIC support.cpp)
-target_link_libraries(strapdown_test_support PUBLIC strapdown::io Catch2::Catch2
+# What every test executable compiles with and links.
+add_library(strapdown_test_deps INTERFACE)
+target_link_libraries(strapdown_test_deps INTERFACE strapdown::io Catch2::Catch2
                       $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
-target_compile_options(strapdown_test_support PRIVATE ${strapdown_flags})
-target_compile_definitions(strapdown_test_support PUBLIC STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# And the two files each links, compiled once: Catch's main (catch_main.cpp)
+# and the config reader (support.cpp, support_config.hpp: it was 22 of the
+# 29 s a test file took to compile at -O3).
+set(strapdown_test_common catch_main.cpp support.cpp)
 
 set(strapdown_test_names paper rk4 vehicle propagate navigation instrument_errors error_matrix injection budget
     requirements breakdown validation config cli sampled gravity ccsds covariance datasheet launch_site
@@ -23,16 +22,24 @@ endif()
 # ';' in a test's name cuts it short in CMake's lists) fails instead of
 # passing with nothing run.
 # The test files are built as one executable, test_all, compiled as a unity
-# build in two batches (one per core of the CI machine): each heavy template
-# (the propagation, the budget, the covariance, the nonlinear flight, for
-# each trajectory type) is then instantiated once per batch instead of once
-# per file. Measured on two cores at -O3: the test objects in 74 s against
-# 333 s for one executable per file. Every ctest name still carries its
+# build in STRAPDOWN_TEST_BATCHES batches: each heavy template (the
+# propagation, the budget, the covariance, the nonlinear flight, for each
+# trajectory type) is then instantiated once per batch instead of once per
+# file. Measured on two cores at -O3: the test objects in 74 s against 333 s
+# for one executable per file. One batch (the default) is 22 % less
+# compile than two at -O3 and 27 % less under the sanitizers, and on two
+# cores it compiles beside strapdown_budget and the two common files; the
+# sanitizer pass of .ci/run, which has no CLI TU to set beside it, takes
+# two. Every ctest name still carries its
 # file's family as a prefix ("paper: ..."): each file's tests are discovered
 # by Catch's file-name tag (-# gives [#test_paper]), so `ctest -R paper` runs
 # one family. -DSTRAPDOWN_TEST_UNITY=OFF builds one executable per file
 # (test_<name>) instead, the quicker rebuild while editing one file.
 option(STRAPDOWN_TEST_UNITY "Build the tests as one unity-built executable, test_all" ON)
+set(STRAPDOWN_TEST_BATCHES 1 CACHE STRING "The unity batches of test_all (STRAPDOWN_TEST_UNITY)")
+if(NOT STRAPDOWN_TEST_BATCHES MATCHES "^[1-9][0-9]*$")
+  message(FATAL_ERROR "STRAPDOWN_TEST_BATCHES is '${STRAPDOWN_TEST_BATCHES}': a count of batches, 1 or more")
+endif()
 # -DSTRAPDOWN_CLI_IN_TESTS=ON (the sanitizer pass of .ci/run, with
 # -DSTRAPDOWN_BUILD_CLI=OFF): the executable holding test_cli.cpp carries the
 # CLI's code (src/main.cpp, compiled in its unity batch beside make_table's
@@ -49,7 +56,7 @@ endif()
 # The target whose sources hold test_cli.cpp carries the CLI; its link is
 # strapdown_cli_link, in the caller's scope.
 function(strapdown_test_target target)
-  target_link_libraries(${target} PRIVATE strapdown_test_support strapdown_catch_main)
+  target_link_libraries(${target} PRIVATE strapdown_test_deps)
   target_compile_options(${target} PRIVATE ${strapdown_flags})
   get_target_property(sources ${target} SOURCES)
   if(STRAPDOWN_CLI_IN_TESTS AND "test_cli.cpp" IN_LIST sources)
@@ -72,8 +79,13 @@ if(STRAPDOWN_TEST_UNITY)
   list(TRANSFORM strapdown_test_names PREPEND test_ OUTPUT_VARIABLE strapdown_test_files)
   list(TRANSFORM strapdown_test_files APPEND .cpp)
   list(LENGTH strapdown_test_files strapdown_test_count)
-  math(EXPR strapdown_batch "(${strapdown_test_count} + 1) / 2")
-  add_executable(test_all ${strapdown_test_files})
+  math(EXPR strapdown_batch "(${strapdown_test_count} + ${STRAPDOWN_TEST_BATCHES} - 1) / ${STRAPDOWN_TEST_BATCHES}")
+  # The two common files are test_all's own sources, outside the batches:
+  # as a library they held the batches back in a Makefile build (which
+  # compiles a target's objects only once the libraries it links are
+  # built), 3 min of the sanitizer pass.
+  add_executable(test_all ${strapdown_test_files} ${strapdown_test_common})
+  set_source_files_properties(${strapdown_test_common} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   set_target_properties(test_all PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${strapdown_batch})
   strapdown_test_target(test_all)
   foreach(name ${strapdown_test_names})
@@ -81,9 +93,13 @@ if(STRAPDOWN_TEST_UNITY)
                          TEST_LIST strapdown_${name}_tests EXTRA_ARGS --warn NoTests)
   endforeach()
 else()
+  add_library(strapdown_test_common STATIC ${strapdown_test_common})
+  target_link_libraries(strapdown_test_common PUBLIC strapdown_test_deps)
+  target_compile_options(strapdown_test_common PRIVATE ${strapdown_flags})
   foreach(name ${strapdown_test_names})
     add_executable(test_${name} test_${name}.cpp)
     strapdown_test_target(test_${name})
+    target_link_libraries(test_${name} PRIVATE strapdown_test_common)
     catch_discover_tests(test_${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
   endforeach()
 endif()

@@ -1,6 +1,7 @@
-// The config reader's one compilation for the whole test suite (support.hpp).
+// The config reader's one compilation for the whole test suite
+// (support_config.hpp).
 
-#include "support.hpp"
+#include "support_config.hpp"
 
 namespace test {
 

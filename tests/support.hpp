@@ -1,14 +1,9 @@
 #pragma once
-// Shared test fixtures: the memo's case loaded from configs/nominal.yaml, and
-// small hand-built missions for closed-form checks.
-//
-// The config reader is compiled once, in support.cpp: the test files call
-// test::load_config and test::parse_config (io::load_config and
-// io::parse_config, unchanged) instead of instantiating the reader each.
-// It was most of a test file's compile time: 22 of 29 s at -O3 for a file
-// that only loads configs/nominal.yaml.
+// Shared test fixtures: the memo's case loaded from configs/nominal.yaml
+// (support_config.hpp, compiled once in support.cpp), and small hand-built
+// missions for closed-form checks.
 
-#include "strapdown/io/config.hpp"
+#include "support_config.hpp"
 #include "strapdown/strapdown.hpp"
 
 #include <algorithm>
@@ -37,19 +32,6 @@ constexpr bool sanitized = false;
 /// sanitizer build (ten times slower), where the assertions still hold:
 /// they compare the linear and the nonlinear results at the same step.
 inline double flight_step(double step_s) { return sanitized ? std::max(step_s, 0.05) : step_s; }
-
-inline std::string source_path(const std::string& rel) {
-  return std::string(STRAPDOWN_SOURCE_DIR) + "/" + rel;
-}
-
-/// io::load_config(path), compiled once (support.cpp).
-strapdown::io::Config load_config(const std::string& path);
-
-/// io::parse_config(yaml_text, name), compiled once (support.cpp).
-strapdown::io::Config parse_config(const std::string& yaml_text, const std::string& name);
-
-/// The memo's case, exactly as the CLI reads it (loaded once).
-const strapdown::io::Config& nominal_config();
 
 /// A source of `value` in its config unit (deg/h, g, ...: CoefficientInfo::unit),
 /// taken to SI as the config reader takes it.
@@ -94,10 +76,6 @@ inline strapdown::BudgetRowd expected_rms(strapdown::BudgetRowd linear, const st
   linear.dH_m = r * linear.E;
   return linear;
 }
-
-/// The memo's vehicle (configs/nominal.yaml) with another `instruments:`
-/// section, given as YAML text.
-strapdown::io::Config memo_with(const std::string& instruments_yaml);
 
 /// A vehicle standing still on the surface of the non-rotating Earth for
 /// `span_s`: R = (0, 0, Re), V = 0, body axes = inertial (x east, y north,

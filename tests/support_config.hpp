@@ -1,0 +1,38 @@
+#pragma once
+// The config fixtures of support.hpp, declared apart so that support.cpp,
+// which defines them, includes the config reader alone: with
+// strapdown.hpp (support.hpp) it compiled in 94 s at -O3 instead of about
+// 30, the non-template functions of every header (the aided filter,
+// targeting, the Monte Carlo) analysed and their templates instantiated
+// in a file that calls none of them.
+//
+// The config reader is compiled once, in support.cpp: the test files call
+// test::load_config and test::parse_config (io::load_config and
+// io::parse_config, unchanged) instead of instantiating the reader each.
+// It was most of a test file's compile time: 22 of 29 s at -O3 for a file
+// that only loads configs/nominal.yaml.
+
+#include "strapdown/io/config.hpp"
+
+#include <string>
+
+namespace test {
+
+inline std::string source_path(const std::string& rel) {
+  return std::string(STRAPDOWN_SOURCE_DIR) + "/" + rel;
+}
+
+/// io::load_config(path), compiled once (support.cpp).
+strapdown::io::Config load_config(const std::string& path);
+
+/// io::parse_config(yaml_text, name), compiled once (support.cpp).
+strapdown::io::Config parse_config(const std::string& yaml_text, const std::string& name);
+
+/// The memo's case, exactly as the CLI reads it (loaded once).
+const strapdown::io::Config& nominal_config();
+
+/// The memo's vehicle (configs/nominal.yaml) with another `instruments:`
+/// section, given as YAML text.
+strapdown::io::Config memo_with(const std::string& instruments_yaml);
+
+}  // namespace test
