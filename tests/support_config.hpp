@@ -1,10 +1,10 @@
 #pragma once
 // The config fixtures of support.hpp, declared apart so that support.cpp,
 // which defines them, includes the config reader alone: with
-// strapdown.hpp (support.hpp) it compiled in 94 s at -O3 instead of about
-// 30, the non-template functions of every header (the aided filter,
-// targeting, the Monte Carlo) analysed and their templates instantiated
-// in a file that calls none of them.
+// strapdown.hpp (support.hpp) it compiled in 102 s at -O3 instead of 49
+// (back to back, g++ 12), the non-template functions of every header (the
+// aided filter, targeting, the Monte Carlo) analysed and their templates
+// instantiated in a file that calls none of them.
 //
 // The config reader is compiled once, in support.cpp: the test files call
 // test::load_config and test::parse_config (io::load_config and
