@@ -434,13 +434,17 @@ std::vector<AidedNode<T>> aided_nodes(const TransitionPass<T>& pass, const std::
 
 namespace detail {
 /// aided_covariance after the nominal's flight `f` (its nodes, Phi at
-/// each): in double, and not a template of the trajectory, so that each
-/// translation unit compiles the filter once. g_axis and impulses are the
-/// trajectory's.
-inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, const std::vector<Impulse<double>>& impulses,
-                                            const InstrumentErrorsd& errors, const Aiding& aiding,
-                                            const std::vector<Sourced>& report, const std::vector<double>& record_s) {
-  using T = double;
+/// each): in double (T is double), and not a template of the trajectory, so
+/// that each translation unit compiles the filter once. A template all the
+/// same, so that a translation unit that never calls it does not compile it:
+/// as an inline function, g++ 12 instantiated its Eigen expressions in every
+/// one that includes this header (35 s of -fsyntax-only). g_axis and
+/// impulses are the trajectory's.
+template <typename T>
+AidedCovariance<T> aided_filter(NodeFlight<T> f, int g_axis, const std::vector<Impulse<T>>& impulses,
+                                const InstrumentErrors<T>& errors, const Aiding& aiding,
+                                const std::vector<Sourced>& report, const std::vector<T>& record_s) {
+  static_assert(std::is_same_v<T, double>, "the aided filter is computed in double");
   using Node = detail::AidedNode<T>;
   using MatrixX = detail::MatrixX<T>;
   using VectorX = detail::VectorX<T>;
@@ -626,10 +630,14 @@ inline AidedCovariance<double> aided_filter(NodeFlight<double> f, int g_axis, co
       // The columns, by the trapezoidal rule.
       // (Products by coefficients: a 6 x 3 by a 3 x cols block is too small
       // for the blocked product's packing.)
-      dpsi.noalias() = h / T(2) * (F0.topRows(3) + F1.topRows(3));
-      W.bottomRows(6) += Lj.lazyProduct(W.topRows(3)) +
-                         h / T(2) * (Kb.lazyProduct(dpsi) + F0.bottomRows(6) + F1.bottomRows(6));
-      W.topRows(3) += dpsi;
+      // (None without columns: a row block of an empty matrix offsets its
+      // null data pointer, which clang's UBSan reports.)
+      if (cols > 0) {
+        dpsi.noalias() = h / T(2) * (F0.topRows(3) + F1.topRows(3));
+        W.bottomRows(6) += Lj.lazyProduct(W.topRows(3)) +
+                           h / T(2) * (Kb.lazyProduct(dpsi) + F0.bottomRows(6) + F1.bottomRows(6));
+        W.topRows(3) += dpsi;
+      }
       cur.L += Lj * cur.R;
       // Each random term's process noise.
       for (std::size_t t = 0; t < random.size(); ++t)

@@ -38,17 +38,25 @@ struct TargetingResult {
   int iterations = 0;
 };
 
+// The functions of a Missiond below are templates of its scalar (double
+// only) so that a translation unit that never targets does not compile
+// them: as inline functions, g++ 12 instantiated the nominal's flight and
+// the 4 x 4 solve in every one that includes this header (14 s of
+// -fsyntax-only).
+
 /// The mission with the parameters x (output units) set: the stage times
 /// move the later events, the program's segments keep their absolute times
 /// and one reaching past the new injection is cut there (dropped when it
 /// starts after it).
-inline Missiond with_free_values(const Missiond& base, const std::vector<FreeParameter>& free,
-                                 const Eigen::VectorXd& x) {
-  Missiond m = base;
+template <typename T>
+Mission<T> with_free_values(const Mission<T>& base, const std::vector<FreeParameter>& free,
+                            const Eigen::Matrix<typename Mission<T>::Scalar, Eigen::Dynamic, 1>& x) {
+  static_assert(std::is_same_v<T, double>, "targeting is computed in double");
+  Mission<T> m = base;
   for (std::size_t j = 0; j < free.size(); ++j) set_free_value(m, free[j], x(Eigen::Index(j)));
-  const double end = m.vehicle.injection_time_s();
-  std::vector<RateSegment<double>> kept;
-  for (RateSegment<double> s : m.program.segments) {
+  const T end = m.vehicle.injection_time_s();
+  std::vector<RateSegment<T>> kept;
+  for (RateSegment<T> s : m.program.segments) {
     if (s.from_s >= end) continue;
     s.to_s = std::min(s.to_s, end);
     kept.push_back(s);
@@ -102,9 +110,10 @@ struct Residual {
   std::vector<Condition> conditions;
 };
 
-inline Residual residual(const Targeting& t, const Missiond& m, double step_s) {
-  const NavStated x = propagate_nominal(m, step_s);
-  const double re = m.constants.earth_radius_m;
+template <typename T>
+Residual residual(const Targeting& t, const Mission<T>& m, T step_s) {
+  const NavState<T> x = propagate_nominal(m, step_s);
+  const T re = m.constants.earth_radius_m;
   Residual r;
   r.conditions = conditions(t, orbit_elements(x.r_i, x.v_i, m.constants.mu_m3_s2, re), re);
   r.within = true;
@@ -132,7 +141,8 @@ inline double free_scale(FreeKind k) {
 /// A trial point is admissible when its burns are positive, its coasts not
 /// negative and its elevation inside (0, 180) deg; a flight that then falls
 /// below the surface throws NumericalError (propagate).
-inline bool admissible(const Missiond& m) {
+template <typename T>
+bool admissible(const Mission<T>& m) {
   for (const Staged& s : m.vehicle.stages)
     if (!(s.burn_s > 0) || !(s.coast_s >= 0)) return false;
   return m.elevation_rad > 0 && m.elevation_rad < units::pi;
@@ -146,16 +156,21 @@ inline bool admissible(const Missiond& m) {
 /// least-squares solution of least scaled length, halved (up to 30 times)
 /// until the residual's norm falls. TargetingError after max_iterations
 /// or when no shorter step helps.
-inline TargetingResult target(const Missiond& base, const Targeting& t, double step_s) {
+template <typename T>
+TargetingResult target(const Mission<T>& base, const Targeting& t, T step_s) {
+  static_assert(std::is_same_v<T, double>, "targeting is computed in double");
+  using VectorX = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+  using Matrix4 = Eigen::Matrix<T, max_conditions, max_conditions>;
+  using Conditions = Eigen::Matrix<T, max_conditions, 1>;
   const Eigen::Index n = Eigen::Index(t.free.size());
   const Eigen::Index c = Eigen::Index(t.orbit.condition_count());
-  Eigen::VectorXd x(n), scale(n);
+  VectorX x(n), scale(n);
   for (Eigen::Index j = 0; j < n; ++j) {
     x(j) = free_value(base, t.free[std::size_t(j)]);
     scale(j) = detail::free_scale(t.free[std::size_t(j)].kind);
   }
-  const Eigen::VectorXd x0 = x;
-  const auto residual_at = [&](const Eigen::VectorXd& at) {
+  const VectorX x0 = x;
+  const auto residual_at = [&](const VectorX& at) {
     return detail::residual(t, with_free_values(base, t.free, at), step_s);
   };
   detail::Residual r = residual_at(x);
@@ -175,10 +190,10 @@ inline TargetingResult target(const Missiond& base, const Targeting& t, double s
     // solution of Js q = -r closest to 0, q = Js' (Js Js')^-1 (-r), and
     // dx = diag(scale) q. The c x c system is solved in a fixed 4 x 4 one
     // (identity past the conditions), so no dynamic-size product appears.
-    std::vector<ConditionVector> Js(static_cast<std::size_t>(n));
+    std::vector<Conditions> Js(static_cast<std::size_t>(n));
     for (Eigen::Index j = 0; j < n; ++j) {
-      const double h = 1e-4 * scale(j);
-      Eigen::VectorXd hi = x, lo = x;
+      const T h = T(1e-4) * scale(j);
+      VectorX hi = x, lo = x;
       hi(j) += h;
       lo(j) -= h;
       if (!detail::admissible(with_free_values(base, t.free, hi)) ||
@@ -190,17 +205,17 @@ inline TargetingResult target(const Missiond& base, const Targeting& t, double s
         throw failure(it, std::string("a flight of the Jacobian failed: ") + e.what());
       }
     }
-    Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
-    for (const ConditionVector& col : Js) A += col * col.transpose();
+    Matrix4 A = Matrix4::Zero();
+    for (const Conditions& col : Js) A += col * col.transpose();
     for (Eigen::Index k = c; k < max_conditions; ++k) A(k, k) = 1;
-    const ConditionVector y = A.ldlt().solve(ConditionVector(-r.metres));
-    Eigen::VectorXd dx(n);
+    const Conditions y = A.ldlt().solve(Conditions(-r.metres));
+    VectorX dx(n);
     for (Eigen::Index j = 0; j < n; ++j) dx(j) = scale(j) * Js[std::size_t(j)].dot(y);
     if (!dx.allFinite()) throw failure(it, "the Jacobian is not finite or not of full rank");
-    double lambda = 1.0;
+    T lambda = 1;
     bool improved = false;
     for (int halving = 0; halving < 30 && !improved; ++halving, lambda /= 2) {
-      const Eigen::VectorXd trial = x + lambda * dx;
+      const VectorX trial = x + lambda * dx;
       if (!detail::admissible(with_free_values(base, t.free, trial))) continue;
       detail::Residual rt;
       try {

@@ -51,7 +51,7 @@ inline std::string text_of(const pugi::xml_node& n) {
 /// it came from.
 class XmlToKvn {
  public:
-  XmlToKvn(const std::string& xml, std::string name) : xml_(xml), name_(std::move(name)) {
+  XmlToKvn(const std::string& xml, std::string name) : name_(std::move(name)) {
     for (std::size_t k = 0; k < xml.size(); ++k)
       if (xml[k] == '\n') newlines_.push_back(k);
   }
@@ -75,7 +75,6 @@ class XmlToKvn {
   std::vector<int> lines;
 
  private:
-  const std::string& xml_;
   std::string name_;
   std::vector<std::size_t> newlines_;
 };
