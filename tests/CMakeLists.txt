@@ -6,6 +6,13 @@ add_library(strapdown_test_deps INTERFACE)
 target_link_libraries(strapdown_test_deps INTERFACE strapdown::io Catch2::Catch2
                       $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
 target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# test_propagate's budget in long double against double (the library's
+# second scalar type): the whole model instantiated again, 86 of the 334 s
+# the sanitized test_propagate.cpp took to compile alone. The sanitizer pass
+# of .ci/run leaves it out (the same templates as in double); the README's
+# build runs it.
+option(STRAPDOWN_TEST_LONG_DOUBLE "Test the budget in long double against double (test_propagate)" ON)
+target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_TEST_LONG_DOUBLE=$<BOOL:${STRAPDOWN_TEST_LONG_DOUBLE}>)
 # And the two files each links, compiled once: Catch's main (catch_main.cpp)
 # and the config reader (support.cpp, support_config.hpp: it was 22 of the
 # 29 s a test file took to compile at -O3).

@@ -88,9 +88,10 @@ TEST_CASE("the flights in lanes are the previous one-at-a-time flights to 1e-12"
   // fused multiply-adds and one without (-ffp-contract=off): a rounding
   // difference of r (7e6 m) in one step is 1e-9 m, carried to injection.
   // For the memo's package (drawn coefficients only) and with noise.
-  // Under the sanitizers (-O1: no fused multiply-adds formed, a coarser
-  // step) the two round differently again: up to 3.4e-12 measured, bar
-  // 1e-11, the reference's own floor.
+  // Under the sanitizers (-O1, a coarser step: g++ 12 forms no fused
+  // multiply-adds there, clang 14 fuses within an expression) the two round
+  // differently again: up to 3.4e-12 measured with g++, 1.2e-12 with clang,
+  // bar 1e-11, the reference's own floor.
   const double step_s = test::sanitized ? 0.1 : 0.02;
   const double bar = test::sanitized ? 1e-11 : 1e-12;
   const std::size_t n = 8;

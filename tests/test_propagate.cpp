@@ -152,6 +152,10 @@ TEST_CASE("the right-hand side writes every number of the packed derivative", "[
   CHECK(dx(layout::nav_block) == 0.0);
 }
 
+// Left out with -DSTRAPDOWN_TEST_LONG_DOUBLE=OFF (the sanitizer pass of
+// .ci/run): the same templates again in a second scalar, 86 of the 334 s
+// this file took to compile alone under the sanitizers (tests/CMakeLists.txt).
+#if STRAPDOWN_TEST_LONG_DOUBLE
 namespace {
 /// The memo's mission in another scalar type, every number converted.
 template <typename T>
@@ -195,6 +199,7 @@ TEST_CASE("the budget in long double agrees with double: rounding does not reach
   CHECK(d < 1e-11);
   CHECK(d > 0);  // the two really were computed apart
 }
+#endif
 
 namespace {
 // A type with every trajectory member but impulses(): not a trajectory.
