@@ -82,6 +82,40 @@ if(STRAPDOWN_NATIVE)
   endif()
 endif()
 
+# The io headers' usage requirements but not their libraries: the include
+# folders of yaml-cpp, pugixml and SUNDIALS and CVODE's definition, for a
+# target that links them some other way (or not at all: its objects go into
+# another's link).
+function(strapdown_io_headers target)
+  foreach(t yaml-cpp pugixml::pugixml SUNDIALS::cvode)
+    if(TARGET ${t})
+      target_include_directories(${target} SYSTEM PRIVATE $<TARGET_PROPERTY:${t},INTERFACE_INCLUDE_DIRECTORIES>)
+    endif()
+  endforeach()
+  if(TARGET strapdown_cvode)
+    target_compile_definitions(${target} PRIVATE STRAPDOWN_HAVE_CVODE=1)
+  endif()
+endfunction()
+
+# The heaviest instances of the library's templates, each in a file of its
+# own (src/separate_*.cpp: the aided filter; the table registry's writers),
+# compiled once for this project's programs (the CLI, the tests, the Python
+# extension, the benchmark), whose files then declare them extern
+# (STRAPDOWN_SEPARATE_COMPILATION, docs/library.md): the programs' largest
+# files compile without them, and the two beside each other. Objects, not
+# an archive: they go into each program that links them. A user's program
+# includes the headers alone, or does the same.
+if(TARGET strapdown_io)
+  add_library(strapdown_separate OBJECT src/separate_aided.cpp src/separate_tables.cpp)
+  target_link_libraries(strapdown_separate PUBLIC strapdown)
+  strapdown_io_headers(strapdown_separate)
+  target_compile_definitions(strapdown_separate PUBLIC STRAPDOWN_SEPARATE_COMPILATION=1)
+  target_compile_options(strapdown_separate PRIVATE ${strapdown_flags})
+  if(STRAPDOWN_BUILD_PYTHON)  # in the extension, a shared object
+    set_target_properties(strapdown_separate PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+endif()
+
 if(STRAPDOWN_BUILD_CLI)
   if(NOT TARGET strapdown_io)
     message(FATAL_ERROR "strapdown_budget needs yaml-cpp and pugixml (Debian: libyaml-cpp-dev libpugixml-dev) and CLI11 (libcli11-dev), "
@@ -110,19 +144,13 @@ if(STRAPDOWN_BUILD_CLI)
   if(strapdown_static_libs)
     target_link_libraries(strapdown_budget PRIVATE strapdown CLI11::CLI11 ${strapdown_static_libs}
                           -static-libstdc++ -static-libgcc)
-    foreach(t yaml-cpp pugixml::pugixml SUNDIALS::cvode)
-      if(TARGET ${t})
-        target_include_directories(strapdown_budget SYSTEM PRIVATE $<TARGET_PROPERTY:${t},INTERFACE_INCLUDE_DIRECTORIES>)
-      endif()
-    endforeach()
-    if(TARGET strapdown_cvode)
-      target_compile_definitions(strapdown_budget PRIVATE STRAPDOWN_HAVE_CVODE=1)
-    endif()
+    strapdown_io_headers(strapdown_budget)
     message(STATUS "strapdown_budget: static yaml-cpp, pugixml, SUNDIALS and libstdc++")
   else()
     target_link_libraries(strapdown_budget PRIVATE strapdown::io CLI11::CLI11 $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
   endif()
   target_compile_options(strapdown_budget PRIVATE ${strapdown_flags})
+  target_link_libraries(strapdown_budget PRIVATE strapdown_separate)
   install(TARGETS strapdown_budget RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
@@ -160,6 +188,7 @@ if(STRAPDOWN_BUILD_BENCHMARKS AND TARGET strapdown_io)
     target_link_libraries(strapdown_bench PRIVATE strapdown::io benchmark::benchmark
                           $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
     target_compile_options(strapdown_bench PRIVATE ${strapdown_flags})
+    target_link_libraries(strapdown_bench PRIVATE strapdown_separate)
     target_compile_definitions(strapdown_bench PRIVATE STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   else()
     message(STATUS "Google Benchmark not found (Debian: libbenchmark-dev): no strapdown_bench")

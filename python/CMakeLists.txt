@@ -17,6 +17,7 @@ find_package(nanobind CONFIG REQUIRED)
 nanobind_add_module(_strapdown NB_STATIC NOMINSIZE src/_strapdown.cpp)
 target_link_libraries(_strapdown PRIVATE strapdown::io $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
 target_compile_options(_strapdown PRIVATE ${strapdown_flags})
+target_link_libraries(_strapdown PRIVATE strapdown_separate)
 install(TARGETS _strapdown LIBRARY DESTINATION strapdown)
 
 # The extension's type stubs, from the built module (nanobind's stubgen).

@@ -15,12 +15,14 @@ option(STRAPDOWN_TEST_LONG_DOUBLE "Test the budget in long double against double
 target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_TEST_LONG_DOUBLE=$<BOOL:${STRAPDOWN_TEST_LONG_DOUBLE}>)
 # And the two files each links, compiled once: Catch's main (catch_main.cpp)
 # and the config reader (support.cpp, support_config.hpp: it was 22 of the
-# 29 s a test file took to compile at -O3).
+# 29 s a test file took to compile at -O3). Each links the library's
+# separately compiled instances too (strapdown_separate, CMakeLists.txt).
 set(strapdown_test_common catch_main.cpp support.cpp)
 
+# In this order the sanitizer pass's two batches (.ci/run) take about as long.
 set(strapdown_test_names paper rk4 vehicle propagate navigation instrument_errors error_matrix injection budget
-    requirements breakdown validation config cli sampled gravity ccsds covariance datasheet launch_site
-    targeting ephemeris random monte_carlo aided)
+    requirements breakdown validation config monte_carlo cli sampled gravity ccsds covariance datasheet
+    launch_site targeting ephemeris random aided)
 if(TARGET strapdown_cvode)
   list(APPEND strapdown_test_names cvode)
 endif()
@@ -63,7 +65,7 @@ endif()
 # The target whose sources hold test_cli.cpp carries the CLI; its link is
 # strapdown_cli_link, in the caller's scope.
 function(strapdown_test_target target)
-  target_link_libraries(${target} PRIVATE strapdown_test_deps)
+  target_link_libraries(${target} PRIVATE strapdown_test_deps strapdown_separate)
   target_compile_options(${target} PRIVATE ${strapdown_flags})
   get_target_property(sources ${target} SOURCES)
   if(STRAPDOWN_CLI_IN_TESTS AND "test_cli.cpp" IN_LIST sources)

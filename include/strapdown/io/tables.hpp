@@ -464,6 +464,27 @@ TableOutput write_table(const std::string& name, const Flight<Trajectory, Propag
   return *out;
 }
 
+/// write_table's instances for the config's trajectories (Config::nominal)
+/// and propagators, declared with `prefix` (empty: their explicit
+/// instantiation; `extern`: compiled elsewhere). With
+/// STRAPDOWN_SEPARATE_COMPILATION (docs/library.md) a file calling
+/// make_table leaves them, the whole registry, to src/separate_tables.cpp.
+#define STRAPDOWN_WRITE_TABLE_INSTANCE(prefix, Trajectory, Propagator) \
+  prefix template TableOutput write_table<Trajectory, Propagator>(const std::string&,  \
+                                                                  const Flight<Trajectory, Propagator>&, TableNotes&);
+#define STRAPDOWN_WRITE_TABLE_RK4_INSTANCES(prefix)                            \
+  STRAPDOWN_WRITE_TABLE_INSTANCE(prefix, Missiond, Rk4Propagatord)           \
+  STRAPDOWN_WRITE_TABLE_INSTANCE(prefix, SampledTrajectoryd, Rk4Propagatord)
+#define STRAPDOWN_WRITE_TABLE_CVODE_INSTANCES(prefix)                          \
+  STRAPDOWN_WRITE_TABLE_INSTANCE(prefix, Missiond, CvodePropagator)          \
+  STRAPDOWN_WRITE_TABLE_INSTANCE(prefix, SampledTrajectoryd, CvodePropagator)
+#ifdef STRAPDOWN_SEPARATE_COMPILATION
+STRAPDOWN_WRITE_TABLE_RK4_INSTANCES(extern)
+#ifdef STRAPDOWN_HAVE_CVODE
+STRAPDOWN_WRITE_TABLE_CVODE_INSTANCES(extern)
+#endif
+#endif
+
 /// What a front end asks for: a table of the registry, the integrator and
 /// the RK4 step (the config's when empty), and the table's settings.
 struct TableRequest {
