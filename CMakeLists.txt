@@ -103,10 +103,14 @@ endfunction()
 # extension, the benchmark), whose files then declare them extern
 # (STRAPDOWN_SEPARATE_COMPILATION, docs/library.md): the programs' largest
 # files compile without them, and the two beside each other. Objects, not
-# an archive: they go into each program that links them. A user's program
-# includes the headers alone, or does the same.
+# an archive, built only for a program that links them (the sanitizer
+# pass's tests, with no CLI beside them, compile them as their own
+# sources: tests/CMakeLists.txt). A user's program includes the headers
+# alone, or does the same.
+set(strapdown_separate_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_aided.cpp
+                               ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_tables.cpp)
 if(TARGET strapdown_io)
-  add_library(strapdown_separate OBJECT src/separate_aided.cpp src/separate_tables.cpp)
+  add_library(strapdown_separate OBJECT EXCLUDE_FROM_ALL ${strapdown_separate_sources})
   target_link_libraries(strapdown_separate PUBLIC strapdown)
   strapdown_io_headers(strapdown_separate)
   target_compile_definitions(strapdown_separate PUBLIC STRAPDOWN_SEPARATE_COMPILATION=1)

@@ -19,10 +19,13 @@ target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_TEST_LONG_DOU
 # separately compiled instances too (strapdown_separate, CMakeLists.txt).
 set(strapdown_test_common catch_main.cpp support.cpp)
 
-# In this order the sanitizer pass's two batches (.ci/run) take about as long.
-set(strapdown_test_names paper rk4 vehicle propagate navigation instrument_errors error_matrix injection budget
-    requirements breakdown validation config monte_carlo cli sampled gravity ccsds covariance datasheet
-    launch_site targeting ephemeris random aided)
+# In this order the sanitizer pass's two batches (.ci/run), thirteen files
+# each, take about as long: test_aided, test_cli, test_ephemeris and
+# test_cvode compile longest (clang's -fsyntax-only of each file alone: 37,
+# 34, 33 and 30 s against 19 s for test_gravity).
+set(strapdown_test_names paper propagate instrument_errors error_matrix injection budget requirements breakdown
+    validation config monte_carlo aided ephemeris cli sampled gravity ccsds covariance datasheet launch_site
+    targeting random rk4 vehicle navigation)
 if(TARGET strapdown_cvode)
   list(APPEND strapdown_test_names cvode)
 endif()
@@ -65,8 +68,18 @@ endif()
 # The target whose sources hold test_cli.cpp carries the CLI; its link is
 # strapdown_cli_link, in the caller's scope.
 function(strapdown_test_target target)
-  target_link_libraries(${target} PRIVATE strapdown_test_deps strapdown_separate)
+  target_link_libraries(${target} PRIVATE strapdown_test_deps)
   target_compile_options(${target} PRIVATE ${strapdown_flags})
+  # The library's separately compiled instances: strapdown_budget's where
+  # it is built; else test_all's own sources (the sanitizer pass), so that
+  # a Makefile build does not hold its batches back until they are built.
+  if(TARGET strapdown_budget OR NOT STRAPDOWN_TEST_UNITY)
+    target_link_libraries(${target} PRIVATE strapdown_separate)
+  else()
+    target_sources(${target} PRIVATE ${strapdown_separate_sources})
+    set_source_files_properties(${strapdown_separate_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    target_compile_definitions(${target} PRIVATE STRAPDOWN_SEPARATE_COMPILATION=1)
+  endif()
   get_target_property(sources ${target} SOURCES)
   if(STRAPDOWN_CLI_IN_TESTS AND "test_cli.cpp" IN_LIST sources)
     set(link "$<TARGET_FILE_DIR:${target}>/strapdown_budget")
