@@ -98,7 +98,8 @@ function(strapdown_io_headers target)
 endfunction()
 
 # The heaviest instances of the library's templates, each in a file of its
-# own (src/separate_*.cpp: the aided filter; the table registry's writers),
+# own (src/separate_*.cpp: the aided filter; the table registry's writers
+# by RK4 and by CVODE),
 # compiled once for this project's programs (the CLI, the tests, the Python
 # extension, the benchmark), whose files then declare them extern
 # (STRAPDOWN_SEPARATE_COMPILATION, docs/library.md): the programs' largest
@@ -107,8 +108,9 @@ endfunction()
 # pass's tests, with no CLI beside them, compile them as their own
 # sources: tests/CMakeLists.txt). A user's program includes the headers
 # alone, or does the same.
-set(strapdown_separate_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_aided.cpp
-                               ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_tables.cpp)
+set(strapdown_separate_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_tables.cpp
+                               ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_tables_cvode.cpp
+                               ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_aided.cpp)
 if(TARGET strapdown_io)
   add_library(strapdown_separate OBJECT EXCLUDE_FROM_ALL ${strapdown_separate_sources})
   target_link_libraries(strapdown_separate PUBLIC strapdown)

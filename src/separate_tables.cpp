@@ -1,15 +1,14 @@
-// The table registry's writers (io/tables.hpp: write_table for each of the
-// config's trajectories and propagators), compiled once for the programs of
+// The table registry's writers flown by RK4 (io/tables.hpp: write_table
+// for each of the config's trajectories), compiled once for the programs of
 // this project that define STRAPDOWN_SEPARATE_COMPILATION; the headers
-// declare them extern there (docs/library.md).
+// declare them extern there (docs/library.md). Those flown by CVODE are
+// src/separate_tables_cvode.cpp: the registry is the longest of these files
+// to compile (7 min in the sanitizer pass as one), so it is two.
 
 #include "strapdown/io/tables.hpp"
 
 namespace strapdown::io {
 
 STRAPDOWN_WRITE_TABLE_RK4_INSTANCES()
-#ifdef STRAPDOWN_HAVE_CVODE
-STRAPDOWN_WRITE_TABLE_CVODE_INSTANCES()
-#endif
 
 }  // namespace strapdown::io
