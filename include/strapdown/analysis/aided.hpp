@@ -777,9 +777,9 @@ AidedCovariance<T> aided_filter(NodeFlight<T> f, int g_axis, const std::vector<I
 /// The filter's one instance (double), declared with `prefix` (empty: its
 /// explicit instantiation; `extern`: a declaration that it is compiled
 /// elsewhere). With STRAPDOWN_SEPARATE_COMPILATION (docs/library.md) every
-/// file including this header leaves it to src/separate_aided.cpp: it is most of
-/// the compile of each file that flies a budget (the sanitized test batch
-/// of test_paper to test_config: 368 s with it, 221 s without).
+/// file including this header leaves it to src/separate_aided.cpp: it was
+/// the largest part of compiling a file that flies a budget (the sanitized
+/// test batch of test_paper to test_config: 368 s with it, 221 s without).
 #define STRAPDOWN_AIDED_FILTER_INSTANCE(prefix)                                                                    \
   prefix template AidedCovariance<double> detail::aided_filter<double>(                                          \
       NodeFlight<double>, int, const std::vector<Impulse<double>>&, const InstrumentErrors<double>&, const Aiding&, \

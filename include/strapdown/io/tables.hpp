@@ -468,7 +468,8 @@ TableOutput write_table(const std::string& name, const Flight<Trajectory, Propag
 /// and propagators, declared with `prefix` (empty: their explicit
 /// instantiation; `extern`: compiled elsewhere). With
 /// STRAPDOWN_SEPARATE_COMPILATION (docs/library.md) a file calling
-/// make_table leaves them, the whole registry, to src/separate_tables.cpp.
+/// make_table leaves them, the whole registry, to src/separate_tables.cpp
+/// (RK4) and src/separate_tables_cvode.cpp.
 #define STRAPDOWN_WRITE_TABLE_INSTANCE(prefix, Trajectory, Propagator) \
   prefix template TableOutput write_table<Trajectory, Propagator>(const std::string&,  \
                                                                   const Flight<Trajectory, Propagator>&, TableNotes&);
