@@ -104,10 +104,8 @@ endfunction()
 # extension, the benchmark), whose files then declare them extern
 # (STRAPDOWN_SEPARATE_COMPILATION, docs/library.md): the programs' largest
 # files compile without them, and the two beside each other. Objects, not
-# an archive, built only for a program that links them (the sanitizer
-# pass's tests, with no CLI beside them, compile them as their own
-# sources: tests/CMakeLists.txt). A user's program includes the headers
-# alone, or does the same.
+# an archive, built only for a program that links them. A user's program
+# includes the headers alone, or does the same.
 set(strapdown_separate_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_tables.cpp
                                ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_tables_cvode.cpp
                                ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_aided.cpp)

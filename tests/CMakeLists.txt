@@ -70,16 +70,11 @@ endif()
 function(strapdown_test_target target)
   target_link_libraries(${target} PRIVATE strapdown_test_deps)
   target_compile_options(${target} PRIVATE ${strapdown_flags})
-  # The library's separately compiled instances: strapdown_budget's where
-  # it is built; else test_all's own sources (the sanitizer pass), so that
-  # a Makefile build does not hold its batches back until they are built.
-  if(TARGET strapdown_budget OR NOT STRAPDOWN_TEST_UNITY)
-    target_link_libraries(${target} PRIVATE strapdown_separate)
-  else()
-    target_sources(${target} PRIVATE ${strapdown_separate_sources})
-    set_source_files_properties(${strapdown_separate_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-    target_compile_definitions(${target} PRIVATE STRAPDOWN_SEPARATE_COMPILATION=1)
-  endif()
+  # The library's separately compiled instances (strapdown_budget's too):
+  # compiled first, before the batches (a Makefile build holds a target's
+  # files back until the objects it links are built), which in the
+  # sanitizer pass is beside the Python steps, on what they leave idle.
+  target_link_libraries(${target} PRIVATE strapdown_separate)
   get_target_property(sources ${target} SOURCES)
   if(STRAPDOWN_CLI_IN_TESTS AND "test_cli.cpp" IN_LIST sources)
     set(link "$<TARGET_FILE_DIR:${target}>/strapdown_budget")
