@@ -99,18 +99,15 @@ endfunction()
 
 # The heaviest instances of the library's templates, each in a file of its
 # own (src/separate_*.cpp: the aided filter; the table registry's writers
-# by RK4 and by CVODE),
-# compiled once for this project's programs (the CLI, the tests, the Python
-# extension, the benchmark), whose files then declare them extern
-# (STRAPDOWN_SEPARATE_COMPILATION, docs/library.md): the programs' largest
-# files compile without them, and the two beside each other. Objects, not
-# an archive, built only for a program that links them. A user's program
-# includes the headers alone, or does the same.
-set(strapdown_separate_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_tables.cpp
-                               ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_tables_cvode.cpp
-                               ${CMAKE_CURRENT_SOURCE_DIR}/src/separate_aided.cpp)
+# by RK4 and by CVODE), compiled once for this project's programs (the CLI,
+# the tests, the Python extension, the benchmark), whose files then declare
+# them extern (STRAPDOWN_SEPARATE_COMPILATION, docs/library.md): the
+# programs' largest files compile without them, and the three beside each
+# other. Objects, not an archive, built only for a program that links them.
+# A user's program includes the headers alone, or does the same.
 if(TARGET strapdown_io)
-  add_library(strapdown_separate OBJECT EXCLUDE_FROM_ALL ${strapdown_separate_sources})
+  add_library(strapdown_separate OBJECT EXCLUDE_FROM_ALL src/separate_tables.cpp src/separate_tables_cvode.cpp
+                                                         src/separate_aided.cpp)
   target_link_libraries(strapdown_separate PUBLIC strapdown)
   strapdown_io_headers(strapdown_separate)
   target_compile_definitions(strapdown_separate PUBLIC STRAPDOWN_SEPARATE_COMPILATION=1)
@@ -189,10 +186,9 @@ if(STRAPDOWN_BUILD_BENCHMARKS AND TARGET strapdown_io)
     # Outside the default build (scripts/bench.sh builds it): it is no test,
     # and its one TU was a fifth of the build's compile time.
     add_executable(strapdown_bench EXCLUDE_FROM_ALL bench/bench_budget.cpp)
-    target_link_libraries(strapdown_bench PRIVATE strapdown::io benchmark::benchmark
+    target_link_libraries(strapdown_bench PRIVATE strapdown::io strapdown_separate benchmark::benchmark
                           $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
     target_compile_options(strapdown_bench PRIVATE ${strapdown_flags})
-    target_link_libraries(strapdown_bench PRIVATE strapdown_separate)
     target_compile_definitions(strapdown_bench PRIVATE STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   else()
     message(STATUS "Google Benchmark not found (Debian: libbenchmark-dev): no strapdown_bench")

@@ -2,8 +2,8 @@
 // for each of the config's trajectories), compiled once for the programs of
 // this project that define STRAPDOWN_SEPARATE_COMPILATION; the headers
 // declare them extern there (docs/library.md). Those flown by CVODE are
-// src/separate_tables_cvode.cpp: the registry is the longest of these files
-// to compile (7 min in the sanitizer pass as one), so it is two.
+// src/separate_tables_cvode.cpp: as one file the registry compiled longest
+// of these (4 min alone in the sanitizer pass), so it is two.
 
 #include "strapdown/io/tables.hpp"
 

@@ -15,8 +15,8 @@ option(STRAPDOWN_TEST_LONG_DOUBLE "Test the budget in long double against double
 target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_TEST_LONG_DOUBLE=$<BOOL:${STRAPDOWN_TEST_LONG_DOUBLE}>)
 # And the two files each links, compiled once: Catch's main (catch_main.cpp)
 # and the config reader (support.cpp, support_config.hpp: it was 22 of the
-# 29 s a test file took to compile at -O3). Each links the library's
-# separately compiled instances too (strapdown_separate, CMakeLists.txt).
+# 29 s a test file took to compile at -O3). Each also links the library's
+# separately compiled instances (strapdown_separate, CMakeLists.txt).
 set(strapdown_test_common catch_main.cpp support.cpp)
 
 # In this order the sanitizer pass's two batches (.ci/run), thirteen files
@@ -70,10 +70,9 @@ endif()
 function(strapdown_test_target target)
   target_link_libraries(${target} PRIVATE strapdown_test_deps)
   target_compile_options(${target} PRIVATE ${strapdown_flags})
-  # The library's separately compiled instances (strapdown_budget's too):
-  # compiled first, before the batches (a Makefile build holds a target's
-  # files back until the objects it links are built), which in the
-  # sanitizer pass is beside the Python steps, on what they leave idle.
+  # The library's separately compiled instances (strapdown_budget's too),
+  # compiled before the batches: a Makefile build holds a target's files
+  # back until the objects it links are built.
   target_link_libraries(${target} PRIVATE strapdown_separate)
   get_target_property(sources ${target} SOURCES)
   if(STRAPDOWN_CLI_IN_TESTS AND "test_cli.cpp" IN_LIST sources)
