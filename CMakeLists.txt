@@ -99,15 +99,17 @@ endfunction()
 
 # The heaviest instances of the library's templates, each in a file of its
 # own (src/separate_*.cpp: the aided filter; the table registry's writers
-# by RK4 and by CVODE), compiled once for this project's programs (the CLI,
+# by RK4 and by CVODE; the flights they share with each other and with the
+# CLI and the tests, strapdown/instances.hpp), compiled once for this
+# project's programs (the CLI,
 # the tests, the Python extension, the benchmark), whose files then declare
 # them extern (STRAPDOWN_SEPARATE_COMPILATION, docs/library.md): the
-# programs' largest files compile without them, and the three beside each
+# programs' largest files compile without them, and the four beside each
 # other. Objects, not an archive, built only for a program that links them.
 # A user's program includes the headers alone, or does the same.
 if(TARGET strapdown_io)
   add_library(strapdown_separate OBJECT EXCLUDE_FROM_ALL src/separate_tables.cpp src/separate_tables_cvode.cpp
-                                                         src/separate_aided.cpp)
+                                                         src/separate_aided.cpp src/separate_flights.cpp)
   target_link_libraries(strapdown_separate PUBLIC strapdown)
   strapdown_io_headers(strapdown_separate)
   target_compile_definitions(strapdown_separate PUBLIC STRAPDOWN_SEPARATE_COMPILATION=1)

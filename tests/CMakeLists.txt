@@ -18,6 +18,16 @@ target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_TEST_LONG_DOU
 # 29 s a test file took to compile at -O3). Each also links the library's
 # separately compiled instances (strapdown_separate, CMakeLists.txt).
 set(strapdown_test_common catch_main.cpp support.cpp)
+# Catch's main holds the whole of Catch (CATCH_CONFIG_RUNNER), not this
+# project's code: compiled without optimisation (27 s against 48 s at -O3;
+# the runner's speed is no test's) and, in a build with sanitizers (.ci/run),
+# without them (68 s there): ASan takes uninstrumented files, whose
+# allocations it still checks.
+set(strapdown_catch_main_options -O0)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  list(APPEND strapdown_catch_main_options -fno-sanitize=all)
+endif()
+set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS "${strapdown_catch_main_options}")
 
 # In this order the sanitizer pass's two batches (.ci/run), thirteen files
 # each, take about as long: test_aided, test_cli, test_ephemeris and

@@ -52,3 +52,5 @@
 #include "strapdown/analysis/target.hpp"
 #include "strapdown/analysis/targeting.hpp"
 #include "strapdown/analysis/export.hpp"
+
+#include "strapdown/instances.hpp"  // declarations only, with STRAPDOWN_SEPARATE_COMPILATION

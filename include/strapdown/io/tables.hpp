@@ -13,6 +13,7 @@
 #include "strapdown/analysis/monte_carlo.hpp"
 #include "strapdown/io/samples.hpp"
 #include "strapdown/analysis/validation.hpp"
+#include "strapdown/instances.hpp"
 #include "strapdown/errors.hpp"
 #include "strapdown/io/config.hpp"
 #include "strapdown/io/csv.hpp"
