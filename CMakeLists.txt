@@ -108,15 +108,20 @@ endfunction()
 # other. Objects, not an archive, built only for a program that links them.
 # A user's program includes the headers alone, or does the same.
 if(TARGET strapdown_io)
-  add_library(strapdown_separate OBJECT EXCLUDE_FROM_ALL src/separate_tables.cpp src/separate_tables_cvode.cpp
-                                                         src/separate_aided.cpp src/separate_flights.cpp)
+  # Longest to compile first (make compiles a target's files in this order).
+  set(strapdown_separate_sources src/separate_flights.cpp src/separate_aided.cpp src/separate_tables_cvode.cpp
+                                 src/separate_tables.cpp)
+  list(TRANSFORM strapdown_separate_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+  add_library(strapdown_separate OBJECT EXCLUDE_FROM_ALL ${strapdown_separate_sources})
   target_link_libraries(strapdown_separate PUBLIC strapdown)
   strapdown_io_headers(strapdown_separate)
   target_compile_definitions(strapdown_separate PUBLIC STRAPDOWN_SEPARATE_COMPILATION=1)
   target_compile_options(strapdown_separate PRIVATE ${strapdown_flags})
-  if(STRAPDOWN_BUILD_PYTHON)  # in the extension, a shared object
-    set_target_properties(strapdown_separate PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  endif()
+  # Position-independent in every build, for the extension (a shared
+  # object) and so that the wheel's build compiles them with the very flags
+  # of the CMake build before it: with a compiler cache (the README's test
+  # command runs ccache) it gets them back instead of compiling them again.
+  set_target_properties(strapdown_separate PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 
 if(STRAPDOWN_BUILD_CLI)

@@ -29,10 +29,10 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
 endif()
 set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS "${strapdown_catch_main_options}")
 
-# In this order the sanitizer pass's two batches (.ci/run), thirteen files
-# each, take about as long: test_aided, test_cli, test_ephemeris and
-# test_cvode compile longest (clang's -fsyntax-only of each file alone: 37,
-# 34, 33 and 30 s against 19 s for test_gravity).
+# In this order two batches (-DSTRAPDOWN_TEST_BATCHES=2), thirteen files
+# each, take about as long to compile sanitized: test_aided, test_cli,
+# test_ephemeris and test_cvode compile longest (clang's -fsyntax-only of
+# each file alone: 37, 34, 33 and 30 s against 19 s for test_gravity).
 set(strapdown_test_names paper propagate instrument_errors error_matrix injection budget requirements breakdown
     validation config monte_carlo aided ephemeris cli sampled gravity ccsds covariance datasheet launch_site
     targeting random rk4 vehicle navigation)
@@ -50,9 +50,9 @@ endif()
 # file. Measured on two cores at -O3: the test objects in 74 s against 333 s
 # for one executable per file. One batch (the default) is 22 % less
 # compile than two at -O3 and 27 % less under the sanitizers, and on two
-# cores it compiles beside strapdown_budget and the two common files; the
-# sanitizer pass of .ci/run, which has no CLI TU to set beside it, takes
-# two. Every ctest name still carries its
+# cores it compiles beside strapdown_budget and the two common files (in
+# the sanitizer pass of .ci/run, which has no CLI, beside the separate
+# instances). Every ctest name still carries its
 # file's family as a prefix ("paper: ..."): each file's tests are discovered
 # by Catch's file-name tag (-# gives [#test_paper]), so `ctest -R paper` runs
 # one family. -DSTRAPDOWN_TEST_UNITY=OFF builds one executable per file
@@ -80,10 +80,20 @@ endif()
 function(strapdown_test_target target)
   target_link_libraries(${target} PRIVATE strapdown_test_deps)
   target_compile_options(${target} PRIVATE ${strapdown_flags})
-  # The library's separately compiled instances (strapdown_budget's too),
-  # compiled before the batches: a Makefile build holds a target's files
-  # back until the objects it links are built.
-  target_link_libraries(${target} PRIVATE strapdown_separate)
+  # The library's separately compiled instances (CMakeLists.txt). Where the
+  # CLI links them too, the object library, compiled once for both and
+  # before the batches (a Makefile build holds a target's files back until
+  # the objects it links are built). Without a CLI target
+  # (STRAPDOWN_CLI_IN_TESTS, the sanitizer pass) test_all is their one
+  # program and compiles them as its own sources, on the core beside its
+  # batch instead of before it.
+  if(STRAPDOWN_CLI_IN_TESTS AND STRAPDOWN_TEST_UNITY)
+    target_sources(${target} PRIVATE ${strapdown_separate_sources})
+    set_source_files_properties(${strapdown_separate_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    target_compile_definitions(${target} PRIVATE STRAPDOWN_SEPARATE_COMPILATION=1)
+  else()
+    target_link_libraries(${target} PRIVATE strapdown_separate)
+  endif()
   get_target_property(sources ${target} SOURCES)
   if(STRAPDOWN_CLI_IN_TESTS AND "test_cli.cpp" IN_LIST sources)
     set(link "$<TARGET_FILE_DIR:${target}>/strapdown_budget")

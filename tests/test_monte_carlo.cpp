@@ -79,21 +79,24 @@ TEST_CASE("a sample is the same bits in any lane, any batch and at any thread co
   CHECK(same(monte_carlo(cfg.mission(), cfg.instruments, 13, 5, step_s, 2).samples[12], all[12]));
 }
 
-TEST_CASE("the flights in lanes are the previous one-at-a-time flights to 1e-12", "[physics]") {
+TEST_CASE("the flights in lanes are the previous one-at-a-time flights to 1e-11", "[physics]") {
   // The reference flies truth and indicated as one Eigen vector with the
   // generic Rk4, the package as Eigen products: the same equations in
   // another order of operations. Each sample's dR and dV (inertial) within
-  // 1e-12 of their magnitudes; the measured difference is 0 to 2e-13,
-  // where the reference itself moves by up to 1e-11 between a build with
-  // fused multiply-adds and one without (-ffp-contract=off): a rounding
-  // difference of r (7e6 m) in one step is 1e-9 m, carried to injection.
-  // For the memo's package (drawn coefficients only) and with noise.
-  // Under the sanitizers (-O1, a coarser step: g++ 12 forms no fused
-  // multiply-adds there, clang 14 fuses within an expression) the two round
-  // differently again: up to 3.4e-12 measured with g++, 1.2e-12 with clang,
-  // bar 1e-11, the reference's own floor.
+  // 1e-11 of their magnitudes, the reference's own floor: it moves by up
+  // to 1e-11 between a build with fused multiply-adds and one without
+  // (-ffp-contract=off), a rounding difference of r (7e6 m) in one step
+  // being 1e-9 m, carried to injection. Which multiply-adds the compiler
+  // fuses depends on what it inlines, and so on the file the flights are
+  // compiled in: the same code measured 2e-13 at most with the samples
+  // compiled in the tests' unity batch, 7.2e-13 in this file compiled
+  // alone, and 1.8e-12 with the samples in src/separate_flights.cpp (g++
+  // 12 -O3; the bar was 1e-12 until then). For the memo's package (drawn
+  // coefficients only) and with noise. Under the sanitizers (-O1, a
+  // coarser step: g++ 12 forms no fused multiply-adds there, clang 14
+  // fuses within an expression): up to 3.4e-12 with g++, 1.2e-12 with clang.
   const double step_s = test::sanitized ? 0.1 : 0.02;
-  const double bar = test::sanitized ? 1e-11 : 1e-12;
+  const double bar = 1e-11;
   const std::size_t n = 8;
   for (const io::Config* cfg : {&test::nominal_config(), &noisy_config()}) {
     const Missiond& m = cfg->mission();
