@@ -83,11 +83,11 @@ function(strapdown_test_target target)
   # The library's separately compiled instances (CMakeLists.txt). Where the
   # CLI links them too, the object library, compiled once for both and
   # before the batches (a Makefile build holds a target's files back until
-  # the objects it links are built). Without a CLI target
-  # (STRAPDOWN_CLI_IN_TESTS, the sanitizer pass) test_all is their one
-  # program and compiles them as its own sources, on the core beside its
-  # batch instead of before it.
-  if(STRAPDOWN_CLI_IN_TESTS AND STRAPDOWN_TEST_UNITY)
+  # the objects it links are built). Without a CLI target (the sanitizer
+  # pass: STRAPDOWN_CLI_IN_TESTS) test_all is their one program and
+  # compiles them as its own sources, on the core beside its batch instead
+  # of before it.
+  if(STRAPDOWN_TEST_UNITY AND NOT TARGET strapdown_budget)
     target_sources(${target} PRIVATE ${strapdown_separate_sources})
     set_source_files_properties(${strapdown_separate_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
     target_compile_definitions(${target} PRIVATE STRAPDOWN_SEPARATE_COMPILATION=1)
