@@ -35,6 +35,43 @@ TEST_CASE("doubling a coefficient doubles its row", "[physics]") {
   }
 }
 
+TEST_CASE("an analysis without an aiding argument is the one with an empty Aiding, to the bit", "[physics]") {
+  // Without the argument the aided branch is not compiled (NoAiding,
+  // aiding.hpp); with an Aiding that has no sensor it is compiled and not
+  // taken (the CLI's and the Python package's path). The two must be one
+  // computation: every cell equal, not close.
+  const io::Config cfg = test::load_config(test::source_path("configs/memo_hg1700.yaml"));
+  const Aiding none;
+  const double h = 0.1;
+  const auto same_columns = [](const ErrorColumns<double>& a, const ErrorColumns<double>& b) {
+    return a.dv_m_s == b.dv_m_s && a.dr_m == b.dr_m && a.dH_m == b.dH_m && a.E == b.E && a.da_m == b.da_m &&
+           a.de == b.de && a.dplane_rad == b.dplane_rad;
+  };
+  const auto same_rows = [&](const std::vector<BudgetRowd>& a, const std::vector<BudgetRowd>& b) {
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      INFO(group_name(a[i].group) << "," << a[i].coefficient);
+      CHECK(a[i].coefficient == b[i].coefficient);
+      CHECK(same_columns(a[i], b[i]));
+    }
+  };
+  same_rows(budget(cfg.mission(), cfg.instruments, h), budget(cfg.mission(), cfg.instruments, h, Frame::local, none));
+  same_rows(sensitivity(cfg.mission(), cfg.instruments, h),
+            sensitivity(cfg.mission(), cfg.instruments, h, Frame::local, none));
+  const std::vector<SourceImpactd> a = per_source(cfg.mission(), cfg.instruments, h);
+  const std::vector<SourceImpactd> b = per_source(cfg.mission(), cfg.instruments, h, Frame::local, none);
+  REQUIRE(a.size() == b.size());
+  REQUIRE(a.size() > 24);  // the memo's terms and the datasheet's
+  for (std::size_t i = 0; i < a.size(); ++i) CHECK(same_columns(a[i], b[i]));
+  CHECK(injection_covariance(cfg.mission(), cfg.instruments, h) ==
+        injection_covariance(cfg.mission(), cfg.instruments, h, Frame::local, none));
+  const std::vector<OrbitRowd> oa = orbit_budget(cfg.mission(), cfg.instruments, h).rows;
+  const std::vector<OrbitRowd> ob = orbit_budget(cfg.mission(), cfg.instruments, h, none).rows;
+  REQUIRE(oa.size() == ob.size());
+  for (std::size_t i = 0; i < oa.size(); ++i)
+    CHECK(((oa[i].change.array() == ob[i].change.array()) || (oa[i].change.array().isNaN() && ob[i].change.array().isNaN())).all());
+}
+
 TEST_CASE("Table 5 is Table 3 times the coefficient (eqs. 30-35)", "[physics]") {
   // The memo's package has one value per coefficient on every axis it
   // applies, so each budget row is the unit row times that value.

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace strapdown {
@@ -69,6 +70,25 @@ struct Aiding {
 
   bool any() const { return gnss || star_tracker; }
 };
+
+/// The `aiding` argument of an analysis (budget.hpp, breakdown.hpp) whose
+/// caller gives none: no sensor, known when the program is compiled, so
+/// that a program that never aids compiles none of the aided filter
+/// (aided.hpp's templates: examples/memo_budget.cpp compiles in 48 s, not
+/// 119 s, at g++ 12's -O3). The same results as an empty Aiding.
+struct NoAiding {
+  static constexpr bool any() { return false; }
+};
+
+/// Whether an analysis's `aiding` argument of type A (Aiding or NoAiding)
+/// can carry a sensor: its aided branch is compiled only then.
+template <typename A>
+inline constexpr bool may_aid_v = std::is_same_v<A, Aiding>;
+
+template <typename A>
+constexpr void check_aiding_type() {
+  static_assert(std::is_same_v<A, Aiding> || std::is_same_v<A, NoAiding>, "aiding is an Aiding (or none: NoAiding)");
+}
 
 /// The name of a deterministic coefficient in `aiding.estimate`: its
 /// budget row's `group.coefficient` (gyro.e0, accelerometer.bias,

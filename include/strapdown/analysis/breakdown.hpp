@@ -40,10 +40,11 @@ struct PhaseBreakdown {
 /// windowed source an error the filter does not know of; that is the
 /// coefficient's own error only for a considered one (the filter never
 /// updates it), so `aiding.estimate` must be empty (std::invalid_argument).
-template <typename Trajectory, typename Propagator>
+template <typename Trajectory, typename Propagator, typename A = NoAiding>
 PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrorsd& errors,
                                const Propagator& propagator, Frame frame = Frame::local,
-                               const Aiding& aiding = {}) {
+                               const A& aiding = {}) {
+  check_aiding_type<A>();
   PhaseBreakdown out;
   out.phases = mission.phases();
   for (const Sourced& s : sources(errors))
@@ -54,16 +55,19 @@ PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrors
       out.sources.push_back(w);
     }
   Propagationd prop;
-  if (aiding.any()) {
-    if (!aiding.estimate.empty())
-      throw std::invalid_argument("phase_breakdown: an estimated term's error has no split by phase");
-    AidedCovariance<double> a =
-        aided_covariance(mission, errors, aiding, out.sources, aided_step_s<double>(as_propagator<double>(propagator)));
-    prop = std::move(a.flight);
-    prop.errors = std::move(a.errors);
-  } else {
-    prop = propagator(mission, out.sources);
+  bool aided = false;
+  if constexpr (may_aid_v<A>) {
+    if (aiding.any()) {
+      if (!aiding.estimate.empty())
+        throw std::invalid_argument("phase_breakdown: an estimated term's error has no split by phase");
+      AidedCovariance<double> a = aided_covariance(mission, errors, aiding, out.sources,
+                                                   aided_step_s<double>(as_propagator<double>(propagator)));
+      prop = std::move(a.flight);
+      prop.errors = std::move(a.errors);
+      aided = true;
+    }
   }
+  if (!aided) prop = propagator(mission, out.sources);
   out.errors = prop.errors;
   const Vector3d& r = prop.nominal.r_i;
   const Vector3d& v = prop.nominal.v_i;

@@ -255,17 +255,21 @@ BudgetParts<T> aided_parts(const Trajectory& mission, const InstrumentErrors<T>&
 /// terms from one pass (propagate_with_covariance); another's sources are
 /// its own, and the random terms get an RK4 pass at its random_step_s.
 /// With `aiding` (any sensor), the parts through the filter (aided_parts)
-/// at the propagator's aided_step_s.
-template <typename Trajectory, typename T, typename P>
+/// at the propagator's aided_step_s. Without the argument (NoAiding,
+/// aiding.hpp) none of the filter is compiled; so for every analysis below.
+template <typename Trajectory, typename T, typename P, typename A = NoAiding>
 BudgetParts<T> budget_parts(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                            const P& step_or_propagator, Frame frame, const Aiding& aiding = {}) {
+                            const P& step_or_propagator, Frame frame, const A& aiding = {}) {
+  check_aiding_type<A>();
   const auto propagator = as_propagator<T>(step_or_propagator);
   check_propagator<decltype(propagator), Trajectory>();
-  if (aiding.any()) {
-    if constexpr (std::is_same_v<T, double>)
-      return aided_parts(mission, errors, aiding, sources(errors), errors, aided_step_s<T>(propagator), frame);
-    else
-      throw std::invalid_argument("the aided filter is computed in double only");
+  if constexpr (may_aid_v<A>) {
+    if (aiding.any()) {
+      if constexpr (std::is_same_v<T, double>)
+        return aided_parts(mission, errors, aiding, sources(errors), errors, aided_step_s<T>(propagator), frame);
+      else
+        throw std::invalid_argument("the aided filter is computed in double only");
+    }
   }
   BudgetParts<T> b;
   b.sources = sources(errors);
@@ -306,10 +310,10 @@ std::vector<BudgetRow<T>> budget_rows(const Trajectory& mission, const Instrumen
 /// `aiding`, every row is through the aided filter's gains (aided.hpp),
 /// each sensor's noise has a row, and the totals are the roots of the
 /// filter's covariance.
-template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
+template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T), typename A = NoAiding>
 std::vector<BudgetRow<T>> budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                  const Propagator& propagator = {}, Frame frame = Frame::local,
-                                 const Aiding& aiding = {}) {
+                                 const A& aiding = {}) {
   return budget_rows(mission, errors, budget_parts(mission, errors, propagator, frame, aiding), frame);
 }
 
@@ -327,9 +331,9 @@ struct OrbitBudget {
 /// Jacobian, RSS over the coefficient's sources; a random term's 1 sigma
 /// from J P J'. FrameError when R x V vanishes at injection (no orbit
 /// plane).
-template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
+template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T), typename A = NoAiding>
 OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
-                            const Propagator& propagator = {}, const Aiding& aiding = {}) {
+                            const Propagator& propagator = {}, const A& aiding = {}) {
   const BudgetParts<T> b = budget_parts(mission, errors, propagator, Frame::inertial, aiding);
   const NavState<T>& x = b.propagation.nominal;
   if (!(x.r_i.cross(x.v_i).norm() > T(1e-12) * x.r_i.norm() * x.v_i.norm()))
@@ -374,10 +378,10 @@ OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>
 /// The total injection covariance of (dR, dV), SI, in `frame` (local:
 /// vertical, horizontal, cross-track at the nominal injection state): every
 /// deterministic source as 1 sigma (y y') plus every random term's.
-template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
+template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T), typename A = NoAiding>
 Matrix6<T> injection_covariance(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                 const Propagator& propagator = {}, Frame frame = Frame::local,
-                                const Aiding& aiding = {}) {
+                                const A& aiding = {}) {
   const BudgetParts<T> b = budget_parts(mission, errors, propagator, Frame::inertial, aiding);
   Matrix6<T> P = b.random.total();
   for (const ErrorState<T>& e : b.propagation.errors) P += outer_covariance(e.dr_i, e.dv_i);
@@ -406,24 +410,28 @@ InstrumentErrors<T> unit_errors(const InstrumentErrors<T>& errors, T g0) {
 /// applies it, no totals. With `aiding`, through the gains of the filter
 /// of `errors` (so linear in each coefficient: the budget's row divided by
 /// the value), without the sensors' rows.
-template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
+template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T), typename A = NoAiding>
 std::vector<BudgetRow<T>> sensitivity(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                       const Propagator& propagator = {}, Frame frame = Frame::local,
-                                      const Aiding& aiding = {}) {
+                                      const A& aiding = {}) {
+  check_aiding_type<A>();
   const InstrumentErrors<T> unit = unit_errors(errors, mission.constants.g0_m_s2);
   std::vector<BudgetRow<T>> rows;
-  if (aiding.any()) {
-    if constexpr (std::is_same_v<T, double>) {
-      BudgetParts<T> b = aided_parts(mission, errors, aiding, sources(unit), unit,
-                                     aided_step_s<T>(as_propagator<T>(propagator)), frame);
-      b.noise.clear();
-      rows = budget_rows(mission, unit, b, frame);
-    } else {
-      throw std::invalid_argument("the aided filter is computed in double only");
+  bool aided = false;
+  if constexpr (may_aid_v<A>) {
+    if (aiding.any()) {
+      if constexpr (std::is_same_v<T, double>) {
+        BudgetParts<T> b = aided_parts(mission, errors, aiding, sources(unit), unit,
+                                       aided_step_s<T>(as_propagator<T>(propagator)), frame);
+        b.noise.clear();
+        rows = budget_rows(mission, unit, b, frame);
+        aided = true;
+      } else {
+        throw std::invalid_argument("the aided filter is computed in double only");
+      }
     }
-  } else {
-    rows = budget(mission, unit, propagator, frame);
   }
+  if (!aided) rows = budget(mission, unit, propagator, frame);
   rows.erase(std::remove_if(rows.begin(), rows.end(), [](const BudgetRow<T>& r) { return r.total; }), rows.end());
   return rows;
 }
@@ -470,10 +478,11 @@ std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Propaga
 /// The same, then every axis or element of the datasheet terms configured
 /// in `errors` at one unit: a deterministic one signed, a random one as
 /// 1-sigma per unit of its PSD root (or sigma), by axis.
-template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T)>
+template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T), typename A = NoAiding>
 std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                         const Propagator& step_or_propagator = {}, Frame frame = Frame::local,
-                                        const Aiding& aiding = {}) {
+                                        const A& aiding = {}) {
+  check_aiding_type<A>();
   const auto propagator = as_propagator<T>(step_or_propagator);
   const T g0 = mission.constants.g0_m_s2;
   const InstrumentErrors<T> unit = unit_datasheet_terms(errors, g0);
@@ -481,17 +490,22 @@ std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Instrum
   for (const Source<T>& s : sources(unit)) src.push_back(s);
   std::vector<SourceImpact<T>> out;
   RandomCovariance<T> random;
-  if (aiding.any()) {
-    // Through the gains of the filter of `errors`: a term it does not
-    // carry is an error it does not know of.
-    if constexpr (std::is_same_v<T, double>) {
-      BudgetParts<T> b = aided_parts(mission, errors, aiding, src, unit, aided_step_s<T>(propagator), frame);
-      out = std::move(b.impacts);
-      random = std::move(b.random);
-    } else {
-      throw std::invalid_argument("the aided filter is computed in double only");
+  bool aided = false;
+  if constexpr (may_aid_v<A>) {
+    if (aiding.any()) {
+      // Through the gains of the filter of `errors`: a term it does not
+      // carry is an error it does not know of.
+      if constexpr (std::is_same_v<T, double>) {
+        BudgetParts<T> b = aided_parts(mission, errors, aiding, src, unit, aided_step_s<T>(propagator), frame);
+        out = std::move(b.impacts);
+        random = std::move(b.random);
+        aided = true;
+      } else {
+        throw std::invalid_argument("the aided filter is computed in double only");
+      }
     }
-  } else {
+  }
+  if (!aided) {
     out = source_impacts(propagator(mission, src), src, mission.constants.mu_m3_s2, frame);
     random = random_covariance(mission, unit, T(propagator.random_step_s()));
   }
