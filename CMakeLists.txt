@@ -100,17 +100,18 @@ endfunction()
 # The heaviest instances of the library's templates, each in a file of its
 # own (src/separate_*.cpp: the aided filter; the table registry's writers
 # by RK4 and by CVODE; the flights they share with each other and with the
-# CLI and the tests, strapdown/instances.hpp), compiled once for this
+# CLI and the tests, strapdown/instances.hpp; the io functions called
+# whole, the config reader and the registry's entry points), compiled once for this
 # project's programs (the CLI,
 # the tests, the Python extension, the benchmark), whose files then declare
 # them extern (STRAPDOWN_SEPARATE_COMPILATION, docs/library.md): the
-# programs' largest files compile without them, and the four beside each
+# programs' largest files compile without them, and the five beside each
 # other. Objects, not an archive, built only for a program that links them.
 # A user's program includes the headers alone, or does the same.
 if(TARGET strapdown_io)
   # Longest to compile first (make compiles a target's files in this order).
   set(strapdown_separate_sources src/separate_flights.cpp src/separate_aided.cpp src/separate_tables_cvode.cpp
-                                 src/separate_tables.cpp)
+                                 src/separate_tables.cpp src/separate_io.cpp)
   list(TRANSFORM strapdown_separate_sources PREPEND ${PROJECT_SOURCE_DIR}/)
   add_library(strapdown_separate OBJECT EXCLUDE_FROM_ALL ${strapdown_separate_sources})
   target_link_libraries(strapdown_separate PUBLIC strapdown)

@@ -14,9 +14,10 @@ target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_SOURCE_DIR="$
 option(STRAPDOWN_TEST_LONG_DOUBLE "Test the budget in long double against double (test_propagate)" ON)
 target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_TEST_LONG_DOUBLE=$<BOOL:${STRAPDOWN_TEST_LONG_DOUBLE}>)
 # And the two files each links, compiled once: Catch's main (catch_main.cpp)
-# and the config reader (support.cpp, support_config.hpp: it was 22 of the
-# 29 s a test file took to compile at -O3). Each also links the library's
-# separately compiled instances (strapdown_separate, CMakeLists.txt).
+# and the tests' config helpers (support.cpp, support_config.hpp: with the
+# config reader inline it was 22 of the 29 s a test file took to compile at
+# -O3; the reader is now src/separate_io.cpp's). Each also links the
+# library's separately compiled instances (strapdown_separate, CMakeLists.txt).
 set(strapdown_test_common catch_main.cpp support.cpp)
 # Catch's main holds the whole of Catch (CATCH_CONFIG_RUNNER), not this
 # project's code: compiled without optimisation (27 s against 48 s at -O3;

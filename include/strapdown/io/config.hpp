@@ -34,6 +34,24 @@
 #include <variant>
 #include <vector>
 
+/// The io functions a program calls whole (the config reader, the table
+/// registry's entry points: STRAPDOWN_IO_INLINE) are inline, compiled in
+/// every file that calls them. With STRAPDOWN_SEPARATE_COMPILATION
+/// (docs/library.md) they are plain functions, defined in the one file
+/// that also defines STRAPDOWN_IO_DEFINITIONS (this project's
+/// src/separate_io.cpp); the other files see their declarations and none
+/// of the readers behind them (STRAPDOWN_IO_DEFINED).
+#ifdef STRAPDOWN_SEPARATE_COMPILATION
+#define STRAPDOWN_IO_INLINE
+#else
+#define STRAPDOWN_IO_INLINE inline
+#endif
+#if !defined(STRAPDOWN_SEPARATE_COMPILATION) || defined(STRAPDOWN_IO_DEFINITIONS)
+#define STRAPDOWN_IO_DEFINED 1
+#else
+#define STRAPDOWN_IO_DEFINED 0
+#endif
+
 namespace strapdown::io {
 
 /// A warning with the same position format as ConfigError.
@@ -428,6 +446,39 @@ inline std::optional<int> g_sensitive_axis_named(const std::string& name) {
   return std::nullopt;
 }
 
+/// Parses a configuration from YAML text; `name` is used in messages, and
+/// relative file names in it resolve against `base_dir`.
+STRAPDOWN_IO_INLINE Config parse_config(const std::string& yaml_text, const std::string& name,
+                                        const std::string& base_dir);
+
+/// Parses a configuration from YAML text; `name` is used in messages, and
+/// relative file names in it resolve against name's folder.
+STRAPDOWN_IO_INLINE Config parse_config(const std::string& yaml_text, const std::string& name);
+
+/// `cfg` with its instruments replaced by `yaml_text`'s: the map of a
+/// config's `instruments` section (or the name of a YAML file that holds
+/// it, resolved against `base_dir`), in the config's units. `name` is
+/// used in messages. The nominal, integration and requirements stay.
+STRAPDOWN_IO_INLINE Config with_instruments(Config cfg, const std::string& yaml_text, const std::string& name,
+                                            const std::string& base_dir);
+
+/// `cfg` flying the trajectory of `f` (samples read from `name`, with the
+/// line of each for messages) instead of its own nominal, in `model`'s
+/// gravity: the built-in vehicle, its events and its targeting go; the
+/// constants, instruments, integration and requirements stay. end_s:
+/// injection (NaN: the last sample); g_sensitive_axis as the config's
+/// trajectory.g_sensitive_axis (own_axis, or 0, 1, 2 for x, y, z). Throws
+/// as install_trajectory, and ConfigError at `aiding` for a window of it
+/// outside the new flight.
+STRAPDOWN_IO_INLINE Config with_trajectory(Config cfg, TrajectoryFile f, const std::string& name, GravityModel model,
+                                           double end_s = std::numeric_limits<double>::quiet_NaN(),
+                                           double max_force_error = default_max_force_error_m_s2,
+                                           int g_sensitive_axis = own_axis);
+
+/// Reads and parses a configuration file.
+STRAPDOWN_IO_INLINE Config load_config(const std::string& path);
+
+#if STRAPDOWN_IO_DEFINED
 namespace detail {
 inline GravityModel gravity_model(const Reader& rd, const YAML::Node& n, const std::string& key) {
   const std::string g = rd.text(n, key);
@@ -1084,9 +1135,8 @@ inline Aiding read_aiding(const Reader& rd, const YAML::Node& in, double t0, dou
 }
 }  // namespace detail
 
-/// Parses a configuration from YAML text; `name` is used in messages, and
-/// relative file names in it resolve against `base_dir`.
-inline Config parse_config(const std::string& yaml_text, const std::string& name, const std::string& base_dir) {
+STRAPDOWN_IO_INLINE Config parse_config(const std::string& yaml_text, const std::string& name,
+                                        const std::string& base_dir) {
   detail::Reader rd(name);
   Config cfg;
   cfg.path = name;
@@ -1133,18 +1183,12 @@ inline Config parse_config(const std::string& yaml_text, const std::string& name
   return cfg;
 }
 
-/// Parses a configuration from YAML text; `name` is used in messages, and
-/// relative file names in it resolve against name's folder.
-inline Config parse_config(const std::string& yaml_text, const std::string& name) {
+STRAPDOWN_IO_INLINE Config parse_config(const std::string& yaml_text, const std::string& name) {
   return parse_config(yaml_text, name, std::filesystem::path(name).parent_path().string());
 }
 
-/// `cfg` with its instruments replaced by `yaml_text`'s: the map of a
-/// config's `instruments` section (or the name of a YAML file that holds
-/// it, resolved against `base_dir`), in the config's units. `name` is
-/// used in messages. The nominal, integration and requirements stay.
-inline Config with_instruments(Config cfg, const std::string& yaml_text, const std::string& name,
-                               const std::string& base_dir) {
+STRAPDOWN_IO_INLINE Config with_instruments(Config cfg, const std::string& yaml_text, const std::string& name,
+                                            const std::string& base_dir) {
   const YAML::Node node = detail::load_yaml(yaml_text, name);
   if (!node || node.IsNull()) throw ConfigError(name, 0, 0, "empty; expected the instruments map (gyro, accelerometer)");
   Config in;  // the reader's context: the name, the folder, the constants
@@ -1156,17 +1200,8 @@ inline Config with_instruments(Config cfg, const std::string& yaml_text, const s
   return cfg;
 }
 
-/// `cfg` flying the trajectory of `f` (samples read from `name`, with the
-/// line of each for messages) instead of its own nominal, in `model`'s
-/// gravity: the built-in vehicle, its events and its targeting go; the
-/// constants, instruments, integration and requirements stay. end_s:
-/// injection (NaN: the last sample); g_sensitive_axis as the config's
-/// trajectory.g_sensitive_axis (own_axis, or 0, 1, 2 for x, y, z). Throws
-/// as install_trajectory, and ConfigError at `aiding` for a window of it
-/// outside the new flight.
-inline Config with_trajectory(Config cfg, TrajectoryFile f, const std::string& name, GravityModel model,
-                              double end_s = std::numeric_limits<double>::quiet_NaN(),
-                              double max_force_error = default_max_force_error_m_s2, int g_sensitive_axis = own_axis) {
+STRAPDOWN_IO_INLINE Config with_trajectory(Config cfg, TrajectoryFile f, const std::string& name, GravityModel model,
+                                           double end_s, double max_force_error, int g_sensitive_axis) {
   cfg.targeting.reset();
   cfg.event_keys.clear();
   cfg.trajectory_path = name;
@@ -1191,9 +1226,9 @@ inline Config with_trajectory(Config cfg, TrajectoryFile f, const std::string& n
   return cfg;
 }
 
-/// Reads and parses a configuration file.
-inline Config load_config(const std::string& path) {
+STRAPDOWN_IO_INLINE Config load_config(const std::string& path) {
   return parse_config(read_text_file(path, max_config_bytes, {"config file", "; a config is a few kB", "YAML"}), path);
 }
+#endif  // STRAPDOWN_IO_DEFINED
 
 }  // namespace strapdown::io

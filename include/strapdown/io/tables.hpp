@@ -354,87 +354,16 @@ struct TableInfo {
 };
 
 /// Every table, in the registry's order.
-inline std::vector<TableInfo> tables() {
-  std::vector<TableInfo> out;
-  std::apply([&](const auto&... t) { (out.push_back({t.name, t.help, t.options, t.flies_rk4}), ...); },
-             table_registry());
-  return out;
-}
+STRAPDOWN_IO_INLINE std::vector<TableInfo> tables();
 
 /// The table called `name`, or none.
-inline std::optional<TableInfo> find_table(const std::string& name) {
-  for (const TableInfo& t : tables())
-    if (t.name == name) return t;
-  return std::nullopt;
-}
+STRAPDOWN_IO_INLINE std::optional<TableInfo> find_table(const std::string& name);
 
 /// What `cfg` defines, in one line, without integrating (the CLI's
 /// --check): the nominal, the sources and random terms, the integrator
 /// (`method`, and with RK4 the step and its count), injection, and for a
 /// given trajectory how far its interpolation can be trusted.
-inline std::string config_summary(const Config& cfg, const std::string& method, double step_s) {
-  const std::size_t random = random_terms(cfg.instruments).size();
-  const std::string random_text = random ? std::to_string(random) + " random terms, " : "";
-  std::ostringstream s;
-  if (cfg.trajectory()) {
-    const SampledTrajectoryd& tr = *cfg.trajectory();
-    s << cfg.path << ": ok: trajectory " << cfg.trajectory_path
-      << (cfg.attitude_path.empty() ? "" : " with " + cfg.attitude_path) << ", " << tr.samples().size() << " samples, "
-      << format_number(tr.samples().front().t_s) << " to " << format_number(tr.samples().back().t_s)
-      << " s, " << event_intervals(tr).size() + 1 << " events, " << (cfg.trajectory_derived ? "f and w derived, " : "")
-      << name(tr.gravity) << " gravity, " << sources(cfg.instruments).size() << " sources, " << random_text << method;
-  } else {
-    s << cfg.path << ": ok: " << cfg.mission().vehicle.stages.size() << " stages, "
-      << event_intervals(cfg.mission()).size() + 1 << " events, " << cfg.mission().program.segments.size()
-      << " rate segments, " << sources(cfg.instruments).size() << " sources, " << random_text << method;
-  }
-  if (method == "rk4") {
-    check_step(cfg, step_s);
-    const std::int64_t steps = cfg.visit([&](const auto& traj) { return make_timeline(traj, step_s).total_steps(); });
-    s << " " << format_number(step_s) << " s (" << steps << " steps)";
-  }
-  s << ", injection at " << format_number(cfg.injection_time_s()) << " s";
-  if (cfg.trajectory()) {
-    // Leave-one-out estimates of the interpolation (docs/config.md); with
-    // f given, also how well it agrees with the velocities (with f derived
-    // that agreement holds by construction and says nothing).
-    const InterpolationEstimate<double> e =
-        cfg.trajectory_estimate ? *cfg.trajectory_estimate : interpolation_estimate(cfg.trajectory()->samples());
-    const auto g3 = [](double x) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.3g", x);
-      return std::string(b);
-    };
-    s << "; samples up to " << format_number(e.spacing_s) << " s apart"
-      << (cfg.trajectory_velocity_derived ? " (velocities derived from positions)" : "")
-      << "; leave-one-out errors: position " << g3(e.position_m) << " m, velocity " << g3(e.velocity_m_s)
-      << " m/s, specific force " << g3(e.force_m_s2) << " m/s^2 at t = " << format_number(e.force_at_s)
-      << " s, body rate " << g3(e.rate_rad_s) << " rad/s";
-    if (cfg.trajectory_derived) s << " (force threshold " << g3(cfg.max_force_error_m_s2) << " m/s^2)";
-    else {
-      const AccelerationCheck<double> a = acceleration_check(*cfg.trajectory());
-      s << "; largest |dV/dt - (C f + g)| " << format_number(a.largest_m_s2) << " m/s^2 at t = "
-        << format_number(a.at_s) << " s";
-    }
-  }
-  if (!cfg.requirements.empty()) s << ", " << cfg.requirements.size() << " tolerances";
-  if (cfg.aiding.any()) {
-    const double t0 = cfg.trajectory() ? cfg.trajectory()->samples().front().t_s : 0.0, tf = cfg.injection_time_s();
-    s << ", aiding:";
-    if (cfg.aiding.gnss) s << " gnss " << cfg.aiding.gnss->schedule.times(t0, tf).size() << " measurements";
-    if (cfg.aiding.star_tracker)
-      s << (cfg.aiding.gnss ? "," : "") << " star tracker " << cfg.aiding.star_tracker->schedule.times(t0, tf).size()
-        << " measurements";
-    std::size_t estimated = 0;
-    for (const Source<double>& src : sources(cfg.instruments))
-      estimated += std::count(cfg.aiding.estimate.begin(), cfg.aiding.estimate.end(), src.coefficient) > 0;
-    s << ", " << estimated << " sources estimated, " << sources(cfg.instruments).size() - estimated << " considered";
-  }
-  if (cfg.targeting)
-    s << ", targeting " << cfg.targeting->orbit.condition_count() << " orbit conditions with "
-      << cfg.targeting->free.size() << " free parameters (not solved by the check)";
-  return s.str() + "\n";
-}
+STRAPDOWN_IO_INLINE std::string config_summary(const Config& cfg, const std::string& method, double step_s);
 
 /// A table's warnings as a front end shows them, one sentence each.
 inline std::vector<std::string> warnings(const TableNotes& notes) {
@@ -509,7 +438,121 @@ inline std::optional<TargetingResult> solve_targeting(const Config& config, doub
 /// request's integrator, else the config's. InputError (ConfigError at the
 /// config's key where there is one; OptionError for an `every` the step grid
 /// does not hold), NumericalError, or the table and its notes.
-inline TableOutput make_table(const Config& config, const TableRequest& request, TableNotes& notes) {
+STRAPDOWN_IO_INLINE TableOutput make_table(const Config& config, const TableRequest& request, TableNotes& notes);
+
+/// A Monte Carlo of a config made ready once, so that a front end can fly
+/// its samples in blocks (the Python package does, to show progress and
+/// stop between blocks): the nominal flown (the targeted one when the
+/// config has `targeting`), the truth at injection and the run line. A
+/// block of samples is the same bits as in one run of the monte-carlo
+/// table (monte_carlo_samples).
+struct MonteCarloRun {
+  Config config;
+  NavState<double> truth;
+  SampleRun run;
+  /// The truth's record for integration.monte_carlo: single (truth_track).
+  std::shared_ptr<const TruthTrack> track;
+  /// The filter every sample runs when the config has `aiding` (and the
+  /// run flies it: aided_sampling_of).
+  std::shared_ptr<const AidedSampling> aided;
+
+  /// Samples first to first + count - 1 of the run's seed, on `threads`
+  /// threads (0: all cores).
+  std::vector<MonteCarloSample> fly(std::uint64_t first, std::size_t count, unsigned threads) const {
+    return config.visit([&](const auto& trajectory) {
+      return monte_carlo_samples(trajectory, truth, config.instruments, run.seed, first, count, run.step_s, threads, {},
+                                 run.frame, track.get(), aided.get());
+    });
+  }
+};
+
+/// The Monte Carlo of `config` at the RK4 step `step_s` (the config's when
+/// empty), with the filter in the loop when the config has `aiding` and
+/// `aided` (false: --aiding off). Throws what make_table throws for the
+/// monte-carlo table.
+STRAPDOWN_IO_INLINE MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<double> step_s,
+                                                      std::uint64_t seed, Frame frame, bool aided = true);
+
+// The definitions of the entry points above (STRAPDOWN_IO_INLINE, config.hpp).
+#if STRAPDOWN_IO_DEFINED
+STRAPDOWN_IO_INLINE std::vector<TableInfo> tables() {
+  std::vector<TableInfo> out;
+  std::apply([&](const auto&... t) { (out.push_back({t.name, t.help, t.options, t.flies_rk4}), ...); },
+             table_registry());
+  return out;
+}
+
+STRAPDOWN_IO_INLINE std::optional<TableInfo> find_table(const std::string& name) {
+  for (const TableInfo& t : tables())
+    if (t.name == name) return t;
+  return std::nullopt;
+}
+
+STRAPDOWN_IO_INLINE std::string config_summary(const Config& cfg, const std::string& method, double step_s) {
+  const std::size_t random = random_terms(cfg.instruments).size();
+  const std::string random_text = random ? std::to_string(random) + " random terms, " : "";
+  std::ostringstream s;
+  if (cfg.trajectory()) {
+    const SampledTrajectoryd& tr = *cfg.trajectory();
+    s << cfg.path << ": ok: trajectory " << cfg.trajectory_path
+      << (cfg.attitude_path.empty() ? "" : " with " + cfg.attitude_path) << ", " << tr.samples().size() << " samples, "
+      << format_number(tr.samples().front().t_s) << " to " << format_number(tr.samples().back().t_s)
+      << " s, " << event_intervals(tr).size() + 1 << " events, " << (cfg.trajectory_derived ? "f and w derived, " : "")
+      << name(tr.gravity) << " gravity, " << sources(cfg.instruments).size() << " sources, " << random_text << method;
+  } else {
+    s << cfg.path << ": ok: " << cfg.mission().vehicle.stages.size() << " stages, "
+      << event_intervals(cfg.mission()).size() + 1 << " events, " << cfg.mission().program.segments.size()
+      << " rate segments, " << sources(cfg.instruments).size() << " sources, " << random_text << method;
+  }
+  if (method == "rk4") {
+    check_step(cfg, step_s);
+    const std::int64_t steps = cfg.visit([&](const auto& traj) { return make_timeline(traj, step_s).total_steps(); });
+    s << " " << format_number(step_s) << " s (" << steps << " steps)";
+  }
+  s << ", injection at " << format_number(cfg.injection_time_s()) << " s";
+  if (cfg.trajectory()) {
+    // Leave-one-out estimates of the interpolation (docs/config.md); with
+    // f given, also how well it agrees with the velocities (with f derived
+    // that agreement holds by construction and says nothing).
+    const InterpolationEstimate<double> e =
+        cfg.trajectory_estimate ? *cfg.trajectory_estimate : interpolation_estimate(cfg.trajectory()->samples());
+    const auto g3 = [](double x) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", x);
+      return std::string(b);
+    };
+    s << "; samples up to " << format_number(e.spacing_s) << " s apart"
+      << (cfg.trajectory_velocity_derived ? " (velocities derived from positions)" : "")
+      << "; leave-one-out errors: position " << g3(e.position_m) << " m, velocity " << g3(e.velocity_m_s)
+      << " m/s, specific force " << g3(e.force_m_s2) << " m/s^2 at t = " << format_number(e.force_at_s)
+      << " s, body rate " << g3(e.rate_rad_s) << " rad/s";
+    if (cfg.trajectory_derived) s << " (force threshold " << g3(cfg.max_force_error_m_s2) << " m/s^2)";
+    else {
+      const AccelerationCheck<double> a = acceleration_check(*cfg.trajectory());
+      s << "; largest |dV/dt - (C f + g)| " << format_number(a.largest_m_s2) << " m/s^2 at t = "
+        << format_number(a.at_s) << " s";
+    }
+  }
+  if (!cfg.requirements.empty()) s << ", " << cfg.requirements.size() << " tolerances";
+  if (cfg.aiding.any()) {
+    const double t0 = cfg.trajectory() ? cfg.trajectory()->samples().front().t_s : 0.0, tf = cfg.injection_time_s();
+    s << ", aiding:";
+    if (cfg.aiding.gnss) s << " gnss " << cfg.aiding.gnss->schedule.times(t0, tf).size() << " measurements";
+    if (cfg.aiding.star_tracker)
+      s << (cfg.aiding.gnss ? "," : "") << " star tracker " << cfg.aiding.star_tracker->schedule.times(t0, tf).size()
+        << " measurements";
+    std::size_t estimated = 0;
+    for (const Source<double>& src : sources(cfg.instruments))
+      estimated += std::count(cfg.aiding.estimate.begin(), cfg.aiding.estimate.end(), src.coefficient) > 0;
+    s << ", " << estimated << " sources estimated, " << sources(cfg.instruments).size() - estimated << " considered";
+  }
+  if (cfg.targeting)
+    s << ", targeting " << cfg.targeting->orbit.condition_count() << " orbit conditions with "
+      << cfg.targeting->free.size() << " free parameters (not solved by the check)";
+  return s.str() + "\n";
+}
+
+STRAPDOWN_IO_INLINE TableOutput make_table(const Config& config, const TableRequest& request, TableNotes& notes) {
   const std::optional<TableInfo> table = find_table(request.table);
   if (!table) throw std::invalid_argument("make_table: no table '" + request.table + "'");
   const double step_s = request.step_s.value_or(config.integration.step_s);
@@ -557,38 +600,8 @@ inline TableOutput make_table(const Config& config, const TableRequest& request,
   return with(Rk4Propagatord{step_s, cfg.integration.sources});
 }
 
-/// A Monte Carlo of a config made ready once, so that a front end can fly
-/// its samples in blocks (the Python package does, to show progress and
-/// stop between blocks): the nominal flown (the targeted one when the
-/// config has `targeting`), the truth at injection and the run line. A
-/// block of samples is the same bits as in one run of the monte-carlo
-/// table (monte_carlo_samples).
-struct MonteCarloRun {
-  Config config;
-  NavState<double> truth;
-  SampleRun run;
-  /// The truth's record for integration.monte_carlo: single (truth_track).
-  std::shared_ptr<const TruthTrack> track;
-  /// The filter every sample runs when the config has `aiding` (and the
-  /// run flies it: aided_sampling_of).
-  std::shared_ptr<const AidedSampling> aided;
-
-  /// Samples first to first + count - 1 of the run's seed, on `threads`
-  /// threads (0: all cores).
-  std::vector<MonteCarloSample> fly(std::uint64_t first, std::size_t count, unsigned threads) const {
-    return config.visit([&](const auto& trajectory) {
-      return monte_carlo_samples(trajectory, truth, config.instruments, run.seed, first, count, run.step_s, threads, {},
-                                 run.frame, track.get(), aided.get());
-    });
-  }
-};
-
-/// The Monte Carlo of `config` at the RK4 step `step_s` (the config's when
-/// empty), with the filter in the loop when the config has `aiding` and
-/// `aided` (false: --aiding off). Throws what make_table throws for the
-/// monte-carlo table.
-inline MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<double> step_s, std::uint64_t seed,
-                                         Frame frame, bool aided = true) {
+STRAPDOWN_IO_INLINE MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<double> step_s,
+                                                      std::uint64_t seed, Frame frame, bool aided) {
   static const Aiding none;
   const Aiding& aiding = aided ? config.aiding : none;
   check_aided_monte_carlo(config, aiding);
@@ -605,5 +618,6 @@ inline MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<dou
   });
   return r;
 }
+#endif  // STRAPDOWN_IO_DEFINED
 
 }  // namespace strapdown::io
