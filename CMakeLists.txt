@@ -110,8 +110,8 @@ endfunction()
 # A user's program includes the headers alone, or does the same.
 if(TARGET strapdown_io)
   # Longest to compile first (make compiles a target's files in this order).
-  set(strapdown_separate_sources src/separate_flights.cpp src/separate_aided.cpp src/separate_tables_cvode.cpp
-                                 src/separate_tables.cpp src/separate_io.cpp)
+  set(strapdown_separate_sources src/separate_io.cpp src/separate_flights.cpp src/separate_aided.cpp
+                                 src/separate_tables_cvode.cpp src/separate_tables.cpp)
   list(TRANSFORM strapdown_separate_sources PREPEND ${PROJECT_SOURCE_DIR}/)
   add_library(strapdown_separate OBJECT EXCLUDE_FROM_ALL ${strapdown_separate_sources})
   target_link_libraries(strapdown_separate PUBLIC strapdown)
