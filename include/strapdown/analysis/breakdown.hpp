@@ -54,20 +54,20 @@ PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrors
       w.window_end_s = p.end_s;
       out.sources.push_back(w);
     }
-  Propagationd prop;
-  bool aided = false;
-  if constexpr (may_aid_v<A>) {
-    if (aiding.any()) {
-      if (!aiding.estimate.empty())
-        throw std::invalid_argument("phase_breakdown: an estimated term's error has no split by phase");
-      AidedCovariance<double> a = aided_covariance(mission, errors, aiding, out.sources,
-                                                   aided_step_s<double>(as_propagator<double>(propagator)));
-      prop = std::move(a.flight);
-      prop.errors = std::move(a.errors);
-      aided = true;
+  const Propagationd prop = [&] {
+    if constexpr (may_aid_v<A>) {
+      if (aiding.any()) {
+        if (!aiding.estimate.empty())
+          throw std::invalid_argument("phase_breakdown: an estimated term's error has no split by phase");
+        AidedCovariance<double> a = aided_covariance(mission, errors, aiding, out.sources,
+                                                     aided_step_s<double>(as_propagator<double>(propagator)));
+        Propagationd p = std::move(a.flight);
+        p.errors = std::move(a.errors);
+        return p;
+      }
     }
-  }
-  if (!aided) prop = propagator(mission, out.sources);
+    return Propagationd(propagator(mission, out.sources));
+  }();
   out.errors = prop.errors;
   const Vector3d& r = prop.nominal.r_i;
   const Vector3d& v = prop.nominal.v_i;

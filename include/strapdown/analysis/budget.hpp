@@ -416,22 +416,21 @@ std::vector<BudgetRow<T>> sensitivity(const Trajectory& mission, const Instrumen
                                       const A& aiding = {}) {
   check_aiding_type<A>();
   const InstrumentErrors<T> unit = unit_errors(errors, mission.constants.g0_m_s2);
-  std::vector<BudgetRow<T>> rows;
-  bool aided = false;
-  if constexpr (may_aid_v<A>) {
-    if (aiding.any()) {
-      if constexpr (std::is_same_v<T, double>) {
-        BudgetParts<T> b = aided_parts(mission, errors, aiding, sources(unit), unit,
-                                       aided_step_s<T>(as_propagator<T>(propagator)), frame);
-        b.noise.clear();
-        rows = budget_rows(mission, unit, b, frame);
-        aided = true;
-      } else {
-        throw std::invalid_argument("the aided filter is computed in double only");
+  std::vector<BudgetRow<T>> rows = [&] {
+    if constexpr (may_aid_v<A>) {
+      if (aiding.any()) {
+        if constexpr (std::is_same_v<T, double>) {
+          BudgetParts<T> b = aided_parts(mission, errors, aiding, sources(unit), unit,
+                                         aided_step_s<T>(as_propagator<T>(propagator)), frame);
+          b.noise.clear();
+          return budget_rows(mission, unit, b, frame);
+        } else {
+          throw std::invalid_argument("the aided filter is computed in double only");
+        }
       }
     }
-  }
-  if (!aided) rows = budget(mission, unit, propagator, frame);
+    return budget(mission, unit, propagator, frame);
+  }();
   rows.erase(std::remove_if(rows.begin(), rows.end(), [](const BudgetRow<T>& r) { return r.total; }), rows.end());
   return rows;
 }
@@ -488,27 +487,22 @@ std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Instrum
   const InstrumentErrors<T> unit = unit_datasheet_terms(errors, g0);
   std::vector<Source<T>> src = unit_sources(g0);
   for (const Source<T>& s : sources(unit)) src.push_back(s);
-  std::vector<SourceImpact<T>> out;
-  RandomCovariance<T> random;
-  bool aided = false;
-  if constexpr (may_aid_v<A>) {
-    if (aiding.any()) {
-      // Through the gains of the filter of `errors`: a term it does not
-      // carry is an error it does not know of.
-      if constexpr (std::is_same_v<T, double>) {
-        BudgetParts<T> b = aided_parts(mission, errors, aiding, src, unit, aided_step_s<T>(propagator), frame);
-        out = std::move(b.impacts);
-        random = std::move(b.random);
-        aided = true;
-      } else {
-        throw std::invalid_argument("the aided filter is computed in double only");
+  auto [out, random] = [&]() -> std::pair<std::vector<SourceImpact<T>>, RandomCovariance<T>> {
+    if constexpr (may_aid_v<A>) {
+      if (aiding.any()) {
+        // Through the gains of the filter of `errors`: a term it does not
+        // carry is an error it does not know of.
+        if constexpr (std::is_same_v<T, double>) {
+          BudgetParts<T> b = aided_parts(mission, errors, aiding, src, unit, aided_step_s<T>(propagator), frame);
+          return {std::move(b.impacts), std::move(b.random)};
+        } else {
+          throw std::invalid_argument("the aided filter is computed in double only");
+        }
       }
     }
-  }
-  if (!aided) {
-    out = source_impacts(propagator(mission, src), src, mission.constants.mu_m3_s2, frame);
-    random = random_covariance(mission, unit, T(propagator.random_step_s()));
-  }
+    return {source_impacts(propagator(mission, src), src, mission.constants.mu_m3_s2, frame),
+            random_covariance(mission, unit, T(propagator.random_step_s()))};
+  }();
   for (const RandomTerm<T>& t : random.terms) {
     SourceImpact<T> s;
     static_cast<ErrorColumns<T>&>(s) =
@@ -516,7 +510,7 @@ std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Instrum
     s.source = Source<T>{t.coefficient, t.axis, t.value};
     out.push_back(s);
   }
-  return out;
+  return std::move(out);  // a structured binding is not moved on return
 }
 
 #undef STRAPDOWN_PROPAGATOR_ARG
