@@ -12,7 +12,7 @@
 /// Coordinates. With psi = C theta the attitude error in inertial axes and
 /// Phi(t, 0) the transition matrix of (dR, dV) (transition.hpp), the filter
 /// carries e = Phi(t, 0)^-1 (dR, dV) in place of (dR, dV): then
-///   psi' = C dw_b,  e' = K psi + z C df_b,  K = -z [a x],  z = Phi^-1 (0; I),
+///   psi' = C dw_b,  e' = E psi + z C df_b,  E = -z [a x],  z = Phi^-1 (0; I),
 /// with no drift of its own, and GNSS measures dR = Phi_R(t) e, dV = Phi_V(t) e,
 /// a star tracker theta_b = C' psi. Between measurement times the state
 /// transition is the identity but for the nav rows (N, S, R below), each
@@ -27,6 +27,21 @@
 /// (I - K H)(Phi x_k + g_k), and they add up to the filter's covariance. A
 /// backward sweep of the map from each measurement interval to injection
 /// (Gamma) gives them all in one pass.
+///
+/// Notation (one meaning each, in this file):
+///   psi, e      the filter's nav states (3 + 6); a node's C, f_b, z, Phi
+///   E           the coupling of e to psi, -z [a x] (a = C f_b; dv_i at a burn)
+///   R, L        an interval's nav transition: psi <- R psi, e <- e + L psi
+///   F           the forcing columns at a node (9 x cols)
+///   W           the columns' nav since the measurement interval began; its
+///               parts S (filter sources), X (external), Rr (random states)
+///   D           the random states' decay; Q a random term's process noise
+///   J           each source's nav at t0 per unit state (the alignment)
+///   P           the filter's covariance; H, r the measurement matrix and
+///               variances; K the Kalman gain (n x p)
+///   Gamma       the map from after an interval's update to the nav at
+///               injection (the backward sweep)
+///   m, me, q    the filter's sources, the external ones, the random states
 
 #include "strapdown/analysis/aiding.hpp"
 #include "strapdown/analysis/covariance.hpp"
@@ -198,9 +213,10 @@ Matrix9<T> nav_block(const AidedInterval<T>& iv) {
   return N;
 }
 
-/// P <- Phi P Phi' + Q for the filter's state (nav 9, m sources, q random states).
+/// The prediction over a measurement interval: P <- Phi P Phi' + Q for the
+/// filter's state (nav 9, m sources, q random states).
 template <typename T>
-void propagate_covariance(MatrixX<T>& P, const AidedInterval<T>& iv, std::size_t m,
+void predict_covariance(MatrixX<T>& P, const AidedInterval<T>& iv, std::size_t m,
                           const std::vector<AidedRandom<T>>& random) {
   const Eigen::Index q = Eigen::Index(iv.D.size()), mm = Eigen::Index(m);
   const Matrix9<T> N = nav_block(iv);
@@ -261,12 +277,12 @@ MatrixX<T> joseph_update(MatrixX<T>& P, const MatrixX<T>& H, const VectorX<T>& r
 /// never reaches psi); a state of its own takes the whole 10 x 10 step.
 template <typename T>
 void noise_step(Matrix10<T>& Q, const AidedRandom<T>& rt, const AidedNode<T>& a, const AidedNode<T>& b, T h,
-                const Eigen::Matrix<T, 6, 3>& Ka, const Eigen::Matrix<T, 6, 3>& Kb) {
+                const Eigen::Matrix<T, 6, 3>& Ea, const Eigen::Matrix<T, 6, 3>& Eb) {
   const T tau = rt.tau;
   using V9 = Eigen::Matrix<T, 9, 1>;
   using M63 = Eigen::Matrix<T, 6, 3>;
   const T w = h / T(6) * rt.q;
-  const M63 Lj = h / T(2) * (Ka + Kb);
+  const M63 Lj = h / T(2) * (Ea + Eb);
   const Vector3<T> ca = a.C.col(rt.axis), cb = b.C.col(rt.axis), cm = (ca + cb) / T(2);
   if (!rt.state && !rt.gyro) {
     const Vector6<T> b0 = a.z * ca, b1 = b.z * cb, bm = (b0 + b1) / T(2);
@@ -285,7 +301,7 @@ void noise_step(Matrix10<T>& Q, const AidedRandom<T>& rt, const AidedNode<T>& a,
     b0.template head<3>() = ca;
     b0.template tail<6>() = Lj * ca;
     bm.template head<3>() = cm;
-    bm.template tail<6>() = h / T(8) * ((Ka + T(3) * Kb) * cm);  // int from the middle to the end of K, K linear
+    bm.template tail<6>() = h / T(8) * ((Ea + T(3) * Eb) * cm);  // int from the middle to the end of E, E linear
     b1.template head<3>() = cb;
     Q.template topLeftCorner<9, 9>() +=
         w * (b0 * b0.transpose() + T(4) * bm * bm.transpose() + b1 * b1.transpose());
@@ -294,12 +310,12 @@ void noise_step(Matrix10<T>& Q, const AidedRandom<T>& rt, const AidedNode<T>& a,
   // The state's own column over a step of d from u (per unit state at u),
   // its rate c and the e's rate per unit state zc at the ends.
   const auto column = [&](T d, const Vector3<T>& c0, const Vector3<T>& c1, const Vector6<T>& zc0,
-                          const Vector6<T>& zc1, const M63& K1, T decay) {
+                          const Vector6<T>& zc1, const M63& E1, T decay) {
     V9 g = V9::Zero();
     if (rt.gyro) {
       const Vector3<T> p = d / T(2) * (c0 + decay * c1);
       g.template head<3>() = p;
-      g.template tail<6>() = d / T(2) * (K1 * p);
+      g.template tail<6>() = d / T(2) * (E1 * p);
     } else {
       g.template tail<6>() = d / T(2) * (zc0 + decay * zc1);
     }
@@ -309,7 +325,7 @@ void noise_step(Matrix10<T>& Q, const AidedRandom<T>& rt, const AidedNode<T>& a,
   const Vector6<T> zca = a.z * ca, zcb = b.z * cb, zcm = (zca + zcb) / T(2);
   // A = [[I, 0, g_p], [Lj, I, g_e], [0, 0, dr]], by its blocks: Q <- A Q,
   // then Q <- Q A'.
-  const V9 g = column(h, ca, cb, zca, zcb, Kb, dr);
+  const V9 g = column(h, ca, cb, zca, zcb, Eb, dr);
   const Vector3<T> gp = g.template head<3>();
   const Vector6<T> ge = g.template tail<6>();
   const Eigen::Matrix<T, 1, 10> s = Q.row(9);
@@ -325,7 +341,7 @@ void noise_step(Matrix10<T>& Q, const AidedRandom<T>& rt, const AidedNode<T>& a,
   Eigen::Matrix<T, 10, 1> b0, bm;
   b0.template head<9>() = g;
   b0(9) = dr;
-  bm.template head<9>() = column(h / T(2), cm, cb, zcm, zcb, Kb, dh);
+  bm.template head<9>() = column(h / T(2), cm, cb, zcm, zcb, Eb, dh);
   bm(9) = dh;
   Q += w * (b0 * b0.transpose() + T(4) * bm * bm.transpose());
   Q(9, 9) += w;
@@ -433,59 +449,68 @@ std::vector<AidedNode<T>> aided_nodes(const TransitionPass<T>& pass, const std::
 }  // namespace detail
 
 namespace detail {
-/// aided_covariance after the nominal's flight `f` (its nodes, Phi at
-/// each): in double (T is double), and not a template of the trajectory, so
-/// that each translation unit compiles the filter once. A template all the
-/// same, so that a translation unit that never calls it does not compile it:
-/// as an inline function, g++ 12 instantiated its Eigen expressions in every
-/// one that includes this header (35 s of -fsyntax-only). g_axis and
-/// impulses are the trajectory's.
-template <typename T>
-AidedCovariance<T> aided_filter(NodeFlight<T> f, int g_axis, const std::vector<Impulse<T>>& impulses,
-                                const InstrumentErrors<T>& errors, const Aiding& aiding,
-                                const std::vector<Sourced>& report, const std::vector<T>& record_s) {
-  static_assert(std::is_same_v<T, double>, "the aided filter is computed in double");
-  using Node = detail::AidedNode<T>;
-  using MatrixX = detail::MatrixX<T>;
-  using VectorX = detail::VectorX<T>;
-  using M63 = Eigen::Matrix<T, 6, 3>;
-  using V9 = Eigen::Matrix<T, 9, 1>;
-  const T t0 = f.pass.nodes.front().t, tf = f.pass.nodes.back().t;
-  const auto times = [&](const auto& sensor) { return sensor ? sensor->schedule.times(t0, tf) : std::vector<T>{}; };
-  const std::vector<Node> nd = detail::aided_nodes(f.pass, times(aiding.gnss), times(aiding.star_tracker), record_s);
 
-  // The filter's states: nav (psi, e), the deterministic sources, the random states.
-  const std::vector<Source<T>> src = sources(errors);
-  const std::size_t m = src.size();
-  std::vector<bool> considered(m);
-  for (std::size_t s = 0; s < m; ++s)
-    considered[s] =
-        std::find(aiding.estimate.begin(), aiding.estimate.end(), src[s].coefficient) == aiding.estimate.end();
-  std::vector<SourceInput> in(m);
-  for (std::size_t s = 0; s < m; ++s) in[s] = source_input(src[s], g_axis);
-  // The reported sources: a filter state's index, or an external column.
-  std::vector<std::size_t> state_of(report.size(), std::size_t(-1));
-  std::vector<std::size_t> external_of(report.size(), std::size_t(-1));
-  std::vector<Source<T>> ext;
+/// The filter's states and forcing columns for a package and the sources a
+/// budget reports. States: psi (3), e (6), the package's deterministic
+/// sources (m; estimated, or considered), its Gauss-Markov and
+/// rate-random-walk terms (q). Columns: those m sources, the reported
+/// sources that are not states (me, external: carried, never estimated),
+/// and the q random states.
+template <typename T>
+struct FilterStates {
+  std::vector<Source<T>> src;     ///< the package's deterministic sources
+  std::vector<bool> considered;   ///< per source: not in `aiding.estimate`
+  std::vector<SourceInput> in;    ///< per source
+  std::vector<Source<T>> ext;     ///< the external sources
+  std::vector<SourceInput> in_ext;
+  std::vector<std::size_t> state_of;     ///< per reported source: its state, or -1
+  std::vector<std::size_t> external_of;  ///< per reported source: its external column, or -1
+  RandomCovariance<T> rc;                ///< the random terms (their shares filled at the end)
+  std::vector<AidedRandom<T>> random;    ///< per random term
+  std::vector<AidedGains::RandomState> states;  ///< the random states, in index order
+  std::size_t m = 0, me = 0, q = 0;
+  std::vector<ForcingColumn> column;     ///< m + me + q
+  std::vector<std::vector<T>> weight;    ///< per event interval, per column (a random state's: 1)
+
+  std::size_t n() const { return 9 + m + q; }
+  std::size_t cols() const { return m + me + q; }
+};
+
+/// The package's deterministic sources as states (considered unless
+/// estimated) and each reported source's state or external column.
+template <typename T>
+void set_source_states(FilterStates<T>& s, const InstrumentErrors<T>& errors, const Aiding& aiding,
+                       const std::vector<Sourced>& report, int g_axis) {
+  s.src = sources(errors);
+  s.m = s.src.size();
+  s.considered.resize(s.m);
+  s.in.resize(s.m);
+  for (std::size_t i = 0; i < s.m; ++i) {
+    s.considered[i] =
+        std::find(aiding.estimate.begin(), aiding.estimate.end(), s.src[i].coefficient) == aiding.estimate.end();
+    s.in[i] = source_input(s.src[i], g_axis);
+  }
+  s.state_of.assign(report.size(), std::size_t(-1));
+  s.external_of.assign(report.size(), std::size_t(-1));
   for (std::size_t r = 0; r < report.size(); ++r) {
-    const Source<T>& a = report[r];
-    for (std::size_t s = 0; s < m; ++s)
-      if (same_source(src[s], a)) state_of[r] = s;
-    if (state_of[r] == std::size_t(-1)) {
-      external_of[r] = ext.size();
-      ext.push_back(a);
+    for (std::size_t i = 0; i < s.m; ++i)
+      if (same_source(s.src[i], report[r])) s.state_of[r] = i;
+    if (s.state_of[r] == std::size_t(-1)) {
+      s.external_of[r] = s.ext.size();
+      s.ext.push_back(report[r]);
     }
   }
-  const std::size_t me = ext.size();
-  std::vector<SourceInput> in_ext(me);
-  for (std::size_t s = 0; s < me; ++s) in_ext[s] = source_input(ext[s], g_axis);
+  s.me = s.ext.size();
+  s.in_ext.resize(s.me);
+  for (std::size_t i = 0; i < s.me; ++i) s.in_ext[i] = source_input(s.ext[i], g_axis);
+}
 
-  RandomCovariance<T> rc;
-  rc.terms = random_terms(errors);
-  std::vector<detail::AidedRandom<T>> random;
-  std::size_t q = 0;
-  for (const RandomTerm<T>& t : rc.terms) {
-    detail::AidedRandom<T> a;
+/// Each random term as process noise (white) or a state of its own.
+template <typename T>
+void set_random_states(FilterStates<T>& s, const InstrumentErrors<T>& errors) {
+  s.rc.terms = random_terms(errors);
+  for (const RandomTerm<T>& t : s.rc.terms) {
+    AidedRandom<T> a;
     a.gyro = source_input(t.coefficient, t.axis, own_axis).channel < 3;
     a.axis = t.axis;
     const Kind kind = info(t.coefficient).kind;
@@ -493,253 +518,348 @@ AidedCovariance<T> aided_filter(NodeFlight<T> f, int g_axis, const std::vector<I
     a.q = kind == Kind::gauss_markov ? T(2) * t.value * t.value / t.tau_s : t.value * t.value;
     a.tau = kind == Kind::gauss_markov ? t.tau_s : T(0);
     a.prior = kind == Kind::gauss_markov ? t.value * t.value : T(0);
-    if (a.state) a.index = q++;
-    random.push_back(a);
+    if (a.state) {
+      a.index = s.q++;
+      s.states.push_back({a.gyro ? a.axis : 3 + a.axis, a.tau});
+    }
+    s.random.push_back(a);
   }
-  const std::size_t n = 9 + m + q;
-  AidedCovariance<T> result;
-  result.gains.sources = src;
-  for (std::size_t s = 0; s < m; ++s) result.gains.estimated.push_back(!considered[s]);
-  for (const detail::AidedRandom<T>& a : random)
-    if (a.state) result.gains.random.push_back({a.gyro ? a.axis : 3 + a.axis, a.tau});
+}
 
-  // The forcing columns: filter sources, external sources, random states.
-  const std::size_t cols = m + me + q;
-  std::vector<detail::ForcingColumn> column(cols);
-  for (std::size_t s = 0; s < m; ++s) column[s] = {in[s].channel, in[s].input_axis, in[s].basis};
-  for (std::size_t s = 0; s < me; ++s) column[m + s] = {in_ext[s].channel, in_ext[s].input_axis, in_ext[s].basis};
-  for (const detail::AidedRandom<T>& a : random)
-    if (a.state) column[m + me + a.index] = {a.gyro ? a.axis : 3 + a.axis, a.axis, Basis::one};
-  const std::vector<AidedGains::RandomState>& states = result.gains.random;  // in index order
-  const std::vector<Interval<T>>& intervals = f.intervals;
-  // Each column's weight in each event interval (a random state's: 1).
-  std::vector<std::vector<T>> weight(intervals.size(), std::vector<T>(cols, T(1)));
+/// The forcing columns and each one's weight in each event interval.
+template <typename T>
+void set_columns(FilterStates<T>& s, const std::vector<Interval<T>>& intervals) {
+  const std::size_t m = s.m, me = s.me;
+  s.column.resize(s.cols());
+  for (std::size_t i = 0; i < m; ++i) s.column[i] = {s.in[i].channel, s.in[i].input_axis, s.in[i].basis};
+  for (std::size_t i = 0; i < me; ++i)
+    s.column[m + i] = {s.in_ext[i].channel, s.in_ext[i].input_axis, s.in_ext[i].basis};
+  for (const AidedRandom<T>& a : s.random)
+    if (a.state) s.column[m + me + a.index] = {a.gyro ? a.axis : 3 + a.axis, a.axis, Basis::one};
+  s.weight.assign(intervals.size(), std::vector<T>(s.cols(), T(1)));
   for (std::size_t k = 0; k < intervals.size(); ++k) {
-    for (std::size_t s = 0; s < m; ++s)
-      weight[k][s] = detail::single_weight(source_weights_in(src[s], in[s], intervals[k]));
-    for (std::size_t s = 0; s < me; ++s)
-      weight[k][m + s] = detail::single_weight(source_weights_in(ext[s], in_ext[s], intervals[k]));
+    for (std::size_t i = 0; i < m; ++i)
+      s.weight[k][i] = single_weight(source_weights_in(s.src[i], s.in[i], intervals[k]));
+    for (std::size_t i = 0; i < me; ++i)
+      s.weight[k][m + i] = single_weight(source_weights_in(s.ext[i], s.in_ext[i], intervals[k]));
+  }
+}
+
+/// The filter's states for `errors` with `aiding`, reporting `report`.
+template <typename T>
+FilterStates<T> filter_states(const InstrumentErrors<T>& errors, const Aiding& aiding,
+                              const std::vector<Sourced>& report, int g_axis, const std::vector<Interval<T>>& intervals) {
+  FilterStates<T> s;
+  set_source_states(s, errors, aiding, report, g_axis);
+  set_random_states(s, errors);
+  set_columns(s, intervals);
+  return s;
+}
+
+/// What the backward sweep gives: Gamma (9 x n), the map from the state
+/// after each interval's update to the nav at injection, as it stands at
+/// the start; the external columns' nav at injection (9 x me); each random
+/// term's and each sensor's share of the nav covariance at injection.
+template <typename T>
+struct Sweep {
+  MatrixX<T> Gamma;
+  MatrixX<T> ext;
+  std::vector<Matrix9<T>> term;
+  std::array<Matrix9<T>, 2> noise{Matrix9<T>::Zero(), Matrix9<T>::Zero()};  ///< gnss, star tracker
+};
+
+/// The aided filter along the nominal's nodes, in named steps: the prior
+/// (set_prior), node to node the prediction of each measurement interval's
+/// transition (cross_event, step), at its end the covariance's prediction
+/// and the update by each sensor's measurement model (end_interval), then
+/// the consider terms' shares through the gains (sweep) and the results in
+/// injection's coordinates (finish). The notation is the file's.
+template <typename T>
+class AidedFilter {
+ public:
+  using Node = AidedNode<T>;
+  using M63 = Eigen::Matrix<T, 6, 3>;
+  using V9 = Eigen::Matrix<T, 9, 1>;
+
+  AidedFilter(std::vector<Node> nodes, FilterStates<T> states, const std::vector<Interval<T>>& intervals,
+              const std::vector<Impulse<T>>& impulses, const Aiding& aiding)
+      : nd_(std::move(nodes)), s_(std::move(states)), intervals_(intervals), impulses_(impulses), aiding_(aiding) {
+    result_.gains.sources = s_.src;
+    for (std::size_t i = 0; i < s_.m; ++i) result_.gains.estimated.push_back(!s_.considered[i]);
+    result_.gains.random = s_.states;
   }
 
-  // The forcing of every column at a node (9 x cols), the random states
-  // decayed by `decay` (since the measurement interval began).
-  const auto forcing = [&](const Node& a, const VectorX& decay, MatrixX& F) {
-    F.setZero(9, Eigen::Index(cols));
+  /// The forward pass over every node, then the sweep; the result for the
+  /// reported sources `report`, the nominal flown `flight`.
+  AidedCovariance<T> run(const std::vector<Sourced>& report, Propagation<T> flight) {
+    set_prior();
+    record(nd_.front(), false);
+    cur_ = fresh();
+    W_ = MatrixX<T>::Zero(9, Eigen::Index(s_.cols()));
+    dpsi_.resize(3, Eigen::Index(s_.cols()));
+    forcing(nd_.front(), cur_.D, F0_);
+    for (std::size_t i = 1; i < nd_.size(); ++i) {
+      const Node& a = nd_[i - 1];
+      const Node& b = nd_[i];
+      if (b.interval != a.interval) cross_event(a, b);
+      else if (b.t > a.t) step(a, b);
+      const bool last = i + 1 == nd_.size();
+      if ((b.gnss || b.star || b.record) || last) end_interval(b, last);
+    }
+    finish(sweep(), report);
+    s_.rc.nominal = flight.nominal;
+    result_.random = std::move(s_.rc);
+    result_.flight = std::move(flight);
+    return std::move(result_);
+  }
+
+ private:
+  /// The forcing of every column at node a (9 x cols), the random states
+  /// decayed by `decay` (since the measurement interval began).
+  void forcing(const Node& a, const VectorX<T>& decay, MatrixX<T>& F) const {
+    const std::size_t m = s_.m, me = s_.me;
+    F.setZero(9, Eigen::Index(s_.cols()));
     const M63 zC = a.z * a.C;
-    for (std::size_t c = 0; c < cols; ++c) {
-      const detail::ForcingColumn& fc = column[c];
+    for (std::size_t c = 0; c < s_.cols(); ++c) {
+      const ForcingColumn& fc = s_.column[c];
       if (fc.basis == Basis::initial) continue;
-      T v = weight[a.interval][c] * basis_value(fc.basis, fc.input_axis, a.w_b, a.f_b);
+      T v = s_.weight[a.interval][c] * basis_value(fc.basis, fc.input_axis, a.w_b, a.f_b);
       if (c >= m + me) v *= decay(Eigen::Index(c - m - me));
       if (v == T(0)) continue;
       if (fc.channel < 3) F.col(Eigen::Index(c)).template head<3>() = v * a.C.col(fc.channel);
       else F.col(Eigen::Index(c)).template tail<6>() = v * zC.col(fc.channel - 3);
     }
-  };
-
-  // The prior: psi(0) from the alignment sources (per unit state), the
-  // sources' states of unit variance, the Gauss-Markov states stationary.
-  MatrixX J = MatrixX::Zero(9, Eigen::Index(m + me));  // nav at t0 per unit source
-  const auto initial = [&](const Source<T>& s, const SourceInput& i) {
-    V9 x = V9::Zero();
-    if (i.basis == Basis::initial && s.active_at_launch()) x.template head<3>() = s.value * nd.front().C.col(s.axis);
-    return x;
-  };
-  for (std::size_t s = 0; s < m; ++s) J.col(Eigen::Index(s)) = initial(src[s], in[s]);
-  for (std::size_t s = 0; s < me; ++s) J.col(Eigen::Index(m + s)) = initial(ext[s], in_ext[s]);
-  MatrixX P = MatrixX::Zero(Eigen::Index(n), Eigen::Index(n));
-  if (m) {
-    const MatrixX Js = J.leftCols(Eigen::Index(m));
-    P.topLeftCorner(9, 9) = Js * Js.transpose();
-    P.block(0, 9, 9, Eigen::Index(m)) = Js;
-    P.block(9, 0, Eigen::Index(m), 9) = Js.transpose();
-    P.block(9, 9, Eigen::Index(m), Eigen::Index(m)).setIdentity();
   }
-  for (const detail::AidedRandom<T>& a : random)
-    if (a.state) P(Eigen::Index(9 + m + a.index), Eigen::Index(9 + m + a.index)) = a.prior;
 
-  // The covariance at node a (updated: after an update there).
-  const auto record = [&](const Node& a, bool updated) {
-    const Matrix6<T> Pm = a.phi * P.template block<6, 6>(3, 3) * a.phi.transpose();
-    result.epochs.push_back({a.t, a.r_i, a.v_i, Matrix6<T>((Pm + Pm.transpose()) / T(2)), updated});
-  };
-  record(nd.front(), false);
-  // The forward pass: node to node, a measurement interval at a time.
-  std::vector<detail::AidedInterval<T>> out;
-  const auto fresh = [&]() {
-    detail::AidedInterval<T> iv;
-    iv.S = MatrixX::Zero(9, Eigen::Index(m));
-    iv.X = MatrixX::Zero(9, Eigen::Index(me));
-    iv.Rr = MatrixX::Zero(9, Eigen::Index(q));
-    iv.D = VectorX::Ones(Eigen::Index(q));
-    iv.Q.assign(random.size(), detail::Matrix10<T>::Zero());
-    return iv;
-  };
-  detail::AidedInterval<T> cur = fresh();
-  MatrixX W = MatrixX::Zero(9, Eigen::Index(cols));  // the columns' nav since the interval began
-  MatrixX F0, F1, dpsi(3, Eigen::Index(cols));
-  forcing(nd.front(), cur.D, F0);
-  for (std::size_t i = 1; i < nd.size(); ++i) {
-    const Node& a = nd[i - 1];
-    const Node& b = nd[i];
-    if (b.interval != a.interval) {
-      // An event: the attitude's jump, then each impulsive burn there.
-      const Matrix3<T> Rj = b.C * a.C.transpose();
-      if (!(b.C == a.C)) {
-        cur.R = Rj * cur.R;
-        W.topRows(3) = (Rj.lazyProduct(W.topRows(3))).eval();
-        detail::Matrix10<T> Tm = detail::Matrix10<T>::Identity();
-        Tm.template topLeftCorner<3, 3>() = Rj;
-        for (detail::Matrix10<T>& Qt : cur.Q) Qt = Tm * Qt * Tm.transpose();
-      }
-      for (const Impulse<T>& imp : impulses) {
-        if (!same_event(imp.time_s, intervals[b.interval].begin_s)) continue;
-        const Vector3<T> dv_i = imp.C_ib * imp.dv_b;
-        const M63 Kb = -b.z * skew(dv_i);
-        cur.L += Kb * cur.R;
-        for (std::size_t c = 0; c < cols; ++c) {
-          const detail::ForcingColumn& fc = column[c];
-          if (c >= m + me || fc.basis != Basis::force) {
-            W.col(Eigen::Index(c)).template tail<6>() += Kb * W.col(Eigen::Index(c)).template head<3>();
-            continue;
-          }
-          const T du = weight[b.interval][c] * imp.dv_b(fc.input_axis);
-          Vector3<T> dpsi = Vector3<T>::Zero();
-          if (fc.channel < 3) dpsi = du * imp.C_ib.col(fc.channel);
-          auto w = W.col(Eigen::Index(c));
-          w.template tail<6>() += Kb * (w.template head<3>() + dpsi / T(2));
-          if (fc.channel >= 3) w.template tail<6>() += du * (b.z * imp.C_ib.col(fc.channel - 3));
-          w.template head<3>() += dpsi;
-        }
-        detail::Matrix10<T> Tm = detail::Matrix10<T>::Identity();
-        Tm.template block<6, 3>(3, 0) = Kb;
-        for (detail::Matrix10<T>& Qt : cur.Q) Qt = Tm * Qt * Tm.transpose();
-      }
-      forcing(b, cur.D, F0);
-    } else if (b.t > a.t) {
-      const T h = b.t - a.t;
-      const M63 Ka = -a.z * skew(Vector3<T>(a.C * a.f_b));
-      const M63 Kb = -b.z * skew(Vector3<T>(b.C * b.f_b));
-      const M63 Lj = h / T(2) * (Ka + Kb);
-      // The random states' decay over the step.
-      VectorX d = VectorX::Ones(Eigen::Index(q));
-      for (std::size_t r = 0; r < q; ++r)
-        if (states[r].tau_s > T(0)) d(Eigen::Index(r)) = std::exp(-h / states[r].tau_s);
-      const VectorX D1 = cur.D.cwiseProduct(d);
-      forcing(b, D1, F1);
-      // The columns, by the trapezoidal rule.
-      // (Products by coefficients: a 6 x 3 by a 3 x cols block is too small
-      // for the blocked product's packing.)
-      // (None without columns: a row block of an empty matrix offsets its
-      // null data pointer, which clang's UBSan reports.)
-      if (cols > 0) {
-        dpsi.noalias() = h / T(2) * (F0.topRows(3) + F1.topRows(3));
-        W.bottomRows(6) += Lj.lazyProduct(W.topRows(3)) +
-                           h / T(2) * (Kb.lazyProduct(dpsi) + F0.bottomRows(6) + F1.bottomRows(6));
-        W.topRows(3) += dpsi;
-      }
-      cur.L += Lj * cur.R;
-      // Each random term's process noise.
-      for (std::size_t t = 0; t < random.size(); ++t)
-        detail::noise_step(cur.Q[t], random[t], a, b, h, Ka, Kb);
-      cur.D = D1;
-      F0 = F1;
+  /// Source s's nav at t0 per unit state: psi(0) of an alignment source.
+  V9 initial(const Source<T>& s, const SourceInput& i) const {
+    V9 x = V9::Zero();
+    if (i.basis == Basis::initial && s.active_at_launch()) x.template head<3>() = s.value * nd_.front().C.col(s.axis);
+    return x;
+  }
+
+  /// The prior: psi(0) from the alignment sources (per unit state, J), the
+  /// sources' states of unit variance, the Gauss-Markov states stationary.
+  void set_prior() {
+    const std::size_t m = s_.m, me = s_.me;
+    J_ = MatrixX<T>::Zero(9, Eigen::Index(m + me));
+    for (std::size_t i = 0; i < m; ++i) J_.col(Eigen::Index(i)) = initial(s_.src[i], s_.in[i]);
+    for (std::size_t i = 0; i < me; ++i) J_.col(Eigen::Index(m + i)) = initial(s_.ext[i], s_.in_ext[i]);
+    P_ = MatrixX<T>::Zero(Eigen::Index(s_.n()), Eigen::Index(s_.n()));
+    if (m) {
+      const MatrixX<T> Js = J_.leftCols(Eigen::Index(m));
+      P_.topLeftCorner(9, 9) = Js * Js.transpose();
+      P_.block(0, 9, 9, Eigen::Index(m)) = Js;
+      P_.block(9, 0, Eigen::Index(m), 9) = Js.transpose();
+      P_.block(9, 9, Eigen::Index(m), Eigen::Index(m)).setIdentity();
     }
-    const bool last = i + 1 == nd.size();
-    if (!(b.gnss || b.star || b.record) && !last) continue;
-    // The measurement interval ends here: its transition, the filter's
-    // propagation and update.
-    cur.S = W.leftCols(Eigen::Index(m));
-    cur.X = W.middleCols(Eigen::Index(m), Eigen::Index(me));
-    cur.Rr = W.rightCols(Eigen::Index(q));
-    cur.t_end = b.t;
-    detail::propagate_covariance(P, cur, m, random);
+    for (const AidedRandom<T>& a : s_.random)
+      if (a.state) P_(Eigen::Index(9 + m + a.index), Eigen::Index(9 + m + a.index)) = a.prior;
+  }
+
+  /// The covariance of (dR, dV) at node a (updated: after an update there).
+  void record(const Node& a, bool updated) {
+    const Matrix6<T> Pm = a.phi * P_.template block<6, 6>(3, 3) * a.phi.transpose();
+    result_.epochs.push_back({a.t, a.r_i, a.v_i, Matrix6<T>((Pm + Pm.transpose()) / T(2)), updated});
+  }
+
+  /// A measurement interval's transition before its first node step.
+  AidedInterval<T> fresh() const {
+    AidedInterval<T> iv;
+    iv.S = MatrixX<T>::Zero(9, Eigen::Index(s_.m));
+    iv.X = MatrixX<T>::Zero(9, Eigen::Index(s_.me));
+    iv.Rr = MatrixX<T>::Zero(9, Eigen::Index(s_.q));
+    iv.D = VectorX<T>::Ones(Eigen::Index(s_.q));
+    iv.Q.assign(s_.random.size(), Matrix10<T>::Zero());
+    return iv;
+  }
+
+  /// Across the event between nodes a and b: the attitude's jump, then each
+  /// impulsive burn there.
+  void cross_event(const Node& a, const Node& b) {
+    const Matrix3<T> Rj = b.C * a.C.transpose();
+    if (!(b.C == a.C)) {
+      cur_.R = Rj * cur_.R;
+      W_.topRows(3) = (Rj.lazyProduct(W_.topRows(3))).eval();
+      Matrix10<T> Tm = Matrix10<T>::Identity();
+      Tm.template topLeftCorner<3, 3>() = Rj;
+      for (Matrix10<T>& Qt : cur_.Q) Qt = Tm * Qt * Tm.transpose();
+    }
+    for (const Impulse<T>& imp : impulses_)
+      if (same_event(imp.time_s, intervals_[b.interval].begin_s)) cross_impulse(imp, b);
+    forcing(b, cur_.D, F0_);
+  }
+
+  /// Across an impulsive burn at node b: e jumps by E psi with E = -z [dv_i x]
+  /// (and each force column by its own forcing over the burn).
+  void cross_impulse(const Impulse<T>& imp, const Node& b) {
+    const Vector3<T> dv_i = imp.C_ib * imp.dv_b;
+    const M63 Eb = -b.z * skew(dv_i);
+    cur_.L += Eb * cur_.R;
+    for (std::size_t c = 0; c < s_.cols(); ++c) {
+      const ForcingColumn& fc = s_.column[c];
+      if (c >= s_.m + s_.me || fc.basis != Basis::force) {
+        W_.col(Eigen::Index(c)).template tail<6>() += Eb * W_.col(Eigen::Index(c)).template head<3>();
+        continue;
+      }
+      const T du = s_.weight[b.interval][c] * imp.dv_b(fc.input_axis);
+      Vector3<T> dpsi = Vector3<T>::Zero();
+      if (fc.channel < 3) dpsi = du * imp.C_ib.col(fc.channel);
+      auto w = W_.col(Eigen::Index(c));
+      w.template tail<6>() += Eb * (w.template head<3>() + dpsi / T(2));
+      if (fc.channel >= 3) w.template tail<6>() += du * (b.z * imp.C_ib.col(fc.channel - 3));
+      w.template head<3>() += dpsi;
+    }
+    Matrix10<T> Tm = Matrix10<T>::Identity();
+    Tm.template block<6, 3>(3, 0) = Eb;
+    for (Matrix10<T>& Qt : cur_.Q) Qt = Tm * Qt * Tm.transpose();
+  }
+
+  /// The node step from a to b inside an event interval: the nav rows (L),
+  /// the columns (W) by the trapezoidal rule, each random term's process
+  /// noise and the random states' decay.
+  void step(const Node& a, const Node& b) {
+    const T h = b.t - a.t;
+    const M63 Ea = -a.z * skew(Vector3<T>(a.C * a.f_b));
+    const M63 Eb = -b.z * skew(Vector3<T>(b.C * b.f_b));
+    const M63 Lj = h / T(2) * (Ea + Eb);
+    VectorX<T> d = VectorX<T>::Ones(Eigen::Index(s_.q));
+    for (std::size_t r = 0; r < s_.q; ++r)
+      if (s_.states[r].tau_s > T(0)) d(Eigen::Index(r)) = std::exp(-h / s_.states[r].tau_s);
+    const VectorX<T> D1 = cur_.D.cwiseProduct(d);
+    forcing(b, D1, F1_);
+    // Products by coefficients: a 6 x 3 by a 3 x cols block is too small
+    // for the blocked product's packing. None without columns: a row block
+    // of an empty matrix would offset its null data pointer.
+    if (s_.cols() > 0) {
+      dpsi_.noalias() = h / T(2) * (F0_.topRows(3) + F1_.topRows(3));
+      W_.bottomRows(6) += Lj.lazyProduct(W_.topRows(3)) +
+                          h / T(2) * (Eb.lazyProduct(dpsi_) + F0_.bottomRows(6) + F1_.bottomRows(6));
+      W_.topRows(3) += dpsi_;
+    }
+    cur_.L += Lj * cur_.R;
+    for (std::size_t t = 0; t < s_.random.size(); ++t) noise_step(cur_.Q[t], s_.random[t], a, b, h, Ea, Eb);
+    cur_.D = D1;
+    F0_ = F1_;
+  }
+
+  /// The measurement rows at node b: GNSS position (and velocity), star
+  /// tracker attitude.
+  AidedUpdate measurement_rows(const Node& b) const {
+    AidedUpdate u;
+    u.t_s = b.t;
+    u.phi = b.phi;
+    if (b.gnss) {
+      const GnssAiding& g = *aiding_.gnss;
+      for (int k = 0; k < 3; ++k) u.rows.push_back({MeasurementRow::Kind::position, k, g.position_sigma_m});
+      if (g.velocity_sigma_m_s > 0)
+        for (int k = 0; k < 3; ++k) u.rows.push_back({MeasurementRow::Kind::velocity, k, g.velocity_sigma_m_s});
+    }
+    if (b.star)
+      for (int k = 0; k < 3; ++k)
+        u.rows.push_back({MeasurementRow::Kind::attitude, k, aiding_.star_tracker->sigma_rad(k)});
+    return u;
+  }
+
+  /// The measurement model of rows u at node b into the current interval:
+  /// GNSS dR = Phi_R e, dV = Phi_V e; star tracker theta_b = C' psi; r the
+  /// rows' variances.
+  void measurement_model(const AidedUpdate& u, const Node& b) {
+    const Eigen::Index p = Eigen::Index(u.rows.size());
+    cur_.H = MatrixX<T>::Zero(p, 9);
+    cur_.r = VectorX<T>(p);
+    cur_.sensor.clear();
+    for (Eigen::Index k = 0; k < p; ++k) {
+      const MeasurementRow& row = u.rows[std::size_t(k)];
+      switch (row.kind) {
+        case MeasurementRow::Kind::position: cur_.H.row(k).template tail<6>() = b.phi.row(row.axis); break;
+        case MeasurementRow::Kind::velocity: cur_.H.row(k).template tail<6>() = b.phi.row(3 + row.axis); break;
+        case MeasurementRow::Kind::attitude: cur_.H.row(k).template head<3>() = b.C.col(row.axis).transpose(); break;
+      }
+      cur_.r(k) = row.sigma * row.sigma;
+      cur_.sensor.push_back(row.kind == MeasurementRow::Kind::attitude ? 1 : 0);
+    }
+  }
+
+  /// The measurement interval ends at node b: its transition, the
+  /// covariance's prediction, the update if b is a measurement time.
+  void end_interval(const Node& b, bool last) {
+    cur_.S = W_.leftCols(Eigen::Index(s_.m));
+    cur_.X = W_.middleCols(Eigen::Index(s_.m), Eigen::Index(s_.me));
+    cur_.Rr = W_.rightCols(Eigen::Index(s_.q));
+    cur_.t_end = b.t;
+    predict_covariance(P_, cur_, s_.m, s_.random);
     record(b, false);
     if (b.gnss || b.star) {
-      AidedUpdate u;
-      u.t_s = b.t;
-      u.phi = b.phi;
-      if (b.gnss) {
-        const GnssAiding& g = *aiding.gnss;
-        for (int k = 0; k < 3; ++k) u.rows.push_back({MeasurementRow::Kind::position, k, g.position_sigma_m});
-        if (g.velocity_sigma_m_s > 0)
-          for (int k = 0; k < 3; ++k) u.rows.push_back({MeasurementRow::Kind::velocity, k, g.velocity_sigma_m_s});
-      }
-      if (b.star)
-        for (int k = 0; k < 3; ++k)
-          u.rows.push_back({MeasurementRow::Kind::attitude, k, aiding.star_tracker->sigma_rad(k)});
-      const Eigen::Index p = Eigen::Index(u.rows.size());
-      cur.H = MatrixX::Zero(p, 9);
-      cur.r = VectorX(p);
-      cur.sensor.clear();
-      for (Eigen::Index k = 0; k < p; ++k) {
-        const MeasurementRow& row = u.rows[std::size_t(k)];
-        switch (row.kind) {
-          case MeasurementRow::Kind::position: cur.H.row(k).template tail<6>() = b.phi.row(row.axis); break;
-          case MeasurementRow::Kind::velocity: cur.H.row(k).template tail<6>() = b.phi.row(3 + row.axis); break;
-          case MeasurementRow::Kind::attitude: cur.H.row(k).template head<3>() = b.C.col(row.axis).transpose(); break;  // theta_b = C' psi
-        }
-        cur.r(k) = row.sigma * row.sigma;
-        cur.sensor.push_back(row.kind == MeasurementRow::Kind::attitude ? 1 : 0);
-      }
-      cur.update = true;
-      cur.K = detail::joseph_update(P, cur.H, cur.r, considered);
-      u.K = cur.K;
-      result.gains.updates.push_back(std::move(u));
-      ++result.updates;
-      result.update_times_s.push_back(b.t);
+      AidedUpdate u = measurement_rows(b);
+      measurement_model(u, b);
+      cur_.update = true;
+      cur_.K = joseph_update(P_, cur_.H, cur_.r, s_.considered);
+      u.K = cur_.K;
+      result_.gains.updates.push_back(std::move(u));
+      ++result_.updates;
+      result_.update_times_s.push_back(b.t);
       record(b, true);
     }
-    out.push_back(std::move(cur));
+    out_.push_back(std::move(cur_));
     if (!last) {
-      cur = fresh();
-      W.setZero();
-      forcing(b, cur.D, F0);
+      cur_ = fresh();
+      W_.setZero();
+      forcing(b, cur_.D, F0_);
     }
   }
 
-  // The backward sweep: Gamma maps the state after each interval's update
-  // to the nav at injection.
-  MatrixX G = MatrixX::Zero(9, Eigen::Index(n));
-  G.leftCols(9).setIdentity();
-  MatrixX Yext = MatrixX::Zero(9, Eigen::Index(me));
-  std::vector<detail::Matrix9<T>> Mterm(random.size(), detail::Matrix9<T>::Zero());
-  std::array<detail::Matrix9<T>, 2> Mnoise{detail::Matrix9<T>::Zero(), detail::Matrix9<T>::Zero()};
-  for (std::size_t k = out.size(); k-- > 0;) {
-    const detail::AidedInterval<T>& iv = out[k];
-    if (iv.update) {
-      const MatrixX GK = G * iv.K;  // 9 x p
-      for (Eigen::Index r = 0; r < GK.cols(); ++r)
-        Mnoise[std::size_t(iv.sensor[std::size_t(r)])] += iv.r(r) * GK.col(r) * GK.col(r).transpose();
-      G.leftCols(9) -= GK * iv.H;
+  /// The backward sweep over the intervals with the gains fixed: Gamma from
+  /// injection back, each sensor's noise and each random term's process
+  /// noise carried to injection, the external columns' nav.
+  Sweep<T> sweep() const {
+    const std::size_t m = s_.m, q = s_.q;
+    Sweep<T> w;
+    w.Gamma = MatrixX<T>::Zero(9, Eigen::Index(s_.n()));
+    w.Gamma.leftCols(9).setIdentity();
+    w.ext = MatrixX<T>::Zero(9, Eigen::Index(s_.me));
+    w.term.assign(s_.random.size(), Matrix9<T>::Zero());
+    MatrixX<T>& G = w.Gamma;
+    for (std::size_t k = out_.size(); k-- > 0;) {
+      const AidedInterval<T>& iv = out_[k];
+      if (iv.update) {
+        const MatrixX<T> GK = G * iv.K;  // 9 x p
+        for (Eigen::Index r = 0; r < GK.cols(); ++r)
+          w.noise[std::size_t(iv.sensor[std::size_t(r)])] += iv.r(r) * GK.col(r) * GK.col(r).transpose();
+        G.leftCols(9) -= GK * iv.H;
+      }
+      for (std::size_t t = 0; t < s_.random.size(); ++t) {
+        Eigen::Matrix<T, 9, 10> Gs = Eigen::Matrix<T, 9, 10>::Zero();
+        Gs.template leftCols<9>() = G.leftCols(9);
+        if (s_.random[t].state) Gs.col(9) = G.col(Eigen::Index(9 + m + s_.random[t].index));
+        const Eigen::Matrix<T, 9, 10> GQ = Gs * iv.Q[t];
+        w.term[t].noalias() += GQ * Gs.transpose();
+      }
+      if (s_.me) w.ext += G.leftCols(9) * iv.X;
+      const Matrix9<T> N = nav_block(iv);
+      const MatrixX<T> Gn = G.leftCols(9);
+      G.leftCols(9) = Gn * N;
+      if (m) G.middleCols(9, Eigen::Index(m)) += Gn * iv.S;
+      if (q) G.rightCols(Eigen::Index(q)) = G.rightCols(Eigen::Index(q)) * iv.D.asDiagonal() + Gn * iv.Rr;
     }
-    for (std::size_t t = 0; t < random.size(); ++t) {
-      Eigen::Matrix<T, 9, 10> Gs = Eigen::Matrix<T, 9, 10>::Zero();
-      Gs.template leftCols<9>() = G.leftCols(9);
-      if (random[t].state) Gs.col(9) = G.col(Eigen::Index(9 + m + random[t].index));
-      const Eigen::Matrix<T, 9, 10> GQ = Gs * iv.Q[t];
-      Mterm[t].noalias() += GQ * Gs.transpose();
-    }
-    if (me) Yext += G.leftCols(9) * iv.X;
-    const detail::Matrix9<T> N = detail::nav_block(iv);
-    const MatrixX Gn = G.leftCols(9);
-    G.leftCols(9) = Gn * N;
-    if (m) G.middleCols(9, Eigen::Index(m)) += Gn * iv.S;
-    if (q) G.rightCols(Eigen::Index(q)) = G.rightCols(Eigen::Index(q)) * iv.D.asDiagonal() + Gn * iv.Rr;
+    for (std::size_t t = 0; t < s_.random.size(); ++t)
+      if (s_.random[t].state) {
+        const V9 g = G.col(Eigen::Index(9 + m + s_.random[t].index));
+        w.term[t] += s_.random[t].prior * g * g.transpose();
+      }
+    return w;
   }
-  for (std::size_t t = 0; t < random.size(); ++t)
-    if (random[t].state) {
-      const V9 g = G.col(Eigen::Index(9 + m + random[t].index));
-      Mterm[t] += random[t].prior * g * g.transpose();
-    }
 
-  // To injection's coordinates: theta_b = C' psi, (dR, dV) = Phi(tf, 0) e.
-  const Node& end = nd.back();
-  const auto to_injection = [&](const detail::Matrix9<T>& M) {
+  /// A nav covariance at injection in its coordinates: (dR, dV) = Phi(tf, 0) e.
+  Matrix6<T> to_injection(const Matrix9<T>& M) const {
+    const Node& end = nd_.back();
     const Matrix6<T> Pm = end.phi * M.template bottomRightCorner<6, 6>() * end.phi.transpose();
     return Matrix6<T>((Pm + Pm.transpose()) / T(2));
-  };
-  const auto error_of = [&](const V9& y) {
+  }
+
+  /// A nav error at injection: theta_b = C' psi, (dR, dV) = Phi(tf, 0) e.
+  ErrorState<T> error_of(const V9& y) const {
+    const Node& end = nd_.back();
     ErrorState<T> e;
     const Vector6<T> x = end.phi * y.template tail<6>();
     e.dr_i = x.template head<3>();
@@ -747,39 +867,73 @@ AidedCovariance<T> aided_filter(NodeFlight<T> f, int g_axis, const std::vector<I
     e.theta_b = end.C.transpose() * y.template head<3>();
     e.dC = end.C * skew(e.theta_b);
     return e;
-  };
-  result.total = to_injection(P.template topLeftCorner<9, 9>());
-  for (std::size_t r = 0; r < report.size(); ++r) {
-    V9 y;
-    if (state_of[r] != std::size_t(-1)) {
-      const std::size_t s = state_of[r];
-      y = (G.leftCols(9) * J.col(Eigen::Index(s)) + G.col(Eigen::Index(9 + s))) * (report[r].value / src[s].value);
-    } else {
-      const std::size_t s = external_of[r];
-      y = Yext.col(Eigen::Index(s)) + G.leftCols(9) * J.col(Eigen::Index(m + s));
-    }
-    result.errors.push_back(error_of(y));
   }
-  for (std::size_t t = 0; t < random.size(); ++t) rc.terms[t].covariance = to_injection(Mterm[t]);
-  rc.nominal = f.propagation.nominal;
-  result.random = std::move(rc);
-  if (aiding.gnss)
-    result.noise.push_back(
-        {"gnss", to_injection(Mnoise[0]), Vector3<T>::Constant(T(aiding.gnss->position_sigma_m)), "m", T(1)});
-  if (aiding.star_tracker)
-    result.noise.push_back({"star_tracker", to_injection(Mnoise[1]), aiding.star_tracker->sigma_rad.template cast<T>(),
-                            "arcsec", T(units::rad_per_deg / 3600)});
-  result.flight = std::move(f.propagation);
-  return result;
+
+  /// The filter's covariance and each cause's share at injection.
+  void finish(const Sweep<T>& w, const std::vector<Sourced>& report) {
+    const std::size_t m = s_.m;
+    const MatrixX<T>& G = w.Gamma;
+    result_.total = to_injection(P_.template topLeftCorner<9, 9>());
+    for (std::size_t r = 0; r < report.size(); ++r) {
+      V9 y;
+      if (s_.state_of[r] != std::size_t(-1)) {
+        const std::size_t i = s_.state_of[r];
+        y = (G.leftCols(9) * J_.col(Eigen::Index(i)) + G.col(Eigen::Index(9 + i))) * (report[r].value / s_.src[i].value);
+      } else {
+        const std::size_t i = s_.external_of[r];
+        y = w.ext.col(Eigen::Index(i)) + G.leftCols(9) * J_.col(Eigen::Index(m + i));
+      }
+      result_.errors.push_back(error_of(y));
+    }
+    for (std::size_t t = 0; t < s_.random.size(); ++t) s_.rc.terms[t].covariance = to_injection(w.term[t]);
+    if (aiding_.gnss)
+      result_.noise.push_back(
+          {"gnss", to_injection(w.noise[0]), Vector3<T>::Constant(T(aiding_.gnss->position_sigma_m)), "m", T(1)});
+    if (aiding_.star_tracker)
+      result_.noise.push_back({"star_tracker", to_injection(w.noise[1]),
+                               aiding_.star_tracker->sigma_rad.template cast<T>(), "arcsec",
+                               T(units::rad_per_deg / 3600)});
+  }
+
+  const std::vector<Node> nd_;
+  FilterStates<T> s_;
+  const std::vector<Interval<T>>& intervals_;
+  const std::vector<Impulse<T>>& impulses_;
+  const Aiding& aiding_;
+  AidedCovariance<T> result_;
+  MatrixX<T> J_, P_;
+  // The forward pass: the measurement interval being accumulated, its
+  // columns' nav since it began (W), the forcing at the step's two ends and
+  // the columns' attitude over a step; the intervals done.
+  AidedInterval<T> cur_;
+  MatrixX<T> W_, F0_, F1_, dpsi_;
+  std::vector<AidedInterval<T>> out_;
+};
+
+/// aided_covariance after the nominal's flight `f` (its nodes, Phi at
+/// each), for a trajectory whose g-sensitive axis is g_axis and whose
+/// impulsive burns are `impulses`. Not a template of the trajectory, so
+/// that a program compiles the filter once; a template of the scalar
+/// (double only), so that a translation unit that never calls it compiles
+/// none of it.
+template <typename T>
+AidedCovariance<T> aided_filter(NodeFlight<T> f, int g_axis, const std::vector<Impulse<T>>& impulses,
+                                const InstrumentErrors<T>& errors, const Aiding& aiding,
+                                const std::vector<Sourced>& report, const std::vector<T>& record_s) {
+  static_assert(std::is_same_v<T, double>, "the aided filter is computed in double");
+  const T t0 = f.pass.nodes.front().t, tf = f.pass.nodes.back().t;
+  const auto times = [&](const auto& sensor) { return sensor ? sensor->schedule.times(t0, tf) : std::vector<T>{}; };
+  AidedFilter<T> filter(aided_nodes(f.pass, times(aiding.gnss), times(aiding.star_tracker), record_s),
+                        filter_states(errors, aiding, report, g_axis, f.intervals), f.intervals, impulses, aiding);
+  return filter.run(report, std::move(f.propagation));
 }
+
 }  // namespace detail
 
 /// The filter's one instance (double), declared with `prefix` (empty: its
 /// explicit instantiation; `extern`: a declaration that it is compiled
-/// elsewhere). With STRAPDOWN_SEPARATE_COMPILATION (docs/library.md) every
-/// file including this header leaves it to src/separate_aided.cpp: it was
-/// the largest part of compiling a file that flies a budget (the sanitized
-/// test batch of test_paper to test_config: 368 s with it, 221 s without).
+/// elsewhere): with STRAPDOWN_SEPARATE_COMPILATION (docs/library.md) every
+/// file including this header leaves it to src/separate_aided.cpp.
 #define STRAPDOWN_AIDED_FILTER_INSTANCE(prefix)                                                                    \
   prefix template AidedCovariance<double> detail::aided_filter<double>(                                          \
       NodeFlight<double>, int, const std::vector<Impulse<double>>&, const InstrumentErrors<double>&, const Aiding&, \
