@@ -172,6 +172,15 @@ set_tests_properties(package_build_example PROPERTIES
 set_tests_properties(package_run_example PROPERTIES
   FIXTURES_REQUIRED built PASS_REGULAR_EXPRESSION "all instruments: .* dH = 1[01]\\.[0-9]+ km")
 
+# The include graph by floors (scripts/include_graph.py): no header includes
+# one of a higher floor.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME include_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/include_graph.py
+                                      ${PROJECT_SOURCE_DIR})
+  set_tests_properties(include_graph PROPERTIES PASS_REGULAR_EXPRESSION "^0 back-arrows")
+endif()
+
 # scripts/plot.py, tested with pytest on real output of strapdown_budget.
 # Debian's python3 (/usr/bin) has python3-matplotlib, python3-numpy,
 # python3-yaml and python3-pytest; another python3 on PATH may not.

@@ -128,6 +128,76 @@ TEST_CASE("flights side by side must share their random terms", "[physics]") {
 }
 
 namespace {
+// A system with every member of a flight system but at_injection.
+struct NoInjection {
+  using State = NavLanes<double>;
+  struct Measured {};
+  void set_interval(const Interval<double>&) {}
+  void at_event(State&, double) {}
+  void begin_step(double) {}
+  Measured measured(double, int) { return {}; }
+  template <typename Put>
+  void rates(const State&, const Measured&, int, Put&&) {}
+  State initial_state() const { return {}; }
+};
+
+// The truth's flight, counting what the driver tells it.
+struct CountingTruth : IndicatedSystem<Missiond, double> {
+  using IndicatedSystem::IndicatedSystem;
+  int events = 0, injections = 0;
+  double injected_at = -1.0;
+  void at_event(State& x, double t) {
+    ++events;
+    IndicatedSystem::at_event(x, t);
+  }
+  void at_injection(State&, double t) {
+    ++injections;
+    injected_at = t;
+  }
+};
+}  // namespace
+
+TEST_CASE("one flight driver: every nonlinear flight is a flight system, flown by fly_system", "[physics]") {
+  // The concept (is_flight_system): each system of the library passes it,
+  // one without a member does not.
+  CHECK(is_flight_system_v<IndicatedSystem<Missiond, double>>);
+  CHECK(is_flight_system_v<IndicatedSystem<Missiond, Pack<4>>>);
+  CHECK(is_flight_system_v<TruthRecorder<Missiond>>);
+  CHECK(is_flight_system_v<DifferenceSystem<Missiond, monte_carlo_single_lanes>>);
+  CHECK(is_flight_system_v<AidedIndicatedSystem<Missiond, Pack<monte_carlo_lanes>>>);
+  CHECK(is_flight_system_v<CountingTruth>);
+  CHECK_FALSE(is_flight_system_v<NoInjection>);
+  CHECK_FALSE(is_flight_system_v<double>);
+
+  // The driver: an observer sees every step of the timeline, the system is
+  // told of each event between intervals and once of injection, at its
+  // time, and an observer changes nothing: the flight is fly_truth's to the
+  // bit. (The flights' equations against an independent integration: the
+  // test of the one-at-a-time flights above.)
+  const Missiond m = noisy_config().mission();
+  const double step_s = 0.1;
+  const Timeline<double> grid = make_timeline(m, step_s);
+  std::int64_t steps = 0;
+  double last = -1.0;
+  CountingTruth sys(m, {nullptr});
+  const auto count = [&](const NavLanes<double>&, double t) {
+    ++steps;
+    last = t;
+  };
+  const NavState<double> x =
+      nav_state(fly_system(sys, grid, surface_radius(m), StepObserver<decltype(count)&>(count)), 0);
+  CHECK(steps == grid.total_steps());
+  CHECK(last == grid.intervals.back().end_s);
+  CHECK(sys.events == int(grid.intervals.size()) - 1);
+  CHECK(sys.events > 0);
+  CHECK(sys.injections == 1);
+  CHECK(sys.injected_at == grid.intervals.back().end_s);
+  const NavState<double> truth = fly_truth(m, step_s);
+  CHECK(x.r_i == truth.r_i);
+  CHECK(x.v_i == truth.v_i);
+}
+
+namespace {
 // The largest relative difference of dR and dV (inertial) between two
 // runs of the same samples.
 double largest_difference(const std::vector<MonteCarloSample>& a, const std::vector<MonteCarloSample>& b) {

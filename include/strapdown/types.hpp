@@ -23,6 +23,11 @@ using Vector3 = Eigen::Matrix<T, 3, 1>;
 template <typename T>
 using Matrix3 = Eigen::Matrix<T, 3, 3>;
 
+template <typename T>
+using Vector6 = Eigen::Matrix<T, 6, 1>;  ///< a position-velocity pair (dR, dV)
+template <typename T>
+using Matrix6 = Eigen::Matrix<T, 6, 6>;  ///< its covariance or transition matrix
+
 using Vector3d = Vector3<double>;
 using Matrix3d = Matrix3<double>;
 

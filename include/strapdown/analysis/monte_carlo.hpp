@@ -176,14 +176,8 @@ AidedSampling aided_sampling(const Trajectory& traj, const InstrumentErrorsd& si
       if (k > 0 && out.size() < times.size() && same_event(times[out.size()], iv.begin_s)) out.push_back(nav_state(x, 0));
     }
   } record(times, a.truth_at_update);
-  NavLanes<double> x;
-  set_nav_state(x, 0, initial_navigation(traj, nullptr));
   IndicatedSystem<Trajectory, double> sys(traj, {nullptr});
-  NavigationCheck<double> check;
-  check.surface_radius_m = surface_radius(traj);
-  IndicatedRk4 stepper;
-  integrate_timeline(make_timeline(a.intervals, step_s), stepper, sys, x, check, record);
-  a.truth = nav_state(x, 0);
+  a.truth = nav_state(fly_system(sys, make_timeline(a.intervals, step_s), surface_radius(traj), record), 0);
   if (!times.empty() && same_event(times.back(), a.intervals.back().end_s))
     a.truth_at_update.push_back(a.truth);  // one at injection
   if (a.truth_at_update.size() != times.size())
@@ -206,37 +200,40 @@ AidedSampling aided_sampling(const Trajectory& traj, const InstrumentErrorsd& si
 /// with its correlation time, held over a step as the noise is). The
 /// filter's error state is then zero again.
 template <typename Trajectory, typename T>
-class AidedIndicatedSystem {
+class AidedIndicatedSystem : public IndicatedSystem<Trajectory, T> {
+  using Base = IndicatedSystem<Trajectory, T>;
+
  public:
-  using Inner = IndicatedSystem<Trajectory, T>;
-  using State = NavLanes<T>;
-  using Measured = typename Inner::Measured;
+  using State = typename Base::State;
+  using Measured = typename Base::Measured;
   static constexpr int lanes = lanes_of<T>;
 
   AidedIndicatedSystem(const Trajectory& traj, const std::vector<const InstrumentErrorsd*>& errors,
                        NoiseStreams<T>* noise, NoiseStreams<T>& measurement, const AidedSampling& aided)
-      : inner_(traj, errors, noise),
+      : Base(traj, errors, noise),
         measurement_(measurement),
         aided_(aided),
         estimate_(aided.gains.random.size(), T(0)) {}
 
-  void set_interval(const Interval<double>& iv) { inner_.set_interval(iv); }
-
   /// At the event t: the trajectory's (an impulsive burn), then the
   /// update there if there is one.
   void at_event(State& x, double t) {
-    inner_.at_event(x, t);
+    Base::at_event(x, t);
     update_at(x, t);
   }
+
+  /// At injection: the update there if there is one.
+  void at_injection(State& x, double t) { update_at(x, t); }
 
   void begin_step(double h) {
     decay();
     pending_s_ = h;
-    inner_.begin_step(h);
+    Base::begin_step(h);
   }
 
+  /// The outputs less each random state's estimate on its channel.
   STRAPDOWN_INLINE Measured measured(double t, int k) const {
-    Measured m = inner_.measured(t, k);
+    Measured m = Base::measured(t, k);
     for (std::size_t r = 0; r < estimate_.size(); ++r) {
       const int c = aided_.gains.random[r].channel;
       (c < 3 ? m.w[c] : m.f[c - 3]) -= estimate_[r];
@@ -244,13 +241,9 @@ class AidedIndicatedSystem {
     return m;
   }
 
-  template <typename Put>
-  STRAPDOWN_INLINE void rates(const State& x, const Measured& m, int stage, Put&& put) const {
-    inner_.rates(x, m, stage, std::forward<Put>(put));
-  }
-
-  /// The update at t, if the next one is there (every lane's measurement,
-  /// estimate and feedback).
+ private:
+  /// The update at t, if the next one is there: every lane's measurement,
+  /// estimate and feedback.
   void update_at(State& x, double t) {
     const std::vector<AidedUpdate>& updates = aided_.gains.updates;
     if (next_ >= updates.size() || !same_event(updates[next_].t_s, t)) return;
@@ -259,45 +252,62 @@ class AidedIndicatedSystem {
     ++next_;
     decay();
     pending_s_ = 0.0;
-    const Eigen::Index p = Eigen::Index(u.rows.size());
     std::vector<T> noise(u.rows.size());
     for (T& n : noise) n = measurement_();
-    const AidedGains& g = aided_.gains;
-    const std::size_t m = g.sources.size();
     bool compensated = false;
-    for (int l = 0; l < lanes; ++l) {
-      NavState<double> nav = nav_state(x, l);
-      // The attitude error about the body axes, C' C_nav = I + [theta]
-      // (to second order: its antisymmetric part).
-      const Matrix3d D = truth.C_ib.transpose() * nav.C_ib;
-      const Vector3d theta = Vector3d(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1)) / 2.0;
-      Eigen::VectorXd y(p);
-      for (Eigen::Index k = 0; k < p; ++k) {
-        const MeasurementRow& row = u.rows[std::size_t(k)];
-        const double n = row.sigma * lane(noise[std::size_t(k)], l);
-        switch (row.kind) {
-          case MeasurementRow::Kind::position: y(k) = nav.r_i(row.axis) - (truth.r_i(row.axis) + n); break;
-          case MeasurementRow::Kind::velocity: y(k) = nav.v_i(row.axis) - (truth.v_i(row.axis) + n); break;
-          case MeasurementRow::Kind::attitude: y(k) = theta(row.axis) - n; break;
-        }
-      }
-      const Eigen::VectorXd dx = u.K * y;
-      nav.C_ib = so3::exp(Vector3d(-dx.head<3>())) * nav.C_ib;
-      const Vector6<double> d = u.phi * dx.segment<6>(3);
-      nav.r_i -= d.head<3>();
-      nav.v_i -= d.tail<3>();
-      set_nav_state(x, l, nav);
-      for (std::size_t s = 0; s < m; ++s)
-        if (g.estimated[s] && dx(Eigen::Index(9 + s)) != 0.0) {
-          inner_.compensate(l, g.sources[s], dx(Eigen::Index(9 + s)) * g.sources[s].value);
-          compensated = true;
-        }
-      for (std::size_t r = 0; r < estimate_.size(); ++r) lane(estimate_[r], l) += dx(Eigen::Index(9 + m + r));
-    }
-    if (compensated) inner_.refresh();
+    for (int l = 0; l < lanes; ++l) compensated = update_lane(x, l, u, truth, noise) || compensated;
+    if (compensated) this->refresh();
   }
 
- private:
+  /// Lane l's update u against the truth there, its measurement noise
+  /// lane l of `noise` (per row, unit variance): dx = K y with y its
+  /// navigation minus the measurement, fed back; whether a source was
+  /// compensated. (Inlined: its products then fuse as they did written out
+  /// in update_at, so that a sample keeps its bits.)
+  STRAPDOWN_INLINE bool update_lane(State& x, int l, const AidedUpdate& u, const NavState<double>& truth,
+                                    const std::vector<T>& noise) {
+    const AidedGains& g = aided_.gains;
+    const std::size_t m = g.sources.size();
+    NavState<double> nav = nav_state(x, l);
+    const Eigen::VectorXd dx = u.K * innovation(u, nav, truth, noise, l);
+    nav.C_ib = so3::exp(Vector3d(-dx.head<3>())) * nav.C_ib;
+    const Vector6<double> d = u.phi * dx.segment<6>(3);
+    nav.r_i -= d.head<3>();
+    nav.v_i -= d.tail<3>();
+    set_nav_state(x, l, nav);
+    bool compensated = false;
+    for (std::size_t s = 0; s < m; ++s)
+      if (g.estimated[s] && dx(Eigen::Index(9 + s)) != 0.0) {
+        this->compensate(l, g.sources[s], dx(Eigen::Index(9 + s)) * g.sources[s].value);
+        compensated = true;
+      }
+    for (std::size_t r = 0; r < estimate_.size(); ++r) lane(estimate_[r], l) += dx(Eigen::Index(9 + m + r));
+    return compensated;
+  }
+
+  /// The navigation state nav less the measurement of the truth (plus
+  /// lane l of the rows' noise): position, velocity, and the attitude
+  /// error about the body axes, C' C_nav = I + [theta] (to second order:
+  /// its antisymmetric part).
+  static STRAPDOWN_INLINE Eigen::VectorXd innovation(const AidedUpdate& u, const NavState<double>& nav,
+                                                     const NavState<double>& truth, const std::vector<T>& noise,
+                                                     int l) {
+    const Matrix3d D = truth.C_ib.transpose() * nav.C_ib;
+    const Vector3d theta = Vector3d(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1)) / 2.0;
+    const Eigen::Index p = Eigen::Index(u.rows.size());
+    Eigen::VectorXd y(p);
+    for (Eigen::Index k = 0; k < p; ++k) {
+      const MeasurementRow& row = u.rows[std::size_t(k)];
+      const double n = row.sigma * lane(noise[std::size_t(k)], l);
+      switch (row.kind) {
+        case MeasurementRow::Kind::position: y(k) = nav.r_i(row.axis) - (truth.r_i(row.axis) + n); break;
+        case MeasurementRow::Kind::velocity: y(k) = nav.v_i(row.axis) - (truth.v_i(row.axis) + n); break;
+        case MeasurementRow::Kind::attitude: y(k) = theta(row.axis) - n; break;
+      }
+    }
+    return y;
+  }
+
   /// The Gauss-Markov estimates carried over the step just taken.
   void decay() {
     if (pending_s_ <= 0.0) return;
@@ -306,7 +316,6 @@ class AidedIndicatedSystem {
     pending_s_ = 0.0;
   }
 
-  Inner inner_;
   NoiseStreams<T>& measurement_;
   const AidedSampling& aided_;
   std::vector<T> estimate_;  ///< each random state's estimate, every lane
@@ -322,15 +331,8 @@ NavLanes<T> fly_aided_navigation(const Trajectory& traj, const std::vector<const
                                  NoiseStreams<T>* streams, NoiseStreams<T>& measurement, const AidedSampling& aided,
                                  double step_s) {
   const Timeline<double> grid = make_timeline(aided.intervals, step_s);
-  NavLanes<T> x;
-  for (int l = 0; l < lanes_of<T>; ++l)
-    set_nav_state(x, l, initial_navigation(traj, LanePackages<T>::package(errors, l)));
   AidedIndicatedSystem<Trajectory, T> sys(traj, errors, streams, measurement, aided);
-  NavigationCheck<T> check;
-  IndicatedRk4 stepper;
-  integrate_timeline(grid, stepper, sys, x, check);
-  sys.update_at(x, grid.intervals.back().end_s);
-  return x;
+  return fly_system(sys, grid, 0.0);
 }
 
 namespace detail {

@@ -29,6 +29,8 @@
 
 #include <cstddef>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace strapdown {
@@ -63,25 +65,26 @@ struct TruthTrack {
 constexpr std::size_t truth_track_bytes_per_step = 4 * sizeof(TruthStage) + 3 * sizeof(TruthOutputs);
 
 /// The truth's flight (IndicatedSystem with no package), recording what
-/// the difference flights read.
+/// the difference flights read: the truth before each event, the outputs
+/// at each stage time and the state at each RK4 stage.
 template <typename Trajectory>
-class TruthRecorder {
+class TruthRecorder : public IndicatedSystem<Trajectory, double> {
+  using Base = IndicatedSystem<Trajectory, double>;
+
  public:
-  using Inner = IndicatedSystem<Trajectory, double>;
-  using State = typename Inner::State;
-  using Measured = typename Inner::Measured;
+  using State = typename Base::State;
+  using Measured = typename Base::Measured;
 
-  TruthRecorder(const Trajectory& traj, TruthTrack& track) : sys_(traj, {nullptr}), track_(track), mu_(traj.constants.mu_m3_s2) {}
+  TruthRecorder(const Trajectory& traj, TruthTrack& track)
+      : Base(traj, {nullptr}), track_(track), mu_(traj.constants.mu_m3_s2) {}
 
-  void set_interval(const Interval<double>& iv) { sys_.set_interval(iv); }
   void at_event(State& x, double t) {
     track_.before_events.push_back(nav_state(x, 0));
-    sys_.at_event(x, t);
+    Base::at_event(x, t);
   }
-  void begin_step(double h) { sys_.begin_step(h); }
 
   Measured measured(double t, int k) {
-    const Measured m = sys_.measured(t, k);
+    const Measured m = Base::measured(t, k);
     TruthOutputs o{};
     for (int i = 0; i < 3; ++i) {
       o.w[i] = float(m.w[i]);
@@ -102,18 +105,18 @@ class TruthRecorder {
     y.mu_r2 = float(mu_ * inv_r * inv_r);
     y.mu_r3 = float(mu_ * inv_r * inv_r * inv_r);
     track_.stages.push_back(y);
-    sys_.rates(x, m, stage, std::forward<Put>(put));
+    Base::rates(x, m, stage, std::forward<Put>(put));
   }
 
  private:
-  Inner sys_;
   TruthTrack& track_;
   double mu_;
 };
 
 /// Flies the truth with RK4 at step_s, as fly_truth does, and records its
-/// track. Throws std::invalid_argument for a gravity model other than the
-/// point mass (the difference of J2 is not written out).
+/// track.
+/// @throws std::invalid_argument for a gravity model other than the point
+/// mass (the difference of J2 is not written out).
 template <typename Trajectory>
 TruthTrack record_truth(const Trajectory& traj, double step_s) {
   if (traj.gravity != GravityModel::point_mass)
@@ -125,14 +128,8 @@ TruthTrack record_truth(const Trajectory& traj, double step_s) {
   const std::size_t steps = std::size_t(grid.total_steps());
   track.stages.reserve(4 * steps);
   track.outputs.reserve(3 * steps);
-  NavLanes<double> x;
-  set_nav_state(x, 0, traj.initial_state());
   TruthRecorder<Trajectory> sys(traj, track);
-  NavigationCheck<double> check;
-  check.surface_radius_m = surface_radius(traj);
-  IndicatedRk4 stepper;
-  integrate_timeline(grid, stepper, sys, x, check);
-  track.end = nav_state(x, 0);
+  track.end = nav_state(fly_system(sys, grid, surface_radius(traj)), 0);
   return track;
 }
 
@@ -159,7 +156,14 @@ class DifferenceSystem {
       : traj_(traj), track_(track), packages_(errors) {
     if (const InstrumentErrorsd* noisy = LanePackages<F>::shared_random_terms(errors))
       noise_ = InstrumentNoise<D>(*noisy, streams);
+    const NavState<double> start = traj.initial_state();
+    for (int l = 0; l < N; ++l)
+      set_difference(start_, l, initial_navigation(traj, LanePackages<double>::package(errors, l)), start);
   }
+
+  /// Every lane's difference at the start: its computer's initial state
+  /// (initial_navigation) less the truth's.
+  const State& initial_state() const { return start_; }
 
   void set_interval(const Interval<double>& iv) {
     segment_ = traj_.segment(iv);
@@ -183,6 +187,9 @@ class DifferenceSystem {
       truth = after;
     }
   }
+
+  /// At injection: nothing happens to the computers.
+  void at_injection(State&, double) const {}
 
   void begin_step(double h) {
     ++step_;
@@ -273,6 +280,7 @@ class DifferenceSystem {
   typename Trajectory::Segment segment_{};
   std::size_t step_ = std::size_t(-1);  ///< the current step (begin_step counts them)
   std::size_t event_ = 0;
+  State start_{};
 };
 
 /// Flies the differences of N float lanes (DifferenceSystem) against the
@@ -288,14 +296,8 @@ std::vector<NavState<double>> fly_differences(const Trajectory& traj, const Trut
   const Timeline<double> grid = make_timeline(traj, step_s);
   if (track.stages.size() != 4 * std::size_t(grid.total_steps()))
     throw std::invalid_argument("the truth's track was recorded at another step");
-  const NavState<double> start = traj.initial_state();
-  typename System::State x;
-  for (int l = 0; l < N; ++l)
-    System::set_difference(x, l, initial_navigation(traj, LanePackages<double>::package(errors, l)), start);
   System sys(traj, track, errors, streams);
-  NavigationCheck<Pack<N, float>> check;
-  IndicatedRk4 stepper;
-  integrate_timeline(grid, stepper, sys, x, check);
+  const typename System::State x = fly_system(sys, grid, 0.0);
   std::vector<NavState<double>> out;
   for (int l = 0; l < N; ++l) out.push_back(System::indicated(track.end, x, l));
   return out;

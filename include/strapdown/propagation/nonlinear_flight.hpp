@@ -5,9 +5,10 @@
 /// true is the exact error that the error-matrix method linearises. The
 /// evidence behind --table validation and --table monte-carlo.
 
-#include "strapdown/analysis/covariance.hpp"
 #include "strapdown/nominal/gravity.hpp"
 #include "strapdown/instruments/instrument_errors.hpp"
+#include "strapdown/instruments/noise.hpp"
+#include "strapdown/instruments/sources.hpp"
 #include "strapdown/propagation/layout.hpp"
 #include "strapdown/nominal/navigation.hpp"
 #include "strapdown/propagation/propagate.hpp"
@@ -26,6 +27,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace strapdown {
@@ -36,94 +38,6 @@ template <typename T>
 struct IndicatedFlight {
   NavState<T> truth;
   NavState<T> indicated;
-};
-
-/// The random terms' noise on the instrument outputs during the flights in
-/// the lanes of T (double: one), held constant over each RK4 step
-/// (zero-order hold): white noise of PSD q as one sample of variance q/h
-/// per step of h; a Gauss-Markov bias by its exact discretisation
-/// b' = e^(-h/tau) b + sigma sqrt(1 - e^(-2h/tau)) w, from b(0) ~ N(0, sigma^2);
-/// a random walk b' = b + sqrt(q h) w from b(0) = 0. A step holds the bias
-/// at its start. Every lane has the same terms, each its own stream's
-/// numbers. The factors of a step's length are kept from the last step of
-/// that length.
-template <typename T>
-class InstrumentNoise {
- public:
-  InstrumentNoise() = default;
-  InstrumentNoise(const InstrumentErrorsd& errors, NoiseStreams<T>* streams) : streams_(streams) {
-    for (const RandomTerm<double>& t : random_terms(errors)) {
-      const SourceInput in = source_input(t.coefficient, t.axis, own_axis);
-      terms_.push_back({info(t.coefficient).kind, in.channel, t.value, t.tau_s});
-    }
-    if (!terms_.empty() && !streams_)
-      throw std::invalid_argument("an instrument package with random terms needs a random stream to be flown");
-  }
-
-  bool empty() const { return terms_.empty(); }
-
-  /// Draws the outputs' noise for the next step, of length h.
-  void step(double h) {
-    out_.fill(T(0));
-    for (Term& t : terms_) {
-      switch (t.kind) {
-        case Kind::white:
-          if (h != t.factor_h) t.set_factors(h);
-          out_[std::size_t(t.channel)] += t.white * (*streams_)();
-          break;
-        case Kind::gauss_markov:
-          if (t.first) {
-            t.state = t.root * (*streams_)();
-          } else {
-            if (t.last_h != t.factor_h) t.set_factors(t.last_h);
-            t.state = t.decay * t.state + t.driven * (*streams_)();
-          }
-          out_[std::size_t(t.channel)] += t.state;
-          break;
-        case Kind::random_walk:
-          if (!t.first) {
-            if (t.last_h != t.factor_h) t.set_factors(t.last_h);
-            t.state += t.driven * (*streams_)();
-          }
-          out_[std::size_t(t.channel)] += t.state;
-          break;
-        case Kind::deterministic: break;
-      }
-      t.first = false;
-      t.last_h = h;
-    }
-  }
-
-  /// dw_b (0-2) and df_b (3-5) during the current step, SI.
-  const std::array<T, 6>& outputs() const { return out_; }
-
- private:
-  struct Term {
-    Kind kind;
-    int channel;
-    double root;  ///< SI PSD root, or sigma
-    double tau;
-    T state = T(0);
-    bool first = true;
-    double last_h = 0.0;
-    double factor_h = -1.0;  ///< the step length the factors are for
-    double white = 0.0, decay = 0.0, driven = 0.0;
-    /// The factors of a step of length `of` (for white noise, the step
-    /// being drawn; for a bias, the step just taken).
-    void set_factors(double of) {
-      factor_h = of;
-      white = root * std::sqrt(1.0 / of);
-      if (kind == Kind::gauss_markov) {
-        decay = std::exp(-of / tau);
-        driven = root * std::sqrt(-std::expm1(-2.0 * of / tau));
-      } else {
-        driven = root * std::sqrt(of);
-      }
-    }
-  };
-  std::vector<Term> terms_;
-  NoiseStreams<T>* streams_ = nullptr;
-  std::array<T, 6> out_{};
 };
 
 /// A navigation state of the flights in the lanes of T (double: one
@@ -305,6 +219,17 @@ inline void apply_impulse(NavState<double>& nav, const ChannelMap<double>& map, 
   nav.C_ib = nav.C_ib * so3::exp(dtheta);
 }
 
+/// A navigation computer's state at the start: the true initial state with
+/// its attitude misaligned, C0 exp([phi]), by the package's alignment
+/// errors (none: the truth's).
+template <typename Trajectory>
+NavState<double> initial_navigation(const Trajectory& traj, const InstrumentErrorsd* errors) {
+  NavState<double> s = traj.initial_state();
+  const Vector3d phi = errors ? initial_attitude_error(*errors) : Vector3d::Zero();
+  if (phi.norm() > 0.0) s.C_ib = s.C_ib * Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix();
+  return s;
+}
+
 /// The navigation computer's equations for the flights in the lanes of T,
 /// each fed with the true outputs plus its own package's errors:
 /// C' = C'[w + dw], R'' = C'(f + df) + g(R'), with dw and df from eqs. 2-7
@@ -329,7 +254,14 @@ class IndicatedSystem {
     static_assert(std::is_same_v<typename Trajectory::Scalar, double>, "the nonlinear flight is flown in double");
     if (const InstrumentErrorsd* noisy = LanePackages<T>::shared_random_terms(errors))
       noise_ = InstrumentNoise<T>(*noisy, streams);
+    for (int l = 0; l < lanes; ++l)
+      set_nav_state(start_, l, initial_navigation(traj, LanePackages<T>::package(errors, l)));
   }
+
+  /// Every lane's computer at the start: the true initial state with its
+  /// attitude misaligned by its package's alignment errors
+  /// (initial_navigation).
+  const State& initial_state() const { return start_; }
 
   /// Enters an interval (LanePackages::set_interval).
   void set_interval(const Interval<double>& iv) {
@@ -356,6 +288,9 @@ class IndicatedSystem {
       }
     }
   }
+
+  /// At injection, t: nothing happens to the computers.
+  void at_injection(State&, double) const {}
 
   /// Before a step of h: the noise held over it.
   void begin_step(double h) {
@@ -401,6 +336,7 @@ class IndicatedSystem {
   InstrumentNoise<T> noise_;
   typename Trajectory::Segment segment_{};
   Interval<double> interval_{};
+  State start_{};
 };
 
 /// Classical RK4 for IndicatedSystem: what the lanes measure taken once per
@@ -452,15 +388,66 @@ struct NavigationCheck : Observer {
   }
 };
 
-/// A navigation computer's state at the start: the true initial state with
-/// its attitude misaligned, C0 exp([phi]), by the package's alignment
-/// errors (none: the truth's).
-template <typename Trajectory>
-NavState<double> initial_navigation(const Trajectory& traj, const InstrumentErrorsd* errors) {
-  NavState<double> s = traj.initial_state();
-  const Vector3d phi = errors ? initial_attitude_error(*errors) : Vector3d::Zero();
-  if (phi.norm() > 0.0) s.C_ib = s.C_ib * Eigen::AngleAxisd(phi.norm(), phi.normalized()).toRotationMatrix();
-  return s;
+/// Checks that S is a nonlinear flight system in the lanes of
+/// S::State::value_type, as fly_system steps it: a state S::State (a
+/// NavLanes or the like, its components by [i]); set_interval(iv) on
+/// entering an event interval; at_event(x, t) across an event (an
+/// impulsive burn's jump) and at_injection(x, t) at the end; begin_step(h)
+/// before each step; measured(t, k), the outputs at the step's stage time
+/// k (0 start, 1 middle, 2 end), of type S::Measured; rates(x, m, stage,
+/// put), the state's rates at RK4 stage `stage` given measured m,
+/// component by component to put(i, d); initial_state(), the state at the
+/// start.
+template <typename S, typename = void>
+struct is_flight_system : std::false_type {};
+
+namespace detail {
+/// A put(i, d) that discards what it is given (is_flight_system's check).
+struct DiscardRates {
+  template <typename V>
+  void operator()(std::size_t, const V&) const {}
+};
+}  // namespace detail
+
+template <typename S>
+struct is_flight_system<
+    S, std::void_t<typename S::State, typename S::Measured,
+                   decltype(std::declval<S&>().set_interval(std::declval<const Interval<double>&>())),
+                   decltype(std::declval<S&>().at_event(std::declval<typename S::State&>(), 0.0)),
+                   decltype(std::declval<S&>().at_injection(std::declval<typename S::State&>(), 0.0)),
+                   decltype(std::declval<S&>().begin_step(0.0)),
+                   decltype(typename S::Measured(std::declval<S&>().measured(0.0, 0))),
+                   decltype(std::declval<S&>().rates(std::declval<const typename S::State&>(),
+                                                     std::declval<const typename S::Measured&>(), 0,
+                                                     detail::DiscardRates{})),
+                   decltype(typename S::State(std::declval<const S&>().initial_state()))>> : std::true_type {};
+
+template <typename S>
+inline constexpr bool is_flight_system_v = is_flight_system<S>::value;
+
+/// The nonlinear flight driver: flies `sys` from its initial state over
+/// `grid` with IndicatedRk4 (integrate_timeline: sys enters each interval,
+/// is told of each event, and at injection of the end), each step checked
+/// by NavigationCheck (with surface_radius_m > 0, R above it: one lane
+/// only) and seen by the observers `obs` (see Observer); returns the state
+/// at injection. Every nonlinear flight of the library (the truth, the
+/// navigation computers, their single-precision differences, the aided
+/// filter in the loop) is a system flown by this one function.
+/// @throws NumericalError when the state leaves the flight (NavigationCheck).
+template <typename System, typename... Observers>
+typename System::State fly_system(System& sys, const Timeline<double>& grid, double surface_radius_m,
+                                  Observers&&... obs) {
+  static_assert(is_flight_system_v<System>,
+                "fly_system: the system lacks a member of a flight system (is_flight_system: State, Measured, "
+                "set_interval, at_event, at_injection, begin_step, measured, rates, initial_state)");
+  using Lane = typename System::State::value_type;
+  typename System::State x = sys.initial_state();
+  NavigationCheck<Lane> check;
+  check.surface_radius_m = surface_radius_m;
+  IndicatedRk4 stepper;
+  integrate_timeline(grid, stepper, sys, x, check, std::forward<Observers>(obs)...);
+  sys.at_injection(x, grid.intervals.back().end_s);
+  return x;
 }
 
 /// Flies the navigation computer with RK4 at step_s for each lane of T,
@@ -472,14 +459,8 @@ template <typename T, typename Trajectory>
 NavLanes<T> fly_navigation(const Trajectory& traj, const std::vector<const InstrumentErrorsd*>& errors,
                            NoiseStreams<T>* streams, double step_s, double surface_radius_m = 0.0) {
   const Timeline<double> grid = make_timeline(traj, step_s);
-  NavLanes<T> x;
-  for (int l = 0; l < lanes_of<T>; ++l) set_nav_state(x, l, initial_navigation(traj, LanePackages<T>::package(errors, l)));
   IndicatedSystem<Trajectory, T> sys(traj, errors, streams);
-  NavigationCheck<T> check;
-  check.surface_radius_m = surface_radius_m;
-  IndicatedRk4 stepper;
-  integrate_timeline(grid, stepper, sys, x, check);
-  return x;
+  return fly_system(sys, grid, surface_radius_m);
 }
 
 /// The true flight alone: the nominal integrated from the trajectory's

@@ -55,11 +55,6 @@
 
 namespace strapdown {
 
-template <typename T>
-using Vector6 = Eigen::Matrix<T, 6, 1>;
-template <typename T>
-using Matrix6 = Eigen::Matrix<T, 6, 6>;
-
 /// Spacing of the transition method's quadrature nodes, s: at most
 /// node_spacing_s, and close enough that the attitude turns by at most
 /// node_turn_rad between two nodes at the interval's peak rate (the
