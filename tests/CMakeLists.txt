@@ -36,7 +36,7 @@ set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS "${strapdo
 # each file alone: 37, 34, 33 and 30 s against 19 s for test_gravity).
 set(strapdown_test_names paper propagate instrument_errors error_matrix injection budget requirements breakdown
     validation config monte_carlo aided ephemeris cli sampled gravity ccsds covariance datasheet launch_site
-    targeting random rk4 vehicle navigation)
+    targeting random rk4 vehicle navigation guidance)
 if(TARGET strapdown_cvode)
   list(APPEND strapdown_test_names cvode)
 endif()

@@ -820,6 +820,34 @@ TEST_CASE("a launch site: the injection table gives the orbit's orientation, no 
     CHECK(std::stod(xt[c]) == Approx(std::stod(yt[c])).epsilon(1e-9));
 }
 
+TEST_CASE("guidance: --check flies the law and prints its margin, every table flies the guided nominal, exit 3 out of reach", "[cli]") {
+  const std::string guided = test::source_path("configs/guided_two_stage.yaml");
+  const Run c = run("--check '" + guided + "'");
+  REQUIRE(c.status == 0);
+  CHECK(c.out.find("guidance of stage 2: cutoff at 465.0") != std::string::npos);
+  CHECK(c.out.find("propellant margin 10.9") != std::string::npos);
+  // The injection table: the target's 200 km circular (the config's), to
+  // the guidance's bars (1 m, 1 mm/s: docs/model.md section 9).
+  const Run inj = run("--table injection '" + guided + "'");
+  REQUIRE(inj.status == 0);
+  const auto value = [&](const std::string& key) {
+    const std::size_t at = inj.out.find("\n" + key + ",");
+    REQUIRE(at != std::string::npos);
+    return std::stod(inj.out.substr(at + key.size() + 2));
+  };
+  CHECK(std::abs(value("altitude_km") - 200.0) < 1e-3);
+  CHECK(std::abs(value("vertical_velocity_m_s")) < 1e-3);
+  CHECK(value("time_s") < 466.0);
+  // Out of reach: exit 3 at guidance.target, nothing written.
+  std::string text = slurp(guided);
+  text.replace(text.find("altitude_km: 200.0"), 18, "altitude_km: 5000.0");
+  const Run far = run("'" + write_config("guided_far.yaml", text).string() + "'");
+  CHECK(far.status == 3);
+  CHECK(far.out.empty());
+  CHECK(far.err.find("guided_far.yaml:13:") != std::string::npos);
+  CHECK(far.err.find("guidance:") != std::string::npos);
+}
+
 TEST_CASE("targeting: the solved table, every table about the solved nominal, exit 4 when it fails", "[cli]") {
   // Under the sanitizers at 0.05 s: the solver meets its tolerances at any
   // step; what is checked here is the CLI's contract, not the step.

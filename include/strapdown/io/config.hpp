@@ -14,6 +14,7 @@
 #include "strapdown/io/format.hpp"
 #include "strapdown/io/text_file.hpp"
 #include "strapdown/io/trajectory_csv.hpp"
+#include "strapdown/nominal/guidance_law.hpp"
 #include "strapdown/nominal/mission.hpp"
 #include "strapdown/nominal/sampled.hpp"
 #include "strapdown/propagation/difference_flight.hpp"
@@ -106,6 +107,11 @@ struct Config {
   std::vector<Tolerance> requirements;  ///< `requirements:`, SI; empty when absent
   /// `targeting:`, solved before any table (the front end) and not by the reader.
   std::optional<Targeting> targeting;
+  /// `guidance:` (nominal/guidance_law.hpp), flown before any table (the
+  /// front end: the guided nominal replaces the vehicle's), and where the
+  /// section's target is in the file (for the errors of its solution).
+  std::optional<Guidance> guidance;
+  int guidance_line = 0, guidance_column = 0;
   std::vector<EventKey> event_keys;
   std::vector<ConfigWarning> warnings;
 
@@ -628,6 +634,54 @@ inline YAML::Node load_yaml(const std::string& yaml_text, const std::string& nam
   }
 }
 
+/// `guidance: {stages: [names], target: {altitude_km, flight_path_angle_deg,
+/// speed_m_s}, cycle_s}`: the stages the law steers (the vehicle's last
+/// ones, with no coast), the cutoff's target (speed default circular at
+/// the altitude) and the law's update interval (default 1 s).
+inline Guidance read_guidance(const Reader& rd, const YAML::Node& gd, Config& cfg) {
+  rd.expect_map(gd, "guidance");
+  rd.only_keys(gd, "guidance", {"stages", "target", "cycle_s"});
+  const Missiond& m = cfg.mission();
+  Guidance g;
+  const YAML::Node st = rd.require(gd, "stages", "guidance");
+  rd.expect_list(st, "guidance.stages");
+  if (st.size() == 0) rd.fail(st, "'guidance.stages' lists no stage");
+  std::string names;
+  for (const Staged& s : m.vehicle.stages) names += (names.empty() ? "" : ", ") + s.name;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const std::string key = "guidance.stages[" + std::to_string(i) + "]";
+    const std::string name = rd.text(st[i], key);
+    std::size_t k = 0;
+    while (k < m.vehicle.stages.size() && m.vehicle.stages[k].name != name) ++k;
+    if (k == m.vehicle.stages.size()) rd.fail(st[i], "'" + key + "' names no stage: '" + name + "' (stages: " + names + ")");
+    g.stages.push_back(k);
+  }
+  try {
+    check_guided_stages(m.vehicle, g);
+  } catch (const std::invalid_argument& e) {
+    rd.fail(st, std::string(e.what()) + " (stages: " + names + ")");
+  }
+  const YAML::Node tg = rd.require(gd, "target", "guidance");
+  rd.expect_map(tg, "guidance.target");
+  rd.only_keys(tg, "guidance.target", {"altitude_km", "flight_path_angle_deg", "speed_m_s", "inclination_deg"});
+  if (tg["inclination_deg"])
+    rd.fail(tg["inclination_deg"], "'guidance.target.inclination_deg' is not supported: the law steers in the plane "
+                                   "of its first cycle (no yaw steering); leave it out");
+  const double mu = m.constants.mu_m3_s2;
+  g.target.radius_m = m.constants.earth_radius_m +
+                      rd.positive(rd.require(tg, "altitude_km", "guidance.target"), "guidance.target.altitude_km",
+                                  1e5, "km") * 1e3;
+  if (const YAML::Node f = tg["flight_path_angle_deg"])
+    g.target.flight_path_rad = rd.magnitude(f, "guidance.target.flight_path_angle_deg", 60.0, "deg") * units::rad_per_deg;
+  g.target.speed_m_s = tg["speed_m_s"] ? rd.positive(tg["speed_m_s"], "guidance.target.speed_m_s", 2e4, "m/s")
+                                       : std::sqrt(mu / g.target.radius_m);
+  if (const YAML::Node c = gd["cycle_s"]) g.cycle_s = rd.positive(c, "guidance.cycle_s", 100.0, "s");
+  const YAML::Mark mark = tg.Mark();
+  cfg.guidance_line = mark.line + 1;
+  cfg.guidance_column = mark.column + 1;
+  return g;
+}
+
 /// One `targeting.free` entry: `stages[K].burn_s` or `.coast_s`,
 /// `attitude_program[K].roll_deg_s` (pitch, yaw), `launch.azimuth_deg` or
 /// `launch.elevation_deg`; K counts from 0 in file order. `program_at`
@@ -1146,7 +1200,7 @@ STRAPDOWN_IO_INLINE Config parse_config(const std::string& yaml_text, const std:
   if (!root.IsMap()) rd.fail(root, "the document must be a map of sections (title, launch, stages, ...)");
   rd.only_keys(root, "top level",
                {"title", "constants", "launch", "integration", "stages", "attitude_program",
-                "instruments", "requirements", "trajectory", "targeting", "aiding"});
+                "instruments", "requirements", "trajectory", "targeting", "aiding", "guidance"});
 
   if (root["title"]) cfg.title = rd.text(root["title"], "title");
   Missiond mission;
@@ -1154,6 +1208,9 @@ STRAPDOWN_IO_INLINE Config parse_config(const std::string& yaml_text, const std:
   if (const YAML::Node in = root["integration"]) cfg.integration = detail::read_integration(rd, in);
 
   if (const YAML::Node tr = root["trajectory"]) {
+    if (root["guidance"])
+      rd.fail(root["guidance"], "'guidance' steers the built-in vehicle; an imported trajectory (a config with "
+                                "'trajectory') has no vehicle to steer");
     for (const char* vehicle_key : {"launch", "stages", "attitude_program", "targeting"})
       if (root[vehicle_key])
         rd.fail(root[vehicle_key], std::string("'") + vehicle_key +
@@ -1168,6 +1225,12 @@ STRAPDOWN_IO_INLINE Config parse_config(const std::string& yaml_text, const std:
     if (const YAML::Node prog = root["attitude_program"]) program_at = detail::read_program(rd, prog, mission, cfg);
     cfg.nominal = std::move(mission);
     if (const YAML::Node tg = root["targeting"]) cfg.targeting = detail::read_targeting(rd, tg, cfg, program_at);
+    if (const YAML::Node gd = root["guidance"]) {
+      if (cfg.targeting)
+        rd.fail(gd, "'guidance' and 'targeting' both shape the nominal; give one (guidance steers in closed loop, "
+                    "targeting solves the open-loop program)");
+      cfg.guidance = detail::read_guidance(rd, gd, cfg);
+    }
   }
 
   if (const YAML::Node ins = root["instruments"]) detail::read_instruments(rd, ins, cfg);

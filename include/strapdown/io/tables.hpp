@@ -8,6 +8,7 @@
 #include "strapdown/analysis/breakdown.hpp"
 #include "strapdown/analysis/budget.hpp"
 #include "strapdown/analysis/export.hpp"
+#include "strapdown/analysis/guidance.hpp"
 #include "strapdown/analysis/requirements.hpp"
 #include "strapdown/analysis/targeting.hpp"
 #include "strapdown/analysis/monte_carlo.hpp"
@@ -433,6 +434,34 @@ inline std::optional<TargetingResult> solve_targeting(const Config& config, doub
   return target(config.mission(), *config.targeting, step_s);
 }
 
+/// The config's `guidance` flown with RK4 at `step_s` (the guided nominal),
+/// or none for a config without it.
+/// @throws ConfigError at `guidance.target` when the law does not reach
+/// the target or the propellant runs out before cutoff.
+inline std::optional<GuidedNominal> solve_guidance(const Config& config, double step_s) {
+  if (!config.guidance) return std::nullopt;
+  check_step(config, step_s);
+  try {
+    return guided_nominal(config.mission(), *config.guidance, step_s);
+  } catch (const TargetingError& e) {
+    throw ConfigError(config.path, config.guidance_line, config.guidance_column, e.what());
+  }
+}
+
+/// The config with the nominal its targeting or guidance makes (solved
+/// with RK4 at step_s), or none when it flies its own.
+inline std::optional<Config> shaped_config(const Config& config, double step_s) {
+  std::optional<Config> out;
+  if (const std::optional<TargetingResult> t = solve_targeting(config, step_s)) {
+    out = config;
+    out->mission() = t->mission;
+  } else if (const std::optional<GuidedNominal> g = solve_guidance(config, step_s)) {
+    out = config;
+    out->mission() = g->mission;
+  }
+  return out;
+}
+
 /// The table `request` names for `config`: about the targeted nominal when
 /// the config has `targeting` (solved with RK4 at the step), flown with the
 /// request's integrator, else the config's. InputError (ConfigError at the
@@ -488,7 +517,15 @@ STRAPDOWN_IO_INLINE std::optional<TableInfo> find_table(const std::string& name)
   return std::nullopt;
 }
 
-STRAPDOWN_IO_INLINE std::string config_summary(const Config& cfg, const std::string& method, double step_s) {
+STRAPDOWN_IO_INLINE std::string config_summary(const Config& config, const std::string& method, double step_s) {
+  // The guided nominal is flown for the check (its events and margin).
+  const std::optional<GuidedNominal> guided = solve_guidance(config, step_s);
+  Config guided_config;
+  if (guided) {
+    guided_config = config;
+    guided_config.mission() = guided->mission;
+  }
+  const Config& cfg = guided ? guided_config : config;
   const std::size_t random = random_terms(cfg.instruments).size();
   const std::string random_text = random ? std::to_string(random) + " random terms, " : "";
   std::ostringstream s;
@@ -549,6 +586,21 @@ STRAPDOWN_IO_INLINE std::string config_summary(const Config& cfg, const std::str
   if (cfg.targeting)
     s << ", targeting " << cfg.targeting->orbit.condition_count() << " orbit conditions with "
       << cfg.targeting->free.size() << " free parameters (not solved by the check)";
+  if (guided) {
+    std::string names;
+    for (std::size_t k : cfg.guidance->stages) names += (names.empty() ? "" : ", ") + cfg.mission().vehicle.stages[k].name;
+    const auto g3 = [](double x) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.3g", x);
+      return std::string(b);
+    };
+    s << ", guidance of stage" << (cfg.guidance->stages.size() > 1 ? "s " : " ") << names << ": cutoff at "
+      << format_number(guided->cutoff_s) << " s after " << guided->cycles << " cycles of "
+      << format_number(cfg.guidance->cycle_s) << " s (Newton moved the plan at " << guided->solves
+      << "), propellant margin " << format_number(guided->margin_s) << " s ("
+      << format_number(guided->margin_kg) << " kg), cutoff residuals: radius " << g3(guided->residual(0))
+      << " m, speed " << g3(guided->residual(1)) << " m/s, radial speed " << g3(guided->residual(2)) << " m/s";
+  }
   return s.str() + "\n";
 }
 
@@ -557,17 +609,14 @@ STRAPDOWN_IO_INLINE TableOutput make_table(const Config& config, const TableRequ
   if (!table) throw std::invalid_argument("make_table: no table '" + request.table + "'");
   const double step_s = request.step_s.value_or(config.integration.step_s);
   if (request.settings.aiding) refuse_aiding(config, request.table);
-  std::optional<Config> targeted;  // a copy only when the nominal changes
-  if (const std::optional<TargetingResult> t = solve_targeting(config, step_s)) {
-    if (request.table == "targeting") return {targeting_csv(t->rows), {}};
-    targeted = config;
-    targeted->mission() = t->mission;
-  } else if (request.table == "targeting") {
+  if (request.table == "targeting") {
+    if (const std::optional<TargetingResult> t = solve_targeting(config, step_s)) return {targeting_csv(t->rows), {}};
     throw ConfigError(config.path, 0, 0,
                       "the targeting table needs a 'targeting' section, e.g. targeting: {orbit: "
                       "{circular_altitude_km: 1000}, free: ['stages[3].burn_s', ...]}");
   }
-  const Config& cfg = targeted ? *targeted : config;
+  const std::optional<Config> shaped = shaped_config(config, step_s);  // a copy only when the nominal changes
+  const Config& cfg = shaped ? *shaped : config;
   const std::string method = request.integrator.value_or(cfg.integration.method);
 #ifndef STRAPDOWN_HAVE_CVODE
   if (method == "cvode")
@@ -607,7 +656,7 @@ STRAPDOWN_IO_INLINE MonteCarloRun prepare_monte_carlo(const Config& config, std:
   check_aided_monte_carlo(config, aiding);
   const double h = step_s.value_or(config.integration.step_s);
   MonteCarloRun r{config, {}, {}, {}, {}};
-  if (const std::optional<TargetingResult> t = solve_targeting(config, h)) r.config.mission() = t->mission;
+  if (std::optional<Config> shaped = shaped_config(config, h)) r.config = std::move(*shaped);
   check_step(r.config, h);
   r.truth = r.config.visit([&](const auto& trajectory) { return fly_truth(trajectory, h); });
   r.run = sample_run(r.config, r.truth, seed, h, frame, aiding);

@@ -19,11 +19,19 @@ struct Stage {
   T burnout_mass_t = T(0);  ///< mass at burnout, tonnes
   T thrust_tf = T(0);       ///< thrust, tonne-force (so T g0 / m is m/s^2)
   T isp_s = T(0);           ///< specific impulse, s (consistency check only)
-  T burn_s = T(0);          ///< burn time, s
+  T burn_s = T(0);          ///< burn time, s: the propellant's (the mass falls to burnout_mass_t over it)
   T coast_s = T(0);         ///< coast after burnout, s
+  /// A cutoff by guidance, s after ignition (0: none, the stage burns its
+  /// propellant): the burn ends there, the mass still falling at the rate
+  /// of burn_s.
+  T cutoff_s = T(0);
 
   /// Propellant mass implied by thrust, burn time and Isp, tonnes.
   T propellant_from_isp_t() const { return thrust_tf * burn_s / isp_s; }
+  /// The burn's length: to cutoff, or to burnout.
+  T burn_end_s() const { return cutoff_s > T(0) ? cutoff_s : burn_s; }
+  /// The mass t s after ignition, tonnes.
+  T mass_t(T t) const { return total_mass_t - (total_mass_t - burnout_mass_t) * t / burn_s; }
 };
 using Staged = Stage<double>;
 
@@ -50,8 +58,8 @@ struct Vehicle {
     T t = T(0);
     for (std::size_t k = 0; k < stages.size(); ++k) {
       const Stage<T>& s = stages[k];
-      out.push_back({Phase<T>::Kind::burn, k, t, t + s.burn_s});
-      t += s.burn_s;
+      out.push_back({Phase<T>::Kind::burn, k, t, t + s.burn_end_s()});
+      t += s.burn_end_s();
       if (s.coast_s > T(0)) {
         out.push_back({Phase<T>::Kind::coast, k, t, t + s.coast_s});
         t += s.coast_s;
@@ -63,12 +71,16 @@ struct Vehicle {
   /// Time of injection: the end of the timeline, s.
   T injection_time_s() const {
     T t = T(0);
-    for (const Stage<T>& s : stages) t += s.burn_s + s.coast_s;
+    for (const Stage<T>& s : stages) t += s.burn_end_s() + s.coast_s;
     return t;
   }
 
-  /// Mass at injection, tonnes (burnout mass of the last stage).
-  T final_mass_t() const { return stages.empty() ? T(0) : stages.back().burnout_mass_t; }
+  /// Mass at injection, tonnes: the last stage's at burnout, or at cutoff.
+  T final_mass_t() const {
+    if (stages.empty()) return T(0);
+    const Stage<T>& s = stages.back();
+    return s.cutoff_s > T(0) ? s.mass_t(s.cutoff_s) : s.burnout_mass_t;
+  }
 
   /// Thrust-axis specific force a_x at time t inside `phase`, m/s^2. The mass
   /// falls linearly over the burn, so a_x varies continuously inside a step.

@@ -425,6 +425,24 @@ struct is_flight_system<
 template <typename S>
 inline constexpr bool is_flight_system_v = is_flight_system<S>::value;
 
+/// The nonlinear flight driver (fly_system below) from the state x at the
+/// grid's start: a flight flown in pieces (the guided nominal, cycle by
+/// cycle).
+template <typename System, typename... Observers>
+typename System::State fly_system_from(System& sys, const Timeline<double>& grid, typename System::State x,
+                                       double surface_radius_m, Observers&&... obs) {
+  static_assert(is_flight_system_v<System>,
+                "fly_system: the system lacks a member of a flight system (is_flight_system: State, Measured, "
+                "set_interval, at_event, at_injection, begin_step, measured, rates, initial_state)");
+  using Lane = typename System::State::value_type;
+  NavigationCheck<Lane> check;
+  check.surface_radius_m = surface_radius_m;
+  IndicatedRk4 stepper;
+  integrate_timeline(grid, stepper, sys, x, check, std::forward<Observers>(obs)...);
+  sys.at_injection(x, grid.intervals.back().end_s);
+  return x;
+}
+
 /// The nonlinear flight driver: flies `sys` from its initial state over
 /// `grid` with IndicatedRk4 (integrate_timeline: sys enters each interval,
 /// is told of each event, and at injection of the end), each step checked
@@ -437,17 +455,7 @@ inline constexpr bool is_flight_system_v = is_flight_system<S>::value;
 template <typename System, typename... Observers>
 typename System::State fly_system(System& sys, const Timeline<double>& grid, double surface_radius_m,
                                   Observers&&... obs) {
-  static_assert(is_flight_system_v<System>,
-                "fly_system: the system lacks a member of a flight system (is_flight_system: State, Measured, "
-                "set_interval, at_event, at_injection, begin_step, measured, rates, initial_state)");
-  using Lane = typename System::State::value_type;
-  typename System::State x = sys.initial_state();
-  NavigationCheck<Lane> check;
-  check.surface_radius_m = surface_radius_m;
-  IndicatedRk4 stepper;
-  integrate_timeline(grid, stepper, sys, x, check, std::forward<Observers>(obs)...);
-  sys.at_injection(x, grid.intervals.back().end_s);
-  return x;
+  return fly_system_from(sys, grid, sys.initial_state(), surface_radius_m, std::forward<Observers>(obs)...);
 }
 
 /// Flies the navigation computer with RK4 at step_s for each lane of T,

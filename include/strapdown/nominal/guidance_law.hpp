@@ -1,0 +1,246 @@
+#pragma once
+/// @file nominal/guidance_law.hpp
+/// Closed-loop guidance of the built-in vehicle's last stages: a
+/// linear-tangent predictor-corrector (docs/model.md section 9). The law
+/// steers the thrust axis along
+///   u(t) = (e1 + (a + b (t - t0)) e2) / |...|,
+/// tan(pitch above e1) linear in time, in a plane fixed in inertial space at
+/// the first guided cycle t0 (e1 the local horizontal downrange there, e2
+/// the radial), and cuts the engine at t_c. The vehicle follows the law
+/// cycle by cycle: at each cycle boundary t_j it turns its thrust axis at a
+/// constant body rate (no roll) from where it points to u(t_j + cycle),
+/// reaching it at the cycle's end, so its axis moves along the great circle
+/// between the two (a slerp). Every cycle the law is solved again from the
+/// navigated state: the predictor integrates the translational equations
+///   R' = V,  V' = (T g0 / m(t)) d(t) + g(R)
+/// to t_c with that very steering d(t), and Newton's method on (a, b, t_c),
+/// by central differences of the predictor, drives the cutoff's radius,
+/// speed and radial velocity onto the target's. Terminal phase: with less
+/// than `terminal_s` to go the law is no longer solved (its sensitivity to
+/// a and b vanishes as t_go -> 0); the steering and the cutoff time are
+/// held. Linear-tangent steering is the optimal thrust direction in a
+/// uniform field (Bryson and Ho, Applied Optimal Control, sect. 2.7); the
+/// round Earth's departure from it over a burn costs propellant, not the
+/// hit, since the predictor is the flight's own equations.
+
+#include "strapdown/errors.hpp"
+#include "strapdown/nominal/gravity.hpp"
+#include "strapdown/nominal/mission.hpp"
+#include "strapdown/types.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace strapdown {
+
+/// The state a guided stage steers to at cutoff (SI).
+struct GuidanceTarget {
+  double radius_m = 0.0;         ///< distance from the Earth's centre
+  double speed_m_s = 0.0;        ///< inertial speed
+  double flight_path_rad = 0.0;  ///< angle of the velocity above the local horizontal
+  /// The radial velocity the target asks for, m/s.
+  double radial_speed_m_s() const { return speed_m_s * std::sin(flight_path_rad); }
+};
+
+/// Which stages the guidance steers (indices into Vehicle::stages: the
+/// vehicle's last ones, in firing order), to which target, how often.
+struct Guidance {
+  std::vector<std::size_t> stages;
+  GuidanceTarget target;
+  double cycle_s = 1.0;      ///< the law's update interval
+  double terminal_s = 10.0;  ///< below this time to go, the law is held
+  int max_iterations = 50;   ///< Newton's iterations at one solve
+  /// Residuals at which a solution is taken: radius (m), speed and radial
+  /// speed (m/s).
+  double tolerance_m = 1e-3, tolerance_m_s = 1e-6;
+};
+
+/// Throws std::invalid_argument unless the guided stages are the vehicle's
+/// last, in firing order, with no coast between or after them.
+inline void check_guided_stages(const Vehicled& v, const Guidance& g) {
+  if (g.stages.empty()) throw std::invalid_argument("guidance: no stage is guided");
+  for (std::size_t k = 0; k < g.stages.size(); ++k)
+    if (g.stages[k] != v.stages.size() - g.stages.size() + k)
+      throw std::invalid_argument("guidance: the guided stages must be the vehicle's last ones, in firing order");
+  for (std::size_t k : g.stages)
+    if (v.stages[k].coast_s > 0.0)
+      throw std::invalid_argument("guidance: a guided stage must not coast after its burn (stage '" +
+                                  v.stages[k].name + "')");
+  if (!(g.cycle_s > 0.0)) throw std::invalid_argument("guidance: the cycle must be a positive time");
+}
+
+/// The law's parameters: the plane (e1, e2), tan(pitch) = a + b (t - t0),
+/// cutoff at cutoff_s.
+struct SteeringPlan {
+  Vector3d e1 = Vector3d::UnitX(), e2 = Vector3d::UnitZ();
+  double t0 = 0.0;
+  double a = 0.0, b = 0.0;
+  double cutoff_s = 0.0;
+
+  /// The thrust direction the law asks for at t (inertial, unit).
+  Vector3d direction(double t) const { return (e1 + (a + b * (t - t0)) * e2).normalized(); }
+};
+
+/// A guided vehicle's state at a cycle boundary: time, position, velocity
+/// and where its thrust axis points (inertial).
+struct GuidedState {
+  double t_s = 0.0;
+  Vector3d r_i, v_i, x_i;
+};
+
+/// The point a fraction s of the way along the great circle from unit d0
+/// to unit d1.
+inline Vector3d slerp(const Vector3d& d0, const Vector3d& d1, double s) {
+  const double angle = std::atan2(d0.cross(d1).norm(), d0.dot(d1));
+  if (angle < 1e-12) return d0;
+  return (std::sin((1.0 - s) * angle) * d0 + std::sin(s * angle) * d1) / std::sin(angle);
+}
+
+/// The cutoff's radius, speed and radial speed less the target's.
+inline Vector3d guidance_residual(const Vector3d& r, const Vector3d& v, const GuidanceTarget& target) {
+  return Vector3d(r.norm() - target.radius_m, v.norm() - target.speed_m_s,
+                  r.dot(v) / r.norm() - target.radial_speed_m_s());
+}
+
+namespace detail {
+
+/// The thrust acceleration of `vehicle` at t, its last stage's burn
+/// extended past its propellant to t (so that the predictor is smooth in
+/// t_c; a solution beyond the propellant is refused afterwards).
+inline double guided_thrust(const Vehicled& vehicle, double t, double g0) {
+  double begin = 0.0;
+  for (std::size_t k = 0; k < vehicle.stages.size(); ++k) {
+    const Staged& s = vehicle.stages[k];
+    const bool last = k + 1 == vehicle.stages.size();
+    if (t < begin + s.burn_s || last) return s.thrust_tf * g0 / s.mass_t(t - begin);
+    begin += s.burn_s + s.coast_s;
+    if (t < begin) return 0.0;
+  }
+  return 0.0;
+}
+
+}  // namespace detail
+
+/// The state at the plan's cutoff of a vehicle guided by `plan` from s
+/// (a cycle boundary), cycles of cycle_s, by RK4 of the translational
+/// equations at most step_s per step (each cycle in equal steps).
+/// Returns (R, V) in a 6-vector.
+inline Vector6<double> predict_cutoff(const Missiond& m, const SteeringPlan& plan, const GuidedState& s,
+                                      double cycle_s, double step_s) {
+  Vector3d r = s.r_i, v = s.v_i, d0 = s.x_i;
+  const double g0 = m.constants.g0_m_s2;
+  const auto accel = [&](double t, const Vector3d& rr, const Vector3d& d) {
+    Vector3d g;
+    gravity_acceleration(m.gravity, m.constants, rr.data(), g.data());
+    return Vector3d(detail::guided_thrust(m.vehicle, t, g0) * d + g);
+  };
+  for (double tj = s.t_s; tj < plan.cutoff_s; tj += cycle_s) {
+    const double end = std::min(tj + cycle_s, plan.cutoff_s);
+    const Vector3d d1 = plan.direction(tj + cycle_s);
+    const int n = std::max(1, int(std::ceil((end - tj) / step_s - 1e-9)));
+    const double h = (end - tj) / n;
+    const auto dir = [&](double t) { return slerp(d0, d1, (t - tj) / cycle_s); };
+    for (int k = 0; k < n; ++k) {
+      const double t = tj + k * h;
+      const Vector3d a1 = accel(t, r, dir(t));
+      const Vector3d r2 = r + h / 2 * v, v2 = v + h / 2 * a1;
+      const Vector3d a2 = accel(t + h / 2, r2, dir(t + h / 2));
+      const Vector3d r3 = r + h / 2 * v2, v3 = v + h / 2 * a2;
+      const Vector3d a3 = accel(t + h / 2, r3, dir(t + h / 2));
+      const Vector3d r4 = r + h * v3, v4 = v + h * a3;
+      const Vector3d a4 = accel(t + h, r4, dir(t + h));
+      r += h / 6 * (v + 2 * (v2 + v3) + v4);
+      v += h / 6 * (a1 + 2 * (a2 + a3) + a4);
+    }
+    d0 = d1;
+  }
+  Vector6<double> out;
+  out << r, v;
+  return out;
+}
+
+/// The plan's residual at cutoff (guidance_residual of predict_cutoff).
+inline Vector3d plan_residual(const Missiond& m, const SteeringPlan& plan, const GuidedState& s, const Guidance& g,
+                              double step_s) {
+  const Vector6<double> c = predict_cutoff(m, plan, s, g.cycle_s, step_s);
+  return guidance_residual(c.head<3>(), c.tail<3>(), g.target);
+}
+
+/// Whether a residual is within the guidance's tolerances.
+inline bool within_tolerance(const Vector3d& res, const Guidance& g) {
+  return std::abs(res(0)) <= g.tolerance_m && std::abs(res(1)) <= g.tolerance_m_s &&
+         std::abs(res(2)) <= g.tolerance_m_s;
+}
+
+/// Solves the law from s, starting from `plan`: Newton's method on (a, b,
+/// t_c) with a central-difference Jacobian (steps 1e-6, 1e-8 /s, 1e-3 s)
+/// and a halved step while the scaled residual (radius / 100 m, speeds in
+/// m/s) does not fall.
+/// @throws TargetingError naming the residuals when it does not converge.
+inline SteeringPlan solve_steering(const Missiond& m, SteeringPlan plan, const GuidedState& s, const Guidance& g,
+                                   double step_s) {
+  const auto set = [](SteeringPlan p, const Vector3d& x) {
+    p.a = x(0);
+    p.b = x(1);
+    p.cutoff_s = x(2);
+    return p;
+  };
+  const auto scaled = [](const Vector3d& r) { return Vector3d(r(0) / 100.0, r(1), r(2)).norm(); };
+  Vector3d x(plan.a, plan.b, plan.cutoff_s);
+  Vector3d res = plan_residual(m, plan, s, g, step_s);
+  const Vector3d steps(1e-6, 1e-8, 1e-3);
+  for (int it = 0; it < g.max_iterations; ++it) {
+    if (within_tolerance(res, g)) return set(plan, x);
+    Eigen::Matrix3d J;
+    for (int j = 0; j < 3; ++j) {
+      Vector3d xp = x, xm = x;
+      xp(j) += steps(j);
+      xm(j) -= steps(j);
+      J.col(j) = (plan_residual(m, set(plan, xp), s, g, step_s) - plan_residual(m, set(plan, xm), s, g, step_s)) /
+                 (2 * steps(j));
+    }
+    const Vector3d dx = J.fullPivLu().solve(-res);
+    double lambda = 1.0;
+    for (int half = 0; half < 30; ++half, lambda /= 2) {
+      Vector3d xn = x + lambda * dx;
+      xn(2) = std::max(xn(2), s.t_s + 1e-3);  // the cutoff after now
+      const Vector3d rn = plan_residual(m, set(plan, xn), s, g, step_s);
+      if (rn.allFinite() && scaled(rn) < scaled(res)) {
+        x = xn;
+        res = rn;
+        break;
+      }
+    }
+  }
+  if (within_tolerance(res, g)) return set(plan, x);
+  std::ostringstream msg;
+  msg << "guidance: the law does not reach the target from t = " << s.t_s << " s after " << g.max_iterations
+      << " iterations (residuals: radius " << res(0) << " m, speed " << res(1) << " m/s, radial speed " << res(2)
+      << " m/s); the target may be beyond the vehicle's reach";
+  throw TargetingError(msg.str());
+}
+
+/// The law's first plan at the first guided cycle s: the plane of R and
+/// the thrust axis there, the pitch held (b = 0), cutoff at the guided
+/// stages' burnout `burnout_s`.
+inline SteeringPlan initial_plan(const GuidedState& s, double burnout_s) {
+  SteeringPlan p;
+  p.e2 = s.r_i.normalized();
+  Vector3d h = s.x_i - s.x_i.dot(p.e2) * p.e2;
+  if (h.norm() < 1e-9 * s.x_i.norm()) h = s.v_i - s.v_i.dot(p.e2) * p.e2;  // the axis vertical: along V
+  p.e1 = h.normalized();
+  p.t0 = s.t_s;
+  p.a = s.x_i.dot(p.e2) / s.x_i.dot(p.e1);
+  p.b = 0.0;
+  p.cutoff_s = burnout_s;
+  return p;
+}
+
+}  // namespace strapdown

@@ -1,0 +1,153 @@
+// Guidance in the loop, first step (nominal/guidance_law.hpp,
+// analysis/guidance.hpp): the guided nominal of configs/guided_two_stage.yaml
+// against its target, flown by the library's truth flight (the navigation
+// equations with the commanded body rates: another integration than the
+// law's predictor, which integrates R and V alone along the slerped thrust
+// axis); the steering's closed forms; the config's bad input.
+
+#include "support.hpp"
+
+#include "strapdown/analysis/guidance.hpp"
+#include "strapdown/io/tables.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+using namespace strapdown;
+
+namespace {
+const io::Config& guided_config() {
+  static const io::Config cfg = test::load_config(test::source_path("configs/guided_two_stage.yaml"));
+  return cfg;
+}
+
+// The guided config with its guidance section replaced by `guidance_yaml`.
+io::Config guided_with(const std::string& guidance_yaml) {
+  std::string text = io::read_text_file(test::source_path("configs/guided_two_stage.yaml"), io::max_config_bytes,
+                                        {"config file", "", "YAML"});
+  const std::size_t a = text.find("guidance:"), b = text.find("instruments:");
+  text = text.substr(0, a) + guidance_yaml + text.substr(b);
+  return test::parse_config(text, test::source_path("configs/guided_test.yaml"));
+}
+
+// The ConfigError message parsing `yaml` gives, or "" when it parses.
+std::string config_error(const std::string& guidance_yaml) {
+  try {
+    guided_with(guidance_yaml);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("the error-free guided flight hits its target within 1 m and 1 mm/s", "[physics]") {
+  const io::Config& cfg = guided_config();
+  REQUIRE(cfg.guidance);
+  const double step_s = cfg.integration.step_s;
+  const GuidedNominal g = guided_nominal(cfg.mission(), *cfg.guidance, step_s);
+  // The target (the config's: 200 km, circular speed sqrt(mu / r), zero
+  // flight-path angle) against the library's truth flight of the guided
+  // nominal (fly_truth: C, R, V by RK4 at the config's step).
+  const NavState<double> end = fly_truth(g.mission, step_s);
+  const GuidanceTarget& t = cfg.guidance->target;
+  const double r_target = cfg.mission().constants.earth_radius_m + 200e3;
+  CHECK(t.radius_m == r_target);
+  CHECK(t.speed_m_s == std::sqrt(cfg.mission().constants.mu_m3_s2 / r_target));
+  CHECK(std::abs(end.r_i.norm() - r_target) < 1.0);
+  CHECK(std::abs(end.v_i.norm() - t.speed_m_s) < 1e-3);
+  CHECK(std::abs(end.r_i.dot(end.v_i) / end.r_i.norm()) < 1e-3);  // radial speed: zero flight-path angle
+  // The builder's own record of the flown cutoff is that flight's.
+  CHECK(std::abs(g.residual(0) - (end.r_i.norm() - r_target)) < 1e-6);
+  // It cuts off before the propellant runs out, at the guided nominal's end.
+  CHECK(g.margin_s > 0.0);
+  CHECK(g.margin_kg > 0.0);
+  CHECK(g.cutoff_s == injection_time_s(g.mission));
+  CHECK(g.cutoff_s < injection_time_s(cfg.mission()));
+  // Every cycle flew; with an exact predictor, the law solved once and was
+  // then confirmed every cycle (a plan that moved would count).
+  CHECK(g.cycles == int(std::ceil(g.cutoff_s - 138.0)));
+  CHECK(g.solves >= 1);
+  CHECK(g.solves <= 3);
+}
+
+TEST_CASE("a longer cycle steers another path to the same target", "[physics]") {
+  const io::Config cfg = guided_with("guidance: {stages: ['2'], target: {altitude_km: 200.0}, cycle_s: 4.0}\n");
+  const double step_s = test::flight_step(0.05);
+  const GuidedNominal g = guided_nominal(cfg.mission(), *cfg.guidance, step_s);
+  const NavState<double> end = fly_truth(g.mission, step_s);
+  CHECK(std::abs(end.r_i.norm() - cfg.guidance->target.radius_m) < 1.0);
+  CHECK(std::abs(end.v_i.norm() - cfg.guidance->target.speed_m_s) < 1e-3);
+  CHECK(std::abs(end.r_i.dot(end.v_i) / end.r_i.norm()) < 1e-3);
+  CHECK(g.mission.program.segments.size() < guided_config().mission().program.segments.size() + 100);
+}
+
+TEST_CASE("steering rates turn the thrust axis onto the command in one cycle", "[physics]") {
+  // exp([w] h) of the commanded rates carries body x onto d (Rodrigues),
+  // about an axis normal to x (no roll).
+  const Matrix3d C = Eigen::AngleAxisd(0.3, Vector3d(0.2, -0.5, 1.0).normalized()).toRotationMatrix();
+  const Vector3d d = Vector3d(0.4, 0.8, -0.2).normalized();
+  const double h = 2.0;
+  const Vector3d w = steering_rates(C, d, h);
+  CHECK(w(0) == 0.0);
+  const Matrix3d turned = C * Eigen::AngleAxisd(w.norm() * h, w.normalized()).toRotationMatrix();
+  CHECK((turned.col(0) - d).norm() < 1e-14);
+  CHECK(steering_rates(C, C.col(0), h).norm() < 1e-15);  // already there: no turn
+  // The slerp between two directions: its ends, and a constant angle per unit s.
+  const Vector3d a = Vector3d(1, 0, 0), b = Vector3d(0, 1, 1).normalized();
+  CHECK((slerp(a, b, 0.0) - a).norm() < 1e-15);
+  CHECK((slerp(a, b, 1.0) - b).norm() < 1e-15);
+  CHECK(std::abs(std::acos(slerp(a, b, 0.25).dot(a)) - std::acos(a.dot(b)) / 4) < 1e-14);
+}
+
+TEST_CASE("a target beyond the vehicle's reach is refused with its shortfall or residuals", "[physics]") {
+  // 2000 km: more than stage 2 carries (the law converges past burnout:
+  // the shortfall in seconds), at the section's target.
+  const io::Config far = guided_with("guidance: {stages: ['2'], target: {altitude_km: 2000.0}}\n");
+  io::TableNotes notes;
+  try {
+    io::make_table(far, io::TableRequest{}, notes);
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(e.line > 0);
+    CHECK((what.find("runs out of propellant") != std::string::npos ||
+           what.find("does not reach the target") != std::string::npos));
+  }
+}
+
+TEST_CASE("bad input is refused at its key", "[config]") {
+  CHECK_THAT(config_error("guidance: {stages: ['9'], target: {altitude_km: 200}}\n"),
+             Catch::Contains("'guidance.stages[0]' names no stage: '9' (stages: 1, 2)"));
+  CHECK_THAT(config_error("guidance: {stages: ['1'], target: {altitude_km: 200}}\n"),
+             Catch::Contains("must be the vehicle's last ones"));
+  CHECK_THAT(config_error("guidance: {stages: ['2'], target: {altitude_km: 200}, cycle_s: 0}\n"),
+             Catch::Contains("'guidance.cycle_s' must be positive"));
+  CHECK_THAT(config_error("guidance: {stages: ['2'], target: {altitude_km: -5}}\n"),
+             Catch::Contains("'guidance.target.altitude_km' must be positive"));
+  CHECK_THAT(config_error("guidance: {stages: ['2'], target: {altitude_km: 200, inclination_deg: 51.6}}\n"),
+             Catch::Contains("'guidance.target.inclination_deg' is not supported"));
+  CHECK_THAT(config_error("guidance: {stages: ['2'], target: {altitude_km: 200, apogee_km: 300}}\n"),
+             Catch::Contains("unknown key 'apogee_km' in 'guidance.target'"));
+  CHECK_THAT(config_error("guidance: {stages: ['2']}\n"), Catch::Contains("target"));
+  CHECK_THAT(config_error("guidance: {stages: ['2'], target: {altitude_km: 200}}\n"
+                          "targeting: {orbit: {circular_altitude_km: 200}, free: ['stages[1].burn_s', "
+                          "'attitude_program[1].pitch_deg_s', 'stages[0].coast_s']}\n"),
+             Catch::Contains("'guidance' and 'targeting' both shape the nominal"));
+  CHECK(config_error("guidance: {stages: ['2'], target: {altitude_km: 200}}\n").empty());
+}
+
+TEST_CASE("an imported trajectory has no vehicle to steer", "[config]") {
+  const std::string text = "trajectory: {file: memo_trajectory.csv}\n"
+                           "guidance: {stages: ['2'], target: {altitude_km: 200}}\n";
+  try {
+    test::parse_config(text, test::source_path("configs/imported_test.yaml"));
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("an imported trajectory") && Catch::Contains("guidance"));
+    CHECK(e.line == 2);
+  }
+}
