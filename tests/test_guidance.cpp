@@ -151,3 +151,66 @@ TEST_CASE("an imported trajectory has no vehicle to steer", "[config]") {
     CHECK(e.line == 2);
   }
 }
+
+TEST_CASE("a computer with no errors in the loop flies the guided nominal", "[physics]") {
+  const io::Config& cfg = guided_config();
+  const double step_s = test::flight_step(0.05);
+  const GuidedNominal g = guided_nominal(cfg.mission(), *cfg.guidance, step_s);
+  const GuidedFlight f = fly_guided(cfg.mission(), *cfg.guidance, InstrumentErrorsd{}, step_s);
+  // Each lane of a Pack is its double's arithmetic (pack.hpp): the same bits.
+  CHECK(f.cutoff_s == g.cutoff_s);
+  CHECK(f.truth.r_i == f.navigated.r_i);
+  const NavState<double> end = fly_truth(g.mission, step_s);
+  CHECK(f.truth.r_i == end.r_i);
+  CHECK(f.truth.v_i == end.v_i);
+}
+
+TEST_CASE("the guidance steers the navigated state onto the target: the true one misses by the navigation error",
+          "[physics]") {
+  // The config's package (gyro drifts, a g-sensitive drift and scale
+  // factors, accelerometer biases and scale factors) in the loop. The
+  // guidance reads the navigated state, so that is what reaches the target
+  // (to what the held terminal steering leaves); the truth is the navigated
+  // state less the navigation error, which the linear budget gives: its
+  // signed error at the guided nominal's injection (propagate, the memo's
+  // direct integration of the error equations), projected on the radius,
+  // the speed and the radial speed.
+  // A tenth of the package: its second-order effects (the navigation
+  // error's drift over the cutoff's shift, the errors along the true path
+  // instead of the nominal) a hundredth of the first-order ones.
+  const io::Config& cfg = guided_config();
+  const double step_s = test::flight_step(0.05);
+  const Guidance& gd = *cfg.guidance;
+  InstrumentErrorsd package = cfg.instruments;
+  for (Vector3d& v : package.values) v *= 0.1;
+  for (Matrix3d& e : package.elements) e *= 0.1;
+  const GuidedFlight f = fly_guided(cfg.mission(), gd, package, step_s);
+  const Vector3d nav = guidance_residual(f.navigated.r_i, f.navigated.v_i, gd.target);
+  const Vector3d truth = guidance_residual(f.truth.r_i, f.truth.v_i, gd.target);
+  INFO("navigated miss " << nav.transpose() << ", true miss " << truth.transpose());
+  // The terminal phase cuts off at the target's speed as the law predicts
+  // it with the sensed thrust: to the accelerometer errors across the
+  // thrust over the last cycle.
+  CHECK(std::abs(nav(1)) < 1e-3);
+  CHECK(std::abs(nav(0)) < 0.1);
+  CHECK(std::abs(nav(2)) < 1e-2);
+  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const Propagationd p = propagate(g.mission, sources(package), step_s);
+  Vector3d dr = Vector3d::Zero(), dv = Vector3d::Zero();
+  for (const ErrorStated& e : p.errors) {
+    dr += e.dr_i;
+    dv += e.dv_i;
+  }
+  const Vector3d r = p.nominal.r_i, v = p.nominal.v_i, u = r.normalized(), w = v.normalized();
+  // The target's miss to first order: -(the error's projections).
+  const Vector3d linear(-dr.dot(u), -dv.dot(w), -(dr.dot(v) + r.dot(dv) - (u.dot(v)) * dr.dot(u)) / r.norm());
+  INFO("linear miss " << linear.transpose() << " (m, m/s, m/s)");
+  CHECK(std::abs(linear(0)) > 5.0);  // the errors are not small beside the navigated miss: the check has teeth
+  CHECK(std::abs(truth(0) - nav(0) - linear(0)) < 2e-3 * std::abs(linear(0)));
+  CHECK(std::abs(truth(1) - nav(1) - linear(1)) < 2e-3 * std::abs(linear(1)));
+  CHECK(std::abs(truth(2) - nav(2) - linear(2)) < 2e-3 * std::abs(linear(2)));
+  // The untargeted downrange is another matter: the true and navigated
+  // cutoffs are at the same time, apart by the navigation error.
+  CHECK((f.navigated.r_i - f.truth.r_i - dr).norm() < 2e-3 * dr.norm());
+  CHECK(f.cutoff_s != g.cutoff_s);
+}

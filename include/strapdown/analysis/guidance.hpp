@@ -9,6 +9,7 @@
 #include "strapdown/errors.hpp"
 #include "strapdown/nominal/guidance_law.hpp"
 #include "strapdown/nominal/mission.hpp"
+#include "strapdown/pack.hpp"
 #include "strapdown/propagation/nonlinear_flight.hpp"
 #include "strapdown/propagation/timeline.hpp"
 
@@ -17,6 +18,8 @@
 #include <cstddef>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace strapdown {
@@ -49,29 +52,48 @@ inline std::vector<Interval<double>> intervals_within(const Missiond& m, double 
   std::vector<Interval<double>> out;
   for (const Interval<double>& iv : event_intervals(m))
     if (iv.begin_s >= t0 - 1e-9 && iv.end_s <= t1 + 1e-9) out.push_back(iv);
-  if (out.empty()) throw std::logic_error("guided_nominal: no interval between two of its events");
+  if (out.empty()) throw std::logic_error("guided flight: no interval between two of its events");
   return out;
 }
 
-/// The truth of m flown by RK4 at step_s from x at t0 to t1 (the flight
-/// of fly_truth between two of its events, to the bit).
-inline NavLanes<double> fly_truth_between(const Missiond& m, const NavLanes<double>& x, double t0, double t1,
-                                          double step_s) {
-  IndicatedSystem<Missiond, double> sys(m, {nullptr});
-  return fly_system_from(sys, make_timeline(intervals_within(m, t0, t1), step_s), x, surface_radius(m));
+/// What lane l of sys's computers senses at t (the end of the interval it
+/// flew last) of the thrust acceleration, over what m's vehicle model
+/// gives there: |f_b| measured / (T g0 / m) (1 where the model has no
+/// thrust). With no errors, exactly 1 (sqrt(a^2) is a).
+template <typename T>
+double sensed_thrust_scale(const IndicatedSystem<Missiond, T>& sys, const Missiond& m, double t, int l) {
+  const typename IndicatedSystem<Missiond, T>::Measured f = sys.measured(t, 2);
+  const double sensed = std::sqrt(lane(f.f[0], l) * lane(f.f[0], l) + lane(f.f[1], l) * lane(f.f[1], l) +
+                                  lane(f.f[2], l) * lane(f.f[2], l));
+  Interval<double> iv;
+  iv.begin_s = iv.end_s = t - 1e-6;
+  const double model = m.vehicle.thrust_acceleration(m.segment(iv).phase, t, m.constants.g0_m_s2);
+  return model > 0.0 ? sensed / model : 1.0;
 }
 
-}  // namespace detail
+/// A guided flight's end: the mission flown (the commanded rates, the
+/// cutoff), every lane's state at cutoff, the plan in force.
+template <typename T>
+struct GuidanceLoop {
+  Missiond mission;
+  NavLanes<T> x;
+  SteeringPlan plan;
+  int cycles = 0, solves = 0;
+  double limit_s = 0.0;  ///< the last stage's burnout (the propellant limit)
+};
 
-/// The guided nominal of `base` with guidance g, flown by RK4 at step_s.
-/// The guided stages' program segments are replaced by one rate segment
-/// per cycle; the last stage's cutoff_s is set.
-/// @throws std::invalid_argument for guided stages other than the last ones
-/// or with a coast; TargetingError when the law does not converge or the
-/// cutoff comes after the propellant runs out (naming the shortfall).
-inline GuidedNominal guided_nominal(const Missiond& base, const Guidance& g, double step_s) {
+/// Flies `base` with guidance g in the loop by RK4 at step_s, cycle by
+/// cycle: the lanes of T are the navigation computers of IndicatedSystem
+/// with packages `errors` (none: the truth), all flying the body rates the
+/// law commands from lane `guided`'s navigated state and attitude (the
+/// vehicle steers by its computed attitude: the truth's rates are the
+/// commanded ones). One system flies the whole flight; the mission it
+/// reads gains a rate segment per cycle and its cutoff as the law moves it.
+template <typename T>
+GuidanceLoop<T> fly_guidance_loop(const Missiond& base, const Guidance& g, double step_s,
+                                  const std::vector<const InstrumentErrorsd*>& errors, int guided) {
   check_guided_stages(base.vehicle, g);
-  GuidedNominal out;
+  GuidanceLoop<T> out;
   Missiond& m = out.mission;
   m = base;
   const std::vector<Phase<double>> phases = m.vehicle.phases();
@@ -79,7 +101,8 @@ inline GuidedNominal guided_nominal(const Missiond& base, const Guidance& g, dou
   for (const Phase<double>& p : phases)
     if (p.burning() && p.stage == g.stages.front()) t_g = p.begin_s;
   const std::size_t last = g.stages.back();
-  const double ignition = phases.back().begin_s, limit = phases.back().end_s;
+  const double ignition = phases.back().begin_s;
+  out.limit_s = phases.back().end_s;
   std::vector<RateSegment<double>> kept;
   for (RateSegment<double> s : m.program.segments)
     if (s.from_s < t_g) {
@@ -87,18 +110,24 @@ inline GuidedNominal guided_nominal(const Missiond& base, const Guidance& g, dou
       kept.push_back(s);
     }
   m.program.segments = kept;
-  NavLanes<double> x = IndicatedSystem<Missiond, double>(m, {nullptr}).initial_state();
-  if (t_g > 0.0) x = detail::fly_truth_between(m, x, 0.0, t_g, step_s);
-  SteeringPlan plan;
+  IndicatedSystem<Missiond, T> sys(m, errors);
+  const double surface = std::is_same_v<T, double> ? surface_radius(m) : 0.0;
+  const auto fly = [&](const NavLanes<T>& x, double t0, double t1) {
+    return fly_system_from(sys, make_timeline(intervals_within(m, t0, t1), step_s), x, surface);
+  };
+  out.x = sys.initial_state();
+  if (t_g > 0.0) out.x = fly(out.x, 0.0, t_g);
+  SteeringPlan& plan = out.plan;
+  double thrust_scale = 1.0;  // none measured before the first guided cycle
   for (double tj = t_g;; tj += g.cycle_s) {
-    const NavState<double> nav = nav_state(x, 0);
-    const GuidedState s{tj, nav.r_i, nav.v_i, nav.C_ib.col(0)};
-    if (out.cycles == 0) plan = initial_plan(s, limit);
-    if (out.cycles == 0 || plan.cutoff_s - tj > g.terminal_s) {
-      const SteeringPlan before = plan;
-      plan = solve_steering(m, plan, s, g, std::max(step_s, 0.1 * g.cycle_s));
-      out.solves += before.a != plan.a || before.b != plan.b || before.cutoff_s != plan.cutoff_s;
-    }
+    const NavState<double> nav = nav_state(out.x, guided);
+    const GuidedState s{tj, nav.r_i, nav.v_i, nav.C_ib.col(0), thrust_scale};
+    if (out.cycles == 0) plan = initial_plan(s, out.limit_s);
+    const SteeringPlan before = plan;
+    const double predictor_step_s = std::max(step_s, 0.1 * g.cycle_s);
+    if (out.cycles == 0 || plan.cutoff_s - tj > g.terminal_s) plan = solve_steering(m, plan, s, g, predictor_step_s);
+    else plan = solve_cutoff(m, plan, s, g, predictor_step_s);
+    out.solves += before.a != plan.a || before.b != plan.b || before.cutoff_s != plan.cutoff_s;
     ++out.cycles;
     if (plan.cutoff_s <= ignition) {
       std::ostringstream msg;
@@ -110,23 +139,69 @@ inline GuidedNominal guided_nominal(const Missiond& base, const Guidance& g, dou
     const Vector3d w_b = steering_rates(nav.C_ib, plan.direction(tj + g.cycle_s), g.cycle_s);
     m.program.segments.push_back({tj, tj + g.cycle_s, w_b});
     m.vehicle.stages[last].cutoff_s = plan.cutoff_s - ignition;
-    x = detail::fly_truth_between(m, x, tj, end, step_s);
+    out.x = fly(out.x, tj, end);
     if (end >= plan.cutoff_s) break;
+    thrust_scale = sensed_thrust_scale(sys, m, end, guided);
   }
-  out.cutoff_s = plan.cutoff_s;
-  m.program.segments.back().to_s = std::min(m.program.segments.back().to_s, out.cutoff_s);
-  const Staged& stage = m.vehicle.stages[last];
-  out.margin_s = limit - out.cutoff_s;
+  m.program.segments.back().to_s = std::min(m.program.segments.back().to_s, plan.cutoff_s);
+  return out;
+}
+
+}  // namespace detail
+
+/// The guided nominal of `base` with guidance g, flown by RK4 at step_s
+/// with perfect navigation (detail::fly_guidance_loop of the truth alone).
+/// The guided stages' program segments are replaced by one rate segment
+/// per cycle; the last stage's cutoff_s is set.
+/// @throws std::invalid_argument for guided stages other than the last ones
+/// or with a coast; TargetingError when the law does not converge or the
+/// cutoff comes after the propellant runs out (naming the shortfall).
+inline GuidedNominal guided_nominal(const Missiond& base, const Guidance& g, double step_s) {
+  detail::GuidanceLoop<double> loop = detail::fly_guidance_loop<double>(base, g, step_s, {nullptr}, 0);
+  GuidedNominal out;
+  out.mission = std::move(loop.mission);
+  out.cycles = loop.cycles;
+  out.solves = loop.solves;
+  out.cutoff_s = loop.plan.cutoff_s;
+  const Staged& stage = out.mission.vehicle.stages[g.stages.back()];
+  out.margin_s = loop.limit_s - out.cutoff_s;
   out.margin_kg = (stage.mass_t(stage.cutoff_s) - stage.burnout_mass_t) * 1e3;
-  const NavState<double> end = nav_state(x, 0);
+  const NavState<double> end = nav_state(loop.x, 0);
   out.residual = guidance_residual(end.r_i, end.v_i, g.target);
   if (out.margin_s < 0.0) {
     std::ostringstream msg;
-    msg << "guidance: the guided nominal runs out of propellant " << -out.margin_s
-        << " s before cutoff (stage '" << stage.name << "' burns out at " << limit << " s, the target needs "
-        << out.cutoff_s << " s)";
+    msg << "guidance: the guided nominal runs out of propellant " << -out.margin_s << " s before cutoff (stage '"
+        << stage.name << "' burns out at " << loop.limit_s << " s, the target needs " << out.cutoff_s << " s)";
     throw TargetingError(msg.str());
   }
+  return out;
+}
+
+/// A guided flight with a navigation computer in the loop: the true
+/// vehicle and its computer at cutoff, and when that is.
+struct GuidedFlight {
+  NavState<double> truth, navigated;
+  double cutoff_s = 0.0;
+  int cycles = 0;
+};
+
+/// Flies `base` with guidance g (the law solved every cycle from the
+/// navigated state, the vehicle steering by its computed attitude) and a
+/// navigation computer whose package is `errors` (its deterministic
+/// coefficients: a package with random terms is refused), by RK4 at step_s.
+/// @throws std::invalid_argument for random terms; what guided_nominal
+/// throws but the propellant shortfall (the flight cuts off where the law
+/// says, burnout or not: the propellant left is the caller's to check).
+inline GuidedFlight fly_guided(const Missiond& base, const Guidance& g, const InstrumentErrorsd& errors,
+                               double step_s) {
+  if (!random_terms(errors).empty())
+    throw std::invalid_argument("fly_guided: the package's random terms are not flown (deterministic terms only)");
+  const detail::GuidanceLoop<Pack<2>> loop = detail::fly_guidance_loop<Pack<2>>(base, g, step_s, {nullptr, &errors}, 1);
+  GuidedFlight out;
+  out.truth = nav_state(loop.x, 0);
+  out.navigated = nav_state(loop.x, 1);
+  out.cutoff_s = loop.plan.cutoff_s;
+  out.cycles = loop.cycles;
   return out;
 }
 

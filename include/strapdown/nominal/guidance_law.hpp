@@ -16,9 +16,9 @@
 /// to t_c with that very steering d(t), and Newton's method on (a, b, t_c),
 /// by central differences of the predictor, drives the cutoff's radius,
 /// speed and radial velocity onto the target's. Terminal phase: with less
-/// than `terminal_s` to go the law is no longer solved (its sensitivity to
-/// a and b vanishes as t_go -> 0); the steering and the cutoff time are
-/// held. Linear-tangent steering is the optimal thrust direction in a
+/// than `terminal_s` to go the steering is held (its sensitivity to a and b
+/// vanishes as t_go -> 0) and only the cutoff time is solved again, every
+/// cycle, for the target's speed. Linear-tangent steering is the optimal thrust direction in a
 /// uniform field (Bryson and Ho, Applied Optimal Control, sect. 2.7); the
 /// round Earth's departure from it over a burn costs propellant, not the
 /// hit, since the predictor is the flight's own equations.
@@ -55,7 +55,7 @@ struct Guidance {
   std::vector<std::size_t> stages;
   GuidanceTarget target;
   double cycle_s = 1.0;      ///< the law's update interval
-  double terminal_s = 10.0;  ///< below this time to go, the law is held
+  double terminal_s = 5.0;   ///< below this time to go, the steering is held (the cutoff still solved)
   int max_iterations = 50;   ///< Newton's iterations at one solve
   /// Residuals at which a solution is taken: radius (m), speed and radial
   /// speed (m/s).
@@ -93,6 +93,11 @@ struct SteeringPlan {
 struct GuidedState {
   double t_s = 0.0;
   Vector3d r_i, v_i, x_i;
+  /// The sensed specific force's magnitude over the vehicle model's thrust
+  /// acceleration, at the end of the last cycle (1 without one): the
+  /// predictor's thrust is scaled by it, as explicit guidance measures its
+  /// acceleration (PEG's tau from the sensed a).
+  double thrust_scale = 1.0;
 };
 
 /// The point a fraction s of the way along the great circle from unit d0
@@ -139,7 +144,7 @@ inline Vector6<double> predict_cutoff(const Missiond& m, const SteeringPlan& pla
   const auto accel = [&](double t, const Vector3d& rr, const Vector3d& d) {
     Vector3d g;
     gravity_acceleration(m.gravity, m.constants, rr.data(), g.data());
-    return Vector3d(detail::guided_thrust(m.vehicle, t, g0) * d + g);
+    return Vector3d(s.thrust_scale * detail::guided_thrust(m.vehicle, t, g0) * d + g);
   };
   for (double tj = s.t_s; tj < plan.cutoff_s; tj += cycle_s) {
     const double end = std::min(tj + cycle_s, plan.cutoff_s);
@@ -224,6 +229,32 @@ inline SteeringPlan solve_steering(const Missiond& m, SteeringPlan plan, const G
   msg << "guidance: the law does not reach the target from t = " << s.t_s << " s after " << g.max_iterations
       << " iterations (residuals: radius " << res(0) << " m, speed " << res(1) << " m/s, radial speed " << res(2)
       << " m/s); the target may be beyond the vehicle's reach";
+  throw TargetingError(msg.str());
+}
+
+/// The terminal phase's solve from s: the steering held, the cutoff time
+/// moved by Newton's method (a central difference of 1e-3 s) until the
+/// predicted cutoff speed is the target's within tolerance_m_s.
+/// @throws TargetingError naming the speed residual when it does not converge.
+inline SteeringPlan solve_cutoff(const Missiond& m, SteeringPlan plan, const GuidedState& s, const Guidance& g,
+                                 double step_s) {
+  const auto speed_residual = [&](double t_c) {
+    SteeringPlan p = plan;
+    p.cutoff_s = t_c;
+    return plan_residual(m, p, s, g, step_s)(1);
+  };
+  double res = speed_residual(plan.cutoff_s);
+  for (int it = 0; it < g.max_iterations && std::abs(res) > g.tolerance_m_s; ++it) {
+    const double h = 1e-3;
+    const double slope = (speed_residual(plan.cutoff_s + h) - speed_residual(plan.cutoff_s - h)) / (2 * h);
+    if (!(slope > 0.0)) break;  // the speed no longer grows: no cutoff reaches it
+    plan.cutoff_s = std::max(plan.cutoff_s - res / slope, s.t_s + 1e-3);
+    res = speed_residual(plan.cutoff_s);
+  }
+  if (std::abs(res) <= g.tolerance_m_s) return plan;
+  std::ostringstream msg;
+  msg << "guidance: the terminal phase from t = " << s.t_s << " s finds no cutoff at the target's speed (residual "
+      << res << " m/s)";
   throw TargetingError(msg.str());
 }
 
