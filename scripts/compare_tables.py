@@ -25,9 +25,9 @@ import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
-TABLES = ["budget", "sensitivity", "per-source", "covariance", "injection", "orbit", "targeting",
+TABLES = ["budget", "sensitivity", "per-source", "covariance", "dispersion", "injection", "orbit", "targeting",
           "validation", "monte-carlo", "requirements", "phases", "history", "trajectory"]
-FRAMED = {"budget", "sensitivity", "per-source", "covariance", "phases", "history", "monte-carlo"}
+FRAMED = {"budget", "sensitivity", "per-source", "covariance", "dispersion", "phases", "history", "monte-carlo"}
 
 
 def cases():

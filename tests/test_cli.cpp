@@ -113,10 +113,12 @@ TEST_CASE("every table has its exact header and row count", "[cli]") {
       {"history --every 90", strapdown::io::history_header(), 7 * 10},
       {"covariance", strapdown::io::covariance_header(), 6},
       {"orbit", strapdown::io::orbit_header, 12},  // the budget's rows
+      {"dispersion", strapdown::io::dispersion_header(), 12},  // the budget's rows
   };
   // The headers as docs/csv.md spells them.
   CHECK(std::string(strapdown::io::budget_header()) ==
         "group,coefficient,value_x,value_y,value_z,unit,dVv_m_s,dVh_m_s,dVc_m_s,dRv_km,dRh_km,dRc_km,dH_km,E,da_km,de,dplane_deg");
+  CHECK(strapdown::io::dispersion_header() == strapdown::io::budget_header() + ",dtc_s,dprop_kg");
   CHECK(std::string(strapdown::io::orbit_header) ==
         "group,coefficient,da_km,dex,dey,di_deg,draan_deg,du_deg,dperigee_km,dapogee_km");
   CHECK(std::string(strapdown::io::validation_header) ==
@@ -818,6 +820,37 @@ TEST_CASE("a launch site: the injection table gives the orbit's orientation, no 
   const std::vector<std::string> xt = cells(x.back()), yt = cells(y.back());
   for (std::size_t c = 6; c < xt.size(); ++c)
     CHECK(std::stod(xt[c]) == Approx(std::stod(yt[c])).epsilon(1e-9));
+}
+
+TEST_CASE("dispersion: open loop, a gyro's row is the budget's and an accelerometer's is zero", "[cli]") {
+  // The memo's vehicle flies its program by its computed attitude: an
+  // accelerometer error moves the computer only, a gyro's the truth only,
+  // by minus the navigation error (docs/model.md section 9).
+  const std::string step = test::sanitized ? " --step 0.05" : "";
+  const Run d = run("--table dispersion" + step + " '" + nominal + "'");
+  const Run b = run("--table budget" + step + " '" + nominal + "'");
+  REQUIRE(d.status == 0);
+  REQUIRE(b.status == 0);
+  const std::vector<std::string> dl = lines(d.out), bl = lines(b.out);
+  REQUIRE(dl.size() == bl.size());
+  int gyro = 0, accelerometer = 0;
+  for (std::size_t i = 1; i < dl.size(); ++i) {
+    const std::vector<std::string> dc = cells(dl[i]), bc = cells(bl[i]);
+    REQUIRE(dc.size() == bc.size() + 2);
+    INFO(dl[i]);
+    for (std::size_t j = 6; j < bc.size(); ++j) {
+      if (dc[0] == "gyro" || dc[0] == "alignment") {
+        CHECK(dc[j] == bc[j]);
+      } else if (dc[0] == "accelerometer") {
+        CHECK(std::stod(dc[j]) == 0.0);
+      }
+    }
+    gyro += dc[0] == "gyro" && std::stod(dc[6]) > 0.0;
+    accelerometer += dc[0] == "accelerometer" && std::stod(bc[6]) > 0.0;
+    CHECK(dc[bc.size()] == "0");  // no cutoff to move
+  }
+  CHECK(gyro > 0);
+  CHECK(accelerometer > 0);
 }
 
 TEST_CASE("guidance: --check flies the law and prints its margin, every table flies the guided nominal, exit 3 out of reach", "[cli]") {

@@ -7,6 +7,7 @@
 
 #include "support.hpp"
 
+#include "strapdown/analysis/dispersion.hpp"
 #include "strapdown/analysis/guidance.hpp"
 #include "strapdown/io/tables.hpp"
 
@@ -213,4 +214,135 @@ TEST_CASE("the guidance steers the navigated state onto the target: the true one
   // cutoffs are at the same time, apart by the navigation error.
   CHECK((f.navigated.r_i - f.truth.r_i - dr).norm() < 2e-3 * dr.norm());
   CHECK(f.cutoff_s != g.cutoff_s);
+}
+
+namespace {
+// The package of one source of `errors`, at `scale` times its value.
+InstrumentErrorsd one_source(const Sourced& s, double scale) {
+  InstrumentErrorsd p;
+  p.at(s.coefficient, s.axis, s.input) = scale * s.value;
+  return p;
+}
+
+// The true state at cutoff less the nominal's, central differences of the
+// nonlinear flights at +1 and -1 times the source: dR, dV (inertial) and
+// the cutoff's move.
+struct Nonlinear {
+  Vector3d dr, dv;
+  double dtc;
+};
+Nonlinear nonlinear_dispersion(const io::Config& cfg, const Sourced& s, double step_s) {
+  const GuidedFlight hi = fly_guided(cfg.mission(), *cfg.guidance, one_source(s, 1.0), step_s);
+  const GuidedFlight lo = fly_guided(cfg.mission(), *cfg.guidance, one_source(s, -1.0), step_s);
+  return {(hi.truth.r_i - lo.truth.r_i) / 2, (hi.truth.v_i - lo.truth.v_i) / 2, (hi.cutoff_s - lo.cutoff_s) / 2};
+}
+}  // namespace
+
+TEST_CASE("open loop, the truth deviates by minus the navigation error for a gyro and not at all for an "
+          "accelerometer",
+          "[physics]") {
+  // Steered by its computed attitude, the vehicle's computer flies the
+  // program: an accelerometer error moves only the computer, a gyro or an
+  // alignment error only the truth, by minus the navigation error. Against
+  // the nonlinear flight of the two (fly_steered_by_computer) at each source.
+  const io::Config cfg = test::memo_with(
+      "instruments:\n"
+      "  gyro: {drift_deg_h: [0.1, 0.1, 0.1], g_drift_deg_h_g: [1.0, 0, 0], scale_factor: [5.0e-4, 5.0e-4, 5.0e-4]}\n"
+      "  initial_misalignment_deg: [0.01, 0.01, 0.01]\n"
+      "  accelerometer: {bias_g: [1.0e-4, 1.0e-4, 1.0e-4], scale_factor: [5.0e-4, 5.0e-4, 5.0e-4]}\n");
+  const Missiond& m = cfg.mission();
+  const double step_s = test::flight_step(0.05);
+  const std::vector<SourceDispersion> lin = guided_dispersion(m, nullptr, cfg.instruments, step_s).sources;
+  const std::vector<Sourced> srcs = sources(cfg.instruments);
+  REQUIRE(lin.size() == srcs.size());
+  const NavState<double> nominal = fly_truth(m, step_s);
+  const double tf = injection_time_s(m);
+  int gyros = 0, accelerometers = 0;
+  for (std::size_t k = 0; k < srcs.size(); ++k) {
+    const NavLanes<Pack<2>> x = fly_steered_by_computer(m, one_source(srcs[k], 1.0), tf, step_s);
+    const NavState<double> truth = nav_state(x, 1);
+    const Vector3d dr = truth.r_i - nominal.r_i, dv = truth.v_i - nominal.v_i;
+    INFO("source " << k << " (" << info(srcs[k].coefficient).key << " axis " << srcs[k].axis << "): nonlinear dR "
+                   << dr.transpose() << ", linear " << lin[k].truth.dr_i.transpose());
+    if (info(srcs[k].coefficient).group == Group::accelerometer) {
+      ++accelerometers;
+      CHECK(dr.norm() == 0.0);
+      CHECK(lin[k].truth.dr_i.norm() == 0.0);
+      continue;
+    }
+    ++gyros;
+    CHECK((dr - lin[k].truth.dr_i).norm() <= 2e-3 * lin[k].truth.dr_i.norm());  // zero for a roll or yaw scale factor
+    CHECK((dv - lin[k].truth.dv_i).norm() <= 2e-3 * lin[k].truth.dv_i.norm());
+  }
+  CHECK(gyros > 0);
+  CHECK(accelerometers > 0);
+}
+
+TEST_CASE("guided, the linear true dispersion of each source is the nonlinear guided flight's", "[physics]") {
+  // Each source in the loop alone, at +1 and -1 times its value (central
+  // differences: the second order cancels), against the linear analysis
+  // with the law's gains (guided_dispersion). The guided vehicle's
+  // targeted quantities miss by the navigation error's projection, the
+  // untargeted ones (downrange, the cutoff time) carry the rest.
+  const io::Config& cfg = guided_config();
+  const double step_s = test::flight_step(0.05);
+  const std::vector<SourceDispersion> lin =
+      guided_dispersion(cfg.mission(), &*cfg.guidance, cfg.instruments, step_s).sources;
+  const std::vector<Sourced> srcs = sources(cfg.instruments);
+  const std::size_t every = test::sanitized ? 4 : 1;
+  for (std::size_t k = 0; k < srcs.size(); k += every) {
+    const Nonlinear nl = nonlinear_dispersion(cfg, srcs[k], step_s);
+    INFO("source " << k << " (" << info(srcs[k].coefficient).key << " axis " << srcs[k].axis << "): nonlinear dR "
+                   << nl.dr.transpose() << " dV " << nl.dv.transpose() << " dtc " << nl.dtc << "; linear dR "
+                   << lin[k].truth.dr_i.transpose() << " dV " << lin[k].truth.dv_i.transpose() << " dtc "
+                   << lin[k].dtc_s);
+    // (Floors: an out-of-plane accelerometer bias moves the truth by 0 and
+    // the linear analysis by its quadrature's 3e-8 m of the 0.59 m it
+    // cancels; a roll or yaw scale factor does nothing on this flight.)
+    CHECK((nl.dr - lin[k].truth.dr_i).norm() <= 1e-3 * nl.dr.norm() + 1e-6);
+    CHECK((nl.dv - lin[k].truth.dv_i).norm() <= 1e-3 * nl.dv.norm() + 1e-8);
+    CHECK(std::abs(nl.dtc - lin[k].dtc_s) < 1e-3 * std::abs(nl.dtc) + 1e-6);
+  }
+}
+
+TEST_CASE("guided, each source's true dispersion misses the targets by minus its navigation error", "[physics]") {
+  // The law drives the navigated radius, speed and radial speed onto the
+  // target, so the truth's miss them by minus the navigation error's
+  // projections (the identities of docs/model.md section 9, first order):
+  //   dR . u = -e_R . u,  dV . w = -e_V . w,
+  //   dV . u + (V / R) dR . h = -(e_V . u + (V / R) e_R . h),
+  // u, w, h the radial, the velocity's and the downrange unit vectors at
+  // injection (zero flight-path angle: w = h). The fixed frame's vertical
+  // velocity alone is not targeted: the local vertical turns with the
+  // downrange error, by V / R of it. The navigation error is the budget's
+  // (Rk4Propagator's transition method at the guided nominal).
+  const io::Config& cfg = guided_config();
+  const double step_s = test::flight_step(0.05);
+  const Dispersion d = guided_dispersion(cfg.mission(), &*cfg.guidance, cfg.instruments, step_s);
+  const GuidedNominal g = guided_nominal(cfg.mission(), *cfg.guidance, step_s);
+  const std::vector<Sourced> srcs = sources(cfg.instruments);
+  const Propagationd e = Rk4Propagatord{step_s}(g.mission, srcs);
+  const Vector3d r = d.nominal.r_i, v = d.nominal.v_i, u = r.normalized(), w = v.normalized();
+  const Vector3d h = (v - v.dot(u) * u).normalized();
+  const double turn = v.norm() / r.norm();
+  double untargeted = 0.0;
+  for (std::size_t k = 0; k < srcs.size(); ++k) {
+    const ErrorStated& x = d.sources[k].truth;
+    const ErrorStated& n = e.errors[k];
+    const double scale = n.dr_i.norm() + 1e3 * n.dv_i.norm();
+    INFO("source " << k << " (" << info(srcs[k].coefficient).key << " axis " << srcs[k].axis << ")");
+    CHECK(std::abs(x.dr_i.dot(u) + n.dr_i.dot(u)) <= 2e-3 * n.dr_i.norm() + 1e-6);
+    CHECK(std::abs(x.dv_i.dot(w) + n.dv_i.dot(w)) <= 2e-3 * n.dv_i.norm() + 1e-9);
+    // The radial speed, but for what the held terminal steering lets an
+    // accelerometer bias across the thrust add to the navigated one: at
+    // most the bias times terminal_s (5e-3 m/s for 1e-4 g over 5 s).
+    const double terminal = srcs[k].coefficient == Coefficient::bias ? srcs[k].value * cfg.guidance->terminal_s : 0.0;
+    CHECK(std::abs(x.dv_i.dot(u) + turn * x.dr_i.dot(h) + n.dv_i.dot(u) + turn * n.dr_i.dot(h)) <=
+          2e-3 * (n.dv_i.norm() + turn * n.dr_i.norm()) + terminal + 1e-9);
+    untargeted = std::max(untargeted, std::abs(x.dr_i.dot(h) + n.dr_i.dot(h)) / (scale + 1e-30));
+  }
+  CHECK(untargeted > 0.01);  // downrange is not held: the guidance trades it for the targets
+  double dtc = 0.0;
+  for (const SourceDispersion& s : d.sources) dtc = std::max(dtc, std::abs(s.dtc_s));
+  CHECK(dtc > 1e-3);  // the cutoff moves (an accelerometer's scale factor: 0.08 s)
 }

@@ -37,6 +37,10 @@ CASES = [
     ("memo_hg1700.yaml", "requirements", [], {}),
     ("memo_circular.yaml", "targeting", [], {}),
     ("memo_circular.yaml", "budget", [], {}),
+    ("nominal.yaml", "dispersion", [], {}),
+    ("guided_two_stage.yaml", "dispersion", [], {}),
+    ("guided_two_stage.yaml", "dispersion", ["--frame", "inertial"], {"frame": "inertial"}),
+    ("guided_two_stage.yaml", "budget", [], {}),
 ]
 if strapdown._core.have_cvode:
     CASES.append(("nominal.yaml", "budget", ["--integrator", "cvode"], {"integrator": "cvode"}))

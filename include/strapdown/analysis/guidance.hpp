@@ -14,8 +14,10 @@
 #include "strapdown/propagation/timeline.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -33,6 +35,8 @@ struct GuidedNominal {
   Vector3d residual = Vector3d::Zero();  ///< of the flown cutoff: radius (m), speed, radial speed (m/s)
   int cycles = 0;          ///< guidance cycles flown
   int solves = 0;          ///< cycles at which Newton's method moved the plan
+  double first_cycle_s = 0.0;  ///< the first guided cycle's start (the first guided ignition)
+  SteeringPlan plan;       ///< the law's plan in force at cutoff
 };
 
 /// The body rates (no roll) that turn the thrust axis (body x) of C from
@@ -80,6 +84,7 @@ struct GuidanceLoop {
   SteeringPlan plan;
   int cycles = 0, solves = 0;
   double limit_s = 0.0;  ///< the last stage's burnout (the propellant limit)
+  double first_cycle_s = 0.0;
 };
 
 /// Flies `base` with guidance g in the loop by RK4 at step_s, cycle by
@@ -89,9 +94,16 @@ struct GuidanceLoop {
 /// vehicle steers by its computed attitude: the truth's rates are the
 /// commanded ones). One system flies the whole flight; the mission it
 /// reads gains a rate segment per cycle and its cutoff as the law moves it.
+/// With `unguided`, the state at the first guided cycle t_g is
+/// unguided(mission, t_g) instead of this system's flight to t_g. With
+/// `nominal_plan`, the law's plane is that plan's (the guided nominal's: a
+/// constant of the flight software) and its first solve starts from it;
+/// without, both come from the first cycle's state (initial_plan).
 template <typename T>
 GuidanceLoop<T> fly_guidance_loop(const Missiond& base, const Guidance& g, double step_s,
-                                  const std::vector<const InstrumentErrorsd*>& errors, int guided) {
+                                  const std::vector<const InstrumentErrorsd*>& errors, int guided,
+                                  const std::function<NavLanes<T>(const Missiond&, double)>& unguided = {},
+                                  const SteeringPlan* nominal_plan = nullptr) {
   check_guided_stages(base.vehicle, g);
   GuidanceLoop<T> out;
   Missiond& m = out.mission;
@@ -103,6 +115,7 @@ GuidanceLoop<T> fly_guidance_loop(const Missiond& base, const Guidance& g, doubl
   const std::size_t last = g.stages.back();
   const double ignition = phases.back().begin_s;
   out.limit_s = phases.back().end_s;
+  out.first_cycle_s = t_g;
   std::vector<RateSegment<double>> kept;
   for (RateSegment<double> s : m.program.segments)
     if (s.from_s < t_g) {
@@ -116,13 +129,14 @@ GuidanceLoop<T> fly_guidance_loop(const Missiond& base, const Guidance& g, doubl
     return fly_system_from(sys, make_timeline(intervals_within(m, t0, t1), step_s), x, surface);
   };
   out.x = sys.initial_state();
-  if (t_g > 0.0) out.x = fly(out.x, 0.0, t_g);
+  if (unguided) out.x = unguided(m, t_g);
+  else if (t_g > 0.0) out.x = fly(out.x, 0.0, t_g);
   SteeringPlan& plan = out.plan;
   double thrust_scale = 1.0;  // none measured before the first guided cycle
   for (double tj = t_g;; tj += g.cycle_s) {
     const NavState<double> nav = nav_state(out.x, guided);
     const GuidedState s{tj, nav.r_i, nav.v_i, nav.C_ib.col(0), thrust_scale};
-    if (out.cycles == 0) plan = initial_plan(s, out.limit_s);
+    if (out.cycles == 0) plan = nominal_plan ? *nominal_plan : initial_plan(s, out.limit_s);
     const SteeringPlan before = plan;
     const double predictor_step_s = std::max(step_s, 0.1 * g.cycle_s);
     if (out.cycles == 0 || plan.cutoff_s - tj > g.terminal_s) plan = solve_steering(m, plan, s, g, predictor_step_s);
@@ -163,6 +177,8 @@ inline GuidedNominal guided_nominal(const Missiond& base, const Guidance& g, dou
   out.cycles = loop.cycles;
   out.solves = loop.solves;
   out.cutoff_s = loop.plan.cutoff_s;
+  out.first_cycle_s = loop.first_cycle_s;
+  out.plan = loop.plan;
   const Staged& stage = out.mission.vehicle.stages[g.stages.back()];
   out.margin_s = loop.limit_s - out.cutoff_s;
   out.margin_kg = (stage.mass_t(stage.cutoff_s) - stage.burnout_mass_t) * 1e3;
@@ -177,6 +193,37 @@ inline GuidedNominal guided_nominal(const Missiond& base, const Guidance& g, dou
   return out;
 }
 
+/// The lanes of an unguided flight steered by the computed attitude: the
+/// computer (lane 0) flies the program's rates exactly with the package's
+/// accelerometer errors; the truth (lane 1) turns the other way by the
+/// gyros' and the alignment's errors (their negation as its package: to
+/// first order, the rates that make the computer's measured ones the
+/// program's). The two packages, in that order.
+inline std::array<InstrumentErrorsd, 2> steered_by_computer(const InstrumentErrorsd& errors) {
+  std::array<InstrumentErrorsd, 2> out{errors, errors};
+  for (Coefficient c : all_coefficients()) {
+    const bool accelerometer = info(c).group == Group::accelerometer;
+    InstrumentErrorsd& zero = accelerometer ? out[1] : out[0];
+    zero[c].setZero();
+    zero.matrix(c).setZero();
+    if (!accelerometer) {
+      out[1][c] = -errors[c];
+      out[1].matrix(c) = -errors.matrix(c);
+    }
+  }
+  return out;
+}
+
+/// The unguided flight of `m` from launch to t1 with the vehicle steered by
+/// its computed attitude (steered_by_computer), by RK4 at step_s: lane 0
+/// the computer, lane 1 the truth.
+inline NavLanes<Pack<2>> fly_steered_by_computer(const Missiond& m, const InstrumentErrorsd& errors, double t1,
+                                                 double step_s) {
+  const std::array<InstrumentErrorsd, 2> packages = steered_by_computer(errors);
+  IndicatedSystem<Missiond, Pack<2>> sys(m, {&packages[0], &packages[1]});
+  return fly_system_from(sys, make_timeline(detail::intervals_within(m, 0.0, t1), step_s), sys.initial_state(), 0.0);
+}
+
 /// A guided flight with a navigation computer in the loop: the true
 /// vehicle and its computer at cutoff, and when that is.
 struct GuidedFlight {
@@ -186,7 +233,9 @@ struct GuidedFlight {
 };
 
 /// Flies `base` with guidance g (the law solved every cycle from the
-/// navigated state, the vehicle steering by its computed attitude) and a
+/// navigated state in the guided nominal's plane, the vehicle steering by
+/// its computed attitude: on the unguided stages it flies the program so,
+/// fly_steered_by_computer) and a
 /// navigation computer whose package is `errors` (its deterministic
 /// coefficients: a package with random terms is refused), by RK4 at step_s.
 /// @throws std::invalid_argument for random terms; what guided_nominal
@@ -196,7 +245,23 @@ inline GuidedFlight fly_guided(const Missiond& base, const Guidance& g, const In
                                double step_s) {
   if (!random_terms(errors).empty())
     throw std::invalid_argument("fly_guided: the package's random terms are not flown (deterministic terms only)");
-  const detail::GuidanceLoop<Pack<2>> loop = detail::fly_guidance_loop<Pack<2>>(base, g, step_s, {nullptr, &errors}, 1);
+  // To the first guided cycle the vehicle flies its program by its computed
+  // attitude (lanes: computer, truth); then the truth (lane 0) and the
+  // computer (lane 1) turn at the law's commands.
+  const auto unguided = [&](const Missiond& m, double t_g) {
+    NavLanes<Pack<2>> x = IndicatedSystem<Missiond, Pack<2>>(m, {nullptr, &errors}).initial_state();
+    if (t_g > 0.0) {
+      const NavLanes<Pack<2>> y = fly_steered_by_computer(m, errors, t_g, step_s);
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        lane(x[i], 0) = lane(y[i], 1);
+        lane(x[i], 1) = lane(y[i], 0);
+      }
+    }
+    return x;
+  };
+  const GuidedNominal nominal = guided_nominal(base, g, step_s);
+  const detail::GuidanceLoop<Pack<2>> loop =
+      detail::fly_guidance_loop<Pack<2>>(base, g, step_s, {nullptr, &errors}, 1, unguided, &nominal.plan);
   GuidedFlight out;
   out.truth = nav_state(loop.x, 0);
   out.navigated = nav_state(loop.x, 1);

@@ -6,6 +6,7 @@
 
 #include "strapdown/analysis/aiding.hpp"
 #include "strapdown/analysis/columns.hpp"
+#include "strapdown/analysis/guidance.hpp"
 #include "strapdown/analysis/target.hpp"
 #include "strapdown/errors.hpp"
 #include "strapdown/instruments/instrument_errors.hpp"
@@ -27,6 +28,7 @@
 #include <filesystem>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -112,6 +114,9 @@ struct Config {
   /// section's target is in the file (for the errors of its solution).
   std::optional<Guidance> guidance;
   int guidance_line = 0, guidance_column = 0;
+  /// The guided nominal once flown (the front end's, io/tables.hpp:
+  /// shaped_config), whose plan the dispersion linearises; null before.
+  std::shared_ptr<const GuidedNominal> guided;
   std::vector<EventKey> event_keys;
   std::vector<ConfigWarning> warnings;
 

@@ -98,6 +98,28 @@ inline std::string budget_csv(const std::vector<BudgetRowd>& rows, Frame frame =
   return out;
 }
 
+/// `--table dispersion`'s header: the budget's, then the cutoff's change
+/// and the propellant left's.
+inline std::string dispersion_header(Frame frame = Frame::local) {
+  return budget_header(frame) + ",dtc_s,dprop_kg";
+}
+
+/// `--table dispersion`: the budget's rows of the true dispersion, each
+/// with its dtc_s and dprop_kg (rows.size() of each).
+inline std::string dispersion_csv(const std::vector<BudgetRowd>& rows, const std::vector<double>& dtc_s,
+                                  const std::vector<double>& dprop_kg, Frame frame = Frame::local) {
+  const std::string table = budget_csv(rows, frame);
+  std::string out = dispersion_header(frame) + "\n";
+  std::size_t line = 0, at = table.find('\n') + 1;
+  for (; at < table.size(); ++line) {
+    const std::size_t end = table.find('\n', at);
+    out += table.substr(at, end - at) + "," + format_number(dtc_s.at(line)) + "," + format_number(dprop_kg.at(line)) +
+           "\n";
+    at = end + 1;
+  }
+  return out;
+}
+
 /// `--table orbit`: one row per budget row; an undefined change (the node
 /// of an equatorial orbit) is an empty cell.
 inline std::string orbit_csv(const std::vector<OrbitRowd>& rows) {

@@ -7,6 +7,7 @@
 
 #include "strapdown/analysis/breakdown.hpp"
 #include "strapdown/analysis/budget.hpp"
+#include "strapdown/analysis/dispersion.hpp"
 #include "strapdown/analysis/export.hpp"
 #include "strapdown/analysis/guidance.hpp"
 #include "strapdown/analysis/requirements.hpp"
@@ -118,6 +119,7 @@ inline const char* aiding_refusal(const std::string& name, const Aiding& aiding)
     return "the aided filter's gains depend on the instruments' priors, so the injection errors are not linear in "
            "the coefficients and the requirements table's scaling would not be honest";
   if (name == "validation") return "the validation table checks the unaided linear model against the nonlinear flight";
+  if (name == "dispersion") return "the filter is not yet flown in the dispersion's guidance loop";
   if (name == "phases" && !aiding.estimate.empty())
     return "an estimated term's error through the filter has no split by phase (the filter corrects it with "
            "what it learnt in every phase); with 'estimate' empty the phases of the considered terms add up";
@@ -205,6 +207,26 @@ struct TableNotes {
   std::optional<OrbitNote> orbit;
 };
 
+/// The true dispersion of `config`'s deterministic coefficients on
+/// `trajectory` (the flown nominal: with `guidance`, config.guided's), by
+/// RK4 at step_s: through the guidance when the config has it, else open
+/// loop.
+/// @throws ConfigError at the instruments for random terms (not yet carried).
+template <typename Trajectory>
+Dispersion dispersion_of(const Config& config, const Trajectory& trajectory, double step_s) {
+  if (!random_terms(config.instruments).empty())
+    throw ConfigError(config.path, 0, 0,
+                      "the dispersion table carries the deterministic coefficients only; this package has random "
+                      "terms (not yet propagated through the guidance)");
+  if constexpr (std::is_same_v<Trajectory, Missiond>) {
+    if (config.guidance) {
+      if (!config.guided) throw std::logic_error("dispersion_of: the guided nominal was not flown (shaped_config)");
+      return guided_dispersion(*config.guided, *config.guidance, config.instruments, step_s);
+    }
+  }
+  return open_loop_dispersion(trajectory, config.instruments, step_s);
+}
+
 /// The registry, in the order the tables are listed. A writer takes a
 /// Flight of any trajectory and propagator.
 inline const auto& table_registry() {
@@ -237,6 +259,16 @@ inline const auto& table_registry() {
                                                                          f.propagator, f.settings.frame,
                                                                          aiding_of(f.config, f.settings)),
                                                     f.settings.frame)};
+                }},
+      TableSpec{"dispersion",
+                "the true state's dispersion at injection per\ncoefficient, the vehicle steering by its computed\n"
+                "attitude (with `guidance`: the law in the loop;\nwithout: open loop), and the cutoff's and the\n"
+                "propellant's changes",
+                frame_option, true,
+                [](const auto& f, TableNotes&) {
+                  const Dispersion d = dispersion_of(f.config, f.trajectory, f.step_s);
+                  const DispersionRows r = dispersion_rows(f.trajectory, f.config.instruments, d, f.settings.frame);
+                  return TableOutput{dispersion_csv(r.rows, r.dtc_s, r.dprop_kg, f.settings.frame)};
                 }},
       TableSpec{"injection", "the nominal injection state", 0u, false,
                 [](const auto& f, TableNotes&) {
@@ -455,9 +487,10 @@ inline std::optional<Config> shaped_config(const Config& config, double step_s) 
   if (const std::optional<TargetingResult> t = solve_targeting(config, step_s)) {
     out = config;
     out->mission() = t->mission;
-  } else if (const std::optional<GuidedNominal> g = solve_guidance(config, step_s)) {
+  } else if (std::optional<GuidedNominal> g = solve_guidance(config, step_s)) {
     out = config;
     out->mission() = g->mission;
+    out->guided = std::make_shared<const GuidedNominal>(std::move(*g));
   }
   return out;
 }

@@ -1,0 +1,305 @@
+#pragma once
+/// @file analysis/dispersion.hpp
+/// The true state's dispersion at injection, source by source, with the
+/// guidance linearised in the loop (docs/model.md section 9). The vehicle
+/// steers by its computed attitude: its computer follows the attitude
+/// program exactly on the unguided stages, and the law's commands on the
+/// guided ones; the law reads the navigated state. So the navigated flight
+/// n is perturbed by the accelerometers' errors alone (and, inside each
+/// guidance cycle, by the gyros' drift of the computed attitude away from
+/// the command), the guidance answers n, and the truth is x = n - e with e
+/// the navigation error (the budget's). With eta = Phi(t, 0)^-1 dn (the
+/// aided filter's coordinates, z = Phi^-1 (0; I)):
+///   eta' = z (a dd + C df_b),
+/// dd the navigated thrust axis's deviation (zero on the unguided stages),
+/// a the thrust acceleration, df_b the accelerometers' error. At each cycle
+/// boundary t_j the law's plan p = (a, b, t_c) moves by dp = K_j ds (ds =
+/// dR, dV, the axis, the sensed thrust scale; K_j = -J_p^-1 dF/ds by central
+/// differences of the law's predictor), in the terminal phase t_c alone;
+/// the command at the cycle's end moves by U_j dp (a, b), and the axis
+/// over the cycle by the slerp's derivatives in its two ends, plus the
+/// computed attitude's drift theta = int dw_b since t_j: C (theta x e_x).
+/// At cutoff, dx = Phi(t_c, 0) eta + n'(t_c) dt_c - e(t_c).
+
+#include "strapdown/analysis/aided.hpp"
+#include "strapdown/analysis/budget.hpp"
+#include "strapdown/analysis/guidance.hpp"
+#include "strapdown/propagation/propagator.hpp"
+#include "strapdown/propagation/transition.hpp"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <vector>
+
+namespace strapdown {
+
+/// One source's true dispersion at injection: the state where the engine
+/// actually stops less the nominal's at its cutoff, the cutoff's change
+/// and the propellant left's.
+struct SourceDispersion {
+  ErrorState<double> truth;  ///< dr_i, dv_i (inertial, SI); theta and dC not set
+  double dtc_s = 0.0;
+  double dprop_kg = 0.0;
+};
+
+/// Every source's true dispersion, and the nominal's state at injection
+/// (the local frame's).
+struct Dispersion {
+  std::vector<SourceDispersion> sources;
+  NavState<double> nominal;
+};
+
+/// The open-loop dispersion of each of sources(errors) on `traj`, the
+/// vehicle flying its program by its computed attitude and its stages
+/// their burn times: minus the navigation error for a gyro or an alignment
+/// source (the truth turns, the computer follows the program), zero for an
+/// accelerometer's (the computer alone is wrong); by RK4 at step_s.
+template <typename Trajectory>
+Dispersion open_loop_dispersion(const Trajectory& traj, const InstrumentErrorsd& errors, double step_s) {
+  const std::vector<Sourced> srcs = sources(errors);
+  const Propagationd e = Rk4Propagatord{step_s}(traj, srcs);
+  Dispersion out;
+  out.nominal = e.nominal;
+  out.sources.resize(srcs.size());
+  for (std::size_t k = 0; k < srcs.size(); ++k)
+    if (info(srcs[k].coefficient).group != Group::accelerometer) {
+      out.sources[k].truth.dr_i = -e.errors[k].dr_i;
+      out.sources[k].truth.dv_i = -e.errors[k].dv_i;
+    }
+  return out;
+}
+
+namespace detail {
+
+/// The law linearised at one cycle of the guided nominal.
+struct CycleGains {
+  double t_s = 0.0;
+  bool full = true;  ///< the law solved for (a, b, t_c); else the terminal phase: t_c alone
+  Eigen::Matrix<double, 3, 10> K = Eigen::Matrix<double, 3, 10>::Zero();  ///< d(a, b, t_c) / d(R, V, axis, k)
+  Eigen::Matrix<double, 1, 2> hold = Eigen::Matrix<double, 1, 2>::Zero();  ///< terminal: dt_c / d(a, b) held
+  Eigen::Matrix<double, 3, 2> U = Eigen::Matrix<double, 3, 2>::Zero();      ///< d u(t_j + cycle) / d(a, b)
+  Vector3d d0, d1;  ///< the axis at t_j and the command at t_j + cycle
+};
+
+/// The state s perturbed along its i-th coordinate (R, V, the axis, the
+/// thrust scale) by h.
+inline GuidedState perturbed(GuidedState s, int i, double h) {
+  if (i < 3) s.r_i(i) += h;
+  else if (i < 6) s.v_i(i - 3) += h;
+  else if (i < 9) s.x_i = (s.x_i + h * Vector3d::Unit(i - 6)).normalized();
+  else s.thrust_scale += h;
+  return s;
+}
+
+/// The law's gains at the cycle starting at s, predicted by RK4 at step_s.
+inline CycleGains cycle_gains(const Missiond& m, const SteeringPlan& plan, const GuidedState& s, const Guidance& g,
+                              double step_s) {
+  CycleGains c;
+  c.t_s = s.t_s;
+  c.full = plan.cutoff_s - s.t_s > g.terminal_s;
+  const auto F = [&](const SteeringPlan& p, const GuidedState& x) { return plan_residual(m, p, x, g, step_s); };
+  Eigen::Matrix3d Jp;
+  const double dp[3] = {1e-6, 1e-8, 1e-3};
+  for (int j = 0; j < 3; ++j) {
+    SteeringPlan hi = plan, lo = plan;
+    double* ph[3] = {&hi.a, &hi.b, &hi.cutoff_s};
+    double* pl[3] = {&lo.a, &lo.b, &lo.cutoff_s};
+    *ph[j] += dp[j];
+    *pl[j] -= dp[j];
+    Jp.col(j) = (F(hi, s) - F(lo, s)) / (2 * dp[j]);
+  }
+  Eigen::Matrix<double, 3, 10> Js;
+  const double ds[4] = {1.0, 1e-3, 1e-6, 1e-6};  // m, m/s, rad, scale
+  for (int i = 0; i < 10; ++i) {
+    const double h = ds[i < 3 ? 0 : i < 6 ? 1 : i < 9 ? 2 : 3];
+    Js.col(i) = (F(plan, perturbed(s, i, h)) - F(plan, perturbed(s, i, -h))) / (2 * h);
+  }
+  if (c.full) {
+    c.K = -Jp.fullPivLu().solve(Js);
+  } else {  // the speed's row: t_c moves, a and b held
+    c.K.row(2) = -Js.row(1) / Jp(1, 2);
+    c.hold = -Jp.block<1, 2>(1, 0) / Jp(1, 2);
+  }
+  const double tau = s.t_s + g.cycle_s - plan.t0;
+  const Vector3d n = plan.e1 + (plan.a + plan.b * tau) * plan.e2;
+  c.d1 = n.normalized();
+  const Vector3d du_da = (Matrix3d::Identity() - c.d1 * c.d1.transpose()) * plan.e2 / n.norm();
+  c.U.col(0) = du_da;
+  c.U.col(1) = tau * du_da;
+  c.d0 = s.x_i;
+  return c;
+}
+
+/// The slerp's derivative at s in its start (end = false) or end, by
+/// central differences of unit directions.
+inline Matrix3d slerp_derivative(const Vector3d& d0, const Vector3d& d1, double s, bool end) {
+  Matrix3d D;
+  const double h = 1e-7;
+  for (int i = 0; i < 3; ++i) {
+    const Vector3d e = Vector3d::Unit(i);
+    const Vector3d p = end ? slerp(d0, (d1 + h * e).normalized(), s) : slerp((d0 + h * e).normalized(), d1, s);
+    const Vector3d q = end ? slerp(d0, (d1 - h * e).normalized(), s) : slerp((d0 - h * e).normalized(), d1, s);
+    D.col(i) = (p - q) / (2 * h);
+  }
+  return D;
+}
+
+}  // namespace detail
+
+/// The true dispersion at injection of each of sources(errors) (its
+/// deterministic coefficients), the vehicle guided by g from base (the
+/// config's mission, not yet guided) and flown by RK4 at step_s; the
+/// law's gains predicted at gains_step_s. Without guidance (g null), the
+/// open-loop dispersion (open_loop_dispersion).
+/// @throws std::invalid_argument for a package with random terms; what
+/// guided_nominal throws.
+inline Dispersion guided_dispersion(const GuidedNominal& gn, const Guidance& guidance, const InstrumentErrorsd& errors,
+                                    double step_s, double gains_step_s = 1.0);
+
+inline Dispersion guided_dispersion(const Missiond& base, const Guidance* g, const InstrumentErrorsd& errors,
+                                    double step_s, double gains_step_s = 1.0) {
+  if (!g) {
+    if (!random_terms(errors).empty())
+      throw std::invalid_argument("the dispersion carries the deterministic coefficients only: the package has "
+                                  "random terms (not yet propagated through the guidance)");
+    return open_loop_dispersion(base, errors, step_s);
+  }
+  return guided_dispersion(guided_nominal(base, *g, step_s), *g, errors, step_s, gains_step_s);
+}
+
+/// guided_dispersion about the guided nominal gn (guided_nominal's, with
+/// the guidance that made it).
+inline Dispersion guided_dispersion(const GuidedNominal& gn, const Guidance& guidance, const InstrumentErrorsd& errors,
+                                    double step_s, double gains_step_s) {
+  if (!random_terms(errors).empty())
+    throw std::invalid_argument("the dispersion carries the deterministic coefficients only: the package has "
+                                "random terms (not yet propagated through the guidance)");
+  const Guidance* g = &guidance;
+  const std::vector<Sourced> srcs = sources(errors);
+  Dispersion result;
+  std::vector<SourceDispersion>& out = result.sources;
+  out.resize(srcs.size());
+  const Missiond& m = gn.mission;
+  const Propagationd e = Rk4Propagatord{step_s}(m, srcs);
+  result.nominal = e.nominal;
+  const NodeFlight<double> f =
+      fly_with_nodes(m, std::vector<Sourced>{}, SourceMethod::transition, step_s, 0.0, 0.05, true);
+  const std::vector<TransitionNode<double>>& nd = f.pass.nodes;
+  const detail::FilterStates<double> fs = detail::filter_states(errors, Aiding{}, {}, m.g_sensitive_axis, f.intervals);
+  // The law's gains at each cycle boundary (a node at an interval's start).
+  std::vector<detail::CycleGains> gains;
+  std::vector<std::size_t> cycle_node;
+  for (std::size_t i = 0; i < nd.size(); ++i) {
+    const double t = nd[i].t;
+    const double j = (t - gn.first_cycle_s) / g->cycle_s;
+    const bool boundary = t >= gn.first_cycle_s - 1e-9 && std::abs(j - std::round(j)) < 1e-9 &&
+                          (gains.empty() || t > gains.back().t_s + 1e-9) && t < gn.cutoff_s - 1e-9;
+    if (!boundary) continue;
+    const GuidedState s{t, nd[i].r_i, nd[i].v_i, nd[i].C.col(0), 1.0};
+    gains.push_back(detail::cycle_gains(m, gn.plan, s, *g, std::max(step_s, gains_step_s)));
+    if (gains.size() == 1) gains.back().full = true;  // the first cycle always solves
+    cycle_node.push_back(i);
+  }
+  const std::size_t last = g->stages.back();
+  const Staged& stage = m.vehicle.stages[last];
+  const double mdot_kg_s = (stage.total_mass_t - stage.burnout_mass_t) / stage.burn_s * 1e3;
+  for (std::size_t k = 0; k < srcs.size(); ++k) {
+    // The source's output errors at node i: dw_b and df_b.
+    const detail::ForcingColumn& col = fs.column[k];
+    const auto output = [&](std::size_t i, Vector3d& dw, Vector3d& df) {
+      dw.setZero();
+      df.setZero();
+      if (col.basis == Basis::initial) return;
+      const double v = fs.weight[nd[i].interval][k] * basis_value(col.basis, col.input_axis, nd[i].w_b, nd[i].f_b);
+      (col.channel < 3 ? dw : df)(col.channel % 3) = v;
+    };
+    Vector6<double> eta = Vector6<double>::Zero();
+    Vector3d axis = Vector3d::Zero(), theta = Vector3d::Zero(), command = Vector3d::Zero();
+    Eigen::Vector3d dp = Eigen::Vector3d::Zero();
+    std::size_t cycle = 0;  // the next cycle boundary
+    Vector6<double> prev = Vector6<double>::Zero();  // z (a dd + C df) at the previous node
+    Vector3d prev_dw = Vector3d::Zero();
+    // The navigated axis's deviation at node a in the cycle in force.
+    const auto deviation = [&](const TransitionNode<double>& a) {
+      if (cycle == 0) return Vector3d(Vector3d::Zero());  // unguided: the computer follows the program
+      const detail::CycleGains& c = gains[cycle - 1];
+      const double sc = (a.t - c.t_s) / g->cycle_s;
+      return Vector3d(detail::slerp_derivative(c.d0, c.d1, sc, false) * axis +
+                      detail::slerp_derivative(c.d0, c.d1, sc, true) * command + a.C * theta.cross(Vector3d::UnitX()));
+    };
+    for (std::size_t i = 0; i < nd.size(); ++i) {
+      const TransitionNode<double>& a = nd[i];
+      const double h = i > 0 ? a.t - nd[i - 1].t : 0.0;
+      Vector3d dw, df;
+      output(i, dw, df);
+      if (cycle > 0 && h > 0.0) theta += h / 2 * (prev_dw + dw);
+      Vector6<double> rate = a.z * Vector3d(a.f_b(0) * deviation(a) + a.C * df);
+      if (h > 0.0) eta += h / 2 * (prev + rate);
+      if (cycle < cycle_node.size() && i == cycle_node[cycle]) {  // the law at t_j, from the state here
+        const detail::CycleGains& c = gains[cycle];
+        axis = cycle > 0 ? Vector3d(command + a.C * theta.cross(Vector3d::UnitX())) : Vector3d(Vector3d::Zero());
+        Eigen::Matrix<double, 10, 1> s;
+        s << f.pass.phi_at[i] * eta, axis, (cycle > 0 && a.f_b(0) > 0.0 ? df(0) / a.f_b(0) : 0.0);
+        const Eigen::Vector3d moved = c.K * s;
+        if (c.full) dp = moved;
+        else dp(2) = moved(2) + c.hold * dp.head<2>();
+        command = c.U * dp.head<2>();
+        theta.setZero();
+        ++cycle;
+        rate = a.z * Vector3d(a.f_b(0) * deviation(a) + a.C * df);
+      }
+      prev = rate;
+      prev_dw = dw;
+    }
+    // At cutoff: the navigated state's change there, the cutoff's move,
+    // less the navigation error.
+    const TransitionNode<double>& end = nd.back();
+    const Vector6<double> dn = f.pass.phi_at.back() * eta;
+    Vector3d grav;
+    gravity_acceleration(m.gravity, m.constants, end.r_i.data(), grav.data());
+    const Vector3d accel = end.C * end.f_b + grav;
+    out[k].dtc_s = dp(2);
+    out[k].dprop_kg = -mdot_kg_s * dp(2);
+    out[k].truth.dr_i = dn.head<3>() + end.v_i * dp(2) - e.errors[k].dr_i;
+    out[k].truth.dv_i = dn.tail<3>() + accel * dp(2) - e.errors[k].dv_i;
+  }
+  return result;
+}
+
+/// The rows of `--table dispersion`: the budget's rows and totals
+/// (budget_rows) of the true dispersions d, and each row's cutoff and
+/// propellant changes (RSS over its sources, as the row's columns).
+struct DispersionRows {
+  std::vector<BudgetRowd> rows;
+  std::vector<double> dtc_s, dprop_kg;
+};
+
+template <typename Trajectory>
+DispersionRows dispersion_rows(const Trajectory& traj, const InstrumentErrorsd& errors, const Dispersion& d,
+                               Frame frame) {
+  BudgetParts<double> b;
+  b.sources = sources(errors);
+  b.propagation.nominal = d.nominal;
+  for (const SourceDispersion& s : d.sources) b.propagation.errors.push_back(s.truth);
+  b.impacts = source_impacts(b.propagation, b.sources, traj.constants.mu_m3_s2, frame);
+  DispersionRows out;
+  out.rows = budget_rows(traj, errors, b, frame);
+  for (const BudgetRowd& r : out.rows) {
+    double tc = 0.0, prop = 0.0;
+    for (std::size_t k = 0; k < b.sources.size(); ++k) {
+      const Coefficient c = b.sources[k].coefficient;
+      const bool in = r.total ? (r.group == Group::all || info(c).group == r.group) : c == r.term;
+      if (!in) continue;
+      tc += d.sources[k].dtc_s * d.sources[k].dtc_s;
+      prop += d.sources[k].dprop_kg * d.sources[k].dprop_kg;
+    }
+    out.dtc_s.push_back(std::sqrt(tc));
+    out.dprop_kg.push_back(std::sqrt(prop));
+  }
+  return out;
+}
+
+}  // namespace strapdown
