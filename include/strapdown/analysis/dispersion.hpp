@@ -170,6 +170,90 @@ inline Dispersion guided_dispersion(const Missiond& base, const Guidance* g, con
   return guided_dispersion(guided_nominal(base, *g, step_s), *g, errors, step_s, gains_step_s);
 }
 
+namespace detail {
+
+/// The law's gains at each cycle boundary of the guided nominal gn (the
+/// first node at each boundary time: nodes[node[j]]), predicted by RK4 at
+/// gains_step_s.
+struct NominalGains {
+  std::vector<CycleGains> gains;
+  std::vector<std::size_t> node;
+};
+
+inline NominalGains nominal_gains(const GuidedNominal& gn, const Guidance& g,
+                                  const std::vector<TransitionNode<double>>& nd, double gains_step_s) {
+  NominalGains out;
+  for (std::size_t i = 0; i < nd.size(); ++i) {
+    const double t = nd[i].t;
+    const double j = (t - gn.first_cycle_s) / g.cycle_s;
+    const bool boundary = t >= gn.first_cycle_s - 1e-9 && std::abs(j - std::round(j)) < 1e-9 &&
+                          (out.gains.empty() || t > out.gains.back().t_s + 1e-9) && t < gn.cutoff_s - 1e-9;
+    if (!boundary) continue;
+    const GuidedState s{t, nd[i].r_i, nd[i].v_i, nd[i].C.col(0), 1.0};
+    out.gains.push_back(cycle_gains(gn.mission, gn.plan, s, g, gains_step_s));
+    if (out.gains.size() == 1) out.gains.back().full = true;  // the first cycle always solves
+    out.node.push_back(i);
+  }
+  return out;
+}
+
+/// What one source does to the navigated flight: eta at cutoff and the
+/// plan's move dp = (da, db, dt_c) in force there.
+struct NavigatedResponse {
+  Vector6<double> eta = Vector6<double>::Zero();
+  Eigen::Vector3d dp = Eigen::Vector3d::Zero();
+};
+
+/// The navigated flight's response to a source whose output errors at
+/// node i output(i, dw_b, df_b) gives, node to node (the file's equations).
+template <typename Output>
+NavigatedResponse navigated_response(const TransitionPass<double>& pass, const NominalGains& ng, double cycle_s,
+                                     Output&& output) {
+  const std::vector<TransitionNode<double>>& nd = pass.nodes;
+  NavigatedResponse out;
+  Vector6<double>& eta = out.eta;
+  Eigen::Vector3d& dp = out.dp;
+  Vector3d axis = Vector3d::Zero(), theta = Vector3d::Zero(), command = Vector3d::Zero();
+  std::size_t cycle = 0;  // the next cycle boundary
+  Vector6<double> prev = Vector6<double>::Zero();  // z (a dd + C df) at the previous node
+  Vector3d prev_dw = Vector3d::Zero();
+  // The navigated axis's deviation at node a in the cycle in force.
+  const auto deviation = [&](const TransitionNode<double>& a) {
+    if (cycle == 0) return Vector3d(Vector3d::Zero());  // unguided: the computer follows the program
+    const CycleGains& c = ng.gains[cycle - 1];
+    const double sc = (a.t - c.t_s) / cycle_s;
+    return Vector3d(slerp_derivative(c.d0, c.d1, sc, false) * axis + slerp_derivative(c.d0, c.d1, sc, true) * command +
+                    a.C * theta.cross(Vector3d::UnitX()));
+  };
+  for (std::size_t i = 0; i < nd.size(); ++i) {
+    const TransitionNode<double>& a = nd[i];
+    const double h = i > 0 ? a.t - nd[i - 1].t : 0.0;
+    Vector3d dw, df;
+    output(i, dw, df);
+    if (cycle > 0 && h > 0.0) theta += h / 2 * (prev_dw + dw);
+    Vector6<double> rate = a.z * Vector3d(a.f_b(0) * deviation(a) + a.C * df);
+    if (h > 0.0) eta += h / 2 * (prev + rate);
+    if (cycle < ng.node.size() && i == ng.node[cycle]) {  // the law at t_j, from the state here
+      const CycleGains& c = ng.gains[cycle];
+      axis = cycle > 0 ? Vector3d(command + a.C * theta.cross(Vector3d::UnitX())) : Vector3d(Vector3d::Zero());
+      Eigen::Matrix<double, 10, 1> s;
+      s << pass.phi_at[i] * eta, axis, (cycle > 0 && a.f_b(0) > 0.0 ? df(0) / a.f_b(0) : 0.0);
+      const Eigen::Vector3d moved = c.K * s;
+      if (c.full) dp = moved;
+      else dp(2) = moved(2) + c.hold * dp.head<2>();
+      command = c.U * dp.head<2>();
+      theta.setZero();
+      ++cycle;
+      rate = a.z * Vector3d(a.f_b(0) * deviation(a) + a.C * df);
+    }
+    prev = rate;
+    prev_dw = dw;
+  }
+  return out;
+}
+
+}  // namespace detail
+
 /// guided_dispersion about the guided nominal gn (guided_nominal's, with
 /// the guidance that made it).
 inline Dispersion guided_dispersion(const GuidedNominal& gn, const Guidance& guidance, const InstrumentErrorsd& errors,
@@ -177,35 +261,23 @@ inline Dispersion guided_dispersion(const GuidedNominal& gn, const Guidance& gui
   if (!random_terms(errors).empty())
     throw std::invalid_argument("the dispersion carries the deterministic coefficients only: the package has "
                                 "random terms (not yet propagated through the guidance)");
-  const Guidance* g = &guidance;
   const std::vector<Sourced> srcs = sources(errors);
-  Dispersion result;
-  std::vector<SourceDispersion>& out = result.sources;
-  out.resize(srcs.size());
   const Missiond& m = gn.mission;
   const Propagationd e = Rk4Propagatord{step_s}(m, srcs);
-  result.nominal = e.nominal;
   const NodeFlight<double> f =
       fly_with_nodes(m, std::vector<Sourced>{}, SourceMethod::transition, step_s, 0.0, 0.05, true);
   const std::vector<TransitionNode<double>>& nd = f.pass.nodes;
   const detail::FilterStates<double> fs = detail::filter_states(errors, Aiding{}, {}, m.g_sensitive_axis, f.intervals);
-  // The law's gains at each cycle boundary (a node at an interval's start).
-  std::vector<detail::CycleGains> gains;
-  std::vector<std::size_t> cycle_node;
-  for (std::size_t i = 0; i < nd.size(); ++i) {
-    const double t = nd[i].t;
-    const double j = (t - gn.first_cycle_s) / g->cycle_s;
-    const bool boundary = t >= gn.first_cycle_s - 1e-9 && std::abs(j - std::round(j)) < 1e-9 &&
-                          (gains.empty() || t > gains.back().t_s + 1e-9) && t < gn.cutoff_s - 1e-9;
-    if (!boundary) continue;
-    const GuidedState s{t, nd[i].r_i, nd[i].v_i, nd[i].C.col(0), 1.0};
-    gains.push_back(detail::cycle_gains(m, gn.plan, s, *g, std::max(step_s, gains_step_s)));
-    if (gains.size() == 1) gains.back().full = true;  // the first cycle always solves
-    cycle_node.push_back(i);
-  }
-  const std::size_t last = g->stages.back();
-  const Staged& stage = m.vehicle.stages[last];
+  const detail::NominalGains ng = detail::nominal_gains(gn, guidance, nd, std::max(step_s, gains_step_s));
+  const Staged& stage = m.vehicle.stages[guidance.stages.back()];
   const double mdot_kg_s = (stage.total_mass_t - stage.burnout_mass_t) / stage.burn_s * 1e3;
+  // At cutoff: the navigated state's change there and the cutoff's move.
+  const TransitionNode<double>& end = nd.back();
+  Vector3d grav;
+  gravity_acceleration(m.gravity, m.constants, end.r_i.data(), grav.data());
+  const Vector3d accel = end.C * end.f_b + grav;
+  Dispersion result;
+  result.nominal = e.nominal;
   for (std::size_t k = 0; k < srcs.size(); ++k) {
     // The source's output errors at node i: dw_b and df_b.
     const detail::ForcingColumn& col = fs.column[k];
@@ -216,55 +288,14 @@ inline Dispersion guided_dispersion(const GuidedNominal& gn, const Guidance& gui
       const double v = fs.weight[nd[i].interval][k] * basis_value(col.basis, col.input_axis, nd[i].w_b, nd[i].f_b);
       (col.channel < 3 ? dw : df)(col.channel % 3) = v;
     };
-    Vector6<double> eta = Vector6<double>::Zero();
-    Vector3d axis = Vector3d::Zero(), theta = Vector3d::Zero(), command = Vector3d::Zero();
-    Eigen::Vector3d dp = Eigen::Vector3d::Zero();
-    std::size_t cycle = 0;  // the next cycle boundary
-    Vector6<double> prev = Vector6<double>::Zero();  // z (a dd + C df) at the previous node
-    Vector3d prev_dw = Vector3d::Zero();
-    // The navigated axis's deviation at node a in the cycle in force.
-    const auto deviation = [&](const TransitionNode<double>& a) {
-      if (cycle == 0) return Vector3d(Vector3d::Zero());  // unguided: the computer follows the program
-      const detail::CycleGains& c = gains[cycle - 1];
-      const double sc = (a.t - c.t_s) / g->cycle_s;
-      return Vector3d(detail::slerp_derivative(c.d0, c.d1, sc, false) * axis +
-                      detail::slerp_derivative(c.d0, c.d1, sc, true) * command + a.C * theta.cross(Vector3d::UnitX()));
-    };
-    for (std::size_t i = 0; i < nd.size(); ++i) {
-      const TransitionNode<double>& a = nd[i];
-      const double h = i > 0 ? a.t - nd[i - 1].t : 0.0;
-      Vector3d dw, df;
-      output(i, dw, df);
-      if (cycle > 0 && h > 0.0) theta += h / 2 * (prev_dw + dw);
-      Vector6<double> rate = a.z * Vector3d(a.f_b(0) * deviation(a) + a.C * df);
-      if (h > 0.0) eta += h / 2 * (prev + rate);
-      if (cycle < cycle_node.size() && i == cycle_node[cycle]) {  // the law at t_j, from the state here
-        const detail::CycleGains& c = gains[cycle];
-        axis = cycle > 0 ? Vector3d(command + a.C * theta.cross(Vector3d::UnitX())) : Vector3d(Vector3d::Zero());
-        Eigen::Matrix<double, 10, 1> s;
-        s << f.pass.phi_at[i] * eta, axis, (cycle > 0 && a.f_b(0) > 0.0 ? df(0) / a.f_b(0) : 0.0);
-        const Eigen::Vector3d moved = c.K * s;
-        if (c.full) dp = moved;
-        else dp(2) = moved(2) + c.hold * dp.head<2>();
-        command = c.U * dp.head<2>();
-        theta.setZero();
-        ++cycle;
-        rate = a.z * Vector3d(a.f_b(0) * deviation(a) + a.C * df);
-      }
-      prev = rate;
-      prev_dw = dw;
-    }
-    // At cutoff: the navigated state's change there, the cutoff's move,
-    // less the navigation error.
-    const TransitionNode<double>& end = nd.back();
-    const Vector6<double> dn = f.pass.phi_at.back() * eta;
-    Vector3d grav;
-    gravity_acceleration(m.gravity, m.constants, end.r_i.data(), grav.data());
-    const Vector3d accel = end.C * end.f_b + grav;
-    out[k].dtc_s = dp(2);
-    out[k].dprop_kg = -mdot_kg_s * dp(2);
-    out[k].truth.dr_i = dn.head<3>() + end.v_i * dp(2) - e.errors[k].dr_i;
-    out[k].truth.dv_i = dn.tail<3>() + accel * dp(2) - e.errors[k].dv_i;
+    const detail::NavigatedResponse n = detail::navigated_response(f.pass, ng, guidance.cycle_s, output);
+    const Vector6<double> dn = f.pass.phi_at.back() * n.eta;
+    SourceDispersion d;
+    d.dtc_s = n.dp(2);
+    d.dprop_kg = -mdot_kg_s * n.dp(2);
+    d.truth.dr_i = dn.head<3>() + end.v_i * n.dp(2) - e.errors[k].dr_i;  // less the navigation error
+    d.truth.dv_i = dn.tail<3>() + accel * n.dp(2) - e.errors[k].dv_i;
+    result.sources.push_back(d);
   }
   return result;
 }
