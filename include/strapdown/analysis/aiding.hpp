@@ -74,8 +74,8 @@ struct Aiding {
 /// The `aiding` argument of an analysis (budget.hpp, breakdown.hpp) whose
 /// caller gives none: no sensor, known when the program is compiled, so
 /// that a program that never aids compiles none of the aided filter
-/// (aided.hpp's templates: examples/memo_budget.cpp compiles in 36 s, not
-/// 117 s, at g++ 12's -O3). The same results as an empty Aiding.
+/// (aided.hpp's templates; docs/speed.md has what it saves). The same
+/// results as an empty Aiding.
 struct NoAiding {
   static constexpr bool any() { return false; }
 };

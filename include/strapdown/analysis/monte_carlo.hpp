@@ -33,7 +33,7 @@ using MonteCarloSample = ErrorColumns<double>;
 /// vectors (four SSE2 ones). A sample's result does not depend on it.
 constexpr int monte_carlo_lanes = 8;
 /// How many samples the single-precision flights carry side by side
-/// (floats: one AVX2 vector; 16 lanes measured slower).
+/// (floats: one AVX2 vector; docs/speed.md has 16 against 8).
 constexpr int monte_carlo_single_lanes = 8;
 
 /// A sample's coefficients from its stream: every configured deterministic

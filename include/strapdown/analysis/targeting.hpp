@@ -40,9 +40,7 @@ struct TargetingResult {
 
 // The functions of a Missiond below are templates of its scalar (double
 // only) so that a translation unit that never targets does not compile
-// them: as inline functions, g++ 12 instantiated the nominal's flight and
-// the 4 x 4 solve in every one that includes this header (14 s of
-// -fsyntax-only).
+// them (the nominal's flight and the 4 x 4 solve; docs/speed.md).
 
 /// The mission with the parameters x (output units) set: the stage times
 /// move the later events, the program's segments keep their absolute times

@@ -34,7 +34,7 @@ STRAPDOWN_INLINE Gravity<T> point_mass_gravity(const Vector3<T>& r_i, T mu) {
   Gravity<T> g;
   g.g_i = -mu_r3 * r_i;
   // Element by element: as an Eigen expression GCC stops inlining it once
-  // the gravity models share this function, at 40 % of the nominal's time.
+  // the gravity models share this function (docs/speed.md).
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) g.gradient(i, j) = k3 * (u(i) * u(j));
   for (int i = 0; i < 3; ++i) g.gradient(i, i) -= mu_r3;

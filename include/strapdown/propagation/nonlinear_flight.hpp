@@ -345,8 +345,8 @@ class IndicatedSystem {
 /// into the next stage's state and into k1 or k2 + k3 (the last stage's
 /// into the step's end), so that no more is stored: eight lanes' state is
 /// 30 vectors, more than there are registers, and its stores and loads
-/// were the step's cost (12 % less time than storing k1 ... k4). The
-/// arithmetic of Rk4 (rk4.hpp), element by element, in its order.
+/// are the step's cost (docs/speed.md). The arithmetic of Rk4 (rk4.hpp),
+/// element by element, in its order.
 struct IndicatedRk4 {
   template <typename System, typename State>
   void do_step(System& sys, State& x, double t, double h) const {
