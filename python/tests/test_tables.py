@@ -98,7 +98,7 @@ def test_help_lists_the_tables():
     assert strapdown.tables()[0] == "budget"
     for name in strapdown.tables():
         assert f"\n    {name}" in doc
-    assert len(strapdown.tables()) == 13  # the registry's tables, as `strapdown_budget --help` lists them
+    assert len(strapdown.tables()) == 14  # the registry's tables, as `strapdown_budget --help` lists them
 
 
 def test_quoted_cells_read_as_the_csv_gives_them(tmp_path):

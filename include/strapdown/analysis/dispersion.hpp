@@ -236,8 +236,10 @@ NavigatedResponse navigated_response(const TransitionPass<double>& pass, const N
     if (cycle < ng.node.size() && i == ng.node[cycle]) {  // the law at t_j, from the state here
       const CycleGains& c = ng.gains[cycle];
       axis = cycle > 0 ? Vector3d(command + a.C * theta.cross(Vector3d::UnitX())) : Vector3d(Vector3d::Zero());
-      Eigen::Matrix<double, 10, 1> s;
-      s << pass.phi_at[i] * eta, axis, (cycle > 0 && a.f_b(0) > 0.0 ? df(0) / a.f_b(0) : 0.0);
+      Eigen::Matrix<double, 10, 1> s;  // by segments: GCC 12 reads a comma initializer's copy past its end
+      s.head<6>() = pass.phi_at[i] * eta;
+      s.segment<3>(6) = axis;
+      s(9) = cycle > 0 && a.f_b(0) > 0.0 ? df(0) / a.f_b(0) : 0.0;
       const Eigen::Vector3d moved = c.K * s;
       if (c.full) dp = moved;
       else dp(2) = moved(2) + c.hold * dp.head<2>();

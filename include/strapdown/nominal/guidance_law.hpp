@@ -167,7 +167,8 @@ inline Vector6<double> predict_cutoff(const Missiond& m, const SteeringPlan& pla
     d0 = d1;
   }
   Vector6<double> out;
-  out << r, v;
+  out.head<3>() = r;
+  out.tail<3>() = v;
   return out;
 }
 
