@@ -347,6 +347,38 @@ void noise_step(Matrix10<T>& Q, const AidedRandom<T>& rt, const AidedNode<T>& a,
   Q(9, 9) += w;
 }
 
+/// A time of the filter's and what happens there: a GNSS or star-tracker
+/// measurement, the covariance recorded.
+template <typename T>
+struct MarkedTime {
+  T t;
+  bool gnss, star, record;
+};
+
+/// The measurement and record times in order, merged (times within
+/// same_event of each other are one).
+template <typename T>
+std::vector<MarkedTime<T>> marked_times(const std::vector<T>& gnss, const std::vector<T>& star,
+                                        const std::vector<T>& record) {
+  using Time = MarkedTime<T>;
+  std::vector<Time> times;
+  for (const T t : gnss) times.push_back({t, true, false, false});
+  for (const T t : star) times.push_back({t, false, true, false});
+  for (const T t : record) times.push_back({t, false, false, true});
+  std::stable_sort(times.begin(), times.end(), [](const Time& a, const Time& b) { return a.t < b.t; });
+  std::vector<Time> merged;
+  for (const Time& t : times) {
+    if (!merged.empty() && same_event(merged.back().t, t.t)) {
+      merged.back().gnss = merged.back().gnss || t.gnss;
+      merged.back().star = merged.back().star || t.star;
+      merged.back().record = merged.back().record || t.record;
+    } else {
+      merged.push_back(t);
+    }
+  }
+  return merged;
+}
+
 /// The pass's nodes for the filter, with a node at each measurement time
 /// (gnss, star: increasing): a time on a node marks the last node at it
 /// (after an event there), one between two nodes of an interval gets a node
@@ -397,28 +429,7 @@ std::vector<AidedNode<T>> aided_nodes(const TransitionPass<T>& pass, const std::
     }
     return out;
   };
-  // The measurement and record times, merged (times within same_event
-  // of each other are one).
-  struct Time {
-    T t;
-    bool gnss, star, record;
-  };
-  std::vector<Time> times;
-  for (const T t : gnss) times.push_back({t, true, false, false});
-  for (const T t : star) times.push_back({t, false, true, false});
-  for (const T t : record) times.push_back({t, false, false, true});
-  std::stable_sort(times.begin(), times.end(), [](const Time& a, const Time& b) { return a.t < b.t; });
-  std::vector<Time> merged;
-  for (const Time& t : times) {
-    if (!merged.empty() && same_event(merged.back().t, t.t)) {
-      merged.back().gnss = merged.back().gnss || t.gnss;
-      merged.back().star = merged.back().star || t.star;
-      merged.back().record = merged.back().record || t.record;
-    } else {
-      merged.push_back(t);
-    }
-  }
-  times = std::move(merged);
+  const std::vector<MarkedTime<T>> times = marked_times(gnss, star, record);
   std::vector<AidedNode<T>> out;
   out.reserve(pn.size() + times.size());
   std::size_t lo = 0, hi = 0, next = 0;
