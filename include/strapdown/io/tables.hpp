@@ -550,6 +550,63 @@ STRAPDOWN_IO_INLINE std::optional<TableInfo> find_table(const std::string& name)
   return std::nullopt;
 }
 
+namespace detail {
+/// x to three significant digits (the summary's estimates and residuals).
+inline std::string three_digits(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", x);
+  return std::string(b);
+}
+
+/// The summary's part for an imported trajectory: the leave-one-out
+/// estimates of the interpolation (docs/config.md); with f given, also how
+/// well it agrees with the velocities (with f derived that agreement holds
+/// by construction and says nothing).
+inline void trajectory_summary(std::ostringstream& s, const Config& cfg) {
+  const InterpolationEstimate<double> e =
+      cfg.trajectory_estimate ? *cfg.trajectory_estimate : interpolation_estimate(cfg.trajectory()->samples());
+  s << "; samples up to " << format_number(e.spacing_s) << " s apart"
+    << (cfg.trajectory_velocity_derived ? " (velocities derived from positions)" : "")
+    << "; leave-one-out errors: position " << three_digits(e.position_m) << " m, velocity "
+    << three_digits(e.velocity_m_s) << " m/s, specific force " << three_digits(e.force_m_s2)
+    << " m/s^2 at t = " << format_number(e.force_at_s) << " s, body rate " << three_digits(e.rate_rad_s) << " rad/s";
+  if (cfg.trajectory_derived) {
+    s << " (force threshold " << three_digits(cfg.max_force_error_m_s2) << " m/s^2)";
+  } else {
+    const AccelerationCheck<double> a = acceleration_check(*cfg.trajectory());
+    s << "; largest |dV/dt - (C f + g)| " << format_number(a.largest_m_s2) << " m/s^2 at t = "
+      << format_number(a.at_s) << " s";
+  }
+}
+
+/// The summary's part for `aiding`: each sensor's measurements, the
+/// sources estimated and considered.
+inline void aiding_summary(std::ostringstream& s, const Config& cfg) {
+  const double t0 = cfg.trajectory() ? cfg.trajectory()->samples().front().t_s : 0.0, tf = cfg.injection_time_s();
+  s << ", aiding:";
+  if (cfg.aiding.gnss) s << " gnss " << cfg.aiding.gnss->schedule.times(t0, tf).size() << " measurements";
+  if (cfg.aiding.star_tracker)
+    s << (cfg.aiding.gnss ? "," : "") << " star tracker " << cfg.aiding.star_tracker->schedule.times(t0, tf).size()
+      << " measurements";
+  std::size_t estimated = 0;
+  for (const Source<double>& src : sources(cfg.instruments))
+    estimated += std::count(cfg.aiding.estimate.begin(), cfg.aiding.estimate.end(), src.coefficient) > 0;
+  s << ", " << estimated << " sources estimated, " << sources(cfg.instruments).size() - estimated << " considered";
+}
+
+/// The summary's part for the guided nominal g of cfg's guidance: cutoff,
+/// cycles, margin and the flown cutoff's residuals.
+inline void guidance_summary(std::ostringstream& s, const Config& cfg, const GuidedNominal& g) {
+  std::string names;
+  for (std::size_t k : cfg.guidance->stages) names += (names.empty() ? "" : ", ") + cfg.mission().vehicle.stages[k].name;
+  s << ", guidance of stage" << (cfg.guidance->stages.size() > 1 ? "s " : " ") << names << ": cutoff at "
+    << format_number(g.cutoff_s) << " s after " << g.cycles << " cycles of " << format_number(cfg.guidance->cycle_s)
+    << " s (Newton moved the plan at " << g.solves << "), propellant margin " << format_number(g.margin_s) << " s ("
+    << format_number(g.margin_kg) << " kg), cutoff residuals: radius " << three_digits(g.residual(0)) << " m, speed "
+    << three_digits(g.residual(1)) << " m/s, radial speed " << three_digits(g.residual(2)) << " m/s";
+}
+}  // namespace detail
+
 STRAPDOWN_IO_INLINE std::string config_summary(const Config& config, const std::string& method, double step_s) {
   // The guided nominal is flown for the check (its events and margin).
   const std::optional<GuidedNominal> guided = solve_guidance(config, step_s);
@@ -580,60 +637,13 @@ STRAPDOWN_IO_INLINE std::string config_summary(const Config& config, const std::
     s << " " << format_number(step_s) << " s (" << steps << " steps)";
   }
   s << ", injection at " << format_number(cfg.injection_time_s()) << " s";
-  if (cfg.trajectory()) {
-    // Leave-one-out estimates of the interpolation (docs/config.md); with
-    // f given, also how well it agrees with the velocities (with f derived
-    // that agreement holds by construction and says nothing).
-    const InterpolationEstimate<double> e =
-        cfg.trajectory_estimate ? *cfg.trajectory_estimate : interpolation_estimate(cfg.trajectory()->samples());
-    const auto g3 = [](double x) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.3g", x);
-      return std::string(b);
-    };
-    s << "; samples up to " << format_number(e.spacing_s) << " s apart"
-      << (cfg.trajectory_velocity_derived ? " (velocities derived from positions)" : "")
-      << "; leave-one-out errors: position " << g3(e.position_m) << " m, velocity " << g3(e.velocity_m_s)
-      << " m/s, specific force " << g3(e.force_m_s2) << " m/s^2 at t = " << format_number(e.force_at_s)
-      << " s, body rate " << g3(e.rate_rad_s) << " rad/s";
-    if (cfg.trajectory_derived) s << " (force threshold " << g3(cfg.max_force_error_m_s2) << " m/s^2)";
-    else {
-      const AccelerationCheck<double> a = acceleration_check(*cfg.trajectory());
-      s << "; largest |dV/dt - (C f + g)| " << format_number(a.largest_m_s2) << " m/s^2 at t = "
-        << format_number(a.at_s) << " s";
-    }
-  }
+  if (cfg.trajectory()) detail::trajectory_summary(s, cfg);
   if (!cfg.requirements.empty()) s << ", " << cfg.requirements.size() << " tolerances";
-  if (cfg.aiding.any()) {
-    const double t0 = cfg.trajectory() ? cfg.trajectory()->samples().front().t_s : 0.0, tf = cfg.injection_time_s();
-    s << ", aiding:";
-    if (cfg.aiding.gnss) s << " gnss " << cfg.aiding.gnss->schedule.times(t0, tf).size() << " measurements";
-    if (cfg.aiding.star_tracker)
-      s << (cfg.aiding.gnss ? "," : "") << " star tracker " << cfg.aiding.star_tracker->schedule.times(t0, tf).size()
-        << " measurements";
-    std::size_t estimated = 0;
-    for (const Source<double>& src : sources(cfg.instruments))
-      estimated += std::count(cfg.aiding.estimate.begin(), cfg.aiding.estimate.end(), src.coefficient) > 0;
-    s << ", " << estimated << " sources estimated, " << sources(cfg.instruments).size() - estimated << " considered";
-  }
+  if (cfg.aiding.any()) detail::aiding_summary(s, cfg);
   if (cfg.targeting)
     s << ", targeting " << cfg.targeting->orbit.condition_count() << " orbit conditions with "
       << cfg.targeting->free.size() << " free parameters (not solved by the check)";
-  if (guided) {
-    std::string names;
-    for (std::size_t k : cfg.guidance->stages) names += (names.empty() ? "" : ", ") + cfg.mission().vehicle.stages[k].name;
-    const auto g3 = [](double x) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%.3g", x);
-      return std::string(b);
-    };
-    s << ", guidance of stage" << (cfg.guidance->stages.size() > 1 ? "s " : " ") << names << ": cutoff at "
-      << format_number(guided->cutoff_s) << " s after " << guided->cycles << " cycles of "
-      << format_number(cfg.guidance->cycle_s) << " s (Newton moved the plan at " << guided->solves
-      << "), propellant margin " << format_number(guided->margin_s) << " s ("
-      << format_number(guided->margin_kg) << " kg), cutoff residuals: radius " << g3(guided->residual(0))
-      << " m, speed " << g3(guided->residual(1)) << " m/s, radial speed " << g3(guided->residual(2)) << " m/s";
-  }
+  if (guided) detail::guidance_summary(s, cfg, *guided);
   return s.str() + "\n";
 }
 
