@@ -15,3 +15,6 @@ guidance:
 instruments:               # per axis [x, y, z]
   gyro:          {drift_deg_h: [0.1, 0.1, 0.1], g_drift_deg_h_g: [1.0, 0, 0], scale_factor: [5.0e-4, 5.0e-4, 5.0e-4]}
   accelerometer: {bias_g: [1.0e-4, 1.0e-4, 1.0e-4], scale_factor: [5.0e-4, 5.0e-4, 5.0e-4]}
+vehicle_dispersions:       # 1 sigma; each key a source of the dispersion table of its own
+  - {stage: "1", thrust_pct: 1.0, isp_pct: 0.5}
+  - {stage: "2", thrust_pct: 1.0, isp_pct: 0.3, pitch_misalignment_deg: 0.1, yaw_misalignment_deg: 0.1}

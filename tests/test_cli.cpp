@@ -17,6 +17,7 @@
 #include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -879,6 +880,46 @@ TEST_CASE("guidance: --check flies the law and prints its margin, every table fl
   CHECK(far.out.empty());
   CHECK(far.err.find("guided_far.yaml:13:") != std::string::npos);
   CHECK(far.err.find("guidance:") != std::string::npos);
+}
+
+TEST_CASE("dispersion: the vehicle's rows and their total in all,total, and the Monte Carlo says it does not draw them",
+          "[cli]") {
+  // configs/guided_two_stage.yaml's six vehicle dispersions: one row each
+  // (group vehicle, <stage>.<key>, its 1 sigma in value_x and its unit),
+  // after the instruments' rows; vehicle,total their RSS, and all,total
+  // the RSS of the group totals (the budget's rule, docs/csv.md).
+  const std::string guided = test::source_path("configs/guided_two_stage.yaml");
+  const std::string step = test::sanitized ? " --step 0.05" : "";
+  const Run d = run("--table dispersion" + step + " '" + guided + "'");
+  REQUIRE(d.status == 0);
+  std::vector<std::vector<std::string>> vehicle;
+  std::map<std::string, std::vector<std::string>> total;
+  for (const std::string& l : lines(d.out)) {
+    const std::vector<std::string> c = cells(l);
+    if (c[1] == "total") total[c[0]] = c;
+    else if (c[0] == "vehicle") vehicle.push_back(c);
+  }
+  REQUIRE(vehicle.size() == 6);
+  CHECK(vehicle[0][1] == "1.thrust_pct");
+  CHECK(vehicle[0][2] == "1");
+  CHECK(vehicle[0][3].empty());
+  CHECK(vehicle[0][5] == "%");
+  CHECK(vehicle[4][1] == "2.pitch_misalignment_deg");
+  CHECK(vehicle[4][2] == "0.1");
+  CHECK(vehicle[4][5] == "deg");
+  REQUIRE(total.count("vehicle"));
+  for (std::size_t j = 6; j < total["all"].size(); ++j) {
+    double rows = 0.0, groups = 0.0;
+    for (const auto& v : vehicle) rows += std::pow(std::stod(v[j]), 2);
+    for (const char* g : {"gyro", "accelerometer", "alignment", "vehicle"}) groups += std::pow(std::stod(total[g][j]), 2);
+    INFO("column " << j);
+    CHECK(std::stod(total["vehicle"][j]) == Approx(std::sqrt(rows)).epsilon(1e-12));
+    CHECK(std::stod(total["all"][j]) == Approx(std::sqrt(groups)).epsilon(1e-12));
+  }
+  CHECK(std::stod(total["vehicle"][18]) > 10.0);  // dprop_kg: the propellant a 1-sigma vehicle needs (34 kg)
+  const Run mc = run("--table monte-carlo --samples 4" + step + " '" + guided + "'");
+  REQUIRE(mc.status == 0);
+  CHECK_THAT(mc.err, Catch::Contains("does not yet draw 'vehicle_dispersions'"));
 }
 
 TEST_CASE("targeting: the solved table, every table about the solved nominal, exit 4 when it fails", "[cli]") {

@@ -28,6 +28,7 @@ const io::Config& guided_config() {
 io::Config guided_with(const std::string& guidance_yaml) {
   std::string text = io::read_text_file(test::source_path("configs/guided_two_stage.yaml"), io::max_config_bytes,
                                         {"config file", "", "YAML"});
+  text = text.substr(0, text.find("vehicle_dispersions:"));  // the tail's section: a caller may give its own
   const std::size_t a = text.find("guidance:"), b = text.find("instruments:");
   text = text.substr(0, a) + guidance_yaml + text.substr(b);
   return test::parse_config(text, test::source_path("configs/guided_test.yaml"));
@@ -139,6 +140,44 @@ TEST_CASE("bad input is refused at its key", "[config]") {
                           "'attitude_program[1].pitch_deg_s', 'stages[0].coast_s']}\n"),
              Catch::Contains("'guidance' and 'targeting' both shape the nominal"));
   CHECK(config_error("guidance: {stages: ['2'], target: {altitude_km: 200}}\n").empty());
+}
+
+TEST_CASE("vehicle dispersions: read in SI in file order, bad input refused at its key", "[config]") {
+  const std::string guidance = "guidance: {stages: ['2'], target: {altitude_km: 200}}\n";
+  const auto error = [&](const std::string& vd) { return config_error(guidance + "vehicle_dispersions: " + vd + "\n"); };
+  // The shipped config's section (1, 0.5; 1, 0.3 %, 0.1, 0.1 deg) in SI,
+  // an entry's terms in vehicle_terms()' order.
+  const std::vector<VehicleDispersion>& vd = guided_config().vehicle_dispersions;
+  REQUIRE(vd.size() == 6);
+  CHECK(vd[0].stage == 0);
+  CHECK(vd[0].term == VehicleTerm::thrust);
+  CHECK(vd[0].sigma == 0.01);
+  CHECK(vd[1].term == VehicleTerm::isp);
+  CHECK(vd[1].sigma == 0.005);
+  CHECK(vd[5].stage == 1);
+  CHECK(vd[5].term == VehicleTerm::yaw_misalignment);
+  CHECK(vd[5].sigma == 0.1 * units::rad_per_deg);
+  CHECK(vehicle_source_name(guided_config().mission().vehicle, vd[2]) == "2.thrust_pct");
+  CHECK_THAT(error("[{stage: '9', thrust_pct: 1}]"),
+             Catch::Contains("'vehicle_dispersions[0].stage' names no stage: '9' (stages: 1, 2)"));
+  CHECK_THAT(error("[{stage: '1', thrust_pct: 1, mass_pct: 2}]"),
+             Catch::Contains("unknown key 'mass_pct' in 'vehicle_dispersions[0]'"));
+  CHECK_THAT(error("[{stage: '1', isp_pct: -0.5}]"),
+             Catch::Contains("'vehicle_dispersions[0].isp_pct' must be non-negative"));
+  CHECK_THAT(error("[{stage: '1'}]"), Catch::Contains("'vehicle_dispersions[0]' gives no dispersion"));
+  CHECK_THAT(error("[{thrust_pct: 1}]"), Catch::Contains("stage"));
+  CHECK_THAT(error("[{stage: '2', thrust_pct: 1}, {stage: '2', thrust_pct: 2}]"),
+             Catch::Contains("'vehicle_dispersions[1].thrust_pct': stage '2' has its thrust_pct already"));
+  CHECK_THAT(error("{stage: '2', thrust_pct: 1}"), Catch::Contains("vehicle_dispersions"));
+  CHECK(error("[{stage: '2', yaw_misalignment_deg: 0.2}]").empty());
+  try {
+    test::parse_config("trajectory: {file: memo_trajectory.csv}\nvehicle_dispersions: [{stage: '1', isp_pct: 1}]\n",
+                       test::source_path("configs/imported_test.yaml"));
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("'vehicle_dispersions' describes the built-in vehicle"));
+    CHECK(e.line == 2);
+  }
 }
 
 TEST_CASE("an imported trajectory has no vehicle to steer", "[config]") {
@@ -345,4 +384,139 @@ TEST_CASE("guided, each source's true dispersion misses the targets by minus its
   double dtc = 0.0;
   for (const SourceDispersion& s : d.sources) dtc = std::max(dtc, std::abs(s.dtc_s));
   CHECK(dtc > 1e-3);  // the cutoff moves (an accelerometer's scale factor: 0.08 s)
+}
+
+namespace {
+// The guided config's vehicle dispersions (the issue's example): stage 1's
+// thrust and Isp, stage 2's thrust, Isp and misalignments.
+std::vector<VehicleDispersion> example_dispersions() {
+  const double pct = 1e-2, deg = units::rad_per_deg;
+  return {{0, VehicleTerm::thrust, 1.0 * pct},          {0, VehicleTerm::isp, 0.5 * pct},
+          {1, VehicleTerm::thrust, 1.0 * pct},          {1, VehicleTerm::isp, 0.3 * pct},
+          {1, VehicleTerm::pitch_misalignment, 0.1 * deg}, {1, VehicleTerm::yaw_misalignment, 0.1 * deg}};
+}
+// The central differences' step in sigmas: a hundredth. The response is
+// not smooth at 0: stage 1's pitch program ends at its burnout, so a hotter
+// stage 1 coasts its last instants pitching and a cooler one burns its
+// extra instants without; the difference is second order but one-sided
+// (|delta|), so a central difference keeps it, a fraction k of the first
+// order: 3.7 % of stage 1's thrust row at k = 1, 0.5 % at 0.1.
+constexpr double kSigma = 0.01;
+Vehicled dispersed_by(const Vehicled& v, const VehicleDispersion& d, double k) {
+  return dispersed_vehicle(v, {d}, {k});
+}
+}  // namespace
+
+TEST_CASE("open loop, each vehicle dispersion's linear true dispersion is the nonlinear flight's", "[physics]") {
+  // The guided nominal's commanded rates and cutoff flown as a program (no
+  // law in the loop), its vehicle dispersed by one term at +1 and -1 sigma:
+  // central differences of the library's truth flight (fly_truth, which
+  // stops where the dispersed vehicle's timeline ends), against the linear
+  // forcing of vehicle_dispersion.
+  const io::Config& cfg = guided_config();
+  const double step_s = test::flight_step(0.05);
+  const GuidedNominal g = guided_nominal(cfg.mission(), *cfg.guidance, step_s);
+  const std::vector<VehicleDispersion> vd = example_dispersions();
+  const std::vector<SourceDispersion> lin = open_loop_vehicle_dispersions(g.mission, vd, step_s);
+  REQUIRE(lin.size() == vd.size());
+  for (std::size_t k = 0; k < vd.size(); ++k) {
+    Missiond hi = g.mission, lo = g.mission;
+    hi.vehicle = dispersed_by(g.mission.vehicle, vd[k], kSigma);
+    lo.vehicle = dispersed_by(g.mission.vehicle, vd[k], -kSigma);
+    const NavState<double> a = fly_truth(hi, step_s), b = fly_truth(lo, step_s);
+    const Vector3d dr = (a.r_i - b.r_i) / (2 * kSigma), dv = (a.v_i - b.v_i) / (2 * kSigma);
+    const double dtc = (injection_time_s(hi) - injection_time_s(lo)) / (2 * kSigma);
+    INFO(vehicle_source_name(g.mission.vehicle, vd[k]) << ": nonlinear dR " << dr.transpose() << " dV "
+                                                       << dv.transpose() << " dtc " << dtc << "; linear dR "
+                                                       << lin[k].truth.dr_i.transpose() << " dV "
+                                                       << lin[k].truth.dv_i.transpose() << " dtc " << lin[k].dtc_s);
+    CHECK((dr - lin[k].truth.dr_i).norm() <= 1e-3 * dr.norm());
+    CHECK((dv - lin[k].truth.dv_i).norm() <= 1e-3 * dv.norm());
+    CHECK(std::abs(dtc - lin[k].dtc_s) <= 1e-3 * std::abs(dtc) + 1e-9);
+  }
+}
+
+TEST_CASE("guided, each vehicle dispersion's linear true dispersion is the nonlinear guided flight's", "[physics]") {
+  const io::Config& cfg = guided_config();
+  const double step_s = test::flight_step(0.05);
+  const std::vector<VehicleDispersion> vd = example_dispersions();
+  const Dispersion d = guided_dispersion(cfg.mission(), &*cfg.guidance, InstrumentErrorsd{}, step_s, 1.0, vd);
+  REQUIRE(d.vehicle.size() == vd.size());
+  for (std::size_t k = 0; k < vd.size(); ++k) {
+    const Vehicled hi = dispersed_by(cfg.mission().vehicle, vd[k], kSigma);
+    const Vehicled lo = dispersed_by(cfg.mission().vehicle, vd[k], -kSigma);
+    const GuidedFlight a = fly_guided(cfg.mission(), *cfg.guidance, InstrumentErrorsd{}, step_s, &hi);
+    const GuidedFlight b = fly_guided(cfg.mission(), *cfg.guidance, InstrumentErrorsd{}, step_s, &lo);
+    const Vector3d dr = (a.truth.r_i - b.truth.r_i) / (2 * kSigma), dv = (a.truth.v_i - b.truth.v_i) / (2 * kSigma);
+    const double dtc = (a.cutoff_s - b.cutoff_s) / (2 * kSigma);
+    const double dprop = (a.propellant_kg - b.propellant_kg) / (2 * kSigma);
+    const SourceDispersion& l = d.vehicle[k];
+    INFO(vehicle_source_name(cfg.mission().vehicle, vd[k]) << ": nonlinear dR " << dr.transpose() << " dV "
+                                                           << dv.transpose() << " dtc " << dtc << " dprop " << dprop
+                                                           << "; linear dR " << l.truth.dr_i.transpose() << " dV "
+                                                           << l.truth.dv_i.transpose() << " dtc " << l.dtc_s
+                                                           << " dprop " << l.dprop_kg);
+    CHECK((dr - l.truth.dr_i).norm() <= 1e-3 * dr.norm());
+    CHECK((dv - l.truth.dv_i).norm() <= 1e-3 * dv.norm());
+    CHECK(std::abs(dtc - l.dtc_s) <= 1e-3 * std::abs(dtc) + 1e-9);
+    // The propellant left: the flow's change less the cutoff's (1.3 % of
+    // either for stage 2's thrust), so within 1e-3 of the cutoff's term.
+    const Staged& last = cfg.mission().vehicle.stages.back();
+    const double mdot_kg_s = (last.total_mass_t - last.burnout_mass_t) / last.burn_s * 1e3;
+    CHECK(std::abs(dprop - l.dprop_kg) <= 1e-3 * mdot_kg_s * std::abs(dtc) + 1e-6);
+  }
+}
+
+TEST_CASE("guided, the vehicle's own dispersions are flown out of the targeted quantities", "[physics]") {
+  // Ideal instruments: the navigated state is the true one, so the law
+  // drives the truth onto the target. The targeted quantities (radius,
+  // speed, radial speed: docs/model.md section 9's identities) of each
+  // vehicle source against the same source flown open loop (the guided
+  // nominal's rates and cutoff as a program, open_loop_vehicle_dispersions).
+  const io::Config& cfg = guided_config();
+  const Guidance& gd = *cfg.guidance;
+  const double step_s = test::flight_step(0.05);
+  const std::vector<VehicleDispersion> vd = example_dispersions();
+  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const Dispersion d = guided_dispersion(g, gd, InstrumentErrorsd{}, step_s, 1.0, vd);
+  const std::vector<SourceDispersion> open = open_loop_vehicle_dispersions(g.mission, vd, step_s);
+  const Vector3d r = d.nominal.r_i, v = d.nominal.v_i, u = r.normalized(), w = v.normalized();
+  const Vector3d h = (v - v.dot(u) * u).normalized(), n = u.cross(h);
+  const double turn = v.norm() / r.norm();
+  const auto targeted = [&](const SourceDispersion& s) {
+    return Vector3d(s.truth.dr_i.dot(u), s.truth.dv_i.dot(w), s.truth.dv_i.dot(u) + turn * s.truth.dr_i.dot(h));
+  };
+  // What the held terminal steering leaves of a pitch misalignment: the
+  // thrust's tilt sigma times the velocity it adds from the last full
+  // solve t_s to cutoff, by the rocket equation ve ln(m(t_s) / m(t_c)).
+  const Staged& last = g.mission.vehicle.stages.back();
+  const double ignition = g.cutoff_s - last.cutoff_s;
+  double t_s = g.first_cycle_s;
+  while (g.cutoff_s - (t_s + gd.cycle_s) > gd.terminal_s) t_s += gd.cycle_s;
+  const double flow_t_s = (last.total_mass_t - last.burnout_mass_t) / last.burn_s;
+  const double ve = last.thrust_tf * g.mission.constants.g0_m_s2 / flow_t_s;
+  const double held = ve * std::log(last.mass_t(t_s - ignition) / last.mass_t(last.cutoff_s));
+  for (std::size_t k = 0; k < vd.size(); ++k) {
+    const Vector3d closed = targeted(d.vehicle[k]), free = targeted(open[k]);
+    INFO(vehicle_source_name(g.mission.vehicle, vd[k]) << ": guided (radius, speed, radial speed) "
+                                                       << closed.transpose() << ", open loop " << free.transpose()
+                                                       << "; cross-track guided " << d.vehicle[k].truth.dr_i.dot(n)
+                                                       << " m, open loop " << open[k].truth.dr_i.dot(n) << " m");
+    switch (vd[k].term) {
+      case VehicleTerm::thrust:
+      case VehicleTerm::isp:  // the law senses the thrust: flown out to 1e-4 (the goal's 0.1 %: 5e-5 at most)
+        for (int i = 0; i < 3; ++i) CHECK(std::abs(closed(i)) <= 1e-4 * std::abs(free(i)));
+        break;
+      case VehicleTerm::pitch_misalignment:  // the law cannot see a tilt: it steers it out until its terminal phase
+        CHECK(std::abs(closed(0)) <= 2e-3 * std::abs(free(0)));
+        CHECK(std::abs(closed(1)) <= 1e-3 * std::abs(free(1)));
+        CHECK(std::abs(std::abs(closed(2)) - vd[k].sigma * held) <= 0.02 * vd[k].sigma * held);
+        CHECK(std::abs(closed(2)) > 0.02 * std::abs(free(2)));  // the issue's 2 % bar is not met here (4.7 %)
+        break;
+      case VehicleTerm::yaw_misalignment:  // out of the plane: nothing targeted moves, the plane is not steered
+        CHECK(closed.norm() <= 1e-9 * std::abs(d.vehicle[k].truth.dr_i.dot(n)));
+        CHECK(std::abs(d.vehicle[k].truth.dr_i.dot(n)) > 100.0);
+        break;
+    }
+  }
 }

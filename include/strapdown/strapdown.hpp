@@ -25,6 +25,8 @@
 #include "strapdown/nominal/mission.hpp"
 #include "strapdown/nominal/interpolation.hpp"
 #include "strapdown/nominal/sampled.hpp"
+#include "strapdown/nominal/guidance_law.hpp"
+#include "strapdown/nominal/vehicle_dispersion.hpp"
 
 #include "strapdown/instruments/instrument_errors.hpp"
 #include "strapdown/instruments/sources.hpp"
@@ -51,6 +53,8 @@
 #include "strapdown/analysis/validation.hpp"
 #include "strapdown/analysis/target.hpp"
 #include "strapdown/analysis/targeting.hpp"
+#include "strapdown/analysis/guidance.hpp"
+#include "strapdown/analysis/dispersion.hpp"
 #include "strapdown/analysis/export.hpp"
 
 #include "strapdown/instances.hpp"  // declarations only, with STRAPDOWN_SEPARATE_COMPILATION

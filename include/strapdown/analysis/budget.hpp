@@ -184,7 +184,8 @@ std::vector<BudgetRow<T>> coefficient_rows(const InstrumentErrors<T>& values,
 }
 
 /// Appends `gyro,total`, `accelerometer,total`, `alignment,total`, with
-/// aiding rows `aiding,total`, and `all,total` (RSS of the rows, E and dH
+/// aiding rows `aiding,total`, with vehicle rows (the dispersion's)
+/// `vehicle,total`, and `all,total` (RSS of the rows, E and dH
 /// included, as the memo's Table 5 totals; the memo has no alignment
 /// errors, so its all-instruments row is the RSS of the first two).
 template <typename Row>
@@ -192,8 +193,9 @@ void append_totals(std::vector<Row>& rows) {
   std::vector<Row> totals;
   for (const Group group : {Group::gyro, Group::accelerometer, Group::alignment})
     totals.push_back(detail::rss_total(rows, group));
-  if (std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.group == Group::aiding; }))
-    totals.push_back(detail::rss_total(rows, Group::aiding));
+  for (const Group group : {Group::aiding, Group::vehicle})
+    if (std::any_of(rows.begin(), rows.end(), [group](const Row& r) { return r.group == group; }))
+      totals.push_back(detail::rss_total(rows, group));
   rows.insert(rows.end(), totals.begin(), totals.end());
   rows.push_back(detail::rss_total(totals, Group::all));
 }

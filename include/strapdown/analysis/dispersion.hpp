@@ -24,6 +24,7 @@
 #include "strapdown/analysis/aided.hpp"
 #include "strapdown/analysis/budget.hpp"
 #include "strapdown/analysis/guidance.hpp"
+#include "strapdown/nominal/vehicle_dispersion.hpp"
 #include "strapdown/propagation/propagator.hpp"
 #include "strapdown/propagation/transition.hpp"
 
@@ -49,6 +50,7 @@ struct SourceDispersion {
 /// (the local frame's).
 struct Dispersion {
   std::vector<SourceDispersion> sources;
+  std::vector<SourceDispersion> vehicle;  ///< each vehicle dispersion's at 1 sigma, instruments ideal
   NavState<double> nominal;
 };
 
@@ -156,18 +158,30 @@ inline Matrix3d slerp_derivative(const Vector3d& d0, const Vector3d& d1, double 
 /// open-loop dispersion (open_loop_dispersion).
 /// @throws std::invalid_argument for a package with random terms; what
 /// guided_nominal throws.
+/// With `vehicle`, also each vehicle dispersion's (Dispersion::vehicle),
+/// the instruments ideal.
 inline Dispersion guided_dispersion(const GuidedNominal& gn, const Guidance& guidance, const InstrumentErrorsd& errors,
-                                    double step_s, double gains_step_s = 1.0);
+                                    double step_s, double gains_step_s = 1.0,
+                                    const std::vector<VehicleDispersion>& vehicle = {});
+
+/// The vehicle dispersions' open-loop true dispersions on m (the
+/// instruments ideal: the truth is the navigated flight), by RK4 at step_s.
+inline std::vector<SourceDispersion> open_loop_vehicle_dispersions(const Missiond& m,
+                                                                   const std::vector<VehicleDispersion>& vehicle,
+                                                                   double step_s);
 
 inline Dispersion guided_dispersion(const Missiond& base, const Guidance* g, const InstrumentErrorsd& errors,
-                                    double step_s, double gains_step_s = 1.0) {
+                                    double step_s, double gains_step_s = 1.0,
+                                    const std::vector<VehicleDispersion>& vehicle = {}) {
   if (!g) {
     if (!random_terms(errors).empty())
       throw std::invalid_argument("the dispersion carries the deterministic coefficients only: the package has "
                                   "random terms (not yet propagated through the guidance)");
-    return open_loop_dispersion(base, errors, step_s);
+    Dispersion d = open_loop_dispersion(base, errors, step_s);
+    d.vehicle = open_loop_vehicle_dispersions(base, vehicle, step_s);
+    return d;
   }
-  return guided_dispersion(guided_nominal(base, *g, step_s), *g, errors, step_s, gains_step_s);
+  return guided_dispersion(guided_nominal(base, *g, step_s), *g, errors, step_s, gains_step_s, vehicle);
 }
 
 namespace detail {
@@ -205,10 +219,12 @@ struct NavigatedResponse {
 };
 
 /// The navigated flight's response to a source whose output errors at
-/// node i output(i, dw_b, df_b) gives, node to node (the file's equations).
-template <typename Output>
+/// node i output(i, dw_b, df_b) gives, node to node (the file's equations),
+/// and whose velocity steps at node i (inertial, before the law reads the
+/// state there) step(i) gives.
+template <typename Output, typename Step>
 NavigatedResponse navigated_response(const TransitionPass<double>& pass, const NominalGains& ng, double cycle_s,
-                                     Output&& output) {
+                                     Output&& output, Step&& step) {
   const std::vector<TransitionNode<double>>& nd = pass.nodes;
   NavigatedResponse out;
   Vector6<double>& eta = out.eta;
@@ -233,6 +249,8 @@ NavigatedResponse navigated_response(const TransitionPass<double>& pass, const N
     if (cycle > 0 && h > 0.0) theta += h / 2 * (prev_dw + dw);
     Vector6<double> rate = a.z * Vector3d(a.f_b(0) * deviation(a) + a.C * df);
     if (h > 0.0) eta += h / 2 * (prev + rate);
+    const Vector3d dv = step(i);
+    if ((dv.array() != 0.0).any()) eta += a.z * dv;
     if (cycle < ng.node.size() && i == ng.node[cycle]) {  // the law at t_j, from the state here
       const CycleGains& c = ng.gains[cycle];
       axis = cycle > 0 ? Vector3d(command + a.C * theta.cross(Vector3d::UnitX())) : Vector3d(Vector3d::Zero());
@@ -254,12 +272,132 @@ NavigatedResponse navigated_response(const TransitionPass<double>& pass, const N
   return out;
 }
 
+/// What one vehicle dispersion at 1 sigma does to the nominal m's specific
+/// force (body axes; ideal accelerometers sense it exactly, so it moves
+/// the navigated flight and the truth alike): a change inside the
+/// dispersed stage's burn, and, when the term moves that stage's burnout
+/// (thrust on a stage that burns out), the phases after it fire shift_s
+/// earlier (the attitude program and the guidance keep their clock):
+/// inside their burns the thrust is a(t + shift) = a + a' shift, at each
+/// boundary from the burnout on the velocity steps by the jump of the
+/// thrust there times shift (docs/model.md section 9, "The vehicle's own
+/// dispersions").
+struct VehicleForcing {
+  const Vehicled* vehicle = nullptr;
+  double g0 = 0.0;
+  VehicleDispersion d;
+  double shift_s = 0.0;    ///< how much earlier the phases after the burnout begin (first order)
+  double burnout_s = 0.0;  ///< the dispersed stage's nominal burnout
+
+  VehicleForcing(const Vehicled& v, double g0_m_s2, const VehicleDispersion& dispersion)
+      : vehicle(&v), g0(g0_m_s2), d(dispersion) {
+    const Staged& s = v.stages.at(d.stage);
+    for (const Phase<double>& p : v.phases())
+      if (p.burning() && p.stage == d.stage) burnout_s = p.end_s;
+    if (d.term == VehicleTerm::thrust && s.cutoff_s == 0.0) shift_s = s.burn_s * d.sigma;
+  }
+
+  /// The specific force's change inside phase p at t.
+  Vector3d specific_force(const Phase<double>& p, double t) const {
+    Vector3d out = Vector3d::Zero();
+    if (!p.burning()) return out;
+    const Staged& s = vehicle->stages[p.stage];
+    const double a = vehicle->thrust_acceleration(p, t, g0);
+    const double mass_t = s.mass_t(t - p.begin_s);
+    if (p.stage == d.stage) {
+      switch (d.term) {
+        case VehicleTerm::thrust: out(0) = a * d.sigma * s.total_mass_t / mass_t; break;  // d(T g0 / m) with the flow
+        case VehicleTerm::isp: out(0) = a * d.sigma; break;
+        case VehicleTerm::pitch_misalignment: out(2) = -a * d.sigma; break;
+        case VehicleTerm::yaw_misalignment: out(1) = a * d.sigma; break;
+      }
+    }
+    if (shift_s > 0.0 && p.begin_s >= burnout_s - 1e-9)
+      out(0) += a * (s.total_mass_t - s.burnout_mass_t) / s.burn_s / mass_t * shift_s;  // a' shift
+    return out;
+  }
+
+  /// The velocity step (body axes) at a boundary at t from phase `before`
+  /// to phase `after`.
+  Vector3d step(const Phase<double>& before, const Phase<double>& after, double t) const {
+    if (shift_s == 0.0 || t < burnout_s - 1e-9) return Vector3d::Zero();
+    return (vehicle->thrust_specific_force(after, t, g0) - vehicle->thrust_specific_force(before, t, g0)) * shift_s;
+  }
+};
+
+/// The phase of m in force in each of the intervals flown.
+inline std::vector<Phase<double>> interval_phases(const Missiond& m, const std::vector<Interval<double>>& intervals) {
+  std::vector<Phase<double>> out;
+  for (const Interval<double>& iv : intervals) out.push_back(m.segment(iv).phase);
+  return out;
+}
+
+/// One vehicle dispersion's true dispersion at injection, the navigation
+/// ideal (the truth is the navigated flight): the response of the flight f
+/// of m with the law's gains ng (none: open loop) in the loop. Guided
+/// (`cutoff` the guided last stage), the law moves the cutoff; open loop,
+/// injection moves with the burnout's shift.
+inline SourceDispersion vehicle_dispersion(const Missiond& m, const NodeFlight<double>& f, const NominalGains& ng,
+                                           double cycle_s, const VehicleDispersion& vd, bool guided) {
+  const std::vector<TransitionNode<double>>& nd = f.pass.nodes;
+  const VehicleForcing forcing(m.vehicle, m.constants.g0_m_s2, vd);
+  const std::vector<Phase<double>> phase = interval_phases(m, f.intervals);
+  const auto output = [&](std::size_t i, Vector3d& dw, Vector3d& df) {
+    dw.setZero();
+    df = forcing.specific_force(phase[nd[i].interval], nd[i].t);
+  };
+  Phase<double> off = phase.back();  // after the last phase: the engine off
+  off.kind = Phase<double>::Kind::coast;
+  // At the last node of an interval (the first at its end's time, where
+  // the law reads the state at a cycle boundary), the step into the next.
+  const auto step = [&](std::size_t i) -> Vector3d {
+    const std::size_t j = nd[i].interval;
+    const bool last = j + 1 < f.pass.interval_first.size() && f.pass.interval_first[j + 1] == i + 1;
+    if (last) return nd[i].C * forcing.step(phase[j], phase[j + 1], nd[i].t);
+    if (!guided && i + 1 == nd.size()) return nd[i].C * forcing.step(phase[j], off, nd[i].t);
+    return Vector3d::Zero();
+  };
+  const NavigatedResponse n = navigated_response(f.pass, ng, cycle_s, output, step);
+  const Vector6<double> dn = f.pass.phi_at.back() * n.eta;
+  const TransitionNode<double>& end = nd.back();
+  Vector3d grav;
+  gravity_acceleration(m.gravity, m.constants, end.r_i.data(), grav.data());
+  SourceDispersion out;
+  const Staged& last = m.vehicle.stages.back();
+  const double mdot_kg_s = (last.total_mass_t - last.burnout_mass_t) / last.burn_s * 1e3;
+  const bool own_flow = vd.term == VehicleTerm::thrust && vd.stage + 1 == m.vehicle.stages.size();
+  if (guided) {  // the law's cutoff; the propellant at the flow and from the ignition the term gives
+    out.dtc_s = n.dp(2);
+    out.dprop_kg = -mdot_kg_s * (out.dtc_s + forcing.shift_s + (own_flow ? vd.sigma * last.cutoff_s : 0.0));
+    out.truth.dr_i = dn.head<3>() + end.v_i * out.dtc_s;
+    out.truth.dv_i = dn.tail<3>() + (end.C * end.f_b + grav) * out.dtc_s;
+  } else {  // injection as much earlier as the phases, coasting (the step took the thrust away)
+    out.dtc_s = -forcing.shift_s;
+    if (last.cutoff_s > 0.0 && own_flow) out.dprop_kg = -mdot_kg_s * vd.sigma * last.cutoff_s;  // a timed cutoff
+    out.truth.dr_i = dn.head<3>() + end.v_i * out.dtc_s;
+    out.truth.dv_i = dn.tail<3>() + grav * out.dtc_s;
+  }
+  return out;
+}
+
 }  // namespace detail
 
 /// guided_dispersion about the guided nominal gn (guided_nominal's, with
 /// the guidance that made it).
+inline std::vector<SourceDispersion> open_loop_vehicle_dispersions(const Missiond& m,
+                                                                   const std::vector<VehicleDispersion>& vehicle,
+                                                                   double step_s) {
+  if (vehicle.empty()) return {};
+  const NodeFlight<double> f =
+      fly_with_nodes(m, std::vector<Sourced>{}, SourceMethod::transition, step_s, 0.0, 0.05, true);
+  std::vector<SourceDispersion> out;
+  for (const VehicleDispersion& vd : vehicle)
+    out.push_back(detail::vehicle_dispersion(m, f, detail::NominalGains{}, 1.0, vd, false));
+  return out;
+}
+
 inline Dispersion guided_dispersion(const GuidedNominal& gn, const Guidance& guidance, const InstrumentErrorsd& errors,
-                                    double step_s, double gains_step_s) {
+                                    double step_s, double gains_step_s, const std::vector<VehicleDispersion>& vehicle) {
   if (!random_terms(errors).empty())
     throw std::invalid_argument("the dispersion carries the deterministic coefficients only: the package has "
                                 "random terms (not yet propagated through the guidance)");
@@ -290,7 +428,8 @@ inline Dispersion guided_dispersion(const GuidedNominal& gn, const Guidance& gui
       const double v = fs.weight[nd[i].interval][k] * basis_value(col.basis, col.input_axis, nd[i].w_b, nd[i].f_b);
       (col.channel < 3 ? dw : df)(col.channel % 3) = v;
     };
-    const detail::NavigatedResponse n = detail::navigated_response(f.pass, ng, guidance.cycle_s, output);
+    const detail::NavigatedResponse n =
+        detail::navigated_response(f.pass, ng, guidance.cycle_s, output, [](std::size_t) -> Vector3d { return Vector3d::Zero(); });
     const Vector6<double> dn = f.pass.phi_at.back() * n.eta;
     SourceDispersion d;
     d.dtc_s = n.dp(2);
@@ -299,36 +438,74 @@ inline Dispersion guided_dispersion(const GuidedNominal& gn, const Guidance& gui
     d.truth.dv_i = dn.tail<3>() + accel * n.dp(2) - e.errors[k].dv_i;
     result.sources.push_back(d);
   }
+  for (const VehicleDispersion& vd : vehicle)
+    result.vehicle.push_back(detail::vehicle_dispersion(m, f, ng, guidance.cycle_s, vd, true));
   return result;
 }
 
 /// The rows of `--table dispersion`: the budget's rows and totals
-/// (budget_rows) of the true dispersions d, and each row's cutoff and
+/// (budget_rows) of the true dispersions d, then a row per vehicle
+/// dispersion (group vehicle, `<stage>.<key>`, its 1 sigma) and their
+/// total, which `all,total` includes; and each row's cutoff and
 /// propellant changes (RSS over its sources, as the row's columns).
 struct DispersionRows {
   std::vector<BudgetRowd> rows;
   std::vector<double> dtc_s, dprop_kg;
 };
 
+namespace detail {
+/// The row of vehicle dispersion vd of `vehicle` whose true dispersion is s,
+/// about the nominal x: its columns as a budget row's (coefficient_rows).
+inline BudgetRowd vehicle_row(const Vehicled& vehicle, const VehicleDispersion& vd, const SourceDispersion& s,
+                              const NavState<double>& x, const Constants<double>& k, Frame frame) {
+  BudgetRowd row;
+  row.group = Group::vehicle;
+  row.coefficient = vehicle_source_name(vehicle, vd);
+  const VehicleTermInfo info = vehicle_term_info(vd.term);
+  row.value = Vector3d(vd.sigma, 0.0, 0.0);
+  row.unit = info.unit;
+  row.si_per_unit = info.si_per_unit;
+  accumulate_squares<double>(row, error_columns(x.r_i, x.v_i, s.truth.dr_i, s.truth.dv_i, k.mu_m3_s2, frame));
+  take_roots<double>(row);
+  if (frame == Frame::local) {
+    row.E = memo_orbit_error_ratio(row.dv_m_s, row.dr_m, x.v_i.norm(), x.r_i.norm());
+    row.dH_m = x.r_i.norm() * row.E;
+  }
+  return row;
+}
+}  // namespace detail
+
 template <typename Trajectory>
 DispersionRows dispersion_rows(const Trajectory& traj, const InstrumentErrorsd& errors, const Dispersion& d,
-                               Frame frame) {
+                               Frame frame, const Vehicled* vehicle = nullptr,
+                               const std::vector<VehicleDispersion>& vd = {}) {
   BudgetParts<double> b;
   b.sources = sources(errors);
   b.propagation.nominal = d.nominal;
   for (const SourceDispersion& s : d.sources) b.propagation.errors.push_back(s.truth);
   b.impacts = source_impacts(b.propagation, b.sources, traj.constants.mu_m3_s2, frame);
   DispersionRows out;
-  out.rows = budget_rows(traj, errors, b, frame);
+  out.rows = coefficient_rows(errors, b.impacts, d.nominal.v_i.norm(), d.nominal.r_i.norm(), traj.constants, frame);
+  if (!vd.empty() && (!vehicle || d.vehicle.size() != vd.size()))
+    throw std::logic_error("dispersion_rows: the vehicle dispersions and their results differ");
+  for (std::size_t k = 0; k < vd.size(); ++k)
+    out.rows.push_back(detail::vehicle_row(*vehicle, vd[k], d.vehicle[k], d.nominal, traj.constants, frame));
+  append_totals(out.rows);
+  std::size_t vehicle_row = 0;  // the next vehicle row's dispersion
   for (const BudgetRowd& r : out.rows) {
     double tc = 0.0, prop = 0.0;
+    const auto add = [&](const SourceDispersion& s) {
+      tc += s.dtc_s * s.dtc_s;
+      prop += s.dprop_kg * s.dprop_kg;
+    };
     for (std::size_t k = 0; k < b.sources.size(); ++k) {
       const Coefficient c = b.sources[k].coefficient;
-      const bool in = r.total ? (r.group == Group::all || info(c).group == r.group) : c == r.term;
-      if (!in) continue;
-      tc += d.sources[k].dtc_s * d.sources[k].dtc_s;
-      prop += d.sources[k].dprop_kg * d.sources[k].dprop_kg;
+      if (r.total ? (r.group == Group::all || info(c).group == r.group) : (r.group != Group::vehicle && c == r.term))
+        add(d.sources[k]);
     }
+    if (r.total && (r.group == Group::all || r.group == Group::vehicle))
+      for (const SourceDispersion& s : d.vehicle) add(s);
+    if (!r.total && r.group == Group::vehicle) add(d.vehicle[vehicle_row++]);
     out.dtc_s.push_back(std::sqrt(tc));
     out.dprop_kg.push_back(std::sqrt(prop));
   }

@@ -9,6 +9,7 @@
 #include "strapdown/errors.hpp"
 #include "strapdown/nominal/guidance_law.hpp"
 #include "strapdown/nominal/mission.hpp"
+#include "strapdown/nominal/vehicle.hpp"
 #include "strapdown/pack.hpp"
 #include "strapdown/propagation/nonlinear_flight.hpp"
 #include "strapdown/propagation/timeline.hpp"
@@ -51,11 +52,19 @@ inline Vector3d steering_rates(const Matrix3d& C, const Vector3d& d, double cycl
 
 namespace detail {
 
-/// The intervals of m between t0 and t1 (events of m both).
+/// The intervals of m between t0 and t1, an interval across either cut
+/// there (a dispersed vehicle's events are not the guidance clock's).
 inline std::vector<Interval<double>> intervals_within(const Missiond& m, double t0, double t1) {
   std::vector<Interval<double>> out;
-  for (const Interval<double>& iv : event_intervals(m))
-    if (iv.begin_s >= t0 - 1e-9 && iv.end_s <= t1 + 1e-9) out.push_back(iv);
+  for (Interval<double> iv : event_intervals(m)) {
+    const bool inside = iv.begin_s >= t0 - 1e-9 && iv.end_s <= t1 + 1e-9;
+    if (!inside && (iv.end_s <= t0 + 1e-9 || iv.begin_s >= t1 - 1e-9)) continue;
+    if (!inside) {
+      iv.begin_s = std::max(iv.begin_s, t0);
+      iv.end_s = std::min(iv.end_s, t1);
+    }
+    out.push_back(iv);
+  }
   if (out.empty()) throw std::logic_error("guided flight: no interval between two of its events");
   return out;
 }
@@ -103,18 +112,22 @@ template <typename T>
 GuidanceLoop<T> fly_guidance_loop(const Missiond& base, const Guidance& g, double step_s,
                                   const std::vector<const InstrumentErrorsd*>& errors, int guided,
                                   const std::function<NavLanes<T>(const Missiond&, double)>& unguided = {},
-                                  const SteeringPlan* nominal_plan = nullptr) {
+                                  const SteeringPlan* nominal_plan = nullptr, const Vehicled* flown = nullptr) {
   check_guided_stages(base.vehicle, g);
   GuidanceLoop<T> out;
   Missiond& m = out.mission;
   m = base;
-  const std::vector<Phase<double>> phases = m.vehicle.phases();
+  if (flown) m.vehicle = *flown;
+  // The flight software's clock and model: base's vehicle (the law's
+  // predictor, the thrust it senses against); the flight: m's.
+  const std::vector<Phase<double>> phases = base.vehicle.phases();
   double t_g = 0.0;  // the first guided burn's start
   for (const Phase<double>& p : phases)
     if (p.burning() && p.stage == g.stages.front()) t_g = p.begin_s;
   const std::size_t last = g.stages.back();
   const double ignition = phases.back().begin_s;
-  out.limit_s = phases.back().end_s;
+  const double flown_ignition = m.vehicle.phases().back().begin_s;
+  out.limit_s = m.vehicle.phases().back().end_s;
   out.first_cycle_s = t_g;
   std::vector<RateSegment<double>> kept;
   for (RateSegment<double> s : m.program.segments)
@@ -136,11 +149,11 @@ GuidanceLoop<T> fly_guidance_loop(const Missiond& base, const Guidance& g, doubl
   for (double tj = t_g;; tj += g.cycle_s) {
     const NavState<double> nav = nav_state(out.x, guided);
     const GuidedState s{tj, nav.r_i, nav.v_i, nav.C_ib.col(0), thrust_scale};
-    if (out.cycles == 0) plan = nominal_plan ? *nominal_plan : initial_plan(s, out.limit_s);
+    if (out.cycles == 0) plan = nominal_plan ? *nominal_plan : initial_plan(s, phases.back().end_s);
     const SteeringPlan before = plan;
     const double predictor_step_s = std::max(step_s, 0.1 * g.cycle_s);
-    if (out.cycles == 0 || plan.cutoff_s - tj > g.terminal_s) plan = solve_steering(m, plan, s, g, predictor_step_s);
-    else plan = solve_cutoff(m, plan, s, g, predictor_step_s);
+    if (out.cycles == 0 || plan.cutoff_s - tj > g.terminal_s) plan = solve_steering(base, plan, s, g, predictor_step_s);
+    else plan = solve_cutoff(base, plan, s, g, predictor_step_s);
     out.solves += before.a != plan.a || before.b != plan.b || before.cutoff_s != plan.cutoff_s;
     ++out.cycles;
     if (plan.cutoff_s <= ignition) {
@@ -152,10 +165,10 @@ GuidanceLoop<T> fly_guidance_loop(const Missiond& base, const Guidance& g, doubl
     const double end = std::min(tj + g.cycle_s, plan.cutoff_s);
     const Vector3d w_b = steering_rates(nav.C_ib, plan.direction(tj + g.cycle_s), g.cycle_s);
     m.program.segments.push_back({tj, tj + g.cycle_s, w_b});
-    m.vehicle.stages[last].cutoff_s = plan.cutoff_s - ignition;
+    m.vehicle.stages[last].cutoff_s = plan.cutoff_s - flown_ignition;
     out.x = fly(out.x, tj, end);
     if (end >= plan.cutoff_s) break;
-    thrust_scale = sensed_thrust_scale(sys, m, end, guided);
+    thrust_scale = sensed_thrust_scale(sys, base, end, guided);
   }
   m.program.segments.back().to_s = std::min(m.program.segments.back().to_s, plan.cutoff_s);
   return out;
@@ -229,6 +242,7 @@ inline NavLanes<Pack<2>> fly_steered_by_computer(const Missiond& m, const Instru
 struct GuidedFlight {
   NavState<double> truth, navigated;
   double cutoff_s = 0.0;
+  double propellant_kg = 0.0;  ///< left in the last stage at cutoff (negative: the flight ran out)
   int cycles = 0;
 };
 
@@ -238,11 +252,13 @@ struct GuidedFlight {
 /// fly_steered_by_computer) and a
 /// navigation computer whose package is `errors` (its deterministic
 /// coefficients: a package with random terms is refused), by RK4 at step_s.
+/// With `flown`, the vehicle flown is that one (a dispersed vehicle,
+/// vehicle_dispersion.hpp), the law's model still base's.
 /// @throws std::invalid_argument for random terms; what guided_nominal
 /// throws but the propellant shortfall (the flight cuts off where the law
 /// says, burnout or not: the propellant left is the caller's to check).
 inline GuidedFlight fly_guided(const Missiond& base, const Guidance& g, const InstrumentErrorsd& errors,
-                               double step_s) {
+                               double step_s, const Vehicled* flown = nullptr) {
   if (!random_terms(errors).empty())
     throw std::invalid_argument("fly_guided: the package's random terms are not flown (deterministic terms only)");
   // To the first guided cycle the vehicle flies its program by its computed
@@ -261,11 +277,13 @@ inline GuidedFlight fly_guided(const Missiond& base, const Guidance& g, const In
   };
   const GuidedNominal nominal = guided_nominal(base, g, step_s);
   const detail::GuidanceLoop<Pack<2>> loop =
-      detail::fly_guidance_loop<Pack<2>>(base, g, step_s, {nullptr, &errors}, 1, unguided, &nominal.plan);
+      detail::fly_guidance_loop<Pack<2>>(base, g, step_s, {nullptr, &errors}, 1, unguided, &nominal.plan, flown);
   GuidedFlight out;
   out.truth = nav_state(loop.x, 0);
   out.navigated = nav_state(loop.x, 1);
   out.cutoff_s = loop.plan.cutoff_s;
+  const Staged& last = loop.mission.vehicle.stages[g.stages.back()];
+  out.propellant_kg = (last.mass_t(last.cutoff_s) - last.burnout_mass_t) * 1e3;
   out.cycles = loop.cycles;
   return out;
 }

@@ -15,7 +15,9 @@ namespace strapdown {
 
 /// The groups of the budget's rows: the instruments' and the alignment's
 /// terms, and `all` for the all-instruments total.
-enum class Group { gyro, accelerometer, alignment, aiding, all };
+/// The groups of the budget's rows; `vehicle` holds the dispersion
+/// table's vehicle dispersions (nominal/vehicle_dispersion.hpp).
+enum class Group { gyro, accelerometer, alignment, aiding, all, vehicle };
 
 /// A group's name, as the CSV `group` column writes it.
 inline const char* group_name(Group g) {
@@ -25,6 +27,7 @@ inline const char* group_name(Group g) {
     case Group::alignment: return "alignment";
     case Group::aiding: return "aiding";
     case Group::all: return "all";
+    case Group::vehicle: return "vehicle";
   }
   return "all";
 }

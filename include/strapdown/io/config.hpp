@@ -18,6 +18,7 @@
 #include "strapdown/nominal/guidance_law.hpp"
 #include "strapdown/nominal/mission.hpp"
 #include "strapdown/nominal/sampled.hpp"
+#include "strapdown/nominal/vehicle_dispersion.hpp"
 #include "strapdown/propagation/difference_flight.hpp"
 #include "strapdown/propagation/timeline.hpp"
 
@@ -117,6 +118,11 @@ struct Config {
   /// The guided nominal once flown (the front end's, io/tables.hpp:
   /// shaped_config), whose plan the dispersion linearises; null before.
   std::shared_ptr<const GuidedNominal> guided;
+  /// `vehicle_dispersions:` (nominal/vehicle_dispersion.hpp): the stages'
+  /// 1-sigma terms, SI, in file order (an entry's keys in vehicle_terms()'
+  /// order); the dispersion table's vehicle rows. Where the section is.
+  std::vector<VehicleDispersion> vehicle_dispersions;
+  int vehicle_dispersions_line = 0, vehicle_dispersions_column = 0;
   std::vector<EventKey> event_keys;
   std::vector<ConfigWarning> warnings;
 
@@ -475,7 +481,8 @@ STRAPDOWN_IO_INLINE Config with_instruments(Config cfg, const std::string& yaml_
 
 /// `cfg` flying the trajectory of `f` (samples read from `name`, with the
 /// line of each for messages) instead of its own nominal, in `model`'s
-/// gravity: the built-in vehicle, its events and its targeting go; the
+/// gravity: the built-in vehicle, its events, its targeting, guidance and
+/// vehicle dispersions go; the
 /// constants, instruments, integration and requirements stay. end_s:
 /// injection (NaN: the last sample); g_sensitive_axis as the config's
 /// trajectory.g_sensitive_axis (own_axis, or 0, 1, 2 for x, y, z). Throws
@@ -685,6 +692,46 @@ inline Guidance read_guidance(const Reader& rd, const YAML::Node& gd, Config& cf
   cfg.guidance_line = mark.line + 1;
   cfg.guidance_column = mark.column + 1;
   return g;
+}
+
+/// `vehicle_dispersions: [{stage: name, thrust_pct, isp_pct,
+/// pitch_misalignment_deg, yaw_misalignment_deg}, ...]`: each entry's terms
+/// (at least one) are 1-sigma sources of the dispersion table; a stage's
+/// term may be given once.
+inline std::vector<VehicleDispersion> read_vehicle_dispersions(const Reader& rd, const YAML::Node& vd,
+                                                               const Missiond& m) {
+  rd.expect_list(vd, "vehicle_dispersions");
+  std::vector<std::string> keys{"stage"};
+  for (VehicleTerm t : vehicle_terms()) keys.push_back(vehicle_term_info(t).key);
+  std::string names;
+  for (const Staged& s : m.vehicle.stages) names += (names.empty() ? "" : ", ") + s.name;
+  std::vector<VehicleDispersion> out;
+  for (std::size_t i = 0; i < vd.size(); ++i) {
+    const std::string where = "vehicle_dispersions[" + std::to_string(i) + "]";
+    const YAML::Node e = vd[i];
+    rd.expect_map(e, where);
+    rd.only_keys(e, where, keys);
+    const YAML::Node st = rd.require(e, "stage", where);
+    const std::string name = rd.text(st, where + ".stage");
+    std::size_t k = 0;
+    while (k < m.vehicle.stages.size() && m.vehicle.stages[k].name != name) ++k;
+    if (k == m.vehicle.stages.size()) rd.fail(st, "'" + where + ".stage' names no stage: '" + name + "' (stages: " + names + ")");
+    const std::size_t before = out.size();
+    for (VehicleTerm t : vehicle_terms()) {
+      const VehicleTermInfo info = vehicle_term_info(t);
+      const YAML::Node x = e[info.key];
+      if (!x) continue;
+      const std::string key = where + "." + info.key;
+      for (const VehicleDispersion& d : out)
+        if (d.stage == k && d.term == t) rd.fail(x, "'" + key + "': stage '" + name + "' has its " + info.key + " already");
+      const double max = t == VehicleTerm::thrust || t == VehicleTerm::isp ? 50.0 : 10.0;
+      out.push_back({k, t, rd.non_negative(x, key, max, info.unit) * info.si_per_unit});
+    }
+    if (out.size() == before)
+      rd.fail(e, "'" + where + "' gives no dispersion (valid: thrust_pct, isp_pct, pitch_misalignment_deg, "
+                 "yaw_misalignment_deg)");
+  }
+  return out;
 }
 
 /// One `targeting.free` entry: `stages[K].burn_s` or `.coast_s`,
@@ -1204,8 +1251,8 @@ STRAPDOWN_IO_INLINE Config parse_config(const std::string& yaml_text, const std:
   if (!root || root.IsNull()) throw ConfigError(name, 0, 0, "the file is empty; expected a YAML map (see configs/nominal.yaml)");
   if (!root.IsMap()) rd.fail(root, "the document must be a map of sections (title, launch, stages, ...)");
   rd.only_keys(root, "top level",
-               {"title", "constants", "launch", "integration", "stages", "attitude_program",
-                "instruments", "requirements", "trajectory", "targeting", "aiding", "guidance"});
+               {"title", "constants", "launch", "integration", "stages", "attitude_program", "instruments",
+                "requirements", "trajectory", "targeting", "aiding", "guidance", "vehicle_dispersions"});
 
   if (root["title"]) cfg.title = rd.text(root["title"], "title");
   Missiond mission;
@@ -1216,7 +1263,7 @@ STRAPDOWN_IO_INLINE Config parse_config(const std::string& yaml_text, const std:
     if (root["guidance"])
       rd.fail(root["guidance"], "'guidance' steers the built-in vehicle; an imported trajectory (a config with "
                                 "'trajectory') has no vehicle to steer");
-    for (const char* vehicle_key : {"launch", "stages", "attitude_program", "targeting"})
+    for (const char* vehicle_key : {"launch", "stages", "attitude_program", "targeting", "vehicle_dispersions"})
       if (root[vehicle_key])
         rd.fail(root[vehicle_key], std::string("'") + vehicle_key +
                                        "' describes the built-in vehicle; a config with 'trajectory' flies the "
@@ -1235,6 +1282,11 @@ STRAPDOWN_IO_INLINE Config parse_config(const std::string& yaml_text, const std:
         rd.fail(gd, "'guidance' and 'targeting' both shape the nominal; give one (guidance steers in closed loop, "
                     "targeting solves the open-loop program)");
       cfg.guidance = detail::read_guidance(rd, gd, cfg);
+    }
+    if (const YAML::Node vd = root["vehicle_dispersions"]) {
+      cfg.vehicle_dispersions = detail::read_vehicle_dispersions(rd, vd, cfg.mission());
+      cfg.vehicle_dispersions_line = vd.Mark().line + 1;
+      cfg.vehicle_dispersions_column = vd.Mark().column + 1;
     }
   }
 
@@ -1271,6 +1323,9 @@ STRAPDOWN_IO_INLINE Config with_instruments(Config cfg, const std::string& yaml_
 STRAPDOWN_IO_INLINE Config with_trajectory(Config cfg, TrajectoryFile f, const std::string& name, GravityModel model,
                                            double end_s, double max_force_error, int g_sensitive_axis) {
   cfg.targeting.reset();
+  cfg.guidance.reset();
+  cfg.guided.reset();
+  cfg.vehicle_dispersions.clear();
   cfg.event_keys.clear();
   cfg.trajectory_path = name;
   cfg.attitude_path.clear();

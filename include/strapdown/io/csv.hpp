@@ -88,6 +88,8 @@ inline std::string budget_csv(const std::vector<BudgetRowd>& rows, Frame frame =
     out += std::string(group_name(r.group)) + "," + r.coefficient;
     if (r.total) {
       out += ",,,,";
+    } else if (r.group == Group::vehicle) {  // one sigma, of one term
+      out += "," + format_in_unit(r.value(0), r.si_per_unit) + ",,," + r.unit;
     } else {
       detail::unit_cells(out, r.value, r.si_per_unit);
       out += "," + r.unit;

@@ -205,6 +205,9 @@ TableSpec(const char*, const char*, unsigned, bool, Write) -> TableSpec<Write>;
 /// Notes a writer leaves beside its table (a front end shows them).
 struct TableNotes {
   std::optional<OrbitNote> orbit;
+  /// The Monte Carlo's samples flew the nominal vehicle: the config's
+  /// vehicle_dispersions were not drawn.
+  bool vehicle_dispersions_not_drawn = false;
 };
 
 /// The true dispersion of `config`'s deterministic coefficients on
@@ -221,10 +224,26 @@ Dispersion dispersion_of(const Config& config, const Trajectory& trajectory, dou
   if constexpr (std::is_same_v<Trajectory, Missiond>) {
     if (config.guidance) {
       if (!config.guided) throw std::logic_error("dispersion_of: the guided nominal was not flown (shaped_config)");
-      return guided_dispersion(*config.guided, *config.guidance, config.instruments, step_s);
+      return guided_dispersion(*config.guided, *config.guidance, config.instruments, step_s, 1.0,
+                               config.vehicle_dispersions);
     }
+    Dispersion d = open_loop_dispersion(trajectory, config.instruments, step_s);
+    d.vehicle = open_loop_vehicle_dispersions(trajectory, config.vehicle_dispersions, step_s);
+    return d;
+  } else {
+    return open_loop_dispersion(trajectory, config.instruments, step_s);
   }
-  return open_loop_dispersion(trajectory, config.instruments, step_s);
+}
+
+/// The dispersion table's rows of d for `config` (its vehicle rows with
+/// the built-in vehicle's names).
+template <typename Trajectory>
+DispersionRows dispersion_rows_of(const Config& config, const Trajectory& trajectory, const Dispersion& d,
+                                  Frame frame) {
+  if constexpr (std::is_same_v<Trajectory, Missiond>)
+    return dispersion_rows(trajectory, config.instruments, d, frame, &trajectory.vehicle, config.vehicle_dispersions);
+  else
+    return dispersion_rows(trajectory, config.instruments, d, frame);
 }
 
 /// The registry, in the order the tables are listed. A writer takes a
@@ -267,7 +286,7 @@ inline const auto& table_registry() {
                 frame_option, true,
                 [](const auto& f, TableNotes&) {
                   const Dispersion d = dispersion_of(f.config, f.trajectory, f.step_s);
-                  const DispersionRows r = dispersion_rows(f.trajectory, f.config.instruments, d, f.settings.frame);
+                  const DispersionRows r = dispersion_rows_of(f.config, f.trajectory, d, f.settings.frame);
                   return TableOutput{dispersion_csv(r.rows, r.dtc_s, r.dprop_kg, f.settings.frame)};
                 }},
       TableSpec{"injection", "the nominal injection state", 0u, false,
@@ -306,10 +325,11 @@ inline const auto& table_registry() {
                 "every coefficient drawn from N(0, value^2), nonlinear\nflights: sample RMS against the linear "
                 "budget",
                 frame_option | samples_option | threads_option, true,
-                [](const auto& f, TableNotes&) {
+                [](const auto& f, TableNotes& notes) {
                   const TableSettings& o = f.settings;
                   const Aiding& aiding = aiding_of(f.config, o);
                   check_aided_monte_carlo(f.config, aiding);
+                  notes.vehicle_dispersions_not_drawn = !f.config.vehicle_dispersions.empty();
                   // The linear budget first: a bad frame fails before the flights.
                   const BudgetRowd linear =
                       budget(f.trajectory, f.config.instruments, f.propagator, o.frame, aiding).back();
@@ -406,6 +426,10 @@ inline std::vector<std::string> warnings(const TableNotes& notes) {
                   ", not well above the errors' de = " + format_brief(n->de) +
                   "): dperigee and dapogee, linear in d|e|, are not meaningful; for a circular orbit their RMS is "
                   "sqrt(da^2 + (a de)^2) = " + format_brief(n->circular_rms_km) + " km (docs/csv.md)");
+  if (notes.vehicle_dispersions_not_drawn)
+    out.push_back("warning: the Monte Carlo does not yet draw 'vehicle_dispersions': its samples fly the nominal "
+                  "vehicle, and its rows are the navigation errors, which a vehicle dispersion moves at second order "
+                  "only (the dispersion table carries them)");
   return out;
 }
 
@@ -644,6 +668,7 @@ STRAPDOWN_IO_INLINE std::string config_summary(const Config& config, const std::
     s << ", targeting " << cfg.targeting->orbit.condition_count() << " orbit conditions with "
       << cfg.targeting->free.size() << " free parameters (not solved by the check)";
   if (guided) detail::guidance_summary(s, cfg, *guided);
+  if (!cfg.vehicle_dispersions.empty()) s << ", " << cfg.vehicle_dispersions.size() << " vehicle dispersions";
   return s.str() + "\n";
 }
 

@@ -75,15 +75,16 @@ struct Mission {
     return {phases[k], program.rates_at(mid)};
   }
 
-  /// The rates of the program and the thrust-axis specific force (T g0/m, 0, 0).
+  /// The rates of the program and the thrust's specific force (T g0/m
+  /// along the stage's thrust axis: (T g0/m, 0, 0) unless dispersed).
   STRAPDOWN_INLINE TrueOutputs<T> outputs(const Segment& s, T t) const {
-    return {s.w_b, Vector3<T>(vehicle.thrust_acceleration(s.phase, t, constants.g0_m_s2), T(0), T(0))};
+    return {s.w_b, vehicle.thrust_specific_force(s.phase, t, constants.g0_m_s2)};
   }
 
   /// Bounds of |w_b| and |f_b| per axis over an interval (the thrust
   /// acceleration is largest at burnout).
   TrueOutputs<T> peak_outputs(const Segment& s) const {
-    return {s.w_b.cwiseAbs(), Vector3<T>(s.phase.burning() ? vehicle.thrust_acceleration(s.phase, s.phase.end_s, constants.g0_m_s2) : T(0), T(0), T(0))};
+    return {s.w_b.cwiseAbs(), vehicle.thrust_specific_force(s.phase, s.phase.end_s, constants.g0_m_s2).cwiseAbs()};
   }
 
   /// The built-in vehicle's burns are finite: no impulses.

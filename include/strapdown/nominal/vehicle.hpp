@@ -25,6 +25,9 @@ struct Stage {
   /// propellant): the burn ends there, the mass still falling at the rate
   /// of burn_s.
   T cutoff_s = T(0);
+  /// The thrust's direction in body axes (unit): body x, the memo's, unless
+  /// a vehicle dispersion tilts it (vehicle_dispersion.hpp).
+  Vector3<T> thrust_axis_b = Vector3<T>::UnitX();
 
   /// Propellant mass implied by thrust, burn time and Isp, tonnes.
   T propellant_from_isp_t() const { return thrust_tf * burn_s / isp_s; }
@@ -90,6 +93,14 @@ struct Vehicle {
     const T mass_t =
         s.total_mass_t - (s.total_mass_t - s.burnout_mass_t) * (t - phase.begin_s) / s.burn_s;
     return s.thrust_tf * g0 / mass_t;
+  }
+
+  /// The specific force of the thrust at t inside `phase`, body axes, m/s^2:
+  /// thrust_acceleration along the stage's thrust_axis_b.
+  Vector3<T> thrust_specific_force(const Phase<T>& phase, T t, T g0) const {
+    const T a = thrust_acceleration(phase, t, g0);
+    const Vector3<T>& d = stages[phase.stage].thrust_axis_b;
+    return Vector3<T>(a * d(0), a * d(1), a * d(2));
   }
 };
 using Vehicled = Vehicle<double>;
