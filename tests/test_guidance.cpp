@@ -9,11 +9,13 @@
 
 #include "strapdown/analysis/dispersion.hpp"
 #include "strapdown/analysis/guidance.hpp"
+#include "strapdown/analysis/guided_monte_carlo.hpp"
 #include "strapdown/io/tables.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
 using namespace strapdown;
@@ -517,6 +519,106 @@ TEST_CASE("guided, the vehicle's own dispersions are flown out of the targeted q
         CHECK(closed.norm() <= 1e-9 * std::abs(d.vehicle[k].truth.dr_i.dot(n)));
         CHECK(std::abs(d.vehicle[k].truth.dr_i.dot(n)) > 100.0);
         break;
+    }
+  }
+}
+
+namespace {
+// Column by column |rms / linear - 1| <= tol, but for the memo's dH and E
+// (a row's E is the memo's formula at the row's RSS components, not an RMS
+// of the samples' E: they differ by construction) and for the columns in
+// `skip`; a column whose linear value is below 1e-6 of its kind's largest
+// (the quadrature's noise on a model zero) holds the rms below that too.
+void check_ratios(const BudgetRowd& rms, const BudgetRowd& linear, double tol, const std::string& what,
+                  std::initializer_list<const char*> skip = {}) {
+  const double dv = linear.dv_m_s.cwiseAbs().maxCoeff(), dr = linear.dr_m.cwiseAbs().maxCoeff();
+  for (std::size_t c = 0; c < column_count; ++c) {
+    const std::string name = columns()[c].name;
+    if (name == "dH_km" || name == "E" || std::find(skip.begin(), skip.end(), name) != skip.end()) continue;
+    const double m = column_value(rms, c), l = column_value(linear, c);
+    // dimensionless (de, dplane): dR's floor over 1e7 m, the Earth's radius in round numbers
+    const double floor = 1e-6 * (name[1] == 'V' ? dv : name[1] == 'R' || name == "da_km" ? dr : dr / 1e7);
+    INFO(what << " " << name << ": Monte Carlo " << m << ", linear " << l << ", ratio " << m / l);
+    if (std::abs(l) > floor) CHECK(std::abs(m / l - 1.0) <= tol);
+    else CHECK(m <= floor);
+  }
+}
+}  // namespace
+
+TEST_CASE("the guided Monte Carlo's true and navigation errors against the dispersion and the budget", "[statistics]") {
+  // Everything in the loop (guided_monte_carlo: the computer's equations,
+  // the law every cycle from the navigated state, the dispersed vehicle):
+  // the sample RMS of the true error at cutoff against the linear
+  // dispersion's totals (the law linearised in the loop), of the
+  // navigation error against the budget's, per column; the whole package
+  // and each group alone (gyro, accelerometer, vehicle), N = 2000 each at
+  // the seed 1 (the sampling spread 1/sqrt(2N) = 1.6 %; bar 5 %, the
+  // issue's). Under the sanitizers N = 4 and a factor of 3.
+  const io::Config& cfg = guided_config();
+  const Guidance& gd = *cfg.guidance;
+  const double step_s = test::flight_step(0.05);
+  const std::size_t n = test::sanitized ? 4 : 2000;
+  const double tol = test::sanitized ? 2.0 : 0.05;
+  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const std::vector<VehicleDispersion>& vd = cfg.vehicle_dispersions;
+  const Dispersion d = guided_dispersion(g, gd, cfg.instruments, step_s, 1.0, vd);
+  const DispersionRows dr = dispersion_rows(g.mission, cfg.instruments, d, Frame::local, &g.mission.vehicle, vd);
+  const std::vector<BudgetRowd> nav = budget(g.mission, cfg.instruments, Rk4Propagatord{step_s});
+  const auto total_row = [](const std::vector<BudgetRowd>& rows, Group group) {
+    return std::size_t(std::find_if(rows.begin(), rows.end(),
+                                    [&](const BudgetRowd& r) { return r.total && r.group == group; }) -
+                       rows.begin());
+  };
+  // The config's package reduced to one group (all: the whole of it).
+  const auto only = [&](Group group) {
+    if (group == Group::all) return cfg.instruments;
+    InstrumentErrorsd p;
+    for (Coefficient c : all_coefficients())
+      if (info(c).group == group) {
+        p[c] = cfg.instruments[c];
+        p.matrix(c) = cfg.instruments.matrix(c);
+      }
+    return p;
+  };
+  for (const Group group : {Group::all, Group::gyro, Group::accelerometer, Group::vehicle}) {
+    const bool vehicle = group == Group::all || group == Group::vehicle;
+    const GuidedMonteCarlo mc = guided_monte_carlo(g, cfg.mission(), gd, only(group),
+                                                   vehicle ? vd : std::vector<VehicleDispersion>{}, 1, 0, n, step_s);
+    const std::size_t row = total_row(dr.rows, group);
+    REQUIRE(row < dr.rows.size());
+    CHECK(mc.out_of_propellant == 0);  // a 1-sigma propellant of 35 kg against an 856 kg margin
+    if (group != Group::vehicle) {
+      check_ratios(mc.truth_rms, dr.rows[row], tol, std::string("true ") + group_name(group));
+    } else {
+      // The vehicle alone: the law flies it out of the targeted radius and
+      // speed, and so of da and de, to first order (dRv 1.15 m, dVh 4.5e-4
+      // m/s linear: the pitch misalignment's terminal leftover); the
+      // samples show their second order instead, at most 2 % of the open
+      // loop's (the issue's bar). The fixed frame's radius is the local
+      // vertical's curvature over the downrange error s, -s^2 / 2R, whose
+      // RMS for a normal s is sqrt(3) sigma_s^2 / 2R (23.6 m here).
+      check_ratios(mc.truth_rms, dr.rows[row], tol, "true vehicle", {"dVh_m_s", "dRv_km", "da_km", "de"});
+      Dispersion open;
+      open.nominal = d.nominal;
+      open.vehicle = open_loop_vehicle_dispersions(g.mission, vd, step_s);
+      const BudgetRowd ol =
+          dispersion_rows(g.mission, InstrumentErrorsd{}, open, Frame::local, &g.mission.vehicle, vd).rows.back();
+      INFO("vehicle: Monte Carlo dRv " << mc.truth_rms.dr_m(0) << " m, dVh " << mc.truth_rms.dv_m_s(1) << " m/s, da "
+                                       << mc.truth_rms.da_m << " m, de " << mc.truth_rms.de << "; open loop "
+                                       << ol.dr_m(0) << ", " << ol.dv_m_s(1) << ", " << ol.da_m << ", " << ol.de);
+      CHECK(mc.truth_rms.dr_m(0) <= 0.02 * ol.dr_m(0));
+      CHECK(mc.truth_rms.dv_m_s(1) <= 0.02 * ol.dv_m_s(1));
+      CHECK(mc.truth_rms.da_m <= 0.02 * ol.da_m);
+      CHECK(mc.truth_rms.de <= 0.02 * ol.de);
+      const double s_m = mc.truth_rms.dr_m(1), r_m = d.nominal.r_i.norm();
+      CHECK(std::abs(mc.truth_rms.dr_m(0) / (std::sqrt(3.0) * s_m * s_m / (2 * r_m)) - 1.0) <= 2 * tol);
+    }
+    CHECK(std::abs(mc.dtc_rms_s / dr.dtc_s[row] - 1.0) <= tol);
+    if (group == Group::vehicle) {
+      CHECK(mc.navigation_rms.dr_m.norm() == 0.0);  // ideal instruments: the computer is the truth, bit for bit
+    } else {
+      REQUIRE(total_row(nav, group) < nav.size());
+      check_ratios(mc.navigation_rms, nav[total_row(nav, group)], tol, std::string("navigation ") + group_name(group));
     }
   }
 }

@@ -55,6 +55,7 @@
 #include "strapdown/analysis/targeting.hpp"
 #include "strapdown/analysis/guidance.hpp"
 #include "strapdown/analysis/dispersion.hpp"
+#include "strapdown/analysis/guided_monte_carlo.hpp"
 #include "strapdown/analysis/export.hpp"
 
 #include "strapdown/instances.hpp"  // declarations only, with STRAPDOWN_SEPARATE_COMPILATION

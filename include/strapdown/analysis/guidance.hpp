@@ -38,6 +38,9 @@ struct GuidedNominal {
   int solves = 0;          ///< cycles at which Newton's method moved the plan
   double first_cycle_s = 0.0;  ///< the first guided cycle's start (the first guided ignition)
   SteeringPlan plan;       ///< the law's plan in force at cutoff
+  /// The plan the law started from at the first cycle (its plane is the
+  /// flight software's constant; fly_guided starts from it).
+  SteeringPlan first_plan;
 };
 
 /// The body rates (no roll) that turn the thrust axis (body x) of C from
@@ -72,7 +75,9 @@ inline std::vector<Interval<double>> intervals_within(const Missiond& m, double 
 /// What lane l of sys's computers senses at t (the end of the interval it
 /// flew last) of the thrust acceleration, over what m's vehicle model
 /// gives there: |f_b| measured / (T g0 / m) (1 where the model has no
-/// thrust). With no errors, exactly 1 (sqrt(a^2) is a).
+/// thrust, or where the sensed thrust is below half the model's: a
+/// dispersed engine not yet lit, whose thrust the law then takes from the
+/// model until it senses it). With no errors, exactly 1 (sqrt(a^2) is a).
 template <typename T>
 double sensed_thrust_scale(const IndicatedSystem<Missiond, T>& sys, const Missiond& m, double t, int l) {
   const typename IndicatedSystem<Missiond, T>::Measured f = sys.measured(t, 2);
@@ -81,7 +86,7 @@ double sensed_thrust_scale(const IndicatedSystem<Missiond, T>& sys, const Missio
   Interval<double> iv;
   iv.begin_s = iv.end_s = t - 1e-6;
   const double model = m.vehicle.thrust_acceleration(m.segment(iv).phase, t, m.constants.g0_m_s2);
-  return model > 0.0 ? sensed / model : 1.0;
+  return model > 0.0 && sensed >= 0.5 * model ? sensed / model : 1.0;
 }
 
 /// A guided flight's end: the mission flown (the commanded rates, the
@@ -90,7 +95,7 @@ template <typename T>
 struct GuidanceLoop {
   Missiond mission;
   NavLanes<T> x;
-  SteeringPlan plan;
+  SteeringPlan plan, first_plan;
   int cycles = 0, solves = 0;
   double limit_s = 0.0;  ///< the last stage's burnout (the propellant limit)
   double first_cycle_s = 0.0;
@@ -146,13 +151,14 @@ GuidanceLoop<T> fly_guidance_loop(const Missiond& base, const Guidance& g, doubl
   else if (t_g > 0.0) out.x = fly(out.x, 0.0, t_g);
   SteeringPlan& plan = out.plan;
   double thrust_scale = 1.0;  // none measured before the first guided cycle
+  Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();  // the law's last, for the next cycle's solve
   for (double tj = t_g;; tj += g.cycle_s) {
     const NavState<double> nav = nav_state(out.x, guided);
     const GuidedState s{tj, nav.r_i, nav.v_i, nav.C_ib.col(0), thrust_scale};
-    if (out.cycles == 0) plan = nominal_plan ? *nominal_plan : initial_plan(s, phases.back().end_s);
+    if (out.cycles == 0) out.first_plan = plan = nominal_plan ? *nominal_plan : initial_plan(s, phases.back().end_s);
     const SteeringPlan before = plan;
-    const double predictor_step_s = std::max(step_s, 0.1 * g.cycle_s);
-    if (out.cycles == 0 || plan.cutoff_s - tj > g.terminal_s) plan = solve_steering(base, plan, s, g, predictor_step_s);
+    const double predictor_step_s = g.predictor_step_s;
+    if (out.cycles == 0 || plan.cutoff_s - tj > g.terminal_s) plan = solve_steering(base, plan, s, g, predictor_step_s, &jacobian);
     else plan = solve_cutoff(base, plan, s, g, predictor_step_s);
     out.solves += before.a != plan.a || before.b != plan.b || before.cutoff_s != plan.cutoff_s;
     ++out.cycles;
@@ -192,6 +198,7 @@ inline GuidedNominal guided_nominal(const Missiond& base, const Guidance& g, dou
   out.cutoff_s = loop.plan.cutoff_s;
   out.first_cycle_s = loop.first_cycle_s;
   out.plan = loop.plan;
+  out.first_plan = loop.first_plan;
   const Staged& stage = out.mission.vehicle.stages[g.stages.back()];
   out.margin_s = loop.limit_s - out.cutoff_s;
   out.margin_kg = (stage.mass_t(stage.cutoff_s) - stage.burnout_mass_t) * 1e3;
@@ -257,8 +264,18 @@ struct GuidedFlight {
 /// @throws std::invalid_argument for random terms; what guided_nominal
 /// throws but the propellant shortfall (the flight cuts off where the law
 /// says, burnout or not: the propellant left is the caller's to check).
+inline GuidedFlight fly_guided(const GuidedNominal& nominal, const Missiond& base, const Guidance& g,
+                               const InstrumentErrorsd& errors, double step_s, const Vehicled* flown = nullptr);
+
 inline GuidedFlight fly_guided(const Missiond& base, const Guidance& g, const InstrumentErrorsd& errors,
                                double step_s, const Vehicled* flown = nullptr) {
+  return fly_guided(guided_nominal(base, g, step_s), base, g, errors, step_s, flown);
+}
+
+/// fly_guided about `nominal`, base's guided nominal with g at step_s
+/// (guided_nominal's, flown once for many flights).
+inline GuidedFlight fly_guided(const GuidedNominal& nominal, const Missiond& base, const Guidance& g,
+                               const InstrumentErrorsd& errors, double step_s, const Vehicled* flown) {
   if (!random_terms(errors).empty())
     throw std::invalid_argument("fly_guided: the package's random terms are not flown (deterministic terms only)");
   // To the first guided cycle the vehicle flies its program by its computed
@@ -275,9 +292,8 @@ inline GuidedFlight fly_guided(const Missiond& base, const Guidance& g, const In
     }
     return x;
   };
-  const GuidedNominal nominal = guided_nominal(base, g, step_s);
   const detail::GuidanceLoop<Pack<2>> loop =
-      detail::fly_guidance_loop<Pack<2>>(base, g, step_s, {nullptr, &errors}, 1, unguided, &nominal.plan, flown);
+      detail::fly_guidance_loop<Pack<2>>(base, g, step_s, {nullptr, &errors}, 1, unguided, &nominal.first_plan, flown);
   GuidedFlight out;
   out.truth = nav_state(loop.x, 0);
   out.navigated = nav_state(loop.x, 1);

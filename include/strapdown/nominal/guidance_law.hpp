@@ -57,6 +57,9 @@ struct Guidance {
   double cycle_s = 1.0;      ///< the law's update interval
   double terminal_s = 5.0;   ///< below this time to go, the steering is held (the cutoff still solved)
   int max_iterations = 50;   ///< Newton's iterations at one solve
+  /// The predictor's RK4 step, at most (each cycle in equal steps): its
+  /// error is taken up cycle by cycle as the time to go shrinks.
+  double predictor_step_s = 1.0;
   /// Residuals at which a solution is taken: radius (m), speed and radial
   /// speed (m/s).
   double tolerance_m = 1e-3, tolerance_m_s = 1e-6;
@@ -188,10 +191,16 @@ inline bool within_tolerance(const Vector3d& res, const Guidance& g) {
 /// Solves the law from s, starting from `plan`: Newton's method on (a, b,
 /// t_c) with a central-difference Jacobian (steps 1e-6, 1e-8 /s, 1e-3 s)
 /// and a halved step while the scaled residual (radius / 100 m, speeds in
-/// m/s) does not fall.
+/// m/s) does not fall. With `jacobian` (the previous cycle's, kept by the
+/// caller; zero for none) the iterations start with it, as a chord method,
+/// and fresh ones are taken from the first step that does not make the
+/// residual fall to a quarter (within four halvings); the last one taken is
+/// left there. The
+/// solution is the same to the tolerances; the predictions per cycle fall
+/// from about eight to two.
 /// @throws TargetingError naming the residuals when it does not converge.
 inline SteeringPlan solve_steering(const Missiond& m, SteeringPlan plan, const GuidedState& s, const Guidance& g,
-                                   double step_s) {
+                                   double step_s, Eigen::Matrix3d* jacobian = nullptr) {
   const auto set = [](SteeringPlan p, const Vector3d& x) {
     p.a = x(0);
     p.b = x(1);
@@ -202,8 +211,7 @@ inline SteeringPlan solve_steering(const Missiond& m, SteeringPlan plan, const G
   Vector3d x(plan.a, plan.b, plan.cutoff_s);
   Vector3d res = plan_residual(m, plan, s, g, step_s);
   const Vector3d steps(1e-6, 1e-8, 1e-3);
-  for (int it = 0; it < g.max_iterations; ++it) {
-    if (within_tolerance(res, g)) return set(plan, x);
+  const auto fresh_jacobian = [&] {
     Eigen::Matrix3d J;
     for (int j = 0; j < 3; ++j) {
       Vector3d xp = x, xm = x;
@@ -212,19 +220,32 @@ inline SteeringPlan solve_steering(const Missiond& m, SteeringPlan plan, const G
       J.col(j) = (plan_residual(m, set(plan, xp), s, g, step_s) - plan_residual(m, set(plan, xm), s, g, step_s)) /
                  (2 * steps(j));
     }
+    return J;
+  };
+  bool kept = jacobian && !jacobian->isZero(0.0);  // a chord step with the caller's
+  Eigen::Matrix3d J = kept ? *jacobian : Eigen::Matrix3d::Zero();
+  for (int it = 0; it < g.max_iterations; ++it) {
+    if (within_tolerance(res, g)) break;
+    if (!kept) J = fresh_jacobian();
     const Vector3d dx = J.fullPivLu().solve(-res);
     double lambda = 1.0;
-    for (int half = 0; half < 30; ++half, lambda /= 2) {
+    bool fell = false, fast = false;
+    for (int half = 0; half < (kept ? 4 : 30); ++half, lambda /= 2) {
       Vector3d xn = x + lambda * dx;
       xn(2) = std::max(xn(2), s.t_s + 1e-3);  // the cutoff after now
       const Vector3d rn = plan_residual(m, set(plan, xn), s, g, step_s);
       if (rn.allFinite() && scaled(rn) < scaled(res)) {
+        fast = scaled(rn) < 0.25 * scaled(res);
         x = xn;
         res = rn;
+        fell = true;
         break;
       }
     }
+    if (!fell && kept) --it;  // the kept Jacobian failed: the same iteration with a fresh one
+    kept = kept && fast;      // and a fresh one from here unless it is still converging fast
   }
+  if (jacobian && !J.isZero(0.0)) *jacobian = J;
   if (within_tolerance(res, g)) return set(plan, x);
   std::ostringstream msg;
   msg << "guidance: the law does not reach the target from t = " << s.t_s << " s after " << g.max_iterations
@@ -235,7 +256,9 @@ inline SteeringPlan solve_steering(const Missiond& m, SteeringPlan plan, const G
 
 /// The terminal phase's solve from s: the steering held, the cutoff time
 /// moved by Newton's method (a central difference of 1e-3 s) until the
-/// predicted cutoff speed is the target's within tolerance_m_s.
+/// predicted cutoff speed is the target's within tolerance_m_s; already
+/// past it 1 ms from now (a cutoff that falls just after a cycle's start),
+/// the cutoff then.
 /// @throws TargetingError naming the speed residual when it does not converge.
 inline SteeringPlan solve_cutoff(const Missiond& m, SteeringPlan plan, const GuidedState& s, const Guidance& g,
                                  double step_s) {
@@ -253,6 +276,9 @@ inline SteeringPlan solve_cutoff(const Missiond& m, SteeringPlan plan, const Gui
     res = speed_residual(plan.cutoff_s);
   }
   if (std::abs(res) <= g.tolerance_m_s) return plan;
+  // Past the target's speed at the earliest cutoff (1 ms from now): cut
+  // off then; the miss is at most the thrust acceleration times 1 ms.
+  if (res > 0.0 && plan.cutoff_s <= s.t_s + 1e-3) return plan;
   std::ostringstream msg;
   msg << "guidance: the terminal phase from t = " << s.t_s << " s finds no cutoff at the target's speed (residual "
       << res << " m/s)";
