@@ -882,8 +882,7 @@ TEST_CASE("guidance: --check flies the law and prints its margin, every table fl
   CHECK(far.err.find("guidance:") != std::string::npos);
 }
 
-TEST_CASE("dispersion: the vehicle's rows and their total in all,total, and the Monte Carlo says it does not draw them",
-          "[cli]") {
+TEST_CASE("dispersion: the vehicle's rows and their total in all,total", "[cli]") {
   // configs/guided_two_stage.yaml's six vehicle dispersions: one row each
   // (group vehicle, <stage>.<key>, its 1 sigma in value_x and its unit),
   // after the instruments' rows; vehicle,total their RSS, and all,total
@@ -917,9 +916,47 @@ TEST_CASE("dispersion: the vehicle's rows and their total in all,total, and the 
     CHECK(std::stod(total["all"][j]) == Approx(std::sqrt(groups)).epsilon(1e-12));
   }
   CHECK(std::stod(total["vehicle"][18]) > 10.0);  // dprop_kg: the propellant a 1-sigma vehicle needs (34 kg)
-  const Run mc = run("--table monte-carlo --samples 4" + step + " '" + guided + "'");
+}
+
+TEST_CASE("monte-carlo with guidance: the guided vehicle's true and navigation rows, the samples out of propellant "
+          "on stderr",
+          "[cli]") {
+  // The table's contract (the statistics against the linear analysis are
+  // tests/test_guidance.cpp's): true,rms/linear/ratio then
+  // navigation,rms/linear/ratio in the budget's columns and dtc_s; each
+  // ratio row the rms over the linear, column by column; linear the
+  // dispersion's and the budget's all,total rows.
+  const std::string guided = test::source_path("configs/guided_two_stage.yaml");
+  const std::string args = " --step 0.05 '" + guided + "'";
+  const Run mc = run("--table monte-carlo --samples 8 --threads 2" + args);
   REQUIRE(mc.status == 0);
-  CHECK_THAT(mc.err, Catch::Contains("does not yet draw 'vehicle_dispersions'"));
+  CHECK_THAT(mc.err, Catch::Contains("guided Monte Carlo: 0 of 8 samples ran out of propellant"));
+  CHECK(mc.err.find("does not yet draw") == std::string::npos);
+  const std::vector<std::string> ls = lines(mc.out);
+  REQUIRE(ls.size() == 7);
+  CHECK(ls[0] == strapdown::io::budget_header() + ",dtc_s");
+  const char* names[] = {"true,rms", "true,linear", "true,ratio", "navigation,rms", "navigation,linear",
+                         "navigation,ratio"};
+  for (int i = 0; i < 6; ++i) CHECK(ls[i + 1].rfind(std::string(names[i]) + ",", 0) == 0);
+  const Run disp = run("--table dispersion" + args), budget = run(args);
+  REQUIRE(disp.status == 0);
+  REQUIRE(budget.status == 0);
+  const std::vector<std::string> dl = cells(lines(disp.out).back()), bl = cells(lines(budget.out).back());
+  const std::vector<std::string> tr = cells(ls[1]), tl = cells(ls[2]), tq = cells(ls[3]);
+  const std::vector<std::string> nr = cells(ls[4]), nl = cells(ls[5]), nq = cells(ls[6]);
+  for (std::size_t j = 6; j + 1 < tr.size(); ++j) {
+    INFO("column " << j);
+    CHECK(tl[j] == dl[j]);
+    CHECK(nl[j] == bl[j]);
+    CHECK(std::stod(tq[j]) == Approx(std::stod(tr[j]) / std::stod(tl[j])).epsilon(1e-12));
+    CHECK(std::stod(nq[j]) == Approx(std::stod(nr[j]) / std::stod(nl[j])).epsilon(1e-12));
+  }
+  CHECK(tl.back() == dl[17]);  // the dispersion's dtc_s
+  // Samples files and shards are not flown with guidance yet: exit 3, nothing written.
+  const Run shard = run("--table monte-carlo --sample-range 0:4" + args);
+  CHECK(shard.status == 3);
+  CHECK(shard.out.empty());
+  CHECK_THAT(shard.err, Catch::Contains("guided_two_stage.yaml:13:"));
 }
 
 TEST_CASE("targeting: the solved table, every table about the solved nominal, exit 4 when it fails", "[cli]") {

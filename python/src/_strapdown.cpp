@@ -379,6 +379,7 @@ NB_MODULE(_strapdown, m) {
       .def_ro("base_dir", &io::Config::base_dir)
       .def_ro("title", &io::Config::title)
       .def_prop_ro("is_trajectory", [](const io::Config& c) { return c.trajectory() != nullptr; })
+      .def_prop_ro("is_guided", [](const io::Config& c) { return bool(c.guidance); })
       .def_prop_ro("warnings", [](const io::Config& c) {
         std::vector<std::string> w;
         for (const io::ConfigWarning& x : c.warnings) w.push_back(x.text);

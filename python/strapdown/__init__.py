@@ -410,7 +410,7 @@ def table(
     if not isinstance(aiding, bool):
         raise ValueError(f"aiding needs True or False, not {aiding!r}")
     args.aiding = aiding
-    if name == "monte-carlo":
+    if name == "monte-carlo" and not cfg._core.is_guided:  # a guided config's flies whole, in the library
         drawn = monte_carlo(cfg, 1000 if samples is None else args.samples, seed=1 if seed is None else args.seed,
                             step=step, threads=threads, progress=progress, frame=frame or "local", aiding=aiding)
         return _summary(cfg, drawn, args)

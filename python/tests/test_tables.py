@@ -41,6 +41,7 @@ CASES = [
     ("guided_two_stage.yaml", "dispersion", [], {}),
     ("guided_two_stage.yaml", "dispersion", ["--frame", "inertial"], {"frame": "inertial"}),
     ("guided_two_stage.yaml", "budget", [], {}),
+    ("guided_two_stage.yaml", "monte-carlo", ["--samples", "4", "--step", "0.05"], {"samples": 4, "step": 0.05}),
 ]
 if strapdown._core.have_cvode:
     CASES.append(("nominal.yaml", "budget", ["--integrator", "cvode"], {"integrator": "cvode"}))

@@ -213,6 +213,30 @@ inline std::string monte_carlo_csv(const BudgetRowd& rms, const BudgetRowd& line
   return out;
 }
 
+/// `--table monte-carlo` of a guided config: `true,rms`, `true,linear`,
+/// `true,ratio` (the true error at cutoff against the dispersion's
+/// all,total), `navigation,rms`, `navigation,linear`, `navigation,ratio`
+/// (against the budget's), in the budget's columns, then dtc_s (the true
+/// rows': the navigation error has no cutoff of its own).
+inline std::string guided_monte_carlo_csv(const BudgetRowd& true_rms, const BudgetRowd& true_linear,
+                                          const BudgetRowd& nav_rms, const BudgetRowd& nav_linear, double dtc_rms_s,
+                                          double dtc_linear_s, Frame frame = Frame::local) {
+  std::string out = budget_header(frame) + ",dtc_s\n";
+  const auto line = [&](const char* row, const ErrorColumns<double>& r, bool in_units, const std::string& dtc) {
+    out += std::string(row) + ",,,,";
+    detail::error_cells(out, r, frame, ColumnSet::all, in_units);
+    out += "," + dtc + "\n";
+  };
+  line("true,rms", true_rms, true, format_number(dtc_rms_s));
+  line("true,linear", true_linear, true, format_number(dtc_linear_s));
+  line("true,ratio", column_ratio(true_rms, true_linear), false,
+       format_number(dtc_linear_s != 0 ? dtc_rms_s / dtc_linear_s : 0.0));
+  line("navigation,rms", nav_rms, true, "");
+  line("navigation,linear", nav_linear, true, "");
+  line("navigation,ratio", column_ratio(nav_rms, nav_linear), false, "");
+  return out;
+}
+
 /// `--table requirements`: the allocation per coefficient (config units) and
 /// the factor on the whole spec; `binding` names the limiting column.
 inline std::string requirements_csv(const Requirements& req) {

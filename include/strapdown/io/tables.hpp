@@ -10,6 +10,7 @@
 #include "strapdown/analysis/dispersion.hpp"
 #include "strapdown/analysis/export.hpp"
 #include "strapdown/analysis/guidance.hpp"
+#include "strapdown/analysis/guided_monte_carlo.hpp"
 #include "strapdown/analysis/requirements.hpp"
 #include "strapdown/analysis/targeting.hpp"
 #include "strapdown/analysis/monte_carlo.hpp"
@@ -208,6 +209,8 @@ struct TableNotes {
   /// The Monte Carlo's samples flew the nominal vehicle: the config's
   /// vehicle_dispersions were not drawn.
   bool vehicle_dispersions_not_drawn = false;
+  /// A guided Monte Carlo's samples and how many ran out of propellant.
+  std::optional<std::pair<std::size_t, std::size_t>> guided_samples;
 };
 
 /// The true dispersion of `config`'s deterministic coefficients on
@@ -244,6 +247,40 @@ DispersionRows dispersion_rows_of(const Config& config, const Trajectory& trajec
     return dispersion_rows(trajectory, config.instruments, d, frame, &trajectory.vehicle, config.vehicle_dispersions);
   else
     return dispersion_rows(trajectory, config.instruments, d, frame);
+}
+
+/// `--table monte-carlo` of a guided config (config.guided flown): the
+/// guided Monte Carlo (analysis/guided_monte_carlo.hpp) of the settings'
+/// samples, its true error's RMS against the dispersion's all,total and
+/// its navigation error's against the budget's; notes the samples out of
+/// propellant.
+/// @throws ConfigError for what it does not fly yet: samples files or a
+/// shard, aiding, random terms.
+inline TableOutput guided_monte_carlo_table(const Config& config, double step_s, const TableSettings& o,
+                                            TableNotes& notes) {
+  if (o.want_samples || o.sample_range || !o.samples_in.empty() || !o.samples_read.empty())
+    throw ConfigError(config.path, config.guidance_line, config.guidance_column,
+                      "the guided Monte Carlo does not yet write or read samples files, nor fly a shard: fly it "
+                      "whole");
+  if (o.aiding && config.aiding.any())
+    throw ConfigError(config.path, config.aiding.line, config.aiding.column,
+                      "the guided Monte Carlo does not yet fly the aided filter");
+  if (!random_terms(config.instruments).empty())
+    throw ConfigError(config.path, 0, 0,
+                      "the guided Monte Carlo draws the deterministic coefficients only; this package has random "
+                      "terms (not yet flown with the guidance)");
+  const GuidedNominal& gn = *config.guided;
+  Missiond base = gn.mission;  // the program before the guided stages is the config's; the cutoff the law's
+  base.vehicle.stages[config.guidance->stages.back()].cutoff_s = 0.0;
+  const GuidedMonteCarlo mc =
+      guided_monte_carlo(gn, base, *config.guidance, config.instruments, config.vehicle_dispersions, o.seed, 0,
+                         o.samples, step_s, o.threads, o.progress_for("guided monte-carlo samples"), o.frame);
+  notes.guided_samples = std::make_pair(mc.samples.size(), mc.out_of_propellant);
+  const Dispersion d = dispersion_of(config, gn.mission, step_s);
+  const DispersionRows dr = dispersion_rows_of(config, gn.mission, d, o.frame);
+  const BudgetRowd nav = budget(gn.mission, config.instruments, Rk4Propagatord{step_s}, o.frame).back();
+  return TableOutput{guided_monte_carlo_csv(mc.truth_rms, dr.rows.back(), mc.navigation_rms, nav, mc.dtc_rms_s,
+                                            dr.dtc_s.back(), o.frame)};
 }
 
 /// The registry, in the order the tables are listed. A writer takes a
@@ -327,6 +364,8 @@ inline const auto& table_registry() {
                 frame_option | samples_option | threads_option, true,
                 [](const auto& f, TableNotes& notes) {
                   const TableSettings& o = f.settings;
+                  if constexpr (std::is_same_v<std::decay_t<decltype(f.trajectory)>, Missiond>)
+                    if (f.config.guidance) return guided_monte_carlo_table(f.config, f.step_s, o, notes);
                   const Aiding& aiding = aiding_of(f.config, o);
                   check_aided_monte_carlo(f.config, aiding);
                   notes.vehicle_dispersions_not_drawn = !f.config.vehicle_dispersions.empty();
@@ -426,6 +465,10 @@ inline std::vector<std::string> warnings(const TableNotes& notes) {
                   ", not well above the errors' de = " + format_brief(n->de) +
                   "): dperigee and dapogee, linear in d|e|, are not meaningful; for a circular orbit their RMS is "
                   "sqrt(da^2 + (a de)^2) = " + format_brief(n->circular_rms_km) + " km (docs/csv.md)");
+  if (const auto& g = notes.guided_samples)
+    out.push_back("guided Monte Carlo: " + std::to_string(g->second) + " of " + std::to_string(g->first) +
+                  " samples ran out of propellant before cutoff" +
+                  (g->second ? " (left out of the rows: past burnout the model would burn on)" : ""));
   if (notes.vehicle_dispersions_not_drawn)
     out.push_back("warning: the Monte Carlo does not yet draw 'vehicle_dispersions': its samples fly the nominal "
                   "vehicle, and its rows are the navigation errors, which a vehicle dispersion moves at second order "
@@ -722,6 +765,10 @@ STRAPDOWN_IO_INLINE MonteCarloRun prepare_monte_carlo(const Config& config, std:
   static const Aiding none;
   const Aiding& aiding = aided ? config.aiding : none;
   check_aided_monte_carlo(config, aiding);
+  if (config.guidance)
+    throw ConfigError(config.path, config.guidance_line, config.guidance_column,
+                      "the sharded Monte Carlo (samples by parts, Dask) is not yet built for a guided config; its "
+                      "monte-carlo table flies the guided Monte Carlo whole");
   const double h = step_s.value_or(config.integration.step_s);
   MonteCarloRun r{config, {}, {}, {}, {}};
   if (std::optional<Config> shaped = shaped_config(config, h)) r.config = std::move(*shaped);
