@@ -464,7 +464,7 @@ TEST_CASE("guided, each vehicle dispersion's linear true dispersion is the nonli
     // The propellant left: the flow's change less the cutoff's (1.3 % of
     // either for stage 2's thrust), so within 1e-3 of the cutoff's term.
     const Staged& last = cfg.mission().vehicle.stages.back();
-    const double mdot_kg_s = (last.total_mass_t - last.burnout_mass_t) / last.burn_s * 1e3;
+    const double mdot_kg_s = last.flow_t_s() * 1e3;
     CHECK(std::abs(dprop - l.dprop_kg) <= 1e-3 * mdot_kg_s * std::abs(dtc) + 1e-6);
   }
 }
@@ -495,7 +495,7 @@ TEST_CASE("guided, the vehicle's own dispersions are flown out of the targeted q
   const double ignition = g.cutoff_s - last.cutoff_s;
   double t_s = g.first_cycle_s;
   while (g.cutoff_s - (t_s + gd.cycle_s) > gd.terminal_s) t_s += gd.cycle_s;
-  const double flow_t_s = (last.total_mass_t - last.burnout_mass_t) / last.burn_s;
+  const double flow_t_s = last.flow_t_s();
   const double ve = last.thrust_tf * g.mission.constants.g0_m_s2 / flow_t_s;
   const double held = ve * std::log(last.mass_t(t_s - ignition) / last.mass_t(last.cutoff_s));
   for (std::size_t k = 0; k < vd.size(); ++k) {
@@ -611,6 +611,8 @@ TEST_CASE("the guided Monte Carlo's true and navigation errors against the dispe
       CHECK(mc.truth_rms.da_m <= 0.02 * ol.da_m);
       CHECK(mc.truth_rms.de <= 0.02 * ol.de);
       const double s_m = mc.truth_rms.dr_m(1), r_m = d.nominal.r_i.norm();
+      // Twice the bar: a fourth moment's sampling spread at N = 2000 is
+      // sqrt(96 / 9 / N) = 7.3 %, so its square root's 3.7 %.
       CHECK(std::abs(mc.truth_rms.dr_m(0) / (std::sqrt(3.0) * s_m * s_m / (2 * r_m)) - 1.0) <= 2 * tol);
     }
     CHECK(std::abs(mc.dtc_rms_s / dr.dtc_s[row] - 1.0) <= tol);

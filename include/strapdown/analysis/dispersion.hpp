@@ -364,7 +364,7 @@ inline SourceDispersion vehicle_dispersion(const Missiond& m, const NodeFlight<d
   gravity_acceleration(m.gravity, m.constants, end.r_i.data(), grav.data());
   SourceDispersion out;
   const Staged& last = m.vehicle.stages.back();
-  const double mdot_kg_s = (last.total_mass_t - last.burnout_mass_t) / last.burn_s * 1e3;
+  const double mdot_kg_s = last.flow_t_s() * 1e3;
   const bool own_flow = vd.term == VehicleTerm::thrust && vd.stage + 1 == m.vehicle.stages.size();
   if (guided) {  // the law's cutoff; the propellant at the flow and from the ignition the term gives
     out.dtc_s = n.dp(2);
@@ -410,7 +410,7 @@ inline Dispersion guided_dispersion(const GuidedNominal& gn, const Guidance& gui
   const detail::FilterStates<double> fs = detail::filter_states(errors, Aiding{}, {}, m.g_sensitive_axis, f.intervals);
   const detail::NominalGains ng = detail::nominal_gains(gn, guidance, nd, std::max(step_s, gains_step_s));
   const Staged& stage = m.vehicle.stages[guidance.stages.back()];
-  const double mdot_kg_s = (stage.total_mass_t - stage.burnout_mass_t) / stage.burn_s * 1e3;
+  const double mdot_kg_s = stage.flow_t_s() * 1e3;
   // At cutoff: the navigated state's change there and the cutoff's move.
   const TransitionNode<double>& end = nd.back();
   Vector3d grav;

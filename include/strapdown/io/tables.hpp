@@ -283,6 +283,45 @@ inline TableOutput guided_monte_carlo_table(const Config& config, double step_s,
                                             dr.dtc_s.back(), o.frame)};
 }
 
+/// `--table monte-carlo` for flight f: the guided Monte Carlo for a guided
+/// config (guided_monte_carlo_table), else the samples (flown, or read from
+/// the settings' files) against the linear budget's all,total.
+template <typename Flight>
+TableOutput monte_carlo_table(const Flight& f, TableNotes& notes) {
+  const TableSettings& o = f.settings;
+  if constexpr (std::is_same_v<std::decay_t<decltype(f.trajectory)>, Missiond>)
+    if (f.config.guidance) return guided_monte_carlo_table(f.config, f.step_s, o, notes);
+  const Aiding& aiding = aiding_of(f.config, o);
+  check_aided_monte_carlo(f.config, aiding);
+  notes.vehicle_dispersions_not_drawn = !f.config.vehicle_dispersions.empty();
+  // The linear budget first: a bad frame fails before the flights.
+  const BudgetRowd linear =
+      budget(f.trajectory, f.config.instruments, f.propagator, o.frame, aiding).back();
+  const NavState<double> truth = fly_truth(f.trajectory, f.step_s);
+  const SampleRun run = sample_run(f.config, truth, o.seed, f.step_s, o.frame, aiding);
+  std::vector<MonteCarloSample> samples;
+  if (!o.samples_in.empty() || !o.samples_read.empty()) {
+    std::vector<SamplesFile> files = o.samples_read;
+    for (const std::string& path : o.samples_in) files.push_back(read_samples_csv(path));
+    samples = merge_samples(files, run);
+  } else {
+    const auto [first, end] = o.sample_range.value_or(std::pair<std::uint64_t, std::uint64_t>{0, o.samples});
+    const std::optional<TruthTrack> track = truth_track(f.config, f.trajectory, f.step_s);
+    const auto aided = aided_sampling_of(f.config, f.trajectory, aiding, f.step_s);
+    samples = monte_carlo_samples(f.trajectory, truth, f.config.instruments, o.seed, first,
+                                  std::size_t(end - first), f.step_s, o.threads,
+                                  o.progress_for("monte-carlo samples"), o.frame,
+                                  track ? &*track : nullptr, aided.get());
+  }
+  TableOutput out;
+  if (o.want_samples)
+    out.samples = monte_carlo_samples_csv(samples, run, o.sample_range ? o.sample_range->first : 0);
+  // The RMS of the samples as their file holds them (samples.hpp).
+  for (MonteCarloSample& x : samples) x = as_read_back(x, o.frame);
+  out.table = monte_carlo_csv(sample_rms(samples), linear, o.frame);
+  return out;
+}
+
 /// The registry, in the order the tables are listed. A writer takes a
 /// Flight of any trajectory and propagator.
 inline const auto& table_registry() {
@@ -362,40 +401,7 @@ inline const auto& table_registry() {
                 "every coefficient drawn from N(0, value^2), nonlinear\nflights: sample RMS against the linear "
                 "budget",
                 frame_option | samples_option | threads_option, true,
-                [](const auto& f, TableNotes& notes) {
-                  const TableSettings& o = f.settings;
-                  if constexpr (std::is_same_v<std::decay_t<decltype(f.trajectory)>, Missiond>)
-                    if (f.config.guidance) return guided_monte_carlo_table(f.config, f.step_s, o, notes);
-                  const Aiding& aiding = aiding_of(f.config, o);
-                  check_aided_monte_carlo(f.config, aiding);
-                  notes.vehicle_dispersions_not_drawn = !f.config.vehicle_dispersions.empty();
-                  // The linear budget first: a bad frame fails before the flights.
-                  const BudgetRowd linear =
-                      budget(f.trajectory, f.config.instruments, f.propagator, o.frame, aiding).back();
-                  const NavState<double> truth = fly_truth(f.trajectory, f.step_s);
-                  const SampleRun run = sample_run(f.config, truth, o.seed, f.step_s, o.frame, aiding);
-                  std::vector<MonteCarloSample> samples;
-                  if (!o.samples_in.empty() || !o.samples_read.empty()) {
-                    std::vector<SamplesFile> files = o.samples_read;
-                    for (const std::string& path : o.samples_in) files.push_back(read_samples_csv(path));
-                    samples = merge_samples(files, run);
-                  } else {
-                    const auto [first, end] = o.sample_range.value_or(std::pair<std::uint64_t, std::uint64_t>{0, o.samples});
-                    const std::optional<TruthTrack> track = truth_track(f.config, f.trajectory, f.step_s);
-                    const auto aided = aided_sampling_of(f.config, f.trajectory, aiding, f.step_s);
-                    samples = monte_carlo_samples(f.trajectory, truth, f.config.instruments, o.seed, first,
-                                                  std::size_t(end - first), f.step_s, o.threads,
-                                                  o.progress_for("monte-carlo samples"), o.frame,
-                                                  track ? &*track : nullptr, aided.get());
-                  }
-                  TableOutput out;
-                  if (o.want_samples)
-                    out.samples = monte_carlo_samples_csv(samples, run, o.sample_range ? o.sample_range->first : 0);
-                  // The RMS of the samples as their file holds them (samples.hpp).
-                  for (MonteCarloSample& x : samples) x = as_read_back(x, o.frame);
-                  out.table = monte_carlo_csv(sample_rms(samples), linear, o.frame);
-                  return out;
-                }},
+                [](const auto& f, TableNotes& notes) { return monte_carlo_table(f, notes); }},
       TableSpec{"requirements",
                 "instrument accuracy from the config's `requirements`\ntolerances: alone, balanced, and the spec's "
                 "margin",

@@ -33,6 +33,8 @@ struct Stage {
   T propellant_from_isp_t() const { return thrust_tf * burn_s / isp_s; }
   /// The burn's length: to cutoff, or to burnout.
   T burn_end_s() const { return cutoff_s > T(0) ? cutoff_s : burn_s; }
+  /// The propellant's mass flow, t/s (over burn_s).
+  T flow_t_s() const { return (total_mass_t - burnout_mass_t) / burn_s; }
   /// The mass t s after ignition, tonnes.
   T mass_t(T t) const { return total_mass_t - (total_mass_t - burnout_mass_t) * t / burn_s; }
 };
