@@ -137,4 +137,27 @@ inline double propagation_difference(const strapdown::Propagationd& other, const
   return worst;
 }
 
+/// The package `e` with each coefficient c scaled by factor(c).
+template <typename F>
+strapdown::InstrumentErrorsd scaled(const strapdown::InstrumentErrorsd& e, F factor) {
+  strapdown::InstrumentErrorsd out;
+  for (strapdown::Coefficient c : strapdown::all_coefficients()) out[c] = e[c] * factor(c);
+  return out;
+}
+
+/// The largest column / tolerance of `row` over `tol`; `which` gets its
+/// column.
+inline double worst_use(const strapdown::BudgetRowd& row, const std::vector<strapdown::Tolerance>& tol,
+                        std::size_t* which = nullptr) {
+  double worst = 0;
+  for (const strapdown::Tolerance& t : tol) {
+    const double use = strapdown::column_value(row, t.column) / t.value_si;
+    if (use > worst) {
+      worst = use;
+      if (which) *which = t.column;
+    }
+  }
+  return worst;
+}
+
 }  // namespace test

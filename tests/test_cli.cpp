@@ -918,6 +918,76 @@ TEST_CASE("dispersion: the vehicle's rows and their total in all,total", "[cli]"
   CHECK(std::stod(total["vehicle"][18]) > 10.0);  // dprop_kg: the propellant a 1-sigma vehicle needs (34 kg)
 }
 
+TEST_CASE("validation with guidance: the instruments' and the vehicle's rows, the flights short of cutoff noted",
+          "[cli]") {
+  const std::string guided = test::source_path("configs/guided_two_stage.yaml");
+  const Run r = run("--table validation --step 0.05 '" + guided + "'");
+  REQUIRE(r.status == 0);
+  const std::vector<std::string> ls = lines(r.out);
+  REQUIRE(ls.size() == 1 + (13 + 6) * 4);  // 13 instrument sources and 6 vehicle terms at 1, 10, 100, 1000 x
+  CHECK(ls[0] == strapdown::io::validation_header);
+  CHECK(ls[13 * 4 + 1].rfind("vehicle,1.thrust_pct,,1,1,", 0) == 0);
+  std::size_t nan = 0;
+  for (const std::string& l : ls) nan += l.size() > 3 && l.substr(l.size() - 3) == "nan";
+  CHECK(nan > 0);  // a stage at 100 sigma of thrust does not fly the law to cutoff
+  CHECK(r.err.find(std::to_string(nan) + " guided validation flights did not reach cutoff") != std::string::npos);
+}
+
+TEST_CASE("requirements with guidance: on the true dispersion by default, on the navigation error when asked",
+          "[cli]") {
+  // The allocations themselves are checked in tests/test_guidance.cpp; here
+  // the key's contract: the default basis of a guided config, `on`, and the
+  // refusals at the section (exit 3, nothing on stdout).
+  const std::string guided = slurp(test::source_path("configs/guided_two_stage.yaml"));
+  const std::string step = test::sanitized ? " --step 0.05" : "";
+  const auto table = [&](const std::string& name, const std::string& requirements) {
+    return run("--table requirements" + step + " '" + write_config(name, guided + requirements).string() + "'");
+  };
+  const Run by_default = table("req_guided.yaml", "requirements: {dVh_m_s: 3.0, dRv_km: 0.8, dRh_km: 14.0}\n");
+  const Run truth = table("req_true.yaml", "requirements: {on: dispersion, dVh_m_s: 3.0, dRv_km: 0.8, dRh_km: 14.0}\n");
+  const Run nav = table("req_nav.yaml", "requirements: {on: navigation, dVh_m_s: 3.0, dRv_km: 0.8, dRh_km: 14.0}\n");
+  REQUIRE(by_default.status == 0);
+  REQUIRE(nav.status == 0);
+  CHECK(lines(by_default.out).size() == 1 + 5 + 1);
+  CHECK(truth.out == by_default.out);
+  CHECK(nav.out != by_default.out);
+  // spec_scale from the other tables' totals: on the navigation error
+  // min_c T_c / budget(all,total)_c; on the true dispersion the vehicle's
+  // share comes off each tolerance in variance, sqrt(T^2 - V^2) / I with
+  // V the dispersion's vehicle,total and I the RSS of its gyro,
+  // accelerometer and alignment totals.
+  const auto totals = [&](const std::string& t) {
+    std::map<std::string, std::vector<double>> out;
+    for (const std::string& l : lines(run("--table " + t + step + " '" + test::source_path("configs/guided_two_stage.yaml") + "'").out)) {
+      const std::vector<std::string> c = cells(l);
+      if (c.size() > 6 && c[1] == "total")
+        for (std::size_t j = 6; j < c.size(); ++j) out[c[0]].push_back(std::stod(c[j]));
+    }
+    return out;
+  };
+  const std::vector<std::pair<std::size_t, double>> tol{{1, 3.0}, {3, 0.8}, {4, 14.0}};  // budget column, T
+  auto budget = totals("budget"), dispersion = totals("dispersion");
+  double nav_scale = INFINITY, true_scale = INFINITY;
+  for (const auto& [j, t] : tol) {
+    nav_scale = std::min(nav_scale, t / budget["all"][j]);
+    double inst = 0.0;
+    for (const char* g : {"gyro", "accelerometer", "alignment"}) inst += std::pow(dispersion[g][j], 2);
+    true_scale = std::min(true_scale, std::sqrt(t * t - std::pow(dispersion["vehicle"][j], 2)) / std::sqrt(inst));
+  }
+  const auto spec_scale = [](const Run& r) { return std::stod(cells(lines(r.out).back())[5]); };
+  CHECK(spec_scale(nav) == Approx(nav_scale).epsilon(1e-9));
+  CHECK(spec_scale(by_default) == Approx(true_scale).epsilon(1e-9));
+  const Run unknown = table("req_on.yaml", "requirements: {on: truth, dVh_m_s: 3.0}\n");
+  CHECK(unknown.status == 3);
+  CHECK(unknown.out.empty());
+  CHECK(unknown.err.find("requirements.on 'truth' (valid: dispersion") != std::string::npos);
+  const Run vehicle = table("req_vehicle.yaml", "requirements: {dVh_m_s: 3.0, dRh_km: 10.0}\n");
+  CHECK(vehicle.status == 3);
+  CHECK(vehicle.out.empty());
+  CHECK(vehicle.err.find("req_vehicle.yaml:") != std::string::npos);
+  CHECK(vehicle.err.find("the vehicle's dispersions alone give dRh_km 13.4") != std::string::npos);
+}
+
 TEST_CASE("monte-carlo with guidance: the guided vehicle's true and navigation rows, the samples out of propellant "
           "on stderr",
           "[cli]") {

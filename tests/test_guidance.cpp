@@ -523,6 +523,108 @@ TEST_CASE("guided, the vehicle's own dispersions are flown out of the targeted q
   }
 }
 
+TEST_CASE("guided validation: each source's linear true dispersion against the nonlinear guided flight at 1 x",
+          "[physics]") {
+  // guided_validation against the linear dispersion it scales: at 1 x the
+  // instruments' rows within 1e-3 (the issue's bar) but where the linear
+  // model is zero; there the flight must move at second order only (100 x
+  // from 10 x to 100 x). The vehicle's at 1 sigma within 5 % (their
+  // second order at 1 sigma: 0.45 % to 4.2 %, the pitch misalignment's
+  // largest because the law leaves little of its first order; the linear
+  // terms themselves are checked at 0.01 sigma above).
+  const io::Config& cfg = guided_config();
+  const Guidance& gd = *cfg.guidance;
+  const double step_s = test::flight_step(0.05);
+  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const std::vector<double> scales{1, 10, 100};
+  const std::vector<ValidationRow> rows =
+      guided_validation(g, cfg.mission(), gd, cfg.instruments, cfg.vehicle_dispersions, step_s, scales);
+  const std::size_t n = sources(cfg.instruments).size();
+  REQUIRE(rows.size() == (n + cfg.vehicle_dispersions.size()) * scales.size());
+  double largest = 0.0;
+  for (const ValidationRow& r : rows) largest = std::max(largest, r.linear_dr_m / r.scale);
+  std::size_t quadratic = 0;
+  for (std::size_t i = 0; i < rows.size(); i += scales.size()) {
+    const ValidationRow& one = rows[i];
+    INFO((one.vehicle ? one.vehicle_name : std::string(info(one.source.coefficient).key)) << " axis "
+         << one.source.axis << ": linear dR " << one.linear_dr_m << " m, nonlinear " << one.nonlinear_dr_m
+         << " m, rel_diff " << one.rel_diff << "; at 10 x " << rows[i + 1].nonlinear_dr_m << ", 100 x "
+         << rows[i + 2].nonlinear_dr_m);
+    if (one.vehicle) {
+      CHECK(one.rel_diff <= 0.05);
+    } else if (one.linear_dr_m > 1e-6 * largest) {
+      CHECK(one.rel_diff <= 1e-3);
+    } else if (one.nonlinear_dr_m > 0.0) {  // the y bias: 1.6 mm at 1 x, no first order
+      ++quadratic;
+      CHECK(rows[i + 2].nonlinear_dr_m / rows[i + 1].nonlinear_dr_m == Approx(100.0).epsilon(0.05));
+    } else {
+      CHECK(one.nonlinear_dv_m_s == 0.0);  // a roll or yaw scale factor does nothing on this flight
+    }
+  }
+  CHECK(quadratic == 1);
+}
+
+TEST_CASE("guided requirements: allocations on the true dispersion meet the tolerances beside the vehicle's",
+          "[physics]") {
+  // The inverse problem on the orbit reached: each allocation is flown
+  // again through the guided linear dispersion (instruments at the
+  // allocated values, the vehicle's dispersions as configured) and its
+  // all,total, the vehicle's share included, must meet the tolerances
+  // with the tightest exactly. A wrong share for the vehicle (none, or
+  // subtracted in sigma rather than in variance) fails this.
+  const io::Config& cfg = guided_config();
+  const Guidance& gd = *cfg.guidance;
+  const double step_s = test::flight_step(0.05);
+  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const auto rows_at = [&](const InstrumentErrorsd& e) {
+    return dispersion_rows(g.mission, e, guided_dispersion(g, gd, e, step_s, 1.0, cfg.vehicle_dispersions),
+                           Frame::local, &g.mission.vehicle, cfg.vehicle_dispersions)
+        .rows;
+  };
+  // dVh is targeted (the navigation error's 3.8 m/s), dRh is not (13.4 km,
+  // nearly all the vehicle's): both bind for some coefficient.
+  const std::vector<Tolerance> tol{{1, 3.0}, {3, 800.0}, {4, 14.0e3}};
+  const std::vector<BudgetRowd> rows = rows_at(cfg.instruments);
+  const Requirements req = requirements(cfg.instruments, rows, tol);
+  REQUIRE(req.rows.size() == 5);
+  const auto allocation = [&](auto value) {
+    return test::scaled(cfg.instruments, [&](Coefficient c) {
+      for (const RequirementRow& r : req.rows)
+        if (r.coefficient == c) return std::isfinite(value(r)) ? value(r) / r.configured : 1.0;
+      return 0.0;
+    });
+  };
+  std::size_t which = 99;
+  CHECK(test::worst_use(rows_at(allocation([](const RequirementRow& r) { return r.balanced; })).back(), tol) ==
+        Approx(1.0).epsilon(1e-9));
+  for (const RequirementRow& r : req.rows) {
+    INFO(info(r.coefficient).name << " alone_max " << r.alone_max << " binding " << columns()[r.binding].name);
+    if (!std::isfinite(r.alone_max)) {  // moves no tolerated column (e1 on x: out of the plane alone)
+      const BudgetRowd& row = *std::find_if(rows.begin(), rows.end(), [&](const BudgetRowd& x) {
+        return !x.total && x.group != Group::vehicle && x.term == r.coefficient;
+      });
+      CHECK(test::worst_use(row, tol) == 0.0);
+      continue;
+    }
+    const InstrumentErrorsd alone = allocation([&](const RequirementRow& x) {
+      return x.coefficient == r.coefficient ? x.alone_max : 0.0;
+    });
+    CHECK(test::worst_use(rows_at(alone).back(), tol, &which) == Approx(1.0).epsilon(1e-9));
+    CHECK(which == r.binding);
+  }
+  const InstrumentErrorsd spec = test::scaled(cfg.instruments, [&](Coefficient) { return req.spec_scale; });
+  CHECK(test::worst_use(rows_at(spec).back(), tol, &which) == Approx(1.0).epsilon(1e-9));
+  CHECK(which == req.spec_binding);
+  // The vehicle alone past a tolerance leaves the instruments nothing.
+  const std::vector<Tolerance> tight{{4, 10.0e3}};
+  try {
+    requirements(cfg.instruments, rows, tight);
+    FAIL("a tolerance below the vehicle's own dispersion was accepted");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("dRh_km") != std::string::npos);
+  }
+}
+
 namespace {
 // Column by column |rms / linear - 1| <= tol, but for the memo's dH and E
 // (a row's E is the memo's formula at the row's RSS components, not an RMS

@@ -15,26 +15,6 @@ std::vector<Tolerance> memo_like() {
   return {{0, 5.0}, {1, 5.0}, {2, 10.0}, {3, 2.0e3}, {6, 5.0e3}};
 }
 
-/// The package with every coefficient k scaled by factor(k).
-template <typename F>
-InstrumentErrorsd scaled(const InstrumentErrorsd& e, F factor) {
-  InstrumentErrorsd out;
-  for (Coefficient c : all_coefficients()) out[c] = e[c] * factor(c);
-  return out;
-}
-
-double worst_use(const BudgetRowd& total, const std::vector<Tolerance>& tol, std::size_t* which = nullptr) {
-  double worst = 0;
-  for (const Tolerance& t : tol) {
-    const double use = column_value(total, t.column) / t.value_si;
-    if (use > worst) {
-      worst = use;
-      if (which) *which = t.column;
-    }
-  }
-  return worst;
-}
-
 }  // namespace
 
 TEST_CASE("requirements: balanced, alone and spec-scale allocations meet the tolerances", "[physics]") {
@@ -45,30 +25,30 @@ TEST_CASE("requirements: balanced, alone and spec-scale allocations meet the tol
   REQUIRE(req.rows.size() == 7);  // the memo's seven configured coefficients
 
   // The balanced allocation: every tolerance met, the tightest exactly.
-  const auto balanced = scaled(cfg.instruments, [&](Coefficient c) {
+  const auto balanced = test::scaled(cfg.instruments, [&](Coefficient c) {
     for (const RequirementRow& r : req.rows)
       if (r.coefficient == c) return r.balanced / r.configured;
     return 0.0;
   });
   const BudgetRowd total = budget(m, balanced, cfg.integration.step_s).back();
-  CHECK(worst_use(total, tol) == Approx(1.0).epsilon(1e-9));
+  CHECK(test::worst_use(total, tol) == Approx(1.0).epsilon(1e-9));
 
   // Each coefficient alone at alone_max meets its binding tolerance exactly.
   for (const RequirementRow& r : req.rows) {
     INFO(info(r.coefficient).name << " alone_max " << r.alone_max << " binding " << columns()[r.binding].name);
     CHECK(r.balanced < r.alone_max);
-    const auto alone = scaled(cfg.instruments, [&](Coefficient c) {
+    const auto alone = test::scaled(cfg.instruments, [&](Coefficient c) {
       return c == r.coefficient ? r.alone_max / r.configured : 0.0;
     });
     std::size_t which = 99;
-    CHECK(worst_use(budget(m, alone, cfg.integration.step_s).back(), tol, &which) == Approx(1.0).epsilon(1e-9));
+    CHECK(test::worst_use(budget(m, alone, cfg.integration.step_s).back(), tol, &which) == Approx(1.0).epsilon(1e-9));
     CHECK(which == r.binding);
   }
 
   // The whole spec times F meets the binding tolerance exactly.
   std::size_t which = 99;
-  const auto spec = scaled(cfg.instruments, [&](Coefficient) { return req.spec_scale; });
-  CHECK(worst_use(budget(m, spec, cfg.integration.step_s).back(), tol, &which) == Approx(1.0).epsilon(1e-9));
+  const auto spec = test::scaled(cfg.instruments, [&](Coefficient) { return req.spec_scale; });
+  CHECK(test::worst_use(budget(m, spec, cfg.integration.step_s).back(), tol, &which) == Approx(1.0).epsilon(1e-9));
   CHECK(which == req.spec_binding);
   // The memo's all-instruments dH is 11.1 km against 5 km allowed: F < 1.
   CHECK(req.spec_scale < 1.0);

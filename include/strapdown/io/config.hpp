@@ -7,6 +7,7 @@
 #include "strapdown/analysis/aiding.hpp"
 #include "strapdown/analysis/columns.hpp"
 #include "strapdown/analysis/guidance.hpp"
+#include "strapdown/analysis/requirements.hpp"
 #include "strapdown/analysis/target.hpp"
 #include "strapdown/errors.hpp"
 #include "strapdown/instruments/instrument_errors.hpp"
@@ -108,6 +109,10 @@ struct Config {
   Aiding aiding;
   Integration integration;
   std::vector<Tolerance> requirements;  ///< `requirements:`, SI; empty when absent
+  /// `requirements.on`: what the tolerances bound; absent, the dispersion
+  /// with `guidance` and the navigation error without (requirement_basis).
+  std::optional<RequirementBasis> requirements_on;
+  int requirements_line = 0, requirements_column = 0;  ///< where `requirements:` is
   /// `targeting:`, solved before any table (the front end) and not by the reader.
   std::optional<Targeting> targeting;
   /// `guidance:` (nominal/guidance_law.hpp), flown before any table (the
@@ -151,6 +156,12 @@ struct Config {
   /// The time of injection of whichever nominal the config flies.
   double injection_time_s() const { return visit([](const auto& traj) { return strapdown::injection_time_s(traj); }); }
   double start_time_s() const { return trajectory() ? trajectory()->samples().front().t_s : 0.0; }
+  /// What the requirements' tolerances bound: `requirements.on`, else the
+  /// true dispersion for a guided vehicle and the navigation error for any
+  /// other.
+  RequirementBasis requirement_basis() const {
+    return requirements_on.value_or(guidance ? RequirementBasis::dispersion : RequirementBasis::navigation);
+  }
 };
 
 /// Most RK4 steps a config may ask for (about a minute of budget time).
@@ -1142,19 +1153,27 @@ inline std::vector<std::size_t> read_program(const Reader& rd, const YAML::Node&
   return program_at;
 }
 
-/// `requirements:`, each tolerance in SI.
-inline std::vector<Tolerance> read_requirements(const Reader& rd, const YAML::Node& req) {
+/// `requirements:`: each tolerance in SI into cfg.requirements, and `on`.
+inline void read_requirements(const Reader& rd, const YAML::Node& req, Config& cfg) {
   rd.expect_map(req, "requirements");
-  std::vector<std::string> names;
+  std::vector<std::string> names{"on"};
   for (const ColumnInfo& c : columns()) names.push_back(c.name);
   rd.only_keys(req, "requirements", names);
-  std::vector<Tolerance> requirements;
+  cfg.requirements_line = line_of(req);
+  cfg.requirements_column = column_of(req);
+  if (const YAML::Node on = req["on"]) {
+    const std::string v = rd.text(on, "requirements.on");
+    if (v == "navigation") cfg.requirements_on = RequirementBasis::navigation;
+    else if (v == "dispersion") cfg.requirements_on = RequirementBasis::dispersion;
+    else rd.fail(on, "unknown requirements.on '" + v + "' (valid: dispersion, the true state's; navigation, the "
+                     "navigation error's)");
+  }
+  std::vector<Tolerance>& requirements = cfg.requirements;
   for (std::size_t c = 0; c < columns().size(); ++c)
     if (const YAML::Node v = req[columns()[c].name])
       requirements.push_back(
           {c, rd.positive(v, std::string("requirements.") + columns()[c].name, 1e12) * columns()[c].si_per_unit});
   if (requirements.empty()) rd.fail(req, "'requirements' must give at least one tolerance");
-  return requirements;
 }
 /// A schedule of `aiding.<sensor>` (interval_s, windows) inside the flight
 /// [t0, tf].
@@ -1293,7 +1312,7 @@ STRAPDOWN_IO_INLINE Config parse_config(const std::string& yaml_text, const std:
   if (const YAML::Node ins = root["instruments"]) detail::read_instruments(rd, ins, cfg);
   // The file's units (instrument_errors.hpp: CoefficientInfo::unit) to SI.
   cfg.instruments = from_config_units(cfg.instruments, cfg.constants().g0_m_s2);
-  if (const YAML::Node req = root["requirements"]) cfg.requirements = detail::read_requirements(rd, req);
+  if (const YAML::Node req = root["requirements"]) detail::read_requirements(rd, req, cfg);
   if (const YAML::Node aid = root["aiding"])
     cfg.aiding = detail::read_aiding(rd, aid, cfg.start_time_s(), cfg.injection_time_s(), cfg.instruments);
 

@@ -191,9 +191,13 @@ inline std::string covariance_csv(const Matrix6<double>& P, Frame frame = Frame:
 inline std::string validation_csv(const std::vector<ValidationRow>& rows) {
   std::string out = std::string(validation_header) + "\n";
   for (const ValidationRow& r : rows) {
-    const CoefficientInfo& c = info(r.source.coefficient);
-    out += std::string(group_name(c.group)) + "," + c.name + "," + axis_label(r.source);
-    out += "," + format_in_unit(r.source.value, r.si_per_unit);
+    if (r.vehicle) {
+      out += "vehicle," + csv_text(r.vehicle_name) + ",," + format_in_unit(r.vehicle->sigma, r.si_per_unit);
+    } else {
+      const CoefficientInfo& c = info(r.source.coefficient);
+      out += std::string(group_name(c.group)) + "," + c.name + "," + axis_label(r.source);
+      out += "," + format_in_unit(r.source.value, r.si_per_unit);
+    }
     detail::cells(out, {r.scale, r.linear_dr_m, r.linear_dv_m_s, r.nonlinear_dr_m, r.nonlinear_dv_m_s, r.rel_diff});
     out += '\n';
   }
@@ -245,7 +249,8 @@ inline std::string requirements_csv(const Requirements& req) {
     const CoefficientInfo& c = info(r.coefficient);
     out += std::string(group_name(c.group)) + "," + c.name + "," + c.unit;
     for (double x : {r.configured, r.alone_max, r.balanced}) out += "," + format_in_unit(x, r.si_per_unit);
-    out += std::string(",") + columns()[r.binding].name + "\n";
+    // No binding column for a coefficient that moves no tolerated column.
+    out += std::string(",") + (std::isfinite(r.alone_max) ? columns()[r.binding].name : "") + "\n";
   }
   out += "all,spec_scale,,,," + format_number(req.spec_scale) + "," + columns()[req.spec_binding].name + "\n";
   return out;

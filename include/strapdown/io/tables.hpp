@@ -211,6 +211,8 @@ struct TableNotes {
   bool vehicle_dispersions_not_drawn = false;
   /// A guided Monte Carlo's samples and how many ran out of propellant.
   std::optional<std::pair<std::size_t, std::size_t>> guided_samples;
+  /// The guided validation's flights that did not reach cutoff (NaN rows).
+  std::size_t validation_unfinished = 0;
 };
 
 /// The true dispersion of `config`'s deterministic coefficients on
@@ -249,6 +251,44 @@ DispersionRows dispersion_rows_of(const Config& config, const Trajectory& trajec
     return dispersion_rows(trajectory, config.instruments, d, frame);
 }
 
+/// The vehicle a guided config's flights start from (fly_guided's base):
+/// its guided nominal's, the last guided stage without the law's cutoff
+/// (the program before the guided stages is the config's).
+inline Missiond guided_base(const Config& config) {
+  Missiond base = config.guided->mission;
+  base.vehicle.stages[config.guidance->stages.back()].cutoff_s = 0.0;
+  return base;
+}
+
+/// `--table validation` for flight f: each source's linear prediction
+/// against the nonlinear flight at 1, 10, 100 and 1000 x. With guidance,
+/// the true dispersion at cutoff against the nonlinear guided flight, the
+/// vehicle dispersions included (guided_validation); else the navigation
+/// error against the computer's equations (validation).
+/// @throws ConfigError with guidance for a package with random terms.
+template <typename Flight>
+TableOutput validation_table(const Flight& f, TableNotes& notes) {
+  const TableSettings& o = f.settings;
+  const Config& c = f.config;
+  const std::vector<double> scales{1, 10, 100, 1000};
+  if constexpr (std::is_same_v<std::decay_t<decltype(f.trajectory)>, Missiond>) {
+    if (c.guidance) {
+      if (!random_terms(c.instruments).empty())
+        throw ConfigError(c.path, 0, 0,
+                          "the validation table with guidance carries the deterministic coefficients only; this "
+                          "package has random terms (not yet flown with the guidance)");
+      const std::vector<ValidationRow> rows =
+          guided_validation(*c.guided, guided_base(c), *c.guidance, c.instruments, c.vehicle_dispersions, f.step_s,
+                            scales, o.threads, o.progress_for("validation flights"));
+      notes.validation_unfinished = std::size_t(
+          std::count_if(rows.begin(), rows.end(), [](const ValidationRow& r) { return std::isnan(r.rel_diff); }));
+      return TableOutput{validation_csv(rows)};
+    }
+  }
+  return TableOutput{validation_csv(validation(f.trajectory, c.instruments, f.propagator, f.step_s, scales, o.threads,
+                                               o.progress_for("validation flights")))};
+}
+
 /// `--table monte-carlo` of a guided config (config.guided flown): the
 /// guided Monte Carlo (analysis/guided_monte_carlo.hpp) of the settings'
 /// samples, its true error's RMS against the dispersion's all,total and
@@ -270,8 +310,7 @@ inline TableOutput guided_monte_carlo_table(const Config& config, double step_s,
                       "the guided Monte Carlo draws the deterministic coefficients only; this package has random "
                       "terms (not yet flown with the guidance)");
   const GuidedNominal& gn = *config.guided;
-  Missiond base = gn.mission;  // the program before the guided stages is the config's; the cutoff the law's
-  base.vehicle.stages[config.guidance->stages.back()].cutoff_s = 0.0;
+  const Missiond base = guided_base(config);
   const GuidedMonteCarlo mc =
       guided_monte_carlo(gn, base, *config.guidance, config.instruments, config.vehicle_dispersions, o.seed, 0,
                          o.samples, step_s, o.threads, o.progress_for("guided monte-carlo samples"), o.frame);
@@ -320,6 +359,30 @@ TableOutput monte_carlo_table(const Flight& f, TableNotes& notes) {
   for (MonteCarloSample& x : samples) x = as_read_back(x, o.frame);
   out.table = monte_carlo_csv(sample_rms(samples), linear, o.frame);
   return out;
+}
+
+/// `--table requirements` for flight f: the allocations that meet the
+/// config's tolerances on its requirement_basis(): the budget's navigation
+/// error, or the true dispersion (dispersion_of, RK4 at the step), whose
+/// vehicle rows are the vehicle's and leave the instruments the rest.
+/// @throws ConfigError without tolerances, or at `requirements` when the
+/// vehicle's dispersions alone reach one.
+template <typename Flight>
+TableOutput requirements_table(const Flight& f) {
+  const Config& c = f.config;
+  if (c.requirements.empty())
+    throw ConfigError(c.path, 0, 0,
+                      "the requirements table needs a 'requirements' section of tolerances, "
+                      "e.g. requirements: {dVv_m_s: 5.0, dH_km: 5.0}");
+  if (c.requirement_basis() == RequirementBasis::navigation)
+    return TableOutput{requirements_csv(requirements(f.trajectory, c.instruments, c.requirements, f.propagator))};
+  const Dispersion d = dispersion_of(c, f.trajectory, f.step_s);
+  const DispersionRows rows = dispersion_rows_of(c, f.trajectory, d, Frame::local);
+  try {
+    return TableOutput{requirements_csv(requirements(c.instruments, rows.rows, c.requirements))};
+  } catch (const InputError& e) {
+    throw ConfigError(c.path, c.requirements_line, c.requirements_column, "requirements: " + e.message);
+  }
 }
 
 /// The registry, in the order the tables are listed. A writer takes a
@@ -390,13 +453,10 @@ inline const auto& table_registry() {
                 0u, true, nullptr},  // solved before any flight (the front end's run)
       TableSpec{"validation",
                 "linear prediction against the nonlinear navigation\nequations, each source at 1, 10, 100, 1000 x "
-                "its value",
+                "its value\n(with `guidance`: the true dispersion against the\nguided flight, vehicle terms "
+                "included)",
                 threads_option, true,
-                [](const auto& f, TableNotes&) {
-                  return TableOutput{validation_csv(validation(f.trajectory, f.config.instruments, f.propagator,
-                                                               f.step_s, {1, 10, 100, 1000}, f.settings.threads,
-                                                               f.settings.progress_for("validation flights")))};
-                }},
+                [](const auto& f, TableNotes& notes) { return validation_table(f, notes); }},
       TableSpec{"monte-carlo",
                 "every coefficient drawn from N(0, value^2), nonlinear\nflights: sample RMS against the linear "
                 "budget",
@@ -404,16 +464,9 @@ inline const auto& table_registry() {
                 [](const auto& f, TableNotes& notes) { return monte_carlo_table(f, notes); }},
       TableSpec{"requirements",
                 "instrument accuracy from the config's `requirements`\ntolerances: alone, balanced, and the spec's "
-                "margin",
+                "margin\n(with `guidance`: on the true dispersion)",
                 0u, false,
-                [](const auto& f, TableNotes&) {
-                  if (f.config.requirements.empty())
-                    throw ConfigError(f.config.path, 0, 0,
-                                      "the requirements table needs a 'requirements' section of tolerances, "
-                                      "e.g. requirements: {dVv_m_s: 5.0, dH_km: 5.0}");
-                  return TableOutput{requirements_csv(
-                      requirements(f.trajectory, f.config.instruments, f.config.requirements, f.propagator))};
-                }},
+                [](const auto& f, TableNotes&) { return requirements_table(f); }},
       TableSpec{"phases", "signed contribution of each coefficient during each\nstage burn and coast", frame_option,
                 false,
                 [](const auto& f, TableNotes&) {
@@ -475,6 +528,10 @@ inline std::vector<std::string> warnings(const TableNotes& notes) {
     out.push_back("guided Monte Carlo: " + std::to_string(g->second) + " of " + std::to_string(g->first) +
                   " samples ran out of propellant before cutoff" +
                   (g->second ? " (left out of the rows: past burnout the model would burn on)" : ""));
+  if (notes.validation_unfinished)
+    out.push_back("warning: " + std::to_string(notes.validation_unfinished) +
+                  " guided validation flights did not reach cutoff (the law failed or the propellant ran out): "
+                  "their nonlinear columns are nan");
   if (notes.vehicle_dispersions_not_drawn)
     out.push_back("warning: the Monte Carlo does not yet draw 'vehicle_dispersions': its samples fly the nominal "
                   "vehicle, and its rows are the navigation errors, which a vehicle dispersion moves at second order "
@@ -742,7 +799,8 @@ STRAPDOWN_IO_INLINE TableOutput make_table(const Config& config, const TableRequ
 #endif
   // The random terms' covariance and the aided filter are RK4 whatever the integrator.
   if (method == "rk4" || table->flies_rk4 || !random_terms(cfg.instruments).empty() ||
-      aiding_of(cfg, request.settings).any())
+      aiding_of(cfg, request.settings).any() ||
+      (request.table == "requirements" && cfg.requirement_basis() == RequirementBasis::dispersion))
     check_step(cfg, step_s);
   const auto with = [&](const auto& propagator) {
     return cfg.visit([&](const auto& trajectory) {
