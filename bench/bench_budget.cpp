@@ -274,4 +274,65 @@ BENCHMARK_CAPTURE(make_table, budget, "budget")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(make_table, per_source, "per-source")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(make_table, monte_carlo, "monte-carlo")->Unit(benchmark::kMillisecond);
 
+// The guided vehicle (configs/guided_two_stage.yaml, its step 0.01 s),
+// side by side in one run: its guided nominal; the budget of that nominal
+// flown as a program (the unguided budget of the same vehicle) and with
+// the guidance (make_table: the guided nominal flown first); the
+// dispersion with the law in the loop, given the nominal and as a table;
+// and the guided Monte Carlo on two threads (samples/s).
+namespace {
+const io::Config& guided() {
+  static const io::Config cfg =
+      io::load_config(std::string(STRAPDOWN_SOURCE_DIR) + "/configs/guided_two_stage.yaml");
+  return cfg;
+}
+const GuidedNominal& guided_flown() {
+  static const GuidedNominal g = guided_nominal(guided().mission(), *guided().guidance, guided().integration.step_s);
+  return g;
+}
+}  // namespace
+
+static void guided_nominal_flight(benchmark::State& state) {
+  for (auto _ : state)
+    benchmark::DoNotOptimize(guided_nominal(guided().mission(), *guided().guidance, guided().integration.step_s));
+}
+BENCHMARK(guided_nominal_flight)->Unit(benchmark::kMillisecond);
+
+static void guided_vehicle_budget_unguided(benchmark::State& state) {
+  const Rk4Propagatord rk4{guided().integration.step_s};
+  for (auto _ : state) benchmark::DoNotOptimize(budget(guided_flown().mission, guided().instruments, rk4));
+}
+BENCHMARK(guided_vehicle_budget_unguided)->Unit(benchmark::kMillisecond);
+
+static void guided_dispersion_of_nominal(benchmark::State& state) {
+  const io::Config& c = guided();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        guided_dispersion(guided_flown(), *c.guidance, c.instruments, c.integration.step_s, 1.0, c.vehicle_dispersions));
+}
+BENCHMARK(guided_dispersion_of_nominal)->Unit(benchmark::kMillisecond);
+
+static void guided_table(benchmark::State& state, const char* name) {
+  io::TableRequest request;
+  request.table = name;
+  for (auto _ : state) {
+    io::TableNotes notes;
+    benchmark::DoNotOptimize(io::make_table(guided(), request, notes));
+  }
+}
+BENCHMARK_CAPTURE(guided_table, budget, "budget")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(guided_table, dispersion, "dispersion")->Unit(benchmark::kMillisecond);
+
+static void guided_monte_carlo_samples(benchmark::State& state) {
+  const io::Config& c = guided();
+  Missiond base = guided_flown().mission;
+  base.vehicle.stages[c.guidance->stages.back()].cutoff_s = 0.0;
+  const std::size_t n = 32;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(guided_monte_carlo(guided_flown(), base, *c.guidance, c.instruments,
+                                                c.vehicle_dispersions, 1, 0, n, c.integration.step_s, 2));
+  state.counters["samples_per_s"] = benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(guided_monte_carlo_samples)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 BENCHMARK_MAIN();

@@ -103,13 +103,33 @@ struct GuidedState {
   double thrust_scale = 1.0;
 };
 
+/// The great circle from unit d0 to unit d1: its point a fraction s of the
+/// way, (sin((1 - s) angle) d0 + sin(s angle) d1) / sin(angle). The angle
+/// and its sine are taken once for the many points a cycle needs, and a
+/// sine whose argument is 0, the angle or the other one's is not taken
+/// again (the cycle's ends and middle: the same bits, fewer sines).
+class Slerp {
+ public:
+  Slerp(const Vector3d& d0, const Vector3d& d1)
+      : d0_(d0), d1_(d1), angle_(std::atan2(d0.cross(d1).norm(), d0.dot(d1))),
+        sin_angle_(angle_ < 1e-12 ? 0.0 : std::sin(angle_)) {}
+  Vector3d operator()(double s) const {
+    if (angle_ < 1e-12) return d0_;
+    const double x0 = (1.0 - s) * angle_, x1 = s * angle_;
+    const double s0 = sine(x0), s1 = x1 == x0 ? s0 : sine(x1);
+    return (s0 * d0_ + s1 * d1_) / sin_angle_;
+  }
+
+ private:
+  double sine(double x) const { return x == angle_ ? sin_angle_ : x == 0.0 ? 0.0 : std::sin(x); }
+
+  Vector3d d0_, d1_;
+  double angle_, sin_angle_;
+};
+
 /// The point a fraction s of the way along the great circle from unit d0
 /// to unit d1.
-inline Vector3d slerp(const Vector3d& d0, const Vector3d& d1, double s) {
-  const double angle = std::atan2(d0.cross(d1).norm(), d0.dot(d1));
-  if (angle < 1e-12) return d0;
-  return (std::sin((1.0 - s) * angle) * d0 + std::sin(s * angle) * d1) / std::sin(angle);
-}
+inline Vector3d slerp(const Vector3d& d0, const Vector3d& d1, double s) { return Slerp(d0, d1)(s); }
 
 /// The cutoff's radius, speed and radial speed less the target's.
 inline Vector3d guidance_residual(const Vector3d& r, const Vector3d& v, const GuidanceTarget& target) {
@@ -154,14 +174,16 @@ inline Vector6<double> predict_cutoff(const Missiond& m, const SteeringPlan& pla
     const Vector3d d1 = plan.direction(tj + cycle_s);
     const int n = std::max(1, int(std::ceil((end - tj) / step_s - 1e-9)));
     const double h = (end - tj) / n;
-    const auto dir = [&](double t) { return slerp(d0, d1, (t - tj) / cycle_s); };
+    const Slerp arc(d0, d1);
+    const auto dir = [&](double t) { return arc((t - tj) / cycle_s); };
     for (int k = 0; k < n; ++k) {
       const double t = tj + k * h;
       const Vector3d a1 = accel(t, r, dir(t));
       const Vector3d r2 = r + h / 2 * v, v2 = v + h / 2 * a1;
-      const Vector3d a2 = accel(t + h / 2, r2, dir(t + h / 2));
+      const Vector3d mid = dir(t + h / 2);
+      const Vector3d a2 = accel(t + h / 2, r2, mid);
       const Vector3d r3 = r + h / 2 * v2, v3 = v + h / 2 * a2;
-      const Vector3d a3 = accel(t + h / 2, r3, dir(t + h / 2));
+      const Vector3d a3 = accel(t + h / 2, r3, mid);
       const Vector3d r4 = r + h * v3, v4 = v + h * a3;
       const Vector3d a4 = accel(t + h, r4, dir(t + h));
       r += h / 6 * (v + 2 * (v2 + v3) + v4);
