@@ -374,10 +374,11 @@ TEST_CASE("guided, each source's true dispersion misses the targets by minus its
     INFO("source " << k << " (" << info(srcs[k].coefficient).key << " axis " << srcs[k].axis << ")");
     CHECK(std::abs(x.dr_i.dot(u) + n.dr_i.dot(u)) <= 2e-3 * n.dr_i.norm() + 1e-6);
     CHECK(std::abs(x.dv_i.dot(w) + n.dv_i.dot(w)) <= 2e-3 * n.dv_i.norm() + 1e-9);
-    // The radial speed, but for what the held terminal steering lets an
-    // accelerometer bias across the thrust add to the navigated one: at
-    // most the bias times terminal_s (5e-3 m/s for 1e-4 g over 5 s).
-    const double terminal = srcs[k].coefficient == Coefficient::bias ? srcs[k].value * cfg.guidance->terminal_s : 0.0;
+    // The radial speed, but for what the held steering of the last cycles
+    // lets an accelerometer bias across the thrust add to the navigated
+    // one: at most the bias times the time from the last solve of the
+    // pitch to cutoff, under two cycles (2e-3 m/s for 1e-4 g).
+    const double terminal = srcs[k].coefficient == Coefficient::bias ? srcs[k].value * 2 * cfg.guidance->cycle_s : 0.0;
     CHECK(std::abs(x.dv_i.dot(u) + turn * x.dr_i.dot(h) + n.dv_i.dot(u) + turn * n.dr_i.dot(h)) <=
           2e-3 * (n.dv_i.norm() + turn * n.dr_i.norm()) + terminal + 1e-9);
     untargeted = std::max(untargeted, std::abs(x.dr_i.dot(h) + n.dr_i.dot(h)) / (scale + 1e-30));
@@ -488,13 +489,14 @@ TEST_CASE("guided, the vehicle's own dispersions are flown out of the targeted q
   const auto targeted = [&](const SourceDispersion& s) {
     return Vector3d(s.truth.dr_i.dot(u), s.truth.dv_i.dot(w), s.truth.dv_i.dot(u) + turn * s.truth.dr_i.dot(h));
   };
-  // What the held terminal steering leaves of a pitch misalignment: the
-  // thrust's tilt sigma times the velocity it adds from the last full
-  // solve t_s to cutoff, by the rocket equation ve ln(m(t_s) / m(t_c)).
+  // What the law leaves of a pitch misalignment: the thrust's tilt sigma
+  // times the velocity it adds from the last solve of the pitch a (the
+  // last cycle t_s with more than a cycle to go) to cutoff, by the rocket
+  // equation ve ln(m(t_s) / m(t_c)).
   const Staged& last = g.mission.vehicle.stages.back();
   const double ignition = g.cutoff_s - last.cutoff_s;
   double t_s = g.first_cycle_s;
-  while (g.cutoff_s - (t_s + gd.cycle_s) > gd.terminal_s) t_s += gd.cycle_s;
+  while (g.cutoff_s - (t_s + gd.cycle_s) > gd.cycle_s) t_s += gd.cycle_s;
   const double flow_t_s = last.flow_t_s();
   const double ve = last.thrust_tf * g.mission.constants.g0_m_s2 / flow_t_s;
   const double held = ve * std::log(last.mass_t(t_s - ignition) / last.mass_t(last.cutoff_s));
@@ -509,11 +511,11 @@ TEST_CASE("guided, the vehicle's own dispersions are flown out of the targeted q
       case VehicleTerm::isp:  // the law senses the thrust: flown out to 1e-4 (the goal's 0.1 %: 5e-5 at most)
         for (int i = 0; i < 3; ++i) CHECK(std::abs(closed(i)) <= 1e-4 * std::abs(free(i)));
         break;
-      case VehicleTerm::pitch_misalignment:  // the law cannot see a tilt: it steers it out until its terminal phase
-        CHECK(std::abs(closed(0)) <= 2e-3 * std::abs(free(0)));
+      case VehicleTerm::pitch_misalignment:  // the law cannot see a tilt: it steers it out up to its last cycle
+        CHECK(std::abs(closed(0)) <= 1e-3 * std::abs(free(0)));
         CHECK(std::abs(closed(1)) <= 1e-3 * std::abs(free(1)));
         CHECK(std::abs(std::abs(closed(2)) - vd[k].sigma * held) <= 0.02 * vd[k].sigma * held);
-        CHECK(std::abs(closed(2)) > 0.02 * std::abs(free(2)));  // the issue's 2 % bar is not met here (4.7 %)
+        CHECK(std::abs(closed(2)) <= 0.02 * std::abs(free(2)));  // the issue's bar (0.99 % here)
         break;
       case VehicleTerm::yaw_misalignment:  // out of the plane: nothing targeted moves, the plane is not steered
         CHECK(closed.norm() <= 1e-9 * std::abs(d.vehicle[k].truth.dr_i.dot(n)));
@@ -529,7 +531,7 @@ TEST_CASE("guided validation: each source's linear true dispersion against the n
   // instruments' rows within 1e-3 (the issue's bar) but where the linear
   // model is zero; there the flight must move at second order only (100 x
   // from 10 x to 100 x). The vehicle's at 1 sigma within 5 % (their
-  // second order at 1 sigma: 0.45 % to 4.2 %, the pitch misalignment's
+  // second order at 1 sigma: 0.45 % to 2.4 %, the pitch misalignment's
   // largest because the law leaves little of its first order; the linear
   // terms themselves are checked at 0.01 sigma above).
   const io::Config& cfg = guided_config();

@@ -15,7 +15,9 @@
 /// a the thrust acceleration, df_b the accelerometers' error. At each cycle
 /// boundary t_j the law's plan p = (a, b, t_c) moves by dp = K_j ds (ds =
 /// dR, dV, the axis, the sensed thrust scale; K_j = -J_p^-1 dF/ds by central
-/// differences of the law's predictor), in the terminal phase t_c alone;
+/// differences of the law's predictor); in the terminal phase (a, t_c) from
+/// the speeds' rows with b held, dp = K_j ds + H_j dp, and in the last
+/// cycle t_c alone;
 /// the command at the cycle's end moves by U_j dp (a, b), and the axis
 /// over the cycle by the slerp's derivatives in its two ends, plus the
 /// computed attitude's drift theta = int dw_b since t_j: C (theta x e_x).
@@ -77,11 +79,15 @@ Dispersion open_loop_dispersion(const Trajectory& traj, const InstrumentErrorsd&
 namespace detail {
 
 /// The law linearised at one cycle of the guided nominal.
+/// The plan's change p = (a, b, t_c) after the cycle's solve is
+/// dp = K s + H dp_before, s the navigated state's change (R, V, axis,
+/// thrust scale): K the solved parameters' sensitivity to s (zero rows for
+/// the held ones), H the held ones kept (identity) and the solved ones'
+/// sensitivity to them (zero for a full solve).
 struct CycleGains {
   double t_s = 0.0;
-  bool full = true;  ///< the law solved for (a, b, t_c); else the terminal phase: t_c alone
-  Eigen::Matrix<double, 3, 10> K = Eigen::Matrix<double, 3, 10>::Zero();  ///< d(a, b, t_c) / d(R, V, axis, k)
-  Eigen::Matrix<double, 1, 2> hold = Eigen::Matrix<double, 1, 2>::Zero();  ///< terminal: dt_c / d(a, b) held
+  Eigen::Matrix<double, 3, 10> K = Eigen::Matrix<double, 3, 10>::Zero();  ///< d(solved p) / d(R, V, axis, k)
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();                            ///< d(p) / d(p held)
   Eigen::Matrix<double, 3, 2> U = Eigen::Matrix<double, 3, 2>::Zero();      ///< d u(t_j + cycle) / d(a, b)
   Vector3d d0, d1;  ///< the axis at t_j and the command at t_j + cycle
 };
@@ -96,12 +102,12 @@ inline GuidedState perturbed(GuidedState s, int i, double h) {
   return s;
 }
 
-/// The law's gains at the cycle starting at s, predicted by RK4 at step_s.
+/// The law's gains at the cycle starting at s where it solves `solve`,
+/// predicted by RK4 at step_s.
 inline CycleGains cycle_gains(const Missiond& m, const SteeringPlan& plan, const GuidedState& s, const Guidance& g,
-                              double step_s) {
+                              double step_s, LawSolve solve) {
   CycleGains c;
   c.t_s = s.t_s;
-  c.full = plan.cutoff_s - s.t_s > g.terminal_s;
   const auto F = [&](const SteeringPlan& p, const GuidedState& x) { return plan_residual(m, p, x, g, step_s); };
   Eigen::Matrix3d Jp;
   const double dp[3] = {1e-6, 1e-8, 1e-3};
@@ -119,11 +125,28 @@ inline CycleGains cycle_gains(const Missiond& m, const SteeringPlan& plan, const
     const double h = ds[i < 3 ? 0 : i < 6 ? 1 : i < 9 ? 2 : 3];
     Js.col(i) = (F(plan, perturbed(s, i, h)) - F(plan, perturbed(s, i, -h))) / (2 * h);
   }
-  if (c.full) {
-    c.K = -Jp.fullPivLu().solve(Js);
-  } else {  // the speed's row: t_c moves, a and b held
-    c.K.row(2) = -Js.row(1) / Jp(1, 2);
-    c.hold = -Jp.block<1, 2>(1, 0) / Jp(1, 2);
+  switch (solve) {
+    case LawSolve::steering:  // every residual, every parameter
+      c.K = -Jp.fullPivLu().solve(Js);
+      break;
+    case LawSolve::terminal: {  // the speeds' rows: a and t_c move, b held
+      Eigen::Matrix2d M;
+      M << Jp(1, 0), Jp(1, 2), Jp(2, 0), Jp(2, 2);
+      const Eigen::FullPivLU<Eigen::Matrix2d> lu(M);
+      const Eigen::Matrix<double, 2, 10> k = -lu.solve(Js.middleRows<2>(1));
+      const Eigen::Vector2d held = -lu.solve(Jp.block<2, 1>(1, 1));
+      c.K.row(0) = k.row(0);
+      c.K.row(2) = k.row(1);
+      c.H(0, 1) = held(0);
+      c.H(1, 1) = 1.0;
+      c.H(2, 1) = held(1);
+      break;
+    }
+    case LawSolve::cutoff:  // the speed's row: t_c moves, a and b held
+      c.K.row(2) = -Js.row(1) / Jp(1, 2);
+      c.H(0, 0) = c.H(1, 1) = 1.0;
+      c.H.block<1, 2>(2, 0) = -Jp.block<1, 2>(1, 0) / Jp(1, 2);
+      break;
   }
   const double tau = s.t_s + g.cycle_s - plan.t0;
   const Vector3d n = plan.e1 + (plan.a + plan.b * tau) * plan.e2;
@@ -204,8 +227,8 @@ inline NominalGains nominal_gains(const GuidedNominal& gn, const Guidance& g,
                           (out.gains.empty() || t > out.gains.back().t_s + 1e-9) && t < gn.cutoff_s - 1e-9;
     if (!boundary) continue;
     const GuidedState s{t, nd[i].r_i, nd[i].v_i, nd[i].C.col(0), 1.0};
-    out.gains.push_back(cycle_gains(gn.mission, gn.plan, s, g, gains_step_s));
-    if (out.gains.size() == 1) out.gains.back().full = true;  // the first cycle always solves
+    const LawSolve solve = law_solve(g, t, gn.plan.cutoff_s, out.gains.empty());
+    out.gains.push_back(cycle_gains(gn.mission, gn.plan, s, g, gains_step_s, solve));
     out.node.push_back(i);
   }
   return out;
@@ -258,9 +281,7 @@ NavigatedResponse navigated_response(const TransitionPass<double>& pass, const N
       s.head<6>() = pass.phi_at[i] * eta;
       s.segment<3>(6) = axis;
       s(9) = cycle > 0 && a.f_b(0) > 0.0 ? df(0) / a.f_b(0) : 0.0;
-      const Eigen::Vector3d moved = c.K * s;
-      if (c.full) dp = moved;
-      else dp(2) = moved(2) + c.hold * dp.head<2>();
+      dp = c.K * s + c.H * dp;
       command = c.U * dp.head<2>();
       theta.setZero();
       ++cycle;

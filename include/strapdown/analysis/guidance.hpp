@@ -158,8 +158,11 @@ GuidanceLoop<T> fly_guidance_loop(const Missiond& base, const Guidance& g, doubl
     if (out.cycles == 0) out.first_plan = plan = nominal_plan ? *nominal_plan : initial_plan(s, phases.back().end_s);
     const SteeringPlan before = plan;
     const double predictor_step_s = g.predictor_step_s;
-    if (out.cycles == 0 || plan.cutoff_s - tj > g.terminal_s) plan = solve_steering(base, plan, s, g, predictor_step_s, &jacobian);
-    else plan = solve_cutoff(base, plan, s, g, predictor_step_s);
+    switch (law_solve(g, tj, plan.cutoff_s, out.cycles == 0)) {
+      case LawSolve::steering: plan = solve_steering(base, plan, s, g, predictor_step_s, &jacobian); break;
+      case LawSolve::terminal: plan = solve_terminal(base, plan, s, g, predictor_step_s); break;
+      case LawSolve::cutoff: plan = solve_cutoff(base, plan, s, g, predictor_step_s); break;
+    }
     out.solves += before.a != plan.a || before.b != plan.b || before.cutoff_s != plan.cutoff_s;
     ++out.cycles;
     if (plan.cutoff_s <= ignition) {

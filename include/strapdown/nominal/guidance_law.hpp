@@ -16,9 +16,10 @@
 /// to t_c with that very steering d(t), and Newton's method on (a, b, t_c),
 /// by central differences of the predictor, drives the cutoff's radius,
 /// speed and radial velocity onto the target's. Terminal phase: with less
-/// than `terminal_s` to go the steering is held (its sensitivity to a and b
-/// vanishes as t_go -> 0) and only the cutoff time is solved again, every
-/// cycle, for the target's speed. Linear-tangent steering is the optimal thrust direction in a
+/// than `terminal_s` to go the rate b is held (the radius's sensitivity to
+/// a and b vanishes as t_go^2, so they would part from each other) and a
+/// and the cutoff time are solved again, every cycle, for the target's
+/// speed and radial speed; in the last cycle the cutoff time alone. Linear-tangent steering is the optimal thrust direction in a
 /// uniform field (Bryson and Ho, Applied Optimal Control, sect. 2.7); the
 /// round Earth's departure from it over a burn costs propellant, not the
 /// hit, since the predictor is the flight's own equations.
@@ -55,7 +56,7 @@ struct Guidance {
   std::vector<std::size_t> stages;
   GuidanceTarget target;
   double cycle_s = 1.0;      ///< the law's update interval
-  double terminal_s = 5.0;   ///< below this time to go, the steering is held (the cutoff still solved)
+  double terminal_s = 5.0;   ///< below this time to go, b is held (a and the cutoff still solved)
   int max_iterations = 50;   ///< Newton's iterations at one solve
   /// The predictor's RK4 step, at most (each cycle in equal steps): its
   /// error is taken up cycle by cycle as the time to go shrinks.
@@ -304,6 +305,66 @@ inline SteeringPlan solve_cutoff(const Missiond& m, SteeringPlan plan, const Gui
   std::ostringstream msg;
   msg << "guidance: the terminal phase from t = " << s.t_s << " s finds no cutoff at the target's speed (residual "
       << res << " m/s)";
+  throw TargetingError(msg.str());
+}
+
+/// What the law solves at a cycle starting at t_s, its plan cutting off at
+/// cutoff_s: the steering (a, b, t_c) at the first cycle and with more
+/// than terminal_s to go; the terminal phase's (a, t_c) with more than a
+/// cycle to go; else the cutoff t_c alone.
+enum class LawSolve { steering, terminal, cutoff };
+inline LawSolve law_solve(const Guidance& g, double t_s, double cutoff_s, bool first) {
+  if (first || cutoff_s - t_s > g.terminal_s) return LawSolve::steering;
+  return cutoff_s - t_s > g.cycle_s ? LawSolve::terminal : LawSolve::cutoff;
+}
+
+/// The terminal phase's solve from s with more than a cycle to go: the
+/// rate b held, Newton's method on (a, t_c) (central differences of 1e-6
+/// and 1e-3 s, the step halved while the residual does not fall) until
+/// the predicted cutoff speed and radial speed are the target's within
+/// tolerance_m_s. The radius is no longer steered: with t_go seconds left
+/// it moves by the radial speed's change times t_go / 2 at most, while a
+/// keeps what the law cannot see (a thrust misaligned in pitch) off the
+/// radial speed. With a cycle or less to go (the vehicle would not turn
+/// onto a new command before cutoff) the law solves the cutoff alone
+/// (solve_cutoff; law_solve says which).
+/// @throws TargetingError naming the residuals when it does not converge.
+inline SteeringPlan solve_terminal(const Missiond& m, SteeringPlan plan, const GuidedState& s, const Guidance& g,
+                                   double step_s) {
+  const auto set = [&](const Eigen::Vector2d& x) {
+    SteeringPlan p = plan;
+    p.a = x(0);
+    p.cutoff_s = x(1);
+    return p;
+  };
+  const auto residual = [&](const Eigen::Vector2d& x) {
+    return Eigen::Vector2d(plan_residual(m, set(x), s, g, step_s).tail<2>());
+  };
+  Eigen::Vector2d x(plan.a, plan.cutoff_s), res = residual(x);
+  const Eigen::Vector2d steps(1e-6, 1e-3);
+  for (int it = 0; it < g.max_iterations && res.cwiseAbs().maxCoeff() > g.tolerance_m_s; ++it) {
+    Eigen::Matrix2d J;
+    for (int j = 0; j < 2; ++j) {
+      Eigen::Vector2d xp = x, xm = x;
+      xp(j) += steps(j);
+      xm(j) -= steps(j);
+      J.col(j) = (residual(xp) - residual(xm)) / (2 * steps(j));
+    }
+    const Eigen::Vector2d dx = J.fullPivLu().solve(-res);
+    bool fell = false;
+    double lambda = 1.0;
+    for (int half = 0; half < 30 && !fell; ++half, lambda /= 2) {
+      Eigen::Vector2d xn = x + lambda * dx;
+      xn(1) = std::max(xn(1), s.t_s + 1e-3);  // the cutoff after now
+      const Eigen::Vector2d rn = residual(xn);
+      if (rn.allFinite() && rn.norm() < res.norm()) x = xn, res = rn, fell = true;
+    }
+    if (!fell) break;
+  }
+  if (res.cwiseAbs().maxCoeff() <= g.tolerance_m_s) return set(x);
+  std::ostringstream msg;
+  msg << "guidance: the terminal phase from t = " << s.t_s << " s finds no cutoff at the target's speed and radial "
+      << "speed (residuals " << res(0) << " m/s, " << res(1) << " m/s)";
   throw TargetingError(msg.str());
 }
 
