@@ -918,6 +918,19 @@ TEST_CASE("dispersion: the vehicle's rows and their total in all,total", "[cli]"
   CHECK(std::stod(total["vehicle"][18]) > 10.0);  // dprop_kg: the propellant a 1-sigma vehicle needs (34 kg)
 }
 
+TEST_CASE("history with guidance: the true dispersion, its interval on the transition pass's nodes", "[cli]") {
+  const std::string guided = test::source_path("configs/guided_two_stage.yaml");
+  const std::string step = test::sanitized ? " --step 0.05" : "";
+  const Run h = run("--table history" + step + " '" + guided + "'");
+  REQUIRE(h.status == 0);
+  CHECK(lines(h.out).front() == strapdown::io::history_header(strapdown::Frame::local));
+  const Run bad = run("--table history --every 0.01 --step 0.01 '" + guided + "'");
+  CHECK(bad.status == 2);  // the option's fault (OptionError), as any --every off its grid
+  CHECK(bad.out.empty());
+  CHECK(bad.err.find("--every: with guidance, the history interval (on the transition pass's nodes, 0.05 s apart)") !=
+        std::string::npos);
+}
+
 TEST_CASE("validation with guidance: the instruments' and the vehicle's rows, the flights short of cutoff noted",
           "[cli]") {
   const std::string guided = test::source_path("configs/guided_two_stage.yaml");

@@ -566,6 +566,54 @@ TEST_CASE("guided validation: each source's linear true dispersion against the n
   CHECK(quadratic == 1);
 }
 
+TEST_CASE("guided history: the true dispersion over time, open loop before the guidance, the table's row at cutoff",
+          "[physics]") {
+  // Before the first guided cycle the vehicle flies its program by its
+  // computed attitude: a gyro's true change is minus its navigation error
+  // (the unguided history's row, the same propagation: to the bit), an
+  // accelerometer's nothing (the transition pass's quadrature against
+  // RK4's: 1e-6 of the navigation error). At cutoff the row is the
+  // dispersion table's (the same linearisation; its navigation error by
+  // the transition method, the history's by direct RK4: 1e-9).
+  const io::Config& cfg = guided_config();
+  const Guidance& gd = *cfg.guidance;
+  const double step_s = test::flight_step(0.05);
+  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const std::vector<HistoryRow> truth = guided_history(g, gd, cfg.instruments, step_s, 10.0);
+  const std::vector<HistoryRow> nav = history(g.mission, cfg.instruments, step_s, 10.0);
+  REQUIRE(truth.size() == nav.size());
+  std::size_t before = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    REQUIRE(truth[i].t_s == nav[i].t_s);
+    if (truth[i].t_s > g.first_cycle_s) continue;
+    ++before;
+    INFO("t " << truth[i].t_s << " s, " << info(truth[i].coefficient).key);
+    if (info(truth[i].coefficient).group == Group::gyro) {
+      CHECK(truth[i].dv_m_s == nav[i].dv_m_s);
+      CHECK(truth[i].dr_m == nav[i].dr_m);
+    } else {
+      CHECK(truth[i].dv_m_s.norm() <= 1e-6 * nav[i].dv_m_s.norm() + 1e-12);
+      CHECK(truth[i].dr_m.norm() <= 1e-6 * nav[i].dr_m.norm() + 1e-12);
+    }
+  }
+  CHECK(before >= 5 * 14);  // 0, 10, ..., 130 s for the five coefficients
+  const Dispersion d = guided_dispersion(g, gd, cfg.instruments, step_s);
+  const std::vector<BudgetRowd> rows = dispersion_rows(g.mission, cfg.instruments, d, Frame::local).rows;
+  std::size_t at_cutoff = 0;
+  for (const HistoryRow& h : truth) {
+    if (h.t_s != g.cutoff_s) continue;
+    const BudgetRowd& r = *std::find_if(rows.begin(), rows.end(), [&](const BudgetRowd& x) {
+      return !x.total && x.term == h.coefficient;
+    });
+    ++at_cutoff;
+    INFO(info(h.coefficient).key << ": history " << h.dv_m_s.transpose() << " " << h.dr_m.transpose()
+                                 << ", dispersion " << r.dv_m_s.transpose() << " " << r.dr_m.transpose());
+    CHECK((h.dv_m_s - r.dv_m_s).norm() <= 1e-9 * r.dv_m_s.norm() + 1e-12);
+    CHECK((h.dr_m - r.dr_m).norm() <= 1e-9 * r.dr_m.norm() + 1e-12);
+  }
+  CHECK(at_cutoff == 5);
+}
+
 TEST_CASE("guided requirements: allocations on the true dispersion meet the tolerances beside the vehicle's",
           "[physics]") {
   // The inverse problem on the orbit reached: each allocation is flown

@@ -24,6 +24,7 @@
 /// At cutoff, dx = Phi(t_c, 0) eta + n'(t_c) dt_c - e(t_c).
 
 #include "strapdown/analysis/aided.hpp"
+#include "strapdown/analysis/breakdown.hpp"
 #include "strapdown/analysis/budget.hpp"
 #include "strapdown/analysis/guidance.hpp"
 #include "strapdown/nominal/vehicle_dispersion.hpp"
@@ -245,9 +246,10 @@ struct NavigatedResponse {
 /// node i output(i, dw_b, df_b) gives, node to node (the file's equations),
 /// and whose velocity steps at node i (inertial, before the law reads the
 /// state there) step(i) gives.
-template <typename Output, typename Step>
+/// After each node i, observe(i, eta) sees eta there.
+template <typename Output, typename Step, typename Observe>
 NavigatedResponse navigated_response(const TransitionPass<double>& pass, const NominalGains& ng, double cycle_s,
-                                     Output&& output, Step&& step) {
+                                     Output&& output, Step&& step, Observe&& observe) {
   const std::vector<TransitionNode<double>>& nd = pass.nodes;
   NavigatedResponse out;
   Vector6<double>& eta = out.eta;
@@ -289,8 +291,15 @@ NavigatedResponse navigated_response(const TransitionPass<double>& pass, const N
     }
     prev = rate;
     prev_dw = dw;
+    observe(i, static_cast<const Vector6<double>&>(eta));
   }
   return out;
+}
+
+template <typename Output, typename Step>
+NavigatedResponse navigated_response(const TransitionPass<double>& pass, const NominalGains& ng, double cycle_s,
+                                     Output&& output, Step&& step) {
+  return navigated_response(pass, ng, cycle_s, output, step, [](std::size_t, const Vector6<double>&) {});
 }
 
 /// What one vehicle dispersion at 1 sigma does to the nominal m's specific
@@ -403,8 +412,6 @@ inline SourceDispersion vehicle_dispersion(const Missiond& m, const NodeFlight<d
 
 }  // namespace detail
 
-/// guided_dispersion about the guided nominal gn (guided_nominal's, with
-/// the guidance that made it).
 inline std::vector<SourceDispersion> open_loop_vehicle_dispersions(const Missiond& m,
                                                                    const std::vector<VehicleDispersion>& vehicle,
                                                                    double step_s) {
@@ -417,51 +424,181 @@ inline std::vector<SourceDispersion> open_loop_vehicle_dispersions(const Mission
   return out;
 }
 
+namespace detail {
+/// What the guided dispersion is linear about: the guided nominal's
+/// transition pass (nodes 0.05 s apart), the sources' forcing columns, the
+/// law's gains at every cycle, and at cutoff the last stage's flow and the
+/// acceleration (the state's rate, with V, that the cutoff's move takes).
+struct GuidedLinearisation {
+  NodeFlight<double> f;
+  FilterStates<double> fs;
+  NominalGains ng;
+  double mdot_kg_s = 0.0;
+  Vector3d accel = Vector3d::Zero();
+};
+
+inline GuidedLinearisation guided_linearisation(const GuidedNominal& gn, const Guidance& guidance,
+                                                const InstrumentErrorsd& errors, double step_s, double gains_step_s) {
+  const Missiond& m = gn.mission;
+  GuidedLinearisation lin{fly_with_nodes(m, std::vector<Sourced>{}, SourceMethod::transition, step_s, 0.0, 0.05, true),
+                          {}, {}, 0.0, Vector3d::Zero()};
+  const std::vector<TransitionNode<double>>& nd = lin.f.pass.nodes;
+  lin.fs = filter_states(errors, Aiding{}, {}, m.g_sensitive_axis, lin.f.intervals);
+  lin.ng = nominal_gains(gn, guidance, nd, std::max(step_s, gains_step_s));
+  lin.mdot_kg_s = m.vehicle.stages[guidance.stages.back()].flow_t_s() * 1e3;
+  const TransitionNode<double>& end = nd.back();
+  Vector3d grav;
+  gravity_acceleration(m.gravity, m.constants, end.r_i.data(), grav.data());
+  lin.accel = end.C * end.f_b + grav;
+  return lin;
+}
+
+/// Source k's navigated response through the guidance (its output errors
+/// dw_b or df_b at each node from its forcing column), observe(i, eta)
+/// seeing each node.
+template <typename Observe>
+NavigatedResponse source_response(const GuidedLinearisation& lin, double cycle_s, std::size_t k, Observe&& observe) {
+  const std::vector<TransitionNode<double>>& nd = lin.f.pass.nodes;
+  const ForcingColumn& col = lin.fs.column[k];
+  const auto output = [&](std::size_t i, Vector3d& dw, Vector3d& df) {
+    dw.setZero();
+    df.setZero();
+    if (col.basis == Basis::initial) return;
+    const double v = lin.fs.weight[nd[i].interval][k] * basis_value(col.basis, col.input_axis, nd[i].w_b, nd[i].f_b);
+    (col.channel < 3 ? dw : df)(col.channel % 3) = v;
+  };
+  return navigated_response(lin.f.pass, lin.ng, cycle_s, output,
+                            [](std::size_t) -> Vector3d { return Vector3d::Zero(); }, observe);
+}
+
+/// The true state's change at cutoff from the navigated flight's dn there
+/// and the plan's move dp, less the navigation error e: the state where
+/// the engine stops, dn + (V, a) dt_c - e.
+inline SourceDispersion at_cutoff(const GuidedLinearisation& lin, const Vector6<double>& dn, const Eigen::Vector3d& dp,
+                                  const ErrorStated& e) {
+  SourceDispersion d;
+  d.dtc_s = dp(2);
+  d.dprop_kg = -lin.mdot_kg_s * dp(2);
+  d.truth.dr_i = dn.head<3>() + lin.f.pass.nodes.back().v_i * dp(2) - e.dr_i;
+  d.truth.dv_i = dn.tail<3>() + lin.accel * dp(2) - e.dv_i;
+  return d;
+}
+}  // namespace detail
+
 inline Dispersion guided_dispersion(const GuidedNominal& gn, const Guidance& guidance, const InstrumentErrorsd& errors,
                                     double step_s, double gains_step_s, const std::vector<VehicleDispersion>& vehicle) {
   if (!random_terms(errors).empty())
     throw std::invalid_argument("the dispersion carries the deterministic coefficients only: the package has "
                                 "random terms (not yet propagated through the guidance)");
   const std::vector<Sourced> srcs = sources(errors);
-  const Missiond& m = gn.mission;
-  const Propagationd e = Rk4Propagatord{step_s}(m, srcs);
-  const NodeFlight<double> f =
-      fly_with_nodes(m, std::vector<Sourced>{}, SourceMethod::transition, step_s, 0.0, 0.05, true);
-  const std::vector<TransitionNode<double>>& nd = f.pass.nodes;
-  const detail::FilterStates<double> fs = detail::filter_states(errors, Aiding{}, {}, m.g_sensitive_axis, f.intervals);
-  const detail::NominalGains ng = detail::nominal_gains(gn, guidance, nd, std::max(step_s, gains_step_s));
-  const Staged& stage = m.vehicle.stages[guidance.stages.back()];
-  const double mdot_kg_s = stage.flow_t_s() * 1e3;
-  // At cutoff: the navigated state's change there and the cutoff's move.
-  const TransitionNode<double>& end = nd.back();
-  Vector3d grav;
-  gravity_acceleration(m.gravity, m.constants, end.r_i.data(), grav.data());
-  const Vector3d accel = end.C * end.f_b + grav;
+  const Propagationd e = Rk4Propagatord{step_s}(gn.mission, srcs);
+  const detail::GuidedLinearisation lin = detail::guided_linearisation(gn, guidance, errors, step_s, gains_step_s);
   Dispersion result;
   result.nominal = e.nominal;
   for (std::size_t k = 0; k < srcs.size(); ++k) {
-    // The source's output errors at node i: dw_b and df_b.
-    const detail::ForcingColumn& col = fs.column[k];
-    const auto output = [&](std::size_t i, Vector3d& dw, Vector3d& df) {
-      dw.setZero();
-      df.setZero();
-      if (col.basis == Basis::initial) return;
-      const double v = fs.weight[nd[i].interval][k] * basis_value(col.basis, col.input_axis, nd[i].w_b, nd[i].f_b);
-      (col.channel < 3 ? dw : df)(col.channel % 3) = v;
-    };
     const detail::NavigatedResponse n =
-        detail::navigated_response(f.pass, ng, guidance.cycle_s, output, [](std::size_t) -> Vector3d { return Vector3d::Zero(); });
-    const Vector6<double> dn = f.pass.phi_at.back() * n.eta;
-    SourceDispersion d;
-    d.dtc_s = n.dp(2);
-    d.dprop_kg = -mdot_kg_s * n.dp(2);
-    d.truth.dr_i = dn.head<3>() + end.v_i * n.dp(2) - e.errors[k].dr_i;  // less the navigation error
-    d.truth.dv_i = dn.tail<3>() + accel * n.dp(2) - e.errors[k].dv_i;
-    result.sources.push_back(d);
+        detail::source_response(lin, guidance.cycle_s, k, [](std::size_t, const Vector6<double>&) {});
+    result.sources.push_back(detail::at_cutoff(lin, lin.f.pass.phi_at.back() * n.eta, n.dp, e.errors[k]));
   }
   for (const VehicleDispersion& vd : vehicle)
-    result.vehicle.push_back(detail::vehicle_dispersion(m, f, ng, guidance.cycle_s, vd, true));
+    result.vehicle.push_back(detail::vehicle_dispersion(gn.mission, lin.f, lin.ng, guidance.cycle_s, vd, true));
   return result;
+}
+
+namespace detail {
+/// The navigation error of every source of `errors` on m at the history's
+/// times (the start, every `stride` steps of the grid, injection), and
+/// the nominal there: the unguided history's propagation (history).
+struct ErrorTrack {
+  std::vector<double> t_s;
+  std::vector<NavStated> nominal;
+  std::vector<std::vector<ErrorStated>> e;  ///< [time][source]
+};
+inline ErrorTrack error_track(const Missiond& m, const std::vector<Sourced>& srcs, double step_s,
+                              std::int64_t stride) {
+  const Lanes lanes = source_lanes(m, srcs);
+  const double end_s = injection_time_s(m);
+  ErrorTrack out;
+  const auto keep = [&](const Eigen::VectorXd& x, double t) {
+    out.t_s.push_back(t);
+    out.nominal.push_back(layout::nav_state(x.data()));
+    std::vector<ErrorStated> at;
+    for (std::size_t k = 0; k < srcs.size(); ++k) at.push_back(layout::error_state(x.data(), lanes, k));
+    out.e.push_back(at);
+  };
+  keep(initial_packed(m, srcs, lanes), event_intervals(m).front().begin_s);
+  propagate(m, srcs, step_s, [&](const Eigen::VectorXd& x, double t) {
+    const std::int64_t n = grid_index(t, step_s);
+    if ((n >= 0 && n % stride == 0) || std::abs(t - end_s) <= grid_tolerance * step_s) keep(x, t);
+  });
+  return out;
+}
+}  // namespace detail
+
+/// The true dispersion over time, `--table history` with guidance: for
+/// every configured deterministic coefficient, the RSS over its sources of
+/// the true state's change Phi(t, 0) eta(t) - e(t) (the navigated flight's
+/// less the navigation error) at the start, every every_s seconds of the
+/// step grid and at cutoff, where the cutoff's move is added (the state
+/// where the engine stops: the dispersion table's row). In `frame`: the
+/// local frame of the nominal at each time, or inertial. RK4 at step_s
+/// (every_s a whole number of steps, as `history`, and of the 0.05 s
+/// between the transition pass's nodes). The vehicle
+/// dispersions have no rows here.
+/// @throws TimelineError for an every_s that is not a whole number of steps
+/// @throws std::invalid_argument for a package with random terms
+inline std::vector<HistoryRow> guided_history(const GuidedNominal& gn, const Guidance& guidance,
+                                              const InstrumentErrorsd& errors, double step_s, double every_s,
+                                              Frame frame = Frame::local) {
+  if (!random_terms(errors).empty())
+    throw std::invalid_argument("the guided history carries the deterministic coefficients only: the package has "
+                                "random terms (not yet propagated through the guidance)");
+  const std::int64_t stride = whole_steps(every_s, step_s, std::string("the history interval"));
+  if (stride <= 0) throw TimelineError("the history interval must be at least one step");
+  whole_steps(every_s, 0.05, std::string("with guidance, the history interval (on the transition pass's nodes, "
+                                         "0.05 s apart)"));
+  const Missiond& m = gn.mission;
+  const std::vector<Sourced> srcs = sources(errors);
+  const detail::ErrorTrack track = detail::error_track(m, srcs, step_s, stride);
+  const detail::GuidedLinearisation lin = detail::guided_linearisation(gn, guidance, errors, step_s, 1.0);
+  const std::vector<TransitionNode<double>>& nd = lin.f.pass.nodes;
+  const std::size_t n_t = track.t_s.size();
+  // truth[j][k]: source k's true change at the track's time j.
+  std::vector<std::vector<ErrorStated>> truth(n_t, std::vector<ErrorStated>(srcs.size()));
+  for (std::size_t k = 0; k < srcs.size(); ++k) {
+    std::size_t j = 0;  // the next time to fill
+    const detail::NavigatedResponse n =
+        detail::source_response(lin, guidance.cycle_s, k, [&](std::size_t i, const Vector6<double>& eta) {
+          if (j + 1 >= n_t || std::abs(nd[i].t - track.t_s[j]) > 1e-9) return;  // the last: at cutoff below
+          const Vector6<double> dn = lin.f.pass.phi_at[i] * eta;
+          truth[j][k].dr_i = dn.head<3>() - track.e[j][k].dr_i;
+          truth[j][k].dv_i = dn.tail<3>() - track.e[j][k].dv_i;
+          ++j;
+        });
+    if (j + 1 != n_t) throw std::logic_error("guided_history: a history time is not a node of the transition pass");
+    truth.back()[k] = detail::at_cutoff(lin, lin.f.pass.phi_at.back() * n.eta, n.dp, track.e.back()[k]).truth;
+  }
+  const Vector3d cross_track = launch_cross_track(m);
+  std::vector<HistoryRow> rows;
+  for (std::size_t j = 0; j < n_t; ++j) {
+    const NavStated& x = track.nominal[j];
+    const Matrix3d L = frame == Frame::local ? local_frame_in_flight(x.r_i, x.v_i, cross_track) : Matrix3d::Identity();
+    for (Coefficient c : all_coefficients()) {
+      if (is_random(c) || !errors.configured(c)) continue;
+      HistoryRow row;
+      row.t_s = track.t_s[j];
+      row.coefficient = c;
+      for (std::size_t k = 0; k < srcs.size(); ++k) {
+        if (srcs[k].coefficient != c) continue;
+        row.dv_m_s += (L * truth[j][k].dv_i).cwiseAbs2();
+        row.dr_m += (L * truth[j][k].dr_i).cwiseAbs2();
+      }
+      row.dv_m_s = row.dv_m_s.cwiseSqrt();
+      row.dr_m = row.dr_m.cwiseSqrt();
+      rows.push_back(row);
+    }
+  }
+  return rows;
 }
 
 /// The rows of `--table dispersion`: the budget's rows and totals

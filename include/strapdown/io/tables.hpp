@@ -113,14 +113,17 @@ inline const Aiding& aiding_of(const Config& config, const TableSettings& settin
   return settings.aiding ? config.aiding : none;
 }
 
-/// Why table `name` cannot fly `aiding`, or nothing when it can (it flies
-/// the filter, or does not depend on the instruments).
-inline const char* aiding_refusal(const std::string& name, const Aiding& aiding) {
+/// Why table `name` cannot fly `aiding` (on a `guided` config or not), or
+/// nothing when it can (it flies the filter, or does not depend on the
+/// instruments).
+inline const char* aiding_refusal(const std::string& name, const Aiding& aiding, bool guided = false) {
   if (name == "requirements")
     return "the aided filter's gains depend on the instruments' priors, so the injection errors are not linear in "
            "the coefficients and the requirements table's scaling would not be honest";
   if (name == "validation") return "the validation table checks the unaided linear model against the nonlinear flight";
   if (name == "dispersion") return "the filter is not yet flown in the dispersion's guidance loop";
+  if (name == "history" && guided)
+    return "with guidance the history is the true dispersion, and the filter is not yet flown in its guidance loop";
   if (name == "phases" && !aiding.estimate.empty())
     return "an estimated term's error through the filter has no split by phase (the filter corrects it with "
            "what it learnt in every phase); with 'estimate' empty the phases of the considered terms add up";
@@ -131,7 +134,7 @@ inline const char* aiding_refusal(const std::string& name, const Aiding& aiding)
 /// cannot fly it (aiding_refusal), saying why.
 inline void refuse_aiding(const Config& config, const std::string& name) {
   if (!config.aiding.any()) return;
-  if (const char* why = aiding_refusal(name, config.aiding))
+  if (const char* why = aiding_refusal(name, config.aiding, config.guidance.has_value()))
     throw ConfigError(config.path, config.aiding.line, config.aiding.column,
                       "the " + name + " table cannot use 'aiding': " + why +
                           "; fly the config unaided (--aiding off) or remove 'aiding'");
@@ -385,6 +388,33 @@ TableOutput requirements_table(const Flight& f) {
   }
 }
 
+/// `--table history` for flight f, every `every` seconds (10 by default):
+/// with guidance the true dispersion over time (guided_history); else the
+/// navigation error, through the filter with aiding (aided_history) or not
+/// (history).
+/// @throws ConfigError with guidance for random terms
+template <typename Flight>
+TableOutput history_table(const Flight& f) {
+  const Aiding& aiding = aiding_of(f.config, f.settings);
+  const double every_s = f.settings.every_s.value_or(10.0);
+  const Frame frame = f.settings.frame;
+  if constexpr (std::is_same_v<std::decay_t<decltype(f.trajectory)>, Missiond>) {
+    if (f.config.guidance) {
+      if (!random_terms(f.config.instruments).empty())
+        throw ConfigError(f.config.path, 0, 0,
+                          "the history with guidance carries the deterministic coefficients only; this package has "
+                          "random terms (not yet propagated through the guidance)");
+      return TableOutput{history_csv(
+          guided_history(*f.config.guided, *f.config.guidance, f.config.instruments, f.step_s, every_s, frame),
+          frame)};
+    }
+  }
+  return TableOutput{history_csv(aiding.any() ? aided_history(f.trajectory, f.config.instruments, aiding, f.step_s,
+                                                              every_s, frame)
+                                              : history(f.trajectory, f.config.instruments, f.step_s, every_s, frame),
+                                 frame)};
+}
+
 /// The registry, in the order the tables are listed. A writer takes a
 /// Flight of any trajectory and propagator.
 inline const auto& table_registry() {
@@ -475,17 +505,8 @@ inline const auto& table_registry() {
                                                     .rows,
                                                 f.settings.frame)};
                 }},
-      TableSpec{"history", "RSS errors per coefficient over time (RK4); with aiding\nthe filter's 1 sigma before and after each update", frame_option | every_option, true,
-                [](const auto& f, TableNotes&) {
-                  const Aiding& aiding = aiding_of(f.config, f.settings);
-                  const double every_s = f.settings.every_s.value_or(10.0);
-                  return TableOutput{history_csv(aiding.any() ? aided_history(f.trajectory, f.config.instruments,
-                                                                              aiding, f.step_s, every_s,
-                                                                              f.settings.frame)
-                                                              : history(f.trajectory, f.config.instruments, f.step_s,
-                                                                        every_s, f.settings.frame),
-                                                 f.settings.frame)};
-                }},
+      TableSpec{"history", "RSS errors per coefficient over time (RK4); with aiding\nthe filter's 1 sigma before and after each update;\nwith `guidance` the true dispersion", frame_option | every_option, true,
+                [](const auto& f, TableNotes&) { return history_table(f); }},
       TableSpec{"trajectory",
                 "the nominal as trajectory CSV (the format a config's\n`trajectory: {file: ...}` reads): a sample "
                 "every\n`every` seconds and a repeated pair at each event",
