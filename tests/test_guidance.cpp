@@ -614,6 +614,52 @@ TEST_CASE("guided history: the true dispersion over time, open loop before the g
   CHECK(at_cutoff == 5);
 }
 
+TEST_CASE("guided phases: each coefficient's phases add up to its true dispersion, before the guidance a gyro's "
+          "are minus its navigation error's",
+          "[physics]") {
+  // Linearity: the phases' windowed forcings sum to the whole flight's, so
+  // a coefficient's signed phase rows sum to its signed dispersion (the
+  // sum of its sources' true changes at cutoff, guided_dispersion: the
+  // same linearisation, another set of forcing columns). In stage 1 the
+  // computer follows the program and the navigated flight is the nominal
+  // for a gyro source: its phase rows there are minus the navigation
+  // phases' (phase_breakdown), to the bit.
+  const io::Config& cfg = guided_config();
+  const Guidance& gd = *cfg.guidance;
+  const double step_s = test::flight_step(0.05);
+  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const PhaseBreakdown truth = guided_phases(g, gd, cfg.instruments, step_s);
+  const PhaseBreakdown nav = phase_breakdown(g.mission, cfg.instruments, Rk4Propagatord{step_s});
+  REQUIRE(truth.rows.size() == nav.rows.size());
+  const Dispersion d = guided_dispersion(g, gd, cfg.instruments, step_s);
+  const Matrix3d L = local_frame(d.nominal.r_i, d.nominal.v_i);
+  const std::vector<Sourced> srcs = sources(cfg.instruments);
+  std::size_t checked = 0;
+  for (Coefficient c : all_coefficients()) {
+    if (!cfg.instruments.configured(c)) continue;
+    Vector3d dr = Vector3d::Zero(), dv = Vector3d::Zero(), pr = Vector3d::Zero(), pv = Vector3d::Zero();
+    for (std::size_t k = 0; k < srcs.size(); ++k)
+      if (srcs[k].coefficient == c) dr += L * d.sources[k].truth.dr_i, dv += L * d.sources[k].truth.dv_i;
+    for (std::size_t i = 0; i < truth.rows.size(); ++i) {
+      const PhaseRow& row = truth.rows[i];
+      if (row.coefficient != c) continue;
+      pr += row.dr_m;
+      pv += row.dv_m_s;
+      INFO(info(c).key << " " << row.phase);
+      if (info(c).group == Group::gyro && row.phase.rfind("1 ", 0) == 0) {
+        CHECK(row.dv_m_s == -nav.rows[i].dv_m_s);
+        CHECK(row.dr_m == -nav.rows[i].dr_m);
+      }
+    }
+    INFO(info(c).key << ": phases " << pv.transpose() << " " << pr.transpose() << ", dispersion " << dv.transpose()
+                     << " " << dr.transpose());
+    CHECK((pv - dv).norm() <= 1e-9 * dv.norm() + 1e-12);
+    CHECK((pr - dr).norm() <= 1e-9 * dr.norm() + 1e-9);
+    ++checked;
+  }
+  CHECK(checked == 5);
+}
+
 TEST_CASE("guided requirements: allocations on the true dispersion meet the tolerances beside the vehicle's",
           "[physics]") {
   // The inverse problem on the orbit reached: each allocation is flown

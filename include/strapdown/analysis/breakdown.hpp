@@ -36,6 +36,48 @@ struct PhaseBreakdown {
   std::vector<PhaseRow> rows;           ///< coefficient-major, phases in time order
 };
 
+/// Each source of `errors` once per phase of `phases`, windowed to it
+/// (phase-minor).
+inline std::vector<Sourced> phase_sources(const InstrumentErrorsd& errors,
+                                          const std::vector<FlightPhase<double>>& phases) {
+  std::vector<Sourced> out;
+  for (const Sourced& s : sources(errors))
+    for (const FlightPhase<double>& p : phases) {
+      Sourced w = s;
+      w.window_begin_s = p.begin_s;
+      w.window_end_s = p.end_s;
+      out.push_back(w);
+    }
+  return out;
+}
+
+/// The rows of b (its phases, sources and their errors at injection set),
+/// coefficient-major, phases in time order: each coefficient's errors in a
+/// phase summed over its axes, about the injection state (r, v) of
+/// `mission`, in `frame`.
+template <typename Trajectory>
+void set_phase_rows(PhaseBreakdown& b, const Trajectory& mission, const InstrumentErrorsd& errors, const Vector3d& r,
+                    const Vector3d& v, Frame frame) {
+  for (Coefficient c : all_coefficients()) {
+    if (is_random(c) || !errors.configured(c)) continue;
+    for (std::size_t p = 0; p < b.phases.size(); ++p) {
+      Vector3d dr = Vector3d::Zero(), dv = Vector3d::Zero();
+      for (std::size_t k = 0; k < b.sources.size(); ++k)
+        if (b.sources[k].coefficient == c && k % b.phases.size() == p) {
+          dr += b.errors[k].dr_i;
+          dv += b.errors[k].dv_i;
+        }
+      PhaseRow row;
+      static_cast<ErrorColumns<double>&>(row) = error_columns(r, v, dr, dv, mission.constants.mu_m3_s2, frame);
+      row.coefficient = c;
+      row.phase = b.phases[p].name;
+      row.value = errors.row_values(c);
+      row.si_per_unit = si_per_unit(c, mission.constants.g0_m_s2);
+      b.rows.push_back(row);
+    }
+  }
+}
+
 /// With `aiding`, through the gains of the config's filter, each phase's
 /// windowed source an error the filter does not know of; that is the
 /// coefficient's own error only for a considered one (the filter never
@@ -47,13 +89,7 @@ PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrors
   check_aiding_type<A>();
   PhaseBreakdown out;
   out.phases = mission.phases();
-  for (const Sourced& s : sources(errors))
-    for (const FlightPhase<double>& p : out.phases) {
-      Sourced w = s;
-      w.window_begin_s = p.begin_s;
-      w.window_end_s = p.end_s;
-      out.sources.push_back(w);
-    }
+  out.sources = phase_sources(errors, out.phases);
   const Propagationd prop = [&] {
     if constexpr (may_aid_v<A>) {
       if (aiding.any()) {
@@ -69,26 +105,7 @@ PhaseBreakdown phase_breakdown(const Trajectory& mission, const InstrumentErrors
     return Propagationd(propagator(mission, out.sources));
   }();
   out.errors = prop.errors;
-  const Vector3d& r = prop.nominal.r_i;
-  const Vector3d& v = prop.nominal.v_i;
-  for (Coefficient c : all_coefficients()) {
-    if (is_random(c) || !errors.configured(c)) continue;
-    for (std::size_t p = 0; p < out.phases.size(); ++p) {
-      Vector3d dr = Vector3d::Zero(), dv = Vector3d::Zero();
-      for (std::size_t k = 0; k < out.sources.size(); ++k)
-        if (out.sources[k].coefficient == c && k % out.phases.size() == p) {
-          dr += prop.errors[k].dr_i;
-          dv += prop.errors[k].dv_i;
-        }
-      PhaseRow row;
-      static_cast<ErrorColumns<double>&>(row) = error_columns(r, v, dr, dv, mission.constants.mu_m3_s2, frame);
-      row.coefficient = c;
-      row.phase = out.phases[p].name;
-      row.value = errors.row_values(c);
-      row.si_per_unit = si_per_unit(c, mission.constants.g0_m_s2);
-      out.rows.push_back(row);
-    }
-  }
+  set_phase_rows(out, mission, errors, prop.nominal.r_i, prop.nominal.v_i, frame);
   return out;
 }
 

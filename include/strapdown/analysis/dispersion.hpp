@@ -437,13 +437,16 @@ struct GuidedLinearisation {
   Vector3d accel = Vector3d::Zero();
 };
 
+/// With `report`, sources beyond those of `errors` (windowed ones) have
+/// forcing columns of their own (FilterStates' external columns).
 inline GuidedLinearisation guided_linearisation(const GuidedNominal& gn, const Guidance& guidance,
-                                                const InstrumentErrorsd& errors, double step_s, double gains_step_s) {
+                                                const InstrumentErrorsd& errors, double step_s, double gains_step_s,
+                                                const std::vector<Sourced>& report = {}) {
   const Missiond& m = gn.mission;
   GuidedLinearisation lin{fly_with_nodes(m, std::vector<Sourced>{}, SourceMethod::transition, step_s, 0.0, 0.05, true),
                           {}, {}, 0.0, Vector3d::Zero()};
   const std::vector<TransitionNode<double>>& nd = lin.f.pass.nodes;
-  lin.fs = filter_states(errors, Aiding{}, {}, m.g_sensitive_axis, lin.f.intervals);
+  lin.fs = filter_states(errors, Aiding{}, report, m.g_sensitive_axis, lin.f.intervals);
   lin.ng = nominal_gains(gn, guidance, nd, std::max(step_s, gains_step_s));
   lin.mdot_kg_s = m.vehicle.stages[guidance.stages.back()].flow_t_s() * 1e3;
   const TransitionNode<double>& end = nd.back();
@@ -453,8 +456,8 @@ inline GuidedLinearisation guided_linearisation(const GuidedNominal& gn, const G
   return lin;
 }
 
-/// Source k's navigated response through the guidance (its output errors
-/// dw_b or df_b at each node from its forcing column), observe(i, eta)
+/// The navigated response through the guidance of the source of forcing
+/// column k (its output errors dw_b or df_b at each node), observe(i, eta)
 /// seeing each node.
 template <typename Observe>
 NavigatedResponse source_response(const GuidedLinearisation& lin, double cycle_s, std::size_t k, Observe&& observe) {
@@ -599,6 +602,35 @@ inline std::vector<HistoryRow> guided_history(const GuidedNominal& gn, const Gui
     }
   }
   return rows;
+}
+
+/// The true dispersion by phase, `--table phases` with guidance: each
+/// source of `errors` acting only inside each phase of the guided nominal
+/// (phase_sources), its true change at cutoff through the law (the
+/// navigated response to the windowed forcing, the cutoff's move, less its
+/// navigation error), in the rows of phase_breakdown: a coefficient's
+/// phases add up to its dispersion. By RK4 at step_s.
+/// @throws std::invalid_argument for a package with random terms
+inline PhaseBreakdown guided_phases(const GuidedNominal& gn, const Guidance& guidance, const InstrumentErrorsd& errors,
+                                    double step_s, Frame frame = Frame::local) {
+  if (!random_terms(errors).empty())
+    throw std::invalid_argument("the guided phases carry the deterministic coefficients only: the package has "
+                                "random terms (not yet propagated through the guidance)");
+  const Missiond& m = gn.mission;
+  PhaseBreakdown out;
+  out.phases = m.phases();
+  out.sources = phase_sources(errors, out.phases);
+  const Propagationd e = Rk4Propagatord{step_s}(m, out.sources);
+  const detail::GuidedLinearisation lin =
+      detail::guided_linearisation(gn, guidance, errors, step_s, 1.0, out.sources);
+  for (std::size_t r = 0; r < out.sources.size(); ++r) {
+    const std::size_t k = lin.fs.state_of[r] != std::size_t(-1) ? lin.fs.state_of[r] : lin.fs.m + lin.fs.external_of[r];
+    const detail::NavigatedResponse n =
+        detail::source_response(lin, guidance.cycle_s, k, [](std::size_t, const Vector6<double>&) {});
+    out.errors.push_back(detail::at_cutoff(lin, lin.f.pass.phi_at.back() * n.eta, n.dp, e.errors[r]).truth);
+  }
+  set_phase_rows(out, m, errors, e.nominal.r_i, e.nominal.v_i, frame);
+  return out;
 }
 
 /// The rows of `--table dispersion`: the budget's rows and totals

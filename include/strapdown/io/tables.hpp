@@ -122,8 +122,8 @@ inline const char* aiding_refusal(const std::string& name, const Aiding& aiding,
            "the coefficients and the requirements table's scaling would not be honest";
   if (name == "validation") return "the validation table checks the unaided linear model against the nonlinear flight";
   if (name == "dispersion") return "the filter is not yet flown in the dispersion's guidance loop";
-  if (name == "history" && guided)
-    return "with guidance the history is the true dispersion, and the filter is not yet flown in its guidance loop";
+  if ((name == "history" || name == "phases") && guided)
+    return "with guidance it is the true dispersion's, and the filter is not yet flown in its guidance loop";
   if (name == "phases" && !aiding.estimate.empty())
     return "an estimated term's error through the filter has no split by phase (the filter corrects it with "
            "what it learnt in every phase); with 'estimate' empty the phases of the considered terms add up";
@@ -254,6 +254,15 @@ DispersionRows dispersion_rows_of(const Config& config, const Trajectory& trajec
     return dispersion_rows(trajectory, config.instruments, d, frame);
 }
 
+/// Throws ConfigError when `config`'s package has random terms, which
+/// table `name` with guidance does not carry yet.
+inline void refuse_guided_random_terms(const Config& config, const std::string& name) {
+  if (!random_terms(config.instruments).empty())
+    throw ConfigError(config.path, 0, 0,
+                      "the " + name + " table with guidance carries the deterministic coefficients only; this "
+                      "package has random terms (not yet propagated through the guidance)");
+}
+
 /// The vehicle a guided config's flights start from (fly_guided's base):
 /// its guided nominal's, the last guided stage without the law's cutoff
 /// (the program before the guided stages is the config's).
@@ -276,10 +285,7 @@ TableOutput validation_table(const Flight& f, TableNotes& notes) {
   const std::vector<double> scales{1, 10, 100, 1000};
   if constexpr (std::is_same_v<std::decay_t<decltype(f.trajectory)>, Missiond>) {
     if (c.guidance) {
-      if (!random_terms(c.instruments).empty())
-        throw ConfigError(c.path, 0, 0,
-                          "the validation table with guidance carries the deterministic coefficients only; this "
-                          "package has random terms (not yet flown with the guidance)");
+      refuse_guided_random_terms(c, "validation");
       const std::vector<ValidationRow> rows =
           guided_validation(*c.guided, guided_base(c), *c.guidance, c.instruments, c.vehicle_dispersions, f.step_s,
                             scales, o.threads, o.progress_for("validation flights"));
@@ -388,6 +394,26 @@ TableOutput requirements_table(const Flight& f) {
   }
 }
 
+/// `--table phases` for flight f: with guidance each coefficient's phases'
+/// shares of the true dispersion (guided_phases, RK4 at the step); else
+/// of the navigation error (phase_breakdown, through the filter with
+/// aiding).
+/// @throws ConfigError with guidance for random terms
+template <typename Flight>
+TableOutput phases_table(const Flight& f) {
+  const Frame frame = f.settings.frame;
+  if constexpr (std::is_same_v<std::decay_t<decltype(f.trajectory)>, Missiond>) {
+    if (f.config.guidance) {
+      refuse_guided_random_terms(f.config, "phases");
+      return TableOutput{phases_csv(
+          guided_phases(*f.config.guided, *f.config.guidance, f.config.instruments, f.step_s, frame).rows, frame)};
+    }
+  }
+  return TableOutput{phases_csv(
+      phase_breakdown(f.trajectory, f.config.instruments, f.propagator, frame, aiding_of(f.config, f.settings)).rows,
+      frame)};
+}
+
 /// `--table history` for flight f, every `every` seconds (10 by default):
 /// with guidance the true dispersion over time (guided_history); else the
 /// navigation error, through the filter with aiding (aided_history) or not
@@ -400,10 +426,7 @@ TableOutput history_table(const Flight& f) {
   const Frame frame = f.settings.frame;
   if constexpr (std::is_same_v<std::decay_t<decltype(f.trajectory)>, Missiond>) {
     if (f.config.guidance) {
-      if (!random_terms(f.config.instruments).empty())
-        throw ConfigError(f.config.path, 0, 0,
-                          "the history with guidance carries the deterministic coefficients only; this package has "
-                          "random terms (not yet propagated through the guidance)");
+      refuse_guided_random_terms(f.config, "history");
       return TableOutput{history_csv(
           guided_history(*f.config.guided, *f.config.guidance, f.config.instruments, f.step_s, every_s, frame),
           frame)};
@@ -497,14 +520,10 @@ inline const auto& table_registry() {
                 "margin\n(with `guidance`: on the true dispersion)",
                 0u, false,
                 [](const auto& f, TableNotes&) { return requirements_table(f); }},
-      TableSpec{"phases", "signed contribution of each coefficient during each\nstage burn and coast", frame_option,
-                false,
-                [](const auto& f, TableNotes&) {
-                  return TableOutput{phases_csv(phase_breakdown(f.trajectory, f.config.instruments, f.propagator,
-                                                                f.settings.frame, aiding_of(f.config, f.settings))
-                                                    .rows,
-                                                f.settings.frame)};
-                }},
+      TableSpec{"phases",
+                "signed contribution of each coefficient during each\nstage burn and coast (with `guidance`: to the "
+                "true\ndispersion)",
+                frame_option, false, [](const auto& f, TableNotes&) { return phases_table(f); }},
       TableSpec{"history", "RSS errors per coefficient over time (RK4); with aiding\nthe filter's 1 sigma before and after each update;\nwith `guidance` the true dispersion", frame_option | every_option, true,
                 [](const auto& f, TableNotes&) { return history_table(f); }},
       TableSpec{"trajectory",
@@ -821,7 +840,8 @@ STRAPDOWN_IO_INLINE TableOutput make_table(const Config& config, const TableRequ
   // The random terms' covariance and the aided filter are RK4 whatever the integrator.
   if (method == "rk4" || table->flies_rk4 || !random_terms(cfg.instruments).empty() ||
       aiding_of(cfg, request.settings).any() ||
-      (request.table == "requirements" && cfg.requirement_basis() == RequirementBasis::dispersion))
+      (request.table == "requirements" && cfg.requirement_basis() == RequirementBasis::dispersion) ||
+      (request.table == "phases" && cfg.guidance))
     check_step(cfg, step_s);
   const auto with = [&](const auto& propagator) {
     return cfg.visit([&](const auto& trajectory) {
