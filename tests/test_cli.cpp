@@ -721,6 +721,7 @@ TEST_CASE("the inertial frame (--frame inertial): inertial components instead of
   CHECK(bad.status == 3);
   CHECK(bad.out.empty());
   CHECK(bad.err.find("use --frame inertial") != std::string::npos);
+  CHECK(bad.err.find("Frame::") == std::string::npos);  // the option's name, not the library's identifier
   const Run good = run("--frame inertial '" + still.string() + "'");
   CHECK(good.status == 0);
   CHECK(lines(good.out)[0] == "group,coefficient,value_x,value_y,value_z,unit," + comps);

@@ -105,3 +105,19 @@ def test_a_vehicles_flown_nominal_as_a_trajectory_flies_its_budget_back():
     x, y = a.select_dtypes("number").to_numpy(), b.select_dtypes("number").to_numpy()
     worst = np.nanmax(np.abs(x - y), axis=0) / np.nanmax(np.abs(x), axis=0)
     assert np.nanmax(worst[3:]) < 1e-8, worst  # the error columns (after the three value columns)
+
+
+def test_an_undefined_local_frame_names_the_frame_argument():
+    # A vehicle standing still (V = 0 along its whole span): the local frame
+    # at injection is undefined, the inertial components are not; the error
+    # says which argument to pass, not the C++ enumerator.
+    cfg = strapdown.load(CONFIGS / "imported_memo.yaml")
+    t = np.array([0.0, 10.0])
+    still = strapdown.Trajectory.from_arrays(
+        t=t, r=np.tile([6378137.0, 0.0, 0.0], (2, 1)), v=np.zeros((2, 3)),
+        q=np.tile([1.0, 0.0, 0.0, 0.0], (2, 1)), f=np.tile([9.8, 0.0, 0.0], (2, 1)), w=np.zeros((2, 3)))
+    flown = cfg.with_trajectory(still, gravity="point_mass", g_sensitive_axis="x")
+    with pytest.raises(strapdown.ConfigError, match="use frame='inertial'") as e:
+        strapdown.table(flown, "budget")
+    assert "Frame::" not in str(e.value)
+    assert len(strapdown.table(flown, "budget", frame="inertial")) > 0

@@ -140,7 +140,7 @@ template <typename T>
 Matrix3<T> injection_frame(const Vector3<T>& r, const Vector3<T>& v) {
   if (!(r.cross(v).norm() > T(1e-12) * r.norm() * v.norm()))
     throw FrameError("the final velocity is zero or parallel to R, so the local frame (vertical, horizontal, "
-                     "cross-track) is undefined (the inertial components, Frame::inertial, are not)");
+                     "cross-track) is undefined (the inertial components are not)");
   return local_frame(r, v);
 }
 
