@@ -186,10 +186,14 @@ TEST_CASE("a final velocity along R has no local frame: the error names the iner
   const SampledTrajectoryd still(s);
   InstrumentErrorsd e;
   e[Coefficient::bias] << 1e-4 * Constants<double>{}.g0_m_s2, 0, 0;  // 1e-4 g
-  // The library names its own API, not a CLI flag (the CLI adds "use
-  // --frame inertial", test_cli).
+  // The library says the inertial components are defined, naming neither
+  // a C++ enumerator nor a CLI flag: each front end adds its own word (the
+  // CLI "use --frame inertial", test_cli; Python "use frame='inertial'",
+  // python/tests/test_trajectory.py). Issue 43 changed this from naming
+  // Frame::inertial.
   CHECK_THROWS_AS(budget(still, e, 0.1), FrameError);
-  CHECK_THROWS_WITH(budget(still, e, 0.1), Catch::Contains("Frame::inertial") && !Catch::Contains("--"));
+  CHECK_THROWS_WITH(budget(still, e, 0.1), Catch::Contains("the inertial components are not") &&
+                                               !Catch::Contains("Frame::") && !Catch::Contains("--"));
   const std::vector<BudgetRowd> rows = budget(still, e, 0.1, Frame::inertial);
   // A 1e-4 g bias on body x (inertial x) for 10 s: dV = b t, dR = b t^2 / 2
   // to first order (gravity gradient over 10 s: relative 1e-5).
