@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <map>
 #include <string>
 
 using namespace strapdown;
@@ -24,6 +25,15 @@ namespace {
 const io::Config& guided_config() {
   static const io::Config cfg = test::load_config(test::source_path("configs/guided_two_stage.yaml"));
   return cfg;
+}
+
+// The guided config's own guided nominal at step_s, flown once per step.
+const GuidedNominal& guided_flown(double step_s) {
+  static std::map<double, GuidedNominal> flown;
+  auto at = flown.find(step_s);
+  if (at == flown.end())
+    at = flown.emplace(step_s, guided_nominal(guided_config().mission(), *guided_config().guidance, step_s)).first;
+  return at->second;
 }
 
 // The guided config with its guidance section replaced by `guidance_yaml`.
@@ -51,7 +61,7 @@ TEST_CASE("the error-free guided flight hits its target within 1 m and 1 mm/s", 
   const io::Config& cfg = guided_config();
   REQUIRE(cfg.guidance);
   const double step_s = cfg.integration.step_s;
-  const GuidedNominal g = guided_nominal(cfg.mission(), *cfg.guidance, step_s);
+  const GuidedNominal& g = guided_flown(step_s);
   // The target (the config's: 200 km, circular speed sqrt(mu / r), zero
   // flight-path angle) against the library's truth flight of the guided
   // nominal (fly_truth: C, R, V by RK4 at the config's step).
@@ -197,7 +207,7 @@ TEST_CASE("an imported trajectory has no vehicle to steer", "[config]") {
 TEST_CASE("a computer with no errors in the loop flies the guided nominal", "[physics]") {
   const io::Config& cfg = guided_config();
   const double step_s = test::flight_step(0.05);
-  const GuidedNominal g = guided_nominal(cfg.mission(), *cfg.guidance, step_s);
+  const GuidedNominal& g = guided_flown(step_s);
   const GuidedFlight f = fly_guided(cfg.mission(), *cfg.guidance, InstrumentErrorsd{}, step_s);
   // Each lane of a Pack is its double's arithmetic (pack.hpp): the same bits.
   CHECK(f.cutoff_s == g.cutoff_s);
@@ -236,7 +246,7 @@ TEST_CASE("the guidance steers the navigated state onto the target: the true one
   CHECK(std::abs(nav(1)) < 1e-3);
   CHECK(std::abs(nav(0)) < 0.1);
   CHECK(std::abs(nav(2)) < 1e-2);
-  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const GuidedNominal& g = guided_flown(step_s);
   const Propagationd p = propagate(g.mission, sources(package), step_s);
   Vector3d dr = Vector3d::Zero(), dv = Vector3d::Zero();
   for (const ErrorStated& e : p.errors) {
@@ -360,7 +370,7 @@ TEST_CASE("guided, each source's true dispersion misses the targets by minus its
   const io::Config& cfg = guided_config();
   const double step_s = test::flight_step(0.05);
   const Dispersion d = guided_dispersion(cfg.mission(), &*cfg.guidance, cfg.instruments, step_s);
-  const GuidedNominal g = guided_nominal(cfg.mission(), *cfg.guidance, step_s);
+  const GuidedNominal& g = guided_flown(step_s);
   const std::vector<Sourced> srcs = sources(cfg.instruments);
   const Propagationd e = Rk4Propagatord{step_s}(g.mission, srcs);
   const Vector3d r = d.nominal.r_i, v = d.nominal.v_i, u = r.normalized(), w = v.normalized();
@@ -418,7 +428,7 @@ TEST_CASE("open loop, each vehicle dispersion's linear true dispersion is the no
   // forcing of vehicle_dispersion.
   const io::Config& cfg = guided_config();
   const double step_s = test::flight_step(0.05);
-  const GuidedNominal g = guided_nominal(cfg.mission(), *cfg.guidance, step_s);
+  const GuidedNominal& g = guided_flown(step_s);
   const std::vector<VehicleDispersion> vd = example_dispersions();
   const std::vector<SourceDispersion> lin = open_loop_vehicle_dispersions(g.mission, vd, step_s);
   REQUIRE(lin.size() == vd.size());
@@ -480,7 +490,7 @@ TEST_CASE("guided, the vehicle's own dispersions are flown out of the targeted q
   const Guidance& gd = *cfg.guidance;
   const double step_s = test::flight_step(0.05);
   const std::vector<VehicleDispersion> vd = example_dispersions();
-  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const GuidedNominal& g = guided_flown(step_s);
   const Dispersion d = guided_dispersion(g, gd, InstrumentErrorsd{}, step_s, 1.0, vd);
   const std::vector<SourceDispersion> open = open_loop_vehicle_dispersions(g.mission, vd, step_s);
   const Vector3d r = d.nominal.r_i, v = d.nominal.v_i, u = r.normalized(), w = v.normalized();
@@ -537,7 +547,7 @@ TEST_CASE("guided validation: each source's linear true dispersion against the n
   const io::Config& cfg = guided_config();
   const Guidance& gd = *cfg.guidance;
   const double step_s = test::flight_step(0.05);
-  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const GuidedNominal& g = guided_flown(step_s);
   const std::vector<double> scales{1, 10, 100};
   const std::vector<ValidationRow> rows =
       guided_validation(g, cfg.mission(), gd, cfg.instruments, cfg.vehicle_dispersions, step_s, scales);
@@ -578,7 +588,7 @@ TEST_CASE("guided history: the true dispersion over time, open loop before the g
   const io::Config& cfg = guided_config();
   const Guidance& gd = *cfg.guidance;
   const double step_s = test::flight_step(0.05);
-  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const GuidedNominal& g = guided_flown(step_s);
   const std::vector<HistoryRow> truth = guided_history(g, gd, cfg.instruments, step_s, 10.0);
   const std::vector<HistoryRow> nav = history(g.mission, cfg.instruments, step_s, 10.0);
   REQUIRE(truth.size() == nav.size());
@@ -627,7 +637,7 @@ TEST_CASE("guided phases: each coefficient's phases add up to its true dispersio
   const io::Config& cfg = guided_config();
   const Guidance& gd = *cfg.guidance;
   const double step_s = test::flight_step(0.05);
-  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const GuidedNominal& g = guided_flown(step_s);
   const PhaseBreakdown truth = guided_phases(g, gd, cfg.instruments, step_s);
   const PhaseBreakdown nav = phase_breakdown(g.mission, cfg.instruments, Rk4Propagatord{step_s});
   REQUIRE(truth.rows.size() == nav.rows.size());
@@ -671,7 +681,7 @@ TEST_CASE("guided requirements: allocations on the true dispersion meet the tole
   const io::Config& cfg = guided_config();
   const Guidance& gd = *cfg.guidance;
   const double step_s = test::flight_step(0.05);
-  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const GuidedNominal& g = guided_flown(step_s);
   const auto rows_at = [&](const InstrumentErrorsd& e) {
     return dispersion_rows(g.mission, e, guided_dispersion(g, gd, e, step_s, 1.0, cfg.vehicle_dispersions),
                            Frame::local, &g.mission.vehicle, cfg.vehicle_dispersions)
@@ -757,7 +767,7 @@ TEST_CASE("the guided Monte Carlo's true and navigation errors against the dispe
   const double step_s = test::flight_step(0.05);
   const std::size_t n = test::sanitized ? 4 : 2000;
   const double tol = test::sanitized ? 2.0 : 0.05;
-  const GuidedNominal g = guided_nominal(cfg.mission(), gd, step_s);
+  const GuidedNominal& g = guided_flown(step_s);
   const std::vector<VehicleDispersion>& vd = cfg.vehicle_dispersions;
   const Dispersion d = guided_dispersion(g, gd, cfg.instruments, step_s, 1.0, vd);
   const DispersionRows dr = dispersion_rows(g.mission, cfg.instruments, d, Frame::local, &g.mission.vehicle, vd);

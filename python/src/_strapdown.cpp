@@ -363,17 +363,8 @@ io::TableRequest request_of(const std::string& table, const TableArgs& a) {
   return q;
 }
 
-}  // namespace
-
-NB_MODULE(_strapdown, m) {
-  m.doc() = "The C++ core of the strapdown package (use the package, not this module)";
-  m.attr("version") = strapdown::version;
-#ifdef STRAPDOWN_HAVE_CVODE
-  m.attr("have_cvode") = true;
-#else
-  m.attr("have_cvode") = false;
-#endif
-
+/// The config: loading, its changes, its instruments and summary.
+void bind_config(nb::module_& m) {
   nb::class_<io::Config>(m, "Config")
       .def_ro("path", &io::Config::path)
       .def_ro("base_dir", &io::Config::base_dir)
@@ -418,7 +409,10 @@ NB_MODULE(_strapdown, m) {
       return io::config_summary(cfg, integrator.value_or(cfg.integration.method), step_s.value_or(cfg.integration.step_s));
     });
   });
+}
 
+/// Trajectory files and arrays.
+void bind_trajectory(nb::module_& m) {
   nb::class_<io::TrajectoryFile>(m, "TrajectoryFile")
       .def_prop_ro("size", [](const io::TrajectoryFile& f) { return f.samples.size(); })
       .def_ro("has_outputs", &io::TrajectoryFile::has_outputs)
@@ -451,6 +445,10 @@ NB_MODULE(_strapdown, m) {
   });
   m.def("read_trajectory_csv",
         [](const std::string& path) { return guarded(path, "", [&] { return io::read_trajectory_csv(path); }); });
+}
+
+/// The tables and their options, and writing a text file.
+void bind_tables(nb::module_& m) {
   m.def("tables", [] {
     std::vector<std::tuple<std::string, std::string, unsigned, bool>> out;
     for (const io::TableInfo& t : io::tables()) out.emplace_back(t.name, t.help, t.options, t.flies_rk4);
@@ -484,6 +482,13 @@ NB_MODULE(_strapdown, m) {
     return guarded(cfg.path, name, [&] { return io::make_table(cfg, request_of(name, args), notes).table; });
   });
 
+  m.def("write_text_file", [](const std::string& path, const std::string& text) {
+    guarded(path, "", [&] { io::write_text_file(path, text); });
+  });
+}
+
+/// The sharded Monte Carlo: its run, the summary of saved samples, samples files.
+void bind_monte_carlo(nb::module_& m) {
   nb::class_<io::MonteCarloRun>(m, "MonteCarloRun")
       .def_prop_ro("run", [](const io::MonteCarloRun& r) { return run_dict(r.run); })
       .def("fly", [](const io::MonteCarloRun& r, std::uint64_t first, std::size_t count, unsigned threads) {
@@ -495,7 +500,6 @@ NB_MODULE(_strapdown, m) {
     return guarded(cfg.path, "monte-carlo",
                    [&] { return io::prepare_monte_carlo(cfg, step_s, seed, frame_of(frame), aiding); });
   });
-  // The monte-carlo table of saved samples (--samples-in's): (columns, warnings).
   // The monte-carlo table of saved samples (--samples-in's), flown as
   // `args` says (integrator) with the run's seed, step and frame.
   m.def("monte_carlo_summary",
@@ -542,7 +546,21 @@ NB_MODULE(_strapdown, m) {
     }
     return out;
   });
-  m.def("write_text_file", [](const std::string& path, const std::string& text) {
-    guarded(path, "", [&] { io::write_text_file(path, text); });
-  });
+}
+
+}  // namespace
+
+NB_MODULE(_strapdown, m) {
+  m.doc() = "The C++ core of the strapdown package (use the package, not this module)";
+  m.attr("version") = strapdown::version;
+#ifdef STRAPDOWN_HAVE_CVODE
+  m.attr("have_cvode") = true;
+#else
+  m.attr("have_cvode") = false;
+#endif
+
+  bind_config(m);
+  bind_trajectory(m);
+  bind_tables(m);
+  bind_monte_carlo(m);
 }

@@ -370,6 +370,38 @@ TableOutput monte_carlo_table(const Flight& f, TableNotes& notes) {
   return out;
 }
 
+/// `--table dispersion` for flight f: the true dispersion's rows
+/// (dispersion_of, dispersion_rows_of) with the cutoff's and the
+/// propellant's changes.
+template <typename Flight>
+TableOutput dispersion_table(const Flight& f) {
+  const Dispersion d = dispersion_of(f.config, f.trajectory, f.step_s);
+  const DispersionRows r = dispersion_rows_of(f.config, f.trajectory, d, f.settings.frame);
+  return TableOutput{dispersion_csv(r.rows, r.dtc_s, r.dprop_kg, f.settings.frame)};
+}
+
+/// `--table injection` for flight f: the nominal injection state, flown
+/// by f's propagator without sources.
+template <typename Flight>
+TableOutput injection_table(const Flight& f) {
+  using T = typename std::decay_t<decltype(f.trajectory)>::Scalar;
+  const Propagation<T> p = as_propagator<T>(f.propagator)(f.trajectory, std::vector<Source<T>>{});
+  const Constants<T>& k = f.trajectory.constants;
+  const auto s =
+      summarize_injection(f.trajectory.initial_state(), p.nominal, p.time_s, k.mu_m3_s2, k.earth_radius_m);
+  return TableOutput{injection_csv(s, injection_mass_t(f.trajectory), p.steps, p.integrator)};
+}
+
+/// `--table orbit` for flight f: the budget as orbit-element changes,
+/// noting a near-circular orbit.
+template <typename Flight>
+TableOutput orbit_table(const Flight& f, TableNotes& notes) {
+  const OrbitBudget<double> ob =
+      orbit_budget(f.trajectory, f.config.instruments, f.propagator, aiding_of(f.config, f.settings));
+  notes.orbit = near_circular(ob);
+  return TableOutput{orbit_csv(ob.rows)};
+}
+
 /// `--table requirements` for flight f: the allocations that meet the
 /// config's tolerances on its requirement_basis(): the budget's navigation
 /// error, or the true dispersion (dispersion_of, RK4 at the step), whose
@@ -476,30 +508,14 @@ inline const auto& table_registry() {
                 "attitude (with `guidance`: the law in the loop;\nwithout: open loop), and the cutoff's and the\n"
                 "propellant's changes",
                 frame_option, true,
-                [](const auto& f, TableNotes&) {
-                  const Dispersion d = dispersion_of(f.config, f.trajectory, f.step_s);
-                  const DispersionRows r = dispersion_rows_of(f.config, f.trajectory, d, f.settings.frame);
-                  return TableOutput{dispersion_csv(r.rows, r.dtc_s, r.dprop_kg, f.settings.frame)};
-                }},
+                [](const auto& f, TableNotes&) { return dispersion_table(f); }},
       TableSpec{"injection", "the nominal injection state", 0u, false,
-                [](const auto& f, TableNotes&) {
-                  using T = typename std::decay_t<decltype(f.trajectory)>::Scalar;
-                  const Propagation<T> p = as_propagator<T>(f.propagator)(f.trajectory, std::vector<Source<T>>{});
-                  const Constants<T>& k = f.trajectory.constants;
-                  const auto s = summarize_injection(f.trajectory.initial_state(), p.nominal, p.time_s, k.mu_m3_s2,
-                                                     k.earth_radius_m);
-                  return TableOutput{injection_csv(s, injection_mass_t(f.trajectory), p.steps, p.integrator)};
-                }},
+                [](const auto& f, TableNotes&) { return injection_table(f); }},
       TableSpec{"orbit",
                 "the budget's rows as orbit-element changes at\ninjection: da, dex, dey, di, draan, du,\n"
                 "dperigee, dapogee (inertial elements)",
                 0u, false,
-                [](const auto& f, TableNotes& notes) {
-                  const OrbitBudget<double> ob =
-                      orbit_budget(f.trajectory, f.config.instruments, f.propagator, aiding_of(f.config, f.settings));
-                  notes.orbit = near_circular(ob);
-                  return TableOutput{orbit_csv(ob.rows)};
-                }},
+                [](const auto& f, TableNotes& notes) { return orbit_table(f, notes); }},
       TableSpec{"targeting",
                 "the config's `targeting` solved: each free\nparameter and each orbit condition, before\n"
                 "and after (every table flies the solved\nnominal)",
