@@ -40,18 +40,6 @@ target_compile_features(strapdown INTERFACE cxx_std_17)
 
 set(strapdown_export_targets strapdown)
 
-# Reading configs and other tools' files (strapdown/io/): the model plus
-# yaml-cpp (the YAML config) and pugixml (CCSDS OEM and AEM in XML).
-find_package(yaml-cpp QUIET)
-find_package(pugixml QUIET)
-if(TARGET yaml-cpp AND TARGET pugixml::pugixml)
-  add_library(strapdown_io INTERFACE)
-  add_library(strapdown::io ALIAS strapdown_io)
-  set_target_properties(strapdown_io PROPERTIES EXPORT_NAME io)
-  target_link_libraries(strapdown_io INTERFACE strapdown yaml-cpp pugixml::pugixml)
-  list(APPEND strapdown_export_targets strapdown_io)
-endif()
-
 # The CVODE integrator (strapdown/propagation/cvode.hpp): the model plus SUNDIALS.
 if(STRAPDOWN_WITH_CVODE)
   find_package(SUNDIALS 6 QUIET COMPONENTS cvode nvecserial)
@@ -82,47 +70,34 @@ if(STRAPDOWN_NATIVE)
   endif()
 endif()
 
-# The io headers' usage requirements but not their libraries: the include
-# folders of yaml-cpp, pugixml and SUNDIALS and CVODE's definition, for a
-# target that links them some other way (or not at all: its objects go into
-# another's link).
-function(strapdown_io_headers target)
-  foreach(t yaml-cpp pugixml::pugixml SUNDIALS::cvode)
-    if(TARGET ${t})
-      target_include_directories(${target} SYSTEM PRIVATE $<TARGET_PROPERTY:${t},INTERFACE_INCLUDE_DIRECTORIES>)
-    endif()
-  endforeach()
-  if(TARGET strapdown_cvode)
-    target_compile_definitions(${target} PRIVATE STRAPDOWN_HAVE_CVODE=1)
-  endif()
-endfunction()
-
-# The heaviest instances of the library's templates, each in a file of its
-# own (src/separate_*.cpp: the aided filter; the table registry's writers
-# by RK4 and by CVODE; the flights they share with each other and with the
-# CLI and the tests, strapdown/instances.hpp; the io functions called
-# whole, the config reader and the registry's entry points), compiled once for this
-# project's programs (the CLI,
-# the tests, the Python extension, the benchmark), whose files then declare
-# them extern (STRAPDOWN_SEPARATE_COMPILATION, docs/library.md): the
-# programs' largest files compile without them, and the five beside each
-# other. Objects, not an archive, built only for a program that links them.
-# A user's program includes the headers alone, or does the same.
-if(TARGET strapdown_io)
+# What is not the model (strapdown/io/: the config reader, the readers and
+# writers of other tools' files, the table registry) is a compiled library,
+# strapdown::io, from src/io/: the model plus yaml-cpp (the YAML config,
+# private to src/io/), pugixml (CCSDS OEM and AEM in XML) and, where
+# SUNDIALS is found, the registry's tables flown by CVODE. Static and
+# position-independent: the CLI, the tests, the benchmark and the Python
+# extension (a shared object) link it. Compiled with this project's flags
+# (-march=native unless STRAPDOWN_NATIVE=OFF).
+find_package(yaml-cpp QUIET)
+find_package(pugixml QUIET)
+if(TARGET yaml-cpp AND TARGET pugixml::pugixml)
   # Longest to compile first (make compiles a target's files in this order).
-  set(strapdown_separate_sources src/separate_io.cpp src/separate_flights.cpp src/separate_aided.cpp
-                                 src/separate_tables_cvode.cpp src/separate_tables.cpp)
-  list(TRANSFORM strapdown_separate_sources PREPEND ${PROJECT_SOURCE_DIR}/)
-  add_library(strapdown_separate OBJECT EXCLUDE_FROM_ALL ${strapdown_separate_sources})
-  target_link_libraries(strapdown_separate PUBLIC strapdown)
-  strapdown_io_headers(strapdown_separate)
-  target_compile_definitions(strapdown_separate PUBLIC STRAPDOWN_SEPARATE_COMPILATION=1)
-  target_compile_options(strapdown_separate PRIVATE ${strapdown_flags})
-  # Position-independent in every build, for the extension (a shared
-  # object) and so that the wheel's build compiles them with the very flags
-  # of the CMake build before it: with a compiler cache (the README's test
-  # command runs ccache) it gets them back instead of compiling them again.
-  set_target_properties(strapdown_separate PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set(strapdown_io_sources src/io/instances.cpp src/io/instances_aided.cpp src/io/tables_rk4.cpp src/io/tables.cpp
+                           src/io/config_vehicle.cpp src/io/config_instruments.cpp src/io/config_trajectory.cpp
+                           src/io/config.cpp src/io/yaml_reader.cpp)
+  if(TARGET strapdown_cvode)
+    list(INSERT strapdown_io_sources 3 src/io/tables_cvode.cpp)
+  endif()
+  add_library(strapdown_io STATIC ${strapdown_io_sources})
+  add_library(strapdown::io ALIAS strapdown_io)
+  set_target_properties(strapdown_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(strapdown_io PUBLIC strapdown pugixml::pugixml PRIVATE yaml-cpp)
+  if(TARGET strapdown_cvode)
+    target_link_libraries(strapdown_io PRIVATE strapdown_cvode)
+  endif()
+  target_compile_options(strapdown_io PRIVATE ${strapdown_flags})
+  list(APPEND strapdown_export_targets strapdown_io)
+  set(strapdown_has_io ON)
 endif()
 
 if(STRAPDOWN_BUILD_CLI)
@@ -151,15 +126,16 @@ if(STRAPDOWN_BUILD_CLI)
     endif()
   endif()
   if(strapdown_static_libs)
-    target_link_libraries(strapdown_budget PRIVATE strapdown CLI11::CLI11 ${strapdown_static_libs}
-                          -static-libstdc++ -static-libgcc)
-    strapdown_io_headers(strapdown_budget)
+    # strapdown::io's archive, and the static archives in place of the
+    # shared libraries it links.
+    target_link_libraries(strapdown_budget PRIVATE strapdown CLI11::CLI11 $<TARGET_FILE:strapdown_io>
+                          ${strapdown_static_libs} -static-libstdc++ -static-libgcc)
+    add_dependencies(strapdown_budget strapdown_io)
     message(STATUS "strapdown_budget: static yaml-cpp, pugixml, SUNDIALS and libstdc++")
   else()
-    target_link_libraries(strapdown_budget PRIVATE strapdown::io CLI11::CLI11 $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
+    target_link_libraries(strapdown_budget PRIVATE strapdown::io CLI11::CLI11)
   endif()
   target_compile_options(strapdown_budget PRIVATE ${strapdown_flags})
-  target_link_libraries(strapdown_budget PRIVATE strapdown_separate)
   install(TARGETS strapdown_budget RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
@@ -194,7 +170,7 @@ if(STRAPDOWN_BUILD_BENCHMARKS AND TARGET strapdown_io)
     # Outside the default build (scripts/bench.sh builds it): it is no test,
     # and its one TU was a fifth of the build's compile time.
     add_executable(strapdown_bench EXCLUDE_FROM_ALL bench/bench_budget.cpp)
-    target_link_libraries(strapdown_bench PRIVATE strapdown::io strapdown_separate benchmark::benchmark
+    target_link_libraries(strapdown_bench PRIVATE strapdown::io benchmark::benchmark
                           $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
     target_compile_options(strapdown_bench PRIVATE ${strapdown_flags})
     target_compile_definitions(strapdown_bench PRIVATE STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -208,6 +184,9 @@ if(STRAPDOWN_FUZZ)
     message(FATAL_ERROR "STRAPDOWN_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   # fuzz_config: the config loader; fuzz_trajectory: the trajectory CSV, OEM and AEM readers.
+  # The readers they call are strapdown::io's, instrumented for the fuzzer's
+  # coverage and checked by the same sanitizers.
+  target_compile_options(strapdown_io PRIVATE -g -fsanitize=fuzzer-no-link,address,undefined)
   foreach(target fuzz_config fuzz_trajectory)
     add_executable(${target} fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE strapdown::io)

@@ -15,7 +15,7 @@ find_package(nanobind CONFIG REQUIRED)
 # the CLI's (strapdown_flags: -march=native unless STRAPDOWN_NATIVE=OFF,
 # which a wheel for other machines needs), so Python runs the same code.
 nanobind_add_module(_strapdown NB_STATIC NOMINSIZE src/_strapdown.cpp)
-target_link_libraries(_strapdown PRIVATE strapdown::io strapdown_separate $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
+target_link_libraries(_strapdown PRIVATE strapdown::io)
 target_compile_options(_strapdown PRIVATE ${strapdown_flags})
 install(TARGETS _strapdown LIBRARY DESTINATION strapdown)
 

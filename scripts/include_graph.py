@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The include graph of include/strapdown/ by floors, the way the data flows
 (docs/library.md): the root headers (types, so3, errors, pack, random,
-parallel, version), nominal/, instruments/, propagation/, analysis/, the
-separate instances (instances.hpp), io/, and the umbrella strapdown.hpp.
+parallel, version), nominal/, instruments/, propagation/, analysis/, io/
+(the compiled library's headers), and the umbrella strapdown.hpp.
 A header includes only headers of its own floor or a lower one; each
 include of a higher floor is a back-arrow.
 
@@ -14,8 +14,8 @@ import pathlib
 import re
 import sys
 
-FLOORS = {"nominal": 1, "instruments": 2, "propagation": 3, "analysis": 4, "io": 6}
-TOP = {"instances.hpp": 5, "strapdown.hpp": 7}
+FLOORS = {"nominal": 1, "instruments": 2, "propagation": 3, "analysis": 4, "io": 5}
+TOP = {"strapdown.hpp": 6}
 
 
 def floor(rel):

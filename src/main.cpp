@@ -6,9 +6,6 @@
 
 #include "strapdown/io/config.hpp"
 #include "strapdown/io/tables.hpp"
-#ifdef STRAPDOWN_HAVE_CVODE
-#include "strapdown/propagation/cvode.hpp"
-#endif
 
 #include <CLI/CLI.hpp>
 
@@ -33,12 +30,6 @@ constexpr const char* program = "strapdown_budget";
 
 /// Exit statuses (documented in --help and the README).
 enum Exit : int { ok = 0, usage_error = 2, config_error = 3, numerical_error = 4, output_error = 5 };
-
-#ifdef STRAPDOWN_HAVE_CVODE
-constexpr bool have_cvode = true;
-#else
-constexpr bool have_cvode = false;
-#endif
 
 struct Options {
   io::TableRequest request;
@@ -217,7 +208,7 @@ Options parse_args(int argc, char** argv) {
     usage_failure(e.what());
   }
   if (!integrator.empty()) o.request.integrator = integrator;
-  if (o.request.integrator == "cvode" && !have_cvode)
+  if (o.request.integrator == "cvode" && !io::cvode_available())
     usage_failure("integrator 'cvode' is not available: this build has no SUNDIALS");
   if (!step.empty()) o.request.step_s = positive_seconds("--step", step);
   if (!every.empty()) o.request.settings.every_s = positive_seconds("--every", every);

@@ -14,10 +14,7 @@ target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_SOURCE_DIR="$
 option(STRAPDOWN_TEST_LONG_DOUBLE "Test the budget in long double against double (test_propagate)" ON)
 target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_TEST_LONG_DOUBLE=$<BOOL:${STRAPDOWN_TEST_LONG_DOUBLE}>)
 # And the two files each links, compiled once: Catch's main (catch_main.cpp)
-# and the tests' config helpers (support.cpp, support_config.hpp: with the
-# config reader inline it was 22 of the 29 s a test file took to compile at
-# -O3; the reader is now src/separate_io.cpp's). Each also links the
-# library's separately compiled instances (strapdown_separate, CMakeLists.txt).
+# and the tests' config helpers (support.cpp, support_config.hpp).
 set(strapdown_test_common catch_main.cpp support.cpp)
 # Catch's main holds the whole of Catch (CATCH_CONFIG_RUNNER), not this
 # project's code: compiled without optimisation (27 s against 48 s at -O3;
@@ -81,20 +78,6 @@ endif()
 function(strapdown_test_target target)
   target_link_libraries(${target} PRIVATE strapdown_test_deps)
   target_compile_options(${target} PRIVATE ${strapdown_flags})
-  # The library's separately compiled instances (CMakeLists.txt). Where the
-  # CLI links them too, the object library, compiled once for both and
-  # before the batches (a Makefile build holds a target's files back until
-  # the objects it links are built). Without a CLI target (the sanitizer
-  # pass: STRAPDOWN_CLI_IN_TESTS) test_all is their one program and
-  # compiles them as its own sources, on the core beside its batch instead
-  # of before it.
-  if(STRAPDOWN_TEST_UNITY AND NOT TARGET strapdown_budget)
-    target_sources(${target} PRIVATE ${strapdown_separate_sources})
-    set_source_files_properties(${strapdown_separate_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-    target_compile_definitions(${target} PRIVATE STRAPDOWN_SEPARATE_COMPILATION=1)
-  else()
-    target_link_libraries(${target} PRIVATE strapdown_separate)
-  endif()
   get_target_property(sources ${target} SOURCES)
   if(STRAPDOWN_CLI_IN_TESTS AND "test_cli.cpp" IN_LIST sources)
     set(link "$<TARGET_FILE_DIR:${target}>/strapdown_budget")
@@ -161,6 +144,13 @@ add_test(NAME package_run_example COMMAND ${consumer_dir}/build/memo_budget)
 add_test(NAME package_run_own_trajectory COMMAND ${consumer_dir}/build/own_trajectory)
 set_tests_properties(package_run_own_trajectory PROPERTIES
   FIXTURES_REQUIRED built PASS_REGULAR_EXPRESSION "Clohessy-Wiltshire .*: match")
+# A config to a table through the installed strapdown::io (examples/config_table.cpp):
+# the memo's config, whose all,total dH (the 13th column) must be the memo's 11.15 km
+# to the model's accuracy, as package_run_example's.
+add_test(NAME package_run_config_table
+  COMMAND ${consumer_dir}/build/config_table ${PROJECT_SOURCE_DIR}/configs/nominal.yaml)
+set_tests_properties(package_run_config_table PROPERTIES
+  FIXTURES_REQUIRED built PASS_REGULAR_EXPRESSION "all,total,,,,,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,1[01]\\.[0-9]+,")
 set_tests_properties(package_install package_configure_example package_build_example PROPERTIES COST 1000)
 set_tests_properties(package_install PROPERTIES FIXTURES_SETUP installed)
 set_tests_properties(package_configure_example PROPERTIES

@@ -1,5 +1,4 @@
-// The config reader's one compilation for the whole test suite
-// (support_config.hpp).
+// The tests' config fixtures (support_config.hpp).
 
 #include "support_config.hpp"
 

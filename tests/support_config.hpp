@@ -1,16 +1,11 @@
 #pragma once
 // The config fixtures of support.hpp, declared apart so that support.cpp,
-// which defines them, includes the config reader alone: with
+// which defines them, includes the config's header alone: with
 // strapdown.hpp (support.hpp) it compiled in 102 s at -O3 instead of 49
-// (back to back, g++ 12), the non-template functions of every header (the
-// aided filter, targeting, the Monte Carlo) analysed and their templates
-// instantiated in a file that calls none of them.
-//
-// The config reader is compiled once, in support.cpp: the test files call
-// test::load_config and test::parse_config (io::load_config and
-// io::parse_config, unchanged) instead of instantiating the reader each.
-// It was most of a test file's compile time: 22 of 29 s at -O3 for a file
-// that only loads configs/nominal.yaml.
+// (back to back, g++ 12), the non-template functions of every header
+// analysed in a file that calls none of them. test::load_config and
+// test::parse_config are io::load_config and io::parse_config (compiled in
+// strapdown::io).
 
 #include "strapdown/io/config.hpp"
 

@@ -426,7 +426,6 @@ TEST_CASE("open loop, each vehicle dispersion's linear true dispersion is the no
   // central differences of the library's truth flight (fly_truth, which
   // stops where the dispersed vehicle's timeline ends), against the linear
   // forcing of vehicle_dispersion.
-  const io::Config& cfg = guided_config();
   const double step_s = test::flight_step(0.05);
   const GuidedNominal& g = guided_flown(step_s);
   const std::vector<VehicleDispersion> vd = example_dispersions();

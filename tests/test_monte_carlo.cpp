@@ -90,7 +90,7 @@ TEST_CASE("the flights in lanes are the previous one-at-a-time flights to 1e-11"
   // fuses depends on what it inlines, and so on the file the flights are
   // compiled in: the same code measured 2e-13 at most with the samples
   // compiled in the tests' unity batch, 7.2e-13 in this file compiled
-  // alone, and 1.8e-12 with the samples in src/separate_flights.cpp (g++
+  // alone, and 1.8e-12 with the samples in a file of their own (g++
   // 12 -O3; the bar was 1e-12 until then). For the memo's package (drawn
   // coefficients only) and with noise. Under the sanitizers (-O1, a
   // coarser step: g++ 12 forms no fused multiply-adds there, clang 14

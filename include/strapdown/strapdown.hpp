@@ -58,4 +58,3 @@
 #include "strapdown/analysis/guided_monte_carlo.hpp"
 #include "strapdown/analysis/export.hpp"
 
-#include "strapdown/instances.hpp"  // declarations only, with STRAPDOWN_SEPARATE_COMPILATION

@@ -553,11 +553,7 @@ void bind_monte_carlo(nb::module_& m) {
 NB_MODULE(_strapdown, m) {
   m.doc() = "The C++ core of the strapdown package (use the package, not this module)";
   m.attr("version") = strapdown::version;
-#ifdef STRAPDOWN_HAVE_CVODE
-  m.attr("have_cvode") = true;
-#else
-  m.attr("have_cvode") = false;
-#endif
+  m.attr("have_cvode") = io::cvode_available();
 
   bind_config(m);
   bind_trajectory(m);

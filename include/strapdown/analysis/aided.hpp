@@ -941,18 +941,6 @@ AidedCovariance<T> aided_filter(NodeFlight<T> f, int g_axis, const std::vector<I
 
 }  // namespace detail
 
-/// The filter's one instance (double), declared with `prefix` (empty: its
-/// explicit instantiation; `extern`: a declaration that it is compiled
-/// elsewhere): with STRAPDOWN_SEPARATE_COMPILATION (docs/library.md) every
-/// file including this header leaves it to src/separate_aided.cpp.
-#define STRAPDOWN_AIDED_FILTER_INSTANCE(prefix)                                                                    \
-  prefix template AidedCovariance<double> detail::aided_filter<double>(                                          \
-      NodeFlight<double>, int, const std::vector<Impulse<double>>&, const InstrumentErrors<double>&, const Aiding&, \
-      const std::vector<Sourced>&, const std::vector<double>&);
-#ifdef STRAPDOWN_SEPARATE_COMPILATION
-STRAPDOWN_AIDED_FILTER_INSTANCE(extern)
-#endif
-
 /// The aided injection error of `errors` (the filter's package) with
 /// `aiding`, flown by RK4 at step_s, nodes at most spacing_s apart: the
 /// filter's covariance, and through its gains the signed error of each of
