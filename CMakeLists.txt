@@ -72,9 +72,9 @@ endif()
 
 # What is not the model (strapdown/io/: the config reader, the readers and
 # writers of other tools' files, the table registry) is a compiled library,
-# strapdown::io, from src/io/: the model plus yaml-cpp (the YAML config,
-# private to src/io/), pugixml (CCSDS OEM and AEM in XML) and, where
-# SUNDIALS is found, the registry's tables flown by CVODE. Static and
+# strapdown::io, from src/io/: the model plus, private to src/io/, yaml-cpp
+# (the YAML config), pugixml (CCSDS OEM and AEM in XML) and, where SUNDIALS
+# is found, the registry's tables flown by CVODE. Static and
 # position-independent: the CLI, the tests, the benchmark and the Python
 # extension (a shared object) link it. Compiled with this project's flags
 # (-march=native unless STRAPDOWN_NATIVE=OFF).
@@ -84,14 +84,18 @@ if(TARGET yaml-cpp AND TARGET pugixml::pugixml)
   # Longest to compile first (make compiles a target's files in this order).
   set(strapdown_io_sources src/io/instances.cpp src/io/instances_aided.cpp src/io/tables_rk4.cpp src/io/tables.cpp
                            src/io/config_vehicle.cpp src/io/config_instruments.cpp src/io/config_trajectory.cpp
-                           src/io/config.cpp src/io/yaml_reader.cpp)
+                           src/io/config.cpp src/io/yaml_reader.cpp src/io/aem.cpp src/io/stk.cpp
+                           src/io/ephemeris_merge.cpp src/io/ccsds_xml.cpp src/io/oem.cpp src/io/ephemeris.cpp
+                           src/io/kvn.cpp src/io/epoch.cpp src/io/ccsds_writer.cpp src/io/ccsds_frames.cpp
+                           src/io/csv.cpp src/io/samples.cpp src/io/trajectory_csv.cpp src/io/text_file.cpp
+                           src/io/format.cpp)
   if(TARGET strapdown_cvode)
     list(INSERT strapdown_io_sources 3 src/io/tables_cvode.cpp)
   endif()
   add_library(strapdown_io STATIC ${strapdown_io_sources})
   add_library(strapdown::io ALIAS strapdown_io)
   set_target_properties(strapdown_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(strapdown_io PUBLIC strapdown pugixml::pugixml PRIVATE yaml-cpp)
+  target_link_libraries(strapdown_io PUBLIC strapdown PRIVATE yaml-cpp pugixml::pugixml)
   if(TARGET strapdown_cvode)
     target_link_libraries(strapdown_io PRIVATE strapdown_cvode)
   endif()
@@ -107,7 +111,7 @@ if(STRAPDOWN_BUILD_CLI)
   endif()
   # The command line is parsed by CLI11 (Debian: libcli11-dev), headers only.
   find_package(CLI11 2 REQUIRED CONFIG)
-  add_executable(strapdown_budget src/main.cpp)
+  add_executable(strapdown_budget src/main.cpp src/cli_options.cpp)
   # Static where the archives are installed (Debian's -dev packages ship
   # them): loading the shared yaml-cpp, pugixml, SUNDIALS and libstdc++ and
   # relocating against them cost each run 1.1 ms of its 2.5 ms start

@@ -60,40 +60,16 @@ set(STRAPDOWN_TEST_BATCHES 1 CACHE STRING "The unity batches of test_all (STRAPD
 if(NOT STRAPDOWN_TEST_BATCHES MATCHES "^[1-9][0-9]*$")
   message(FATAL_ERROR "STRAPDOWN_TEST_BATCHES is '${STRAPDOWN_TEST_BATCHES}': a count of batches, 1 or more")
 endif()
-# -DSTRAPDOWN_CLI_IN_TESTS=ON (the sanitizer pass of .ci/run, with
-# -DSTRAPDOWN_BUILD_CLI=OFF): the executable holding test_cli.cpp carries the
-# CLI's code (src/main.cpp, compiled in its unity batch beside make_table's
-# test, which instantiates the same table registry) and test_cli runs it
-# through a link named strapdown_budget (cli_entry.hpp). Without it the CLI
-# was a TU of its own, a quarter of that build's compile.
-option(STRAPDOWN_CLI_IN_TESTS "Run test_cli against the CLI compiled into the tests, not strapdown_budget" OFF)
-if(STRAPDOWN_CLI_IN_TESTS)
-  find_package(CLI11 2 REQUIRED CONFIG)
-elseif(NOT TARGET strapdown_budget)
-  message(FATAL_ERROR "the tests run strapdown_budget: configure with -DSTRAPDOWN_BUILD_CLI=ON, "
-                      "or -DSTRAPDOWN_CLI_IN_TESTS=ON to compile the CLI into the tests")
+if(NOT TARGET strapdown_budget)
+  message(FATAL_ERROR "the tests run strapdown_budget: configure with -DSTRAPDOWN_BUILD_CLI=ON")
 endif()
-# The target whose sources hold test_cli.cpp carries the CLI; its link is
-# strapdown_cli_link, in the caller's scope.
 function(strapdown_test_target target)
   target_link_libraries(${target} PRIVATE strapdown_test_deps)
   target_compile_options(${target} PRIVATE ${strapdown_flags})
-  get_target_property(sources ${target} SOURCES)
-  if(STRAPDOWN_CLI_IN_TESTS AND "test_cli.cpp" IN_LIST sources)
-    set(link "$<TARGET_FILE_DIR:${target}>/strapdown_budget")
-    set(strapdown_cli_link "${link}" PARENT_SCOPE)
-    target_link_libraries(${target} PRIVATE CLI11::CLI11)
-    target_compile_definitions(${target} PRIVATE STRAPDOWN_CLI_IN_TESTS=1 STRAPDOWN_BUDGET_EXE="${link}")
-    add_custom_command(TARGET ${target} POST_BUILD
-                       COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE_NAME:${target}> strapdown_budget
-                       WORKING_DIRECTORY $<TARGET_FILE_DIR:${target}>)
-  elseif(NOT STRAPDOWN_CLI_IN_TESTS)
-    # The CLI tests run strapdown_budget, which the default target builds
-    # beside the tests. Not a target dependency: that would hold every test
-    # object back until the CLI is linked (on two cores, 76 s of the build's
-    # critical path).
-    target_compile_definitions(${target} PRIVATE STRAPDOWN_BUDGET_EXE="$<TARGET_FILE:strapdown_budget>")
-  endif()
+  # The CLI tests run strapdown_budget, which the default target builds
+  # beside the tests. Not a target dependency: that would hold every test
+  # object back until the CLI is linked.
+  target_compile_definitions(${target} PRIVATE STRAPDOWN_BUDGET_EXE="$<TARGET_FILE:strapdown_budget>")
 endfunction()
 if(STRAPDOWN_TEST_UNITY)
   list(TRANSFORM strapdown_test_names PREPEND test_ OUTPUT_VARIABLE strapdown_test_files)
@@ -182,11 +158,7 @@ endif()
 if(STRAPDOWN_PYTHON AND NOT strapdown_python_missing)
   add_test(NAME plot_pytest
            COMMAND ${STRAPDOWN_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  if(TARGET strapdown_budget)
-    set_tests_properties(plot_pytest PROPERTIES ENVIRONMENT "STRAPDOWN_BUDGET=$<TARGET_FILE:strapdown_budget>")
-  else()  # STRAPDOWN_CLI_IN_TESTS: the link to the tests' CLI
-    set_tests_properties(plot_pytest PROPERTIES ENVIRONMENT "STRAPDOWN_BUDGET=${strapdown_cli_link}")
-  endif()
+  set_tests_properties(plot_pytest PROPERTIES ENVIRONMENT "STRAPDOWN_BUDGET=$<TARGET_FILE:strapdown_budget>")
 else()
   message(STATUS "plot tests off: /usr/bin/python3 with matplotlib, numpy, yaml and pytest not found "
                  "(Debian: python3-matplotlib python3-numpy python3-yaml python3-pytest)")

@@ -2,6 +2,7 @@
 // the two files, and the memo's nominal flown back from them.
 
 #include "strapdown/analysis/export.hpp"
+#include "strapdown/io/attitude_formats.hpp"
 #include "strapdown/io/ccsds.hpp"
 #include "support.hpp"
 

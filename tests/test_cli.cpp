@@ -23,19 +23,6 @@
 #include <tuple>
 #include <vector>
 
-#ifdef STRAPDOWN_CLI_IN_TESTS
-// The CLI's code in this executable, run as strapdown_budget through a link
-// (cli_entry.hpp): in a unity batch beside this file, it shares the table
-// registry's templates that make_table's test below instantiates anyway.
-#include "cli_entry.hpp"
-#define STRAPDOWN_CLI_NO_MAIN
-#include "../src/main.cpp"
-#undef STRAPDOWN_CLI_NO_MAIN
-namespace {
-[[maybe_unused]] const bool cli_registered = (test::cli_main = &strapdown_budget::run, true);
-}  // namespace
-#endif
-
 namespace fs = std::filesystem;
 
 namespace {
@@ -1233,6 +1220,7 @@ TEST_CASE("aiding: the budget tables and the Monte Carlo fly the filter, the oth
     CHECK(refused.out.empty());
     CHECK(refused.err.find(single.string() + ":4:") != std::string::npos);
     CHECK(refused.err.find("integration.monte_carlo: single does not fly the aided filter") != std::string::npos);
+    CHECK(refused.err.find("or fly the config unaided (--aiding off)\n") != std::string::npos);
     CHECK(run("--table monte-carlo --samples 16 --step 0.05 --aiding off '" + single.string() + "'").status == 0);
   }
   for (const std::string table : {"requirements", "phases"}) {
@@ -1242,6 +1230,18 @@ TEST_CASE("aiding: the budget tables and the Monte Carlo fly the filter, the oth
     CHECK(refused.out.empty());
     CHECK(refused.err.find(aided.string() + ":" + std::to_string(line) + ":") != std::string::npos);
     CHECK(refused.err.find("cannot use 'aiding'") != std::string::npos);
+    // The library says what to do in its own words; the CLI adds its flag
+    // (Python its argument: python/tests/test_config.py).
+    CHECK(refused.err.find("; fly the config unaided or remove 'aiding' (--aiding off)\n") != std::string::npos);
+    io::TableRequest request;
+    request.table = table;
+    io::TableNotes notes;
+    try {
+      io::make_table(test::load_config(aided.string()), request, notes);
+      FAIL("make_table flew the " << table << " table with aiding");
+    } catch (const AidingError& e) {
+      CHECK(std::string(e.what()).find("--") == std::string::npos);
+    }
   }
   for (const std::string table : {"budget", "monte-carlo --samples 16 --step 0.05"}) {
     const Run off = run("--table " + table + " --aiding off '" + aided.string() + "'");

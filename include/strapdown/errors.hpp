@@ -85,6 +85,12 @@ struct FrameError : InputError {
   explicit FrameError(const std::string& message_) : InputError(message_) {}
 };
 
+/// A table cannot fly the config's `aiding` (ConfigError at it); the same
+/// table flown unaided can (the front end's setting: TableSettings::aiding).
+struct AidingError : ConfigError {
+  using ConfigError::ConfigError;
+};
+
 /// The integration produced a state that is not a flight (a non-finite
 /// number, a nominal below the Earth's surface) or an integrator failed.
 struct NumericalError : Error {

@@ -62,6 +62,7 @@ struct ArrayError : strapdown::ConfigError {
   const bool located = error && !error->file.empty();
   std::string text = located || config.empty() ? e.what() : config + ": " + e.what();
   if (dynamic_cast<const strapdown::FrameError*>(&e) && table != "orbit") text += ": use frame='inertial'";
+  if (dynamic_cast<const strapdown::AidingError*>(&e)) text += " (aiding=False)";
   const char* kind = dynamic_cast<const strapdown::InputError*>(&e)    ? "ConfigError"
                      : dynamic_cast<const strapdown::OutputError*>(&e) ? "OutputError"
                                                                        : "NumericalError";
@@ -346,7 +347,7 @@ struct TableArgs {
   std::optional<std::uint64_t> seed;
   std::optional<double> every_s;
   std::optional<unsigned> threads;
-  bool aiding = true;  // false: the config flown unaided (--aiding off)
+  bool aiding = true;  // false: the config flown unaided (aiding=False)
 };
 
 io::TableRequest request_of(const std::string& table, const TableArgs& a) {

@@ -205,7 +205,10 @@ def test_an_aided_config_gives_the_clis_aided_tables_and_its_refusals(tmp_path):
     assert r.status == 3 and "cannot use 'aiding'" in r.err
     with pytest.raises(strapdown.ConfigError) as e:
         strapdown.table(cfg, "requirements")
-    assert str(e.value) == r.err.strip().removeprefix("strapdown_budget: ")
+    # The same words, each front end naming its own way to fly it unaided.
+    assert str(e.value).endswith(" (aiding=False)") and r.err.strip().endswith(" (--aiding off)")
+    assert (str(e.value).removesuffix(" (aiding=False)")
+            == r.err.strip().removeprefix("strapdown_budget: ").removesuffix(" (--aiding off)"))
     # aiding=False is the CLI's --aiding off: the unaided tables.
     assert_same_table(strapdown.table(cfg, aiding=False), cli_table(path, "--aiding", "off"))
     assert_same_table(strapdown.table(cfg, aiding=False), cli_table(CONFIGS / "nominal.yaml"))

@@ -53,7 +53,7 @@ SampleRun sample_run(const Config& config, const NavState<double>& truth, std::u
                             Frame frame, const Aiding& aiding);
 
 /// The aiding a table flies: the config's, none when the settings say off
-/// (--aiding off).
+/// (the settings' aiding off).
 const Aiding& aiding_of(const Config& config, const TableSettings& settings);
 
 /// Why table `name` cannot fly `aiding` (on a `guided` config or not), or

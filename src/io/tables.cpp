@@ -138,16 +138,16 @@ const char* aiding_refusal(const std::string& name, const Aiding& aiding, bool g
 void refuse_aiding(const Config& config, const std::string& name) {
   if (!config.aiding.any()) return;
   if (const char* why = aiding_refusal(name, config.aiding, config.guidance.has_value()))
-    throw ConfigError(config.path, config.aiding.line, config.aiding.column,
+    throw AidingError(config.path, config.aiding.line, config.aiding.column,
                       "the " + name + " table cannot use 'aiding': " + why +
-                          "; fly the config unaided (--aiding off) or remove 'aiding'");
+                          "; fly the config unaided or remove 'aiding'");
 }
 
 void check_aided_monte_carlo(const Config& config, const Aiding& aiding) {
   if (aiding.any() && config.integration.monte_carlo == SampleArithmetic::single_difference)
-    throw ConfigError(config.path, config.integration.monte_carlo_line, config.integration.monte_carlo_column,
+    throw AidingError(config.path, config.integration.monte_carlo_line, config.integration.monte_carlo_column,
                       "integration.monte_carlo: single does not fly the aided filter (its flights are differences "
-                      "from the truth in single precision); use double, or fly the config unaided (--aiding off)");
+                      "from the truth in single precision); use double, or fly the config unaided");
 }
 
 void refuse_guided_random_terms(const Config& config, const std::string& name) {

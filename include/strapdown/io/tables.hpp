@@ -47,7 +47,7 @@ struct TableSettings {
   /// and of these samples already read (the Python package's).
   std::vector<std::string> samples_in;
   std::vector<SamplesFile> samples_read;
-  /// false: fly the config unaided, as if it had no `aiding` (--aiding off).
+  /// false: fly the config unaided, as if it had no `aiding`.
   bool aiding = true;
   /// A progress reporter for a long run named `what`, or none.
   std::function<Progress(const char* what)> progress;
@@ -157,7 +157,7 @@ struct MonteCarloRun {
 
 /// The Monte Carlo of `config` at the RK4 step `step_s` (the config's when
 /// empty), with the filter in the loop when the config has `aiding` and
-/// `aided` (false: --aiding off). Throws what make_table throws for the
+/// `aided` (false: flown unaided). Throws what make_table throws for the
 /// monte-carlo table.
 MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<double> step_s, std::uint64_t seed, Frame frame, bool aided = true);
 
