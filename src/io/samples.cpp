@@ -55,59 +55,71 @@ MonteCarloSample as_read_back(MonteCarloSample s, Frame frame) {
   return s;
 }
 
+namespace {
+
+/// The first line of a samples file: its run (SampleRun's fields as
+/// key=value), at line 1 of `name`.
+SampleRun read_run_line(const std::string& row, const std::string& name) {
+  const std::string run_prefix = "# strapdown_samples ";
+  SampleRun run;
+  if (row.compare(0, run_prefix.size(), run_prefix) != 0)
+    throw ConfigError(name, 1, 1, "the first line must be '" + run_prefix + "version=... seed=... step_s=... "
+                                  "frame=... fingerprint=...', as a Monte Carlo's samples file begins");
+  bool have[5] = {};
+  std::size_t b = run_prefix.size();
+  while (b < row.size()) {
+    std::size_t e = row.find(' ', b);
+    if (e == std::string::npos) e = row.size();
+    const std::string token = row.substr(b, e - b);
+    const std::size_t eq = token.find('=');
+    const std::string key = token.substr(0, eq), value = eq == std::string::npos ? "" : token.substr(eq + 1);
+    const int col = int(b) + 1;
+    const auto bad = [&](const std::string& what) {
+      return ConfigError(name, 1, col, "'" + key + "' must be " + what + ", not '" + value + "'");
+    };
+    char* stop = nullptr;
+    if (key == "version") {
+      run.version = value;
+      have[0] = true;
+    } else if (key == "seed") {
+      if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos) throw bad("a whole number");
+      run.seed = std::strtoull(value.c_str(), nullptr, 10);
+      have[1] = true;
+    } else if (key == "step_s") {
+      run.step_s = detail::number_cell(value, key, name, 1, col);
+      have[2] = true;
+    } else if (key == "frame") {
+      if (value != "local" && value != "inertial") throw bad("local or inertial");
+      run.frame = value == "local" ? Frame::local : Frame::inertial;
+      have[3] = true;
+    } else if (key == "fingerprint") {
+      run.fingerprint = std::strtoull(value.c_str(), &stop, 16);
+      if (value.size() != 16 || *stop != '\0') throw bad("16 hex digits");
+      have[4] = true;
+    } else {
+      throw ConfigError(name, 1, col, "unknown key '" + key + "' (version, seed, step_s, frame, fingerprint)");
+    }
+    b = e + 1;
+  }
+  const char* keys[5] = {"version", "seed", "step_s", "frame", "fingerprint"};
+  for (int k = 0; k < 5; ++k)
+    if (!have[k]) throw ConfigError(name, 1, int(row.size()) + 1, std::string("the first line has no '") + keys[k] + "='");
+  return run;
+}
+
+}  // namespace
+
 SamplesFile parse_samples_csv(const std::string& text, const std::string& name) {
   SamplesFile out;
   out.name = name;
   std::vector<std::string> cells, head;
   std::vector<int> at;
   std::vector<std::size_t> column;  // the ErrorColumns column of each cell after the index
-  const std::string run_prefix = "# strapdown_samples ";
   int line = 0;
   for_each_line(text, [&](const std::string& row, int number, bool last) {
     line = number;
     if (number == 1) {
-      if (row.compare(0, run_prefix.size(), run_prefix) != 0)
-        throw ConfigError(name, 1, 1, "the first line must be '" + run_prefix + "version=... seed=... step_s=... "
-                                      "frame=... fingerprint=...', as a Monte Carlo's samples file begins");
-      bool have[5] = {};
-      std::size_t b = run_prefix.size();
-      while (b < row.size()) {
-        std::size_t e = row.find(' ', b);
-        if (e == std::string::npos) e = row.size();
-        const std::string token = row.substr(b, e - b);
-        const std::size_t eq = token.find('=');
-        const std::string key = token.substr(0, eq), value = eq == std::string::npos ? "" : token.substr(eq + 1);
-        const int col = int(b) + 1;
-        const auto bad = [&](const std::string& what) {
-          return ConfigError(name, 1, col, "'" + key + "' must be " + what + ", not '" + value + "'");
-        };
-        char* stop = nullptr;
-        if (key == "version") {
-          out.run.version = value;
-          have[0] = true;
-        } else if (key == "seed") {
-          if (value.empty() || value.find_first_not_of("0123456789") != std::string::npos) throw bad("a whole number");
-          out.run.seed = std::strtoull(value.c_str(), nullptr, 10);
-          have[1] = true;
-        } else if (key == "step_s") {
-          out.run.step_s = detail::number_cell(value, key, name, 1, col);
-          have[2] = true;
-        } else if (key == "frame") {
-          if (value != "local" && value != "inertial") throw bad("local or inertial");
-          out.run.frame = value == "local" ? Frame::local : Frame::inertial;
-          have[3] = true;
-        } else if (key == "fingerprint") {
-          out.run.fingerprint = std::strtoull(value.c_str(), &stop, 16);
-          if (value.size() != 16 || *stop != '\0') throw bad("16 hex digits");
-          have[4] = true;
-        } else {
-          throw ConfigError(name, 1, col, "unknown key '" + key + "' (version, seed, step_s, frame, fingerprint)");
-        }
-        b = e + 1;
-      }
-      const char* keys[5] = {"version", "seed", "step_s", "frame", "fingerprint"};
-      for (int k = 0; k < 5; ++k)
-        if (!have[k]) throw ConfigError(name, 1, int(row.size()) + 1, std::string("the first line has no '") + keys[k] + "='");
+      out.run = read_run_line(row, name);
       return;
     }
     if (number == 2) {

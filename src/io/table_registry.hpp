@@ -33,7 +33,7 @@ template <typename Write>
 TableSpec(const char*, const char*, unsigned, bool, Write) -> TableSpec<Write>;
 
 /// The registry, in the order the tables are listed. A writer takes a
-/// Flight of any trajectory and propagator.
+/// TableInput of any trajectory and propagator.
 inline const auto& table_registry() {
   static const auto registry = std::make_tuple(
       TableSpec{"budget", "per-coefficient injection errors and totals (memo Table 5; default)", frame_option, false,
@@ -117,7 +117,7 @@ inline const auto& table_registry() {
 /// Writes table `name` (one the registry has, other than targeting) for
 /// flight f; notes what the writer leaves beside it.
 template <typename Trajectory, typename Propagator>
-TableOutput write_registered(const std::string& name, const Flight<Trajectory, Propagator>& f, TableNotes& notes) {
+TableOutput write_registered(const std::string& name, const TableInput<Trajectory, Propagator>& f, TableNotes& notes) {
   std::optional<TableOutput> out;
   std::apply(
       [&](const auto&... t) {
@@ -137,12 +137,12 @@ TableOutput write_registered(const std::string& name, const Flight<Trajectory, P
 /// compiled for RK4 (tables_rk4.cpp) and for CVODE (tables_cvode.cpp).
 /// @throws std::invalid_argument for a name the registry has no writer for;
 /// what the writer throws
-TableOutput write_table(const std::string& name, const Flight<Missiond, Rk4Propagatord>& f, TableNotes& notes);
-TableOutput write_table(const std::string& name, const Flight<SampledTrajectoryd, Rk4Propagatord>& f,
+TableOutput write_table(const std::string& name, const TableInput<Missiond, Rk4Propagatord>& f, TableNotes& notes);
+TableOutput write_table(const std::string& name, const TableInput<SampledTrajectoryd, Rk4Propagatord>& f,
                         TableNotes& notes);
 #ifdef STRAPDOWN_HAVE_CVODE
-TableOutput write_table(const std::string& name, const Flight<Missiond, CvodePropagator>& f, TableNotes& notes);
-TableOutput write_table(const std::string& name, const Flight<SampledTrajectoryd, CvodePropagator>& f,
+TableOutput write_table(const std::string& name, const TableInput<Missiond, CvodePropagator>& f, TableNotes& notes);
+TableOutput write_table(const std::string& name, const TableInput<SampledTrajectoryd, CvodePropagator>& f,
                         TableNotes& notes);
 #endif
 

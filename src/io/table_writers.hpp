@@ -1,5 +1,5 @@
 #pragma once
-// The table writers, each a function of a Flight of any trajectory and
+// The table writers, each a function of a TableInput of any trajectory and
 // propagator, and the checks they share; private to strapdown::io. The
 // registry (table_registry.hpp) names them.
 
@@ -38,7 +38,7 @@ namespace strapdown::io {
 /// nominal, the propagator of the budget tables, the RK4 step of the
 /// tables that fly RK4 whatever the integrator, and the settings.
 template <typename Trajectory, typename Propagator>
-struct Flight {
+struct TableInput {
   const Config& config;
   const Trajectory& trajectory;
   const Propagator& propagator;
@@ -148,8 +148,8 @@ Missiond guided_base(const Config& config);
 /// vehicle dispersions included (guided_validation); else the navigation
 /// error against the computer's equations (validation).
 /// @throws ConfigError with guidance for a package with random terms.
-template <typename Flight>
-TableOutput validation_table(const Flight& f, TableNotes& notes) {
+template <typename Input>
+TableOutput validation_table(const Input& f, TableNotes& notes) {
   const TableSettings& o = f.settings;
   const Config& c = f.config;
   const std::vector<double> scales{1, 10, 100, 1000};
@@ -181,8 +181,8 @@ TableOutput guided_monte_carlo_table(const Config& config, double step_s, const 
 /// `--table monte-carlo` for flight f: the guided Monte Carlo for a guided
 /// config (guided_monte_carlo_table), else the samples (flown, or read from
 /// the settings' files) against the linear budget's all,total.
-template <typename Flight>
-TableOutput monte_carlo_table(const Flight& f, TableNotes& notes) {
+template <typename Input>
+TableOutput monte_carlo_table(const Input& f, TableNotes& notes) {
   const TableSettings& o = f.settings;
   if constexpr (std::is_same_v<std::decay_t<decltype(f.trajectory)>, Missiond>)
     if (f.config.guidance) return guided_monte_carlo_table(f.config, f.step_s, o, notes);
@@ -220,8 +220,8 @@ TableOutput monte_carlo_table(const Flight& f, TableNotes& notes) {
 /// `--table dispersion` for flight f: the true dispersion's rows
 /// (dispersion_of, dispersion_rows_of) with the cutoff's and the
 /// propellant's changes.
-template <typename Flight>
-TableOutput dispersion_table(const Flight& f) {
+template <typename Input>
+TableOutput dispersion_table(const Input& f) {
   const Dispersion d = dispersion_of(f.config, f.trajectory, f.step_s);
   const DispersionRows r = dispersion_rows_of(f.config, f.trajectory, d, f.settings.frame);
   return TableOutput{dispersion_csv(r.rows, r.dtc_s, r.dprop_kg, f.settings.frame)};
@@ -229,8 +229,8 @@ TableOutput dispersion_table(const Flight& f) {
 
 /// `--table injection` for flight f: the nominal injection state, flown
 /// by f's propagator without sources.
-template <typename Flight>
-TableOutput injection_table(const Flight& f) {
+template <typename Input>
+TableOutput injection_table(const Input& f) {
   using T = typename std::decay_t<decltype(f.trajectory)>::Scalar;
   const Propagation<T> p = as_propagator<T>(f.propagator)(f.trajectory, std::vector<Source<T>>{});
   const Constants<T>& k = f.trajectory.constants;
@@ -241,8 +241,8 @@ TableOutput injection_table(const Flight& f) {
 
 /// `--table orbit` for flight f: the budget as orbit-element changes,
 /// noting a near-circular orbit.
-template <typename Flight>
-TableOutput orbit_table(const Flight& f, TableNotes& notes) {
+template <typename Input>
+TableOutput orbit_table(const Input& f, TableNotes& notes) {
   const OrbitBudget<double> ob =
       orbit_budget(f.trajectory, f.config.instruments, f.propagator, aiding_of(f.config, f.settings));
   notes.orbit = near_circular(ob);
@@ -255,8 +255,8 @@ TableOutput orbit_table(const Flight& f, TableNotes& notes) {
 /// vehicle rows are the vehicle's and leave the instruments the rest.
 /// @throws ConfigError without tolerances, or at `requirements` when the
 /// vehicle's dispersions alone reach one.
-template <typename Flight>
-TableOutput requirements_table(const Flight& f) {
+template <typename Input>
+TableOutput requirements_table(const Input& f) {
   const Config& c = f.config;
   if (c.requirements.empty())
     throw ConfigError(c.path, 0, 0,
@@ -278,8 +278,8 @@ TableOutput requirements_table(const Flight& f) {
 /// of the navigation error (phase_breakdown, through the filter with
 /// aiding).
 /// @throws ConfigError with guidance for random terms
-template <typename Flight>
-TableOutput phases_table(const Flight& f) {
+template <typename Input>
+TableOutput phases_table(const Input& f) {
   const Frame frame = f.settings.frame;
   if constexpr (std::is_same_v<std::decay_t<decltype(f.trajectory)>, Missiond>) {
     if (f.config.guidance) {
@@ -298,8 +298,8 @@ TableOutput phases_table(const Flight& f) {
 /// navigation error, through the filter with aiding (aided_history) or not
 /// (history).
 /// @throws ConfigError with guidance for random terms
-template <typename Flight>
-TableOutput history_table(const Flight& f) {
+template <typename Input>
+TableOutput history_table(const Input& f) {
   const Aiding& aiding = aiding_of(f.config, f.settings);
   const double every_s = f.settings.every_s.value_or(10.0);
   const Frame frame = f.settings.frame;

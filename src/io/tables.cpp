@@ -316,7 +316,7 @@ TableOutput make_table(const Config& config, const TableRequest& request, TableN
     check_step(cfg, step_s);
   const auto with = [&](const auto& propagator) {
     return cfg.visit([&](const auto& trajectory) {
-      const Flight<std::decay_t<decltype(trajectory)>, std::decay_t<decltype(propagator)>> f{
+      const TableInput<std::decay_t<decltype(trajectory)>, std::decay_t<decltype(propagator)>> f{
           cfg, trajectory, propagator, step_s, request.settings};
       try {
         return write_table(request.table, f, notes);

@@ -7,11 +7,11 @@
 
 namespace strapdown::io {
 
-TableOutput write_table(const std::string& name, const Flight<Missiond, CvodePropagator>& f, TableNotes& notes) {
+TableOutput write_table(const std::string& name, const TableInput<Missiond, CvodePropagator>& f, TableNotes& notes) {
   return write_registered(name, f, notes);
 }
 
-TableOutput write_table(const std::string& name, const Flight<SampledTrajectoryd, CvodePropagator>& f,
+TableOutput write_table(const std::string& name, const TableInput<SampledTrajectoryd, CvodePropagator>& f,
                         TableNotes& notes) {
   return write_registered(name, f, notes);
 }

@@ -7,11 +7,11 @@
 
 namespace strapdown::io {
 
-TableOutput write_table(const std::string& name, const Flight<Missiond, Rk4Propagatord>& f, TableNotes& notes) {
+TableOutput write_table(const std::string& name, const TableInput<Missiond, Rk4Propagatord>& f, TableNotes& notes) {
   return write_registered(name, f, notes);
 }
 
-TableOutput write_table(const std::string& name, const Flight<SampledTrajectoryd, Rk4Propagatord>& f,
+TableOutput write_table(const std::string& name, const TableInput<SampledTrajectoryd, Rk4Propagatord>& f,
                         TableNotes& notes) {
   return write_registered(name, f, notes);
 }

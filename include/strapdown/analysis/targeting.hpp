@@ -148,96 +148,131 @@ bool admissible(const Mission<T>& m) {
 
 }  // namespace detail
 
-/// Solves for the free parameters so that the nominal (RK4 at step_s)
-/// injects into the target orbit. Newton with a central-difference
-/// Jacobian (steps 1e-4 of each parameter's scale); the step is the
-/// least-squares solution of least scaled length, halved (up to 30 times)
-/// until the residual's norm falls. TargetingError after max_iterations
-/// or when no shorter step helps.
+namespace detail {
+
+/// Targeting's state and its two ends: the free parameters' values x and
+/// scales, the residual there, and how a failure reads.
 template <typename T>
-TargetingResult target(const Mission<T>& base, const Targeting& t, T step_s) {
-  static_assert(std::is_same_v<T, double>, "targeting is computed in double");
+struct TargetingRun {
   using VectorX = Eigen::Matrix<T, Eigen::Dynamic, 1>;
-  using Matrix4 = Eigen::Matrix<T, max_conditions, max_conditions>;
-  using Conditions = Eigen::Matrix<T, max_conditions, 1>;
-  const Eigen::Index n = Eigen::Index(t.free.size());
-  const Eigen::Index c = Eigen::Index(t.orbit.condition_count());
-  VectorX x(n), scale(n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    x(j) = free_value(base, t.free[std::size_t(j)]);
-    scale(j) = detail::free_scale(t.free[std::size_t(j)].kind);
+  const Mission<T>& base;
+  const Targeting& t;
+  T step_s;
+  VectorX x, scale;
+  Residual r;
+
+  TargetingRun(const Mission<T>& base_, const Targeting& t_, T step_s_)
+      : base(base_), t(t_), step_s(step_s_), x(Eigen::Index(t_.free.size())), scale(Eigen::Index(t_.free.size())) {
+    for (Eigen::Index j = 0; j < x.size(); ++j) {
+      x(j) = free_value(base, t.free[std::size_t(j)]);
+      scale(j) = free_scale(t.free[std::size_t(j)].kind);
+    }
+    r = residual_at(x);
   }
-  const VectorX x0 = x;
-  const auto residual_at = [&](const VectorX& at) {
-    return detail::residual(t, with_free_values(base, t.free, at), step_s);
-  };
-  detail::Residual r = residual_at(x);
-  const std::vector<detail::Condition> initial = r.conditions;
-  const auto failure = [&](int iterations, const std::string& why) {
+
+  Residual residual_at(const VectorX& at) const { return residual(t, with_free_values(base, t.free, at), step_s); }
+  bool admissible_at(const VectorX& at) const { return admissible(with_free_values(base, t.free, at)); }
+
+  TargetingError failure(int iterations, const std::string& why) const {
     std::ostringstream s;
     s.precision(6);
     s << "targeting did not converge after " << iterations << " iterations (" << why << "): residual "
       << r.metres.norm() << " m (tolerances " << t.tolerance_m << " m, " << t.tolerance_deg << " deg)";
     return TargetingError(s.str());
-  };
-  if (!r.metres.allFinite()) throw failure(0, "the initial nominal gives no orbit");
+  }
+};
+
+/// The Newton step of least scaled length at run.x: with the central-
+/// difference Jacobian Js = J diag(scale) (steps 1e-4 of each parameter's
+/// scale), the solution of Js q = -r closest to 0, q = Js' (Js Js')^-1
+/// (-r), and dx = diag(scale) q. The c x c system is solved in a fixed
+/// 4 x 4 one (identity past the conditions), so no dynamic-size product
+/// appears.
+template <typename T>
+typename TargetingRun<T>::VectorX newton_step(const TargetingRun<T>& run, int it) {
+  using Matrix4 = Eigen::Matrix<T, max_conditions, max_conditions>;
+  using Conditions = Eigen::Matrix<T, max_conditions, 1>;
+  const Eigen::Index n = run.x.size(), c = Eigen::Index(run.t.orbit.condition_count());
+  std::vector<Conditions> Js(static_cast<std::size_t>(n));
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const T h = T(1e-4) * run.scale(j);
+    typename TargetingRun<T>::VectorX hi = run.x, lo = run.x;
+    hi(j) += h;
+    lo(j) -= h;
+    if (!run.admissible_at(hi) || !run.admissible_at(lo))
+      throw run.failure(it, run.t.free[std::size_t(j)].name + " at the edge of its range");
+    try {
+      Js[std::size_t(j)] = run.scale(j) * (run.residual_at(hi).metres - run.residual_at(lo).metres) / (2 * h);
+    } catch (const NumericalError& e) {
+      throw run.failure(it, std::string("a flight of the Jacobian failed: ") + e.what());
+    }
+  }
+  Matrix4 A = Matrix4::Zero();
+  for (const Conditions& col : Js) A += col * col.transpose();
+  for (Eigen::Index k = c; k < max_conditions; ++k) A(k, k) = 1;
+  const Conditions y = A.ldlt().solve(Conditions(-run.r.metres));
+  typename TargetingRun<T>::VectorX dx(n);
+  for (Eigen::Index j = 0; j < n; ++j) dx(j) = run.scale(j) * Js[std::size_t(j)].dot(y);
+  if (!dx.allFinite()) throw run.failure(it, "the Jacobian is not finite or not of full rank");
+  return dx;
+}
+
+/// Moves run.x along dx, the step halved (up to 30 times) until the
+/// residual's norm falls; false when no step does.
+template <typename T>
+bool line_search(TargetingRun<T>& run, const typename TargetingRun<T>::VectorX& dx) {
+  T lambda = 1;
+  for (int halving = 0; halving < 30; ++halving, lambda /= 2) {
+    const typename TargetingRun<T>::VectorX trial = run.x + lambda * dx;
+    if (!run.admissible_at(trial)) continue;
+    Residual rt;
+    try {
+      rt = run.residual_at(trial);
+    } catch (const NumericalError&) {
+      continue;  // the trial flight fell below the surface: a shorter step
+    }
+    if (rt.metres.allFinite() && rt.metres.norm() < run.r.metres.norm()) {
+      run.x = trial;
+      run.r = rt;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace detail
+
+/// Solves for the free parameters so that the nominal (RK4 at step_s)
+/// injects into the target orbit. Newton with a central-difference
+/// Jacobian (steps 1e-4 of each parameter's scale); the step is the
+/// least-squares solution of least scaled length, halved (up to 30 times)
+/// until the residual's norm falls.
+/// @return the solved mission, its iterations, and each parameter and
+/// condition before and after
+/// @throws TargetingError after max_iterations or when no shorter step
+/// helps; a parameter at the edge of its range or a failed flight is said
+template <typename T>
+TargetingResult target(const Mission<T>& base, const Targeting& t, T step_s) {
+  static_assert(std::is_same_v<T, double>, "targeting is computed in double");
+  detail::TargetingRun<T> run(base, t, step_s);
+  const typename detail::TargetingRun<T>::VectorX x0 = run.x;
+  const std::vector<detail::Condition> initial = run.r.conditions;
+  if (!run.r.metres.allFinite()) throw run.failure(0, "the initial nominal gives no orbit");
   int it = 0;
-  for (; !r.within; ++it) {
-    if (it >= t.max_iterations) throw failure(it, "max_iterations reached");
-    // The Newton step of least scaled length: with Js = J diag(scale), the
-    // solution of Js q = -r closest to 0, q = Js' (Js Js')^-1 (-r), and
-    // dx = diag(scale) q. The c x c system is solved in a fixed 4 x 4 one
-    // (identity past the conditions), so no dynamic-size product appears.
-    std::vector<Conditions> Js(static_cast<std::size_t>(n));
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const T h = T(1e-4) * scale(j);
-      VectorX hi = x, lo = x;
-      hi(j) += h;
-      lo(j) -= h;
-      if (!detail::admissible(with_free_values(base, t.free, hi)) ||
-          !detail::admissible(with_free_values(base, t.free, lo)))
-        throw failure(it, t.free[std::size_t(j)].name + " at the edge of its range");
-      try {
-        Js[std::size_t(j)] = scale(j) * (residual_at(hi).metres - residual_at(lo).metres) / (2 * h);
-      } catch (const NumericalError& e) {
-        throw failure(it, std::string("a flight of the Jacobian failed: ") + e.what());
-      }
-    }
-    Matrix4 A = Matrix4::Zero();
-    for (const Conditions& col : Js) A += col * col.transpose();
-    for (Eigen::Index k = c; k < max_conditions; ++k) A(k, k) = 1;
-    const Conditions y = A.ldlt().solve(Conditions(-r.metres));
-    VectorX dx(n);
-    for (Eigen::Index j = 0; j < n; ++j) dx(j) = scale(j) * Js[std::size_t(j)].dot(y);
-    if (!dx.allFinite()) throw failure(it, "the Jacobian is not finite or not of full rank");
-    T lambda = 1;
-    bool improved = false;
-    for (int halving = 0; halving < 30 && !improved; ++halving, lambda /= 2) {
-      const VectorX trial = x + lambda * dx;
-      if (!detail::admissible(with_free_values(base, t.free, trial))) continue;
-      detail::Residual rt;
-      try {
-        rt = residual_at(trial);
-      } catch (const NumericalError&) {
-        continue;  // the trial flight fell below the surface: a shorter step
-      }
-      if (rt.metres.allFinite() && rt.metres.norm() < r.metres.norm()) {
-        x = trial;
-        r = rt;
-        improved = true;
-      }
-    }
-    if (!improved) throw failure(it + 1, "no step along the Newton direction lowers the residual");
+  for (; !run.r.within; ++it) {
+    if (it >= t.max_iterations) throw run.failure(it, "max_iterations reached");
+    if (!detail::line_search(run, detail::newton_step(run, it)))
+      throw run.failure(it + 1, "no step along the Newton direction lowers the residual");
   }
   TargetingResult out;
-  out.mission = with_free_values(base, t.free, x);
+  out.mission = with_free_values(base, t.free, run.x);
   out.iterations = it;
-  for (Eigen::Index j = 0; j < n; ++j) {
+  for (Eigen::Index j = 0; j < run.x.size(); ++j) {
     const FreeParameter& p = t.free[std::size_t(j)];
-    out.rows.push_back({p.name, x0(j), x(j), free_unit(p.kind)});
+    out.rows.push_back({p.name, x0(j), run.x(j), free_unit(p.kind)});
   }
-  for (std::size_t k = 0; k < r.conditions.size(); ++k) {
-    const detail::Condition& c = r.conditions[k];
+  for (std::size_t k = 0; k < run.r.conditions.size(); ++k) {
+    const detail::Condition& c = run.r.conditions[k];
     out.rows.push_back({c.item, initial[k].value, c.value, c.unit});
   }
   return out;

@@ -74,7 +74,14 @@ struct AttitudeEphemeris {
 /// Largest OEM or AEM accepted, bytes (as for a trajectory CSV).
 constexpr std::size_t max_ccsds_bytes = max_trajectory_bytes;
 
-/// Parses OEM text (versions 1.0, 2.0 and 3.0); `name` is used in messages.
+/// Parses OEM text (versions 1.0, 2.0 and 3.0).
+/// @param text the message (at most max_ccsds_bytes)
+/// @param name what messages call it (the file's name)
+/// @return the states in SI (m, m/s, m/s^2) with their epochs and lines
+/// @throws ConfigError at the line and column of the first problem: a
+/// missing or unknown key, a centre other than the Earth, a frame that is
+/// not inertial, a segment's frame or time system unlike the others', a
+/// malformed epoch or number
 OrbitEphemeris parse_oem(const std::string& text, const std::string& name);
 
 /// Parses AEM text (versions 1.0 and 2.0); `name` is used in messages.
@@ -86,6 +93,12 @@ OrbitEphemeris parse_oem(const std::string& text, const std::string& name);
 /// 1.0's QUATERNION/RATE are not used: the standard does not say whether
 /// they are body rates or Euler-angle rates (Orekit reads the latter), so
 /// the body rate is derived from the quaternions instead.
+/// @param text the message (at most max_ccsds_bytes)
+/// @param name what messages call it
+/// @return body to inertial quaternions, and the body rates where given
+/// @throws ConfigError at the line and column of the first problem, as
+/// parse_oem's, and an unsupported ATTITUDE_TYPE or a quaternion whose norm
+/// is off 1
 AttitudeEphemeris parse_aem(const std::string& text, const std::string& name);
 
 /// An OEM and an AEM merged into trajectory samples (f and w left to be
@@ -108,11 +121,16 @@ struct MergedEphemeris {
 /// that runs on is cut after its last sample within the other's span
 /// (GMAT writes a day's orbit and a shorter attitude, say). Without it,
 /// both must end together.
+/// @throws ConfigError at the file whose samples cannot be flown (times
+/// not increasing, quaternions not unit), or whose frame, time system or
+/// span differs from the other's
 MergedEphemeris merge_ephemerides(const OrbitEphemeris& oem_in, const std::string& oem_name,
                                   const AttitudeEphemeris& aem_in, const std::string& aem_name,
                                   double end_s = std::numeric_limits<double>::quiet_NaN());
 
 /// Reads an OEM and an AEM and merges them (merge_ephemerides).
+/// @throws ConfigError as read_text_file, parse_oem, parse_aem and
+/// merge_ephemerides do
 MergedEphemeris read_ephemerides(const std::string& oem_path, const std::string& aem_path);
 
 /// Samples as an OEM (positions km, velocities km/s, EME2000, UTC), times

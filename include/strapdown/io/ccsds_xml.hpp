@@ -22,9 +22,13 @@
 namespace strapdown::io {
 
 /// Parses an OEM in XML; `name` is used in messages.
+/// @throws ConfigError at the element's line: XML that does not parse, a
+/// document that is not an OEM, and what parse_oem refuses
 OrbitEphemeris parse_oem_xml(const std::string& xml, const std::string& name);
 
 /// Parses an AEM in XML; `name` is used in messages.
+/// @throws ConfigError at the element's line, as parse_oem_xml's and
+/// parse_aem's
 AttitudeEphemeris parse_aem_xml(const std::string& xml, const std::string& name);
 
 }  // namespace strapdown::io

@@ -33,16 +33,21 @@ struct EphemerisFile {
   bool velocity_derived = false;  ///< the file gave positions only
 };
 
-/// Reads an ephemeris (OEM or STK .e, by content).
+/// Reads an ephemeris (OEM in KVN or XML, or STK .e, by content).
+/// @throws ConfigError as the file's reader does, and for a file that is
+/// none of these (naming what it looks like)
 EphemerisFile read_ephemeris_file(const std::string& path);
 
-/// Reads an attitude file (AEM or STK .a, by content).
+/// Reads an attitude file (AEM in KVN or XML, or STK .a, by content).
+/// @throws ConfigError as the file's reader does, and for a file that is
+/// none of these
 AttitudeEphemeris read_attitude_file(const std::string& path);
 
 /// An attitude on the ephemeris's own epochs, by a rule: `constant` (body
 /// to inertial, unit) or, without it, the velocity frame: body x along V,
-/// y along R x V, z = x y completing the right-handed set. Throws
-/// ConfigError at the ephemeris line where V is zero or along R.
+/// y along R x V, z = x y completing the right-handed set.
+/// @param name the ephemeris's file, for messages
+/// @throws ConfigError at the ephemeris line where V is zero or along R
 AttitudeEphemeris rule_attitude(const OrbitEphemeris& o, const std::string& name,
                                 const std::optional<Eigen::Quaterniond>& constant);
 

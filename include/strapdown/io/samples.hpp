@@ -49,7 +49,8 @@ const char* frame_name(Frame f);
 /// The file's first line, without its line break.
 std::string sample_run_line(const SampleRun& r);
 
-/// `--samples-out`: samples first, first + 1, ... of `run`, signed.
+/// A samples file: samples first, first + 1, ... of `run`, signed (the
+/// CLI's --samples-out).
 std::string monte_carlo_samples_csv(const std::vector<MonteCarloSample>& samples, const SampleRun& run,
                                     std::uint64_t first = 0);
 
@@ -71,17 +72,20 @@ struct SamplesFile {
   std::vector<MonteCarloSample> samples;
 };
 
-/// Parses samples text; `name` is used in messages (ConfigError at
-/// file:line:column).
+/// Parses samples text.
+/// @param name what messages call it
+/// @throws ConfigError at file:line:column of a malformed run line,
+/// header or cell
 SamplesFile parse_samples_csv(const std::string& text, const std::string& name);
 
-/// The samples file at `path`.
+/// The samples file at `path` (at most max_samples_bytes).
+/// @throws ConfigError as read_text_file and parse_samples_csv do
 SamplesFile read_samples_csv(const std::string& path);
 
 /// The samples of `files` in index order, which must be samples 0 to N - 1
 /// of `expect`'s run, each once: every file of that version, seed, step,
-/// frame and fingerprint. ConfigError naming the file (and the line) that
-/// breaks it.
+/// frame and fingerprint.
+/// @throws ConfigError naming the file (and the line) that breaks it
 std::vector<MonteCarloSample> merge_samples(const std::vector<SamplesFile>& files, const SampleRun& expect);
 
 }  // namespace strapdown::io

@@ -28,9 +28,14 @@ namespace strapdown::io {
 /// Parses an STK ephemeris (.e); `name` is used in messages. Without
 /// velocities (EphemerisTimePos) they are the derivative of the
 /// polynomial through the five nearest positions between boundaries.
+/// @param velocity_derived set to whether they were, when given
+/// @throws ConfigError at the line of the first problem (an unknown
+/// keyword, unit, central body or frame; a malformed date or number)
 OrbitEphemeris parse_stk_ephemeris(const std::string& text, const std::string& name, bool* velocity_derived = nullptr);
 
 /// Parses an STK attitude file (.a); `name` is used in messages.
+/// @throws ConfigError at the line of the first problem, as
+/// parse_stk_ephemeris's, and a quaternion whose norm is off 1
 AttitudeEphemeris parse_stk_attitude(const std::string& text, const std::string& name);
 
 }  // namespace strapdown::io

@@ -105,7 +105,13 @@ std::optional<TableInfo> find_table(const std::string& name);
 /// What `cfg` defines, in one line, without integrating (the CLI's
 /// --check): the nominal, the sources and random terms, the integrator
 /// (`method`, and with RK4 the step and its count), injection, and for a
-/// given trajectory how far its interpolation can be trusted.
+/// given trajectory how far its interpolation can be trusted. A guided
+/// config's nominal is flown for it (its cutoff and margin).
+/// @param method rk4 or cvode
+/// @param step_s the RK4 step, s
+/// @return the line, with its line break
+/// @throws ConfigError for a step the flight cannot take (check_step), or
+/// a guided nominal that does not reach its target
 std::string config_summary(const Config& cfg, const std::string& method, double step_s);
 
 /// Whether this build flies CVODE (strapdown::io was built with SUNDIALS):
@@ -157,9 +163,13 @@ struct MonteCarloRun {
 
 /// The Monte Carlo of `config` at the RK4 step `step_s` (the config's when
 /// empty), with the filter in the loop when the config has `aiding` and
-/// `aided` (false: flown unaided). Throws what make_table throws for the
-/// monte-carlo table.
-MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<double> step_s, std::uint64_t seed, Frame frame, bool aided = true);
-
+/// `aided` (false: flown unaided).
+/// @param seed the run's seed: a block of samples is the same bits as in
+/// one run of the monte-carlo table
+/// @throws what make_table throws for the monte-carlo table, and
+/// ConfigError at `guidance` for a guided config (its Monte Carlo is flown
+/// whole, by the table)
+MonteCarloRun prepare_monte_carlo(const Config& config, std::optional<double> step_s, std::uint64_t seed,
+                                  Frame frame, bool aided = true);
 
 }  // namespace strapdown::io

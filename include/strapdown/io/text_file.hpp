@@ -25,9 +25,10 @@ struct TextFileKind {
   const char* format;     ///< "contains NUL bytes; not a <format> text file"
 };
 
-/// The whole of `path`; ConfigError (no position) when it is missing, a
-/// folder or not a regular file, unreadable, larger than max_bytes or holds
-/// a NUL byte. A leading UTF-8 byte-order mark is dropped.
+/// The whole of `path`, a leading UTF-8 byte-order mark dropped.
+/// @param kind what the messages call the file
+/// @throws ConfigError (no position) when it is missing, a folder or not a
+/// regular file, unreadable, larger than max_bytes or holds a NUL byte
 std::string read_text_file(const std::string& path, std::size_t max_bytes, const TextFileKind& kind);
 
 /// Calls f(row, number, last) for every line of `text`: the row without
@@ -50,7 +51,8 @@ void for_each_line(const std::string& text, F&& f) {
 
 /// Writes `text` to `path` through a temporary file in the same folder,
 /// renamed over it when complete: an existing file is replaced only by a
-/// whole one, never left half written. OutputError when it cannot be.
+/// whole one, never left half written.
+/// @throws OutputError when it cannot be
 void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace strapdown::io

@@ -38,10 +38,15 @@ struct TrajectoryFile {
   bool has_outputs = true;  ///< false: f and w were left out
 };
 
-/// Parses trajectory CSV text; `name` is used in messages.
+/// Parses trajectory CSV text.
+/// @param name what messages call it (the file's name)
+/// @return the samples, with f and w (has_outputs) when the file gives them
+/// @throws ConfigError at the line and column of a malformed header,
+/// cell, row length or number
 TrajectoryFile parse_trajectory_csv(const std::string& text, const std::string& name);
 
-/// Reads a trajectory CSV file.
+/// Reads a trajectory CSV file (at most max_trajectory_bytes).
+/// @throws ConfigError as read_text_file and parse_trajectory_csv do
 TrajectoryFile read_trajectory_csv(const std::string& path);
 
 /// Samples as trajectory CSV (all 17 columns), numbers that round-trip.
