@@ -5,7 +5,8 @@ include(Catch)
 add_library(strapdown_test_deps INTERFACE)
 target_link_libraries(strapdown_test_deps INTERFACE strapdown::io Catch2::Catch2
                       $<TARGET_NAME_IF_EXISTS:strapdown_cvode>)
-target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(strapdown_test_deps INTERFACE STRAPDOWN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           STRAPDOWN_TEST_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/scratch")
 # test_propagate's budget in long double against double (the library's
 # second scalar type): the whole model instantiated again, 86 of the 334 s
 # the sanitized test_propagate.cpp took to compile alone. The sanitizer pass
@@ -157,7 +158,8 @@ if(STRAPDOWN_PYTHON)
 endif()
 if(STRAPDOWN_PYTHON AND NOT strapdown_python_missing)
   add_test(NAME plot_pytest
-           COMMAND ${STRAPDOWN_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+           COMMAND ${STRAPDOWN_PYTHON} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-tmp
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(plot_pytest PROPERTIES ENVIRONMENT "STRAPDOWN_BUDGET=$<TARGET_FILE:strapdown_budget>")
 else()
   message(STATUS "plot tests off: /usr/bin/python3 with matplotlib, numpy, yaml and pytest not found "

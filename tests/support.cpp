@@ -2,7 +2,29 @@
 
 #include "support_config.hpp"
 
+#include <system_error>
+#include <unistd.h>
+
 namespace test {
+
+namespace {
+/// The folder, made on first use and removed with everything in it when
+/// the process ends.
+struct Scratch {
+  std::filesystem::path dir =
+      std::filesystem::path(STRAPDOWN_TEST_SCRATCH) / ("process_" + std::to_string(::getpid()));
+  Scratch() { std::filesystem::create_directories(dir); }
+  ~Scratch() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+  }
+};
+}  // namespace
+
+const std::filesystem::path& scratch_dir() {
+  static const Scratch scratch;
+  return scratch.dir;
+}
 
 strapdown::io::Config load_config(const std::string& path) { return strapdown::io::load_config(path); }
 

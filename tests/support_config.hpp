@@ -9,6 +9,7 @@
 
 #include "strapdown/io/config.hpp"
 
+#include <filesystem>
 #include <string>
 
 namespace test {
@@ -16,6 +17,11 @@ namespace test {
 inline std::string source_path(const std::string& rel) {
   return std::string(STRAPDOWN_SOURCE_DIR) + "/" + rel;
 }
+
+/// A folder of this test process's own for the files a test writes,
+/// inside the build tree (STRAPDOWN_TEST_SCRATCH), removed at exit:
+/// nothing is left in /tmp.
+const std::filesystem::path& scratch_dir();
 
 /// io::load_config(path), compiled once (support.cpp).
 strapdown::io::Config load_config(const std::string& path);

@@ -40,14 +40,7 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("strapdown_cli_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+const fs::path& scratch() { return test::scratch_dir(); }
 
 Run run(const std::string& args) {
   const fs::path out = scratch() / "stdout", err = scratch() / "stderr";

@@ -36,7 +36,7 @@ void orbit_step(Vector3d& r, Vector3d& v, double h, GravityModel model) {
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = "/tmp/strapdown_test_ephemeris_" + name;
+  const std::string path = (test::scratch_dir() / ("ephemeris_" + name)).string();
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

@@ -291,8 +291,10 @@ BudgetParts<T> budget_parts(const Trajectory& mission, const InstrumentErrors<T>
 /// Every analysis below takes `propagator` as a propagator object
 /// (propagate.hpp: Rk4Propagator, CvodePropagator) or as a number, the RK4
 /// step in seconds; by default RK4 at the memo's 0.01 s.
-#define STRAPDOWN_PROPAGATOR_ARG(T) \
-  typename Propagator = Rk4Propagator<T>, typename = std::enable_if_t<is_step_or_propagator_v<Propagator, T>>
+/// (Each takes it as `typename Propagator = Rk4Propagator<T>, typename =
+/// if_propagator<Propagator, T>`.)
+template <typename Propagator, typename T>
+using if_propagator = std::enable_if_t<is_step_or_propagator_v<Propagator, T>>;
 
 /// The rows and totals of a budget's parts (`values` fills the value cells).
 template <typename Trajectory, typename T>
@@ -312,7 +314,8 @@ std::vector<BudgetRow<T>> budget_rows(const Trajectory& mission, const Instrumen
 /// `aiding`, every row is through the aided filter's gains (aided.hpp),
 /// each sensor's noise has a row, and the totals are the roots of the
 /// filter's covariance.
-template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T), typename A = NoAiding>
+template <typename Trajectory, typename T, typename Propagator = Rk4Propagator<T>,
+          typename = if_propagator<Propagator, T>, typename A = NoAiding>
 std::vector<BudgetRow<T>> budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                  const Propagator& propagator = {}, Frame frame = Frame::local,
                                  const A& aiding = {}) {
@@ -333,7 +336,8 @@ struct OrbitBudget {
 /// Jacobian, RSS over the coefficient's sources; a random term's 1 sigma
 /// from J P J'. FrameError when R x V vanishes at injection (no orbit
 /// plane).
-template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T), typename A = NoAiding>
+template <typename Trajectory, typename T, typename Propagator = Rk4Propagator<T>,
+          typename = if_propagator<Propagator, T>, typename A = NoAiding>
 OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>& errors,
                             const Propagator& propagator = {}, const A& aiding = {}) {
   const BudgetParts<T> b = budget_parts(mission, errors, propagator, Frame::inertial, aiding);
@@ -380,7 +384,8 @@ OrbitBudget<T> orbit_budget(const Trajectory& mission, const InstrumentErrors<T>
 /// The total injection covariance of (dR, dV), SI, in `frame` (local:
 /// vertical, horizontal, cross-track at the nominal injection state): every
 /// deterministic source as 1 sigma (y y') plus every random term's.
-template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T), typename A = NoAiding>
+template <typename Trajectory, typename T, typename Propagator = Rk4Propagator<T>,
+          typename = if_propagator<Propagator, T>, typename A = NoAiding>
 Matrix6<T> injection_covariance(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                 const Propagator& propagator = {}, Frame frame = Frame::local,
                                 const A& aiding = {}) {
@@ -412,7 +417,8 @@ InstrumentErrors<T> unit_errors(const InstrumentErrors<T>& errors, T g0) {
 /// applies it, no totals. With `aiding`, through the gains of the filter
 /// of `errors` (so linear in each coefficient: the budget's row divided by
 /// the value), without the sensors' rows.
-template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T), typename A = NoAiding>
+template <typename Trajectory, typename T, typename Propagator = Rk4Propagator<T>,
+          typename = if_propagator<Propagator, T>, typename A = NoAiding>
 std::vector<BudgetRow<T>> sensitivity(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                       const Propagator& propagator = {}, Frame frame = Frame::local,
                                       const A& aiding = {}) {
@@ -469,7 +475,8 @@ InstrumentErrors<T> unit_datasheet_terms(const InstrumentErrors<T>& errors, T g0
 
 /// Signed injection errors of every (coefficient, axis) of the memo's terms
 /// at one config unit (per deg/h, per g, ...).
-template <typename Trajectory, typename T = typename Trajectory::Scalar, STRAPDOWN_PROPAGATOR_ARG(T)>
+template <typename Trajectory, typename T = typename Trajectory::Scalar, typename Propagator = Rk4Propagator<T>,
+          typename = if_propagator<Propagator, T>>
 std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Propagator& propagator = {},
                                         Frame frame = Frame::local) {
   const std::vector<Source<T>> src = unit_sources(mission.constants.g0_m_s2);
@@ -479,7 +486,8 @@ std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Propaga
 /// The same, then every axis or element of the datasheet terms configured
 /// in `errors` at one unit: a deterministic one signed, a random one as
 /// 1-sigma per unit of its PSD root (or sigma), by axis.
-template <typename Trajectory, typename T, STRAPDOWN_PROPAGATOR_ARG(T), typename A = NoAiding>
+template <typename Trajectory, typename T, typename Propagator = Rk4Propagator<T>,
+          typename = if_propagator<Propagator, T>, typename A = NoAiding>
 std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const InstrumentErrors<T>& errors,
                                         const Propagator& step_or_propagator = {}, Frame frame = Frame::local,
                                         const A& aiding = {}) {
@@ -514,7 +522,5 @@ std::vector<SourceImpact<T>> per_source(const Trajectory& mission, const Instrum
   }
   return std::move(out);  // a structured binding is not moved on return
 }
-
-#undef STRAPDOWN_PROPAGATOR_ARG
 
 }  // namespace strapdown
