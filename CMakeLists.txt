@@ -100,6 +100,15 @@ if(TARGET yaml-cpp AND TARGET pugixml::pugixml)
     target_link_libraries(strapdown_io PRIVATE strapdown_cvode)
   endif()
   target_compile_options(strapdown_io PRIVATE ${strapdown_flags})
+  # Eigen aligns its fixed-size vectorisable types (Quaterniond, in every
+  # trajectory sample) to what the CPU flags allow: a program that shares
+  # them with strapdown::io is compiled for the library's CPU, or a vector
+  # allocated on one side is freed with another alignment on the other
+  # (ASan: new-delete-type-mismatch). This project's programs have the flag
+  # already (strapdown_flags); an installed package's consumers get it.
+  if("-march=native" IN_LIST strapdown_flags)
+    target_compile_options(strapdown_io INTERFACE $<INSTALL_INTERFACE:-march=native>)
+  endif()
   list(APPEND strapdown_export_targets strapdown_io)
   set(strapdown_has_io ON)
 endif()
@@ -194,7 +203,7 @@ if(STRAPDOWN_FUZZ)
   foreach(target fuzz_config fuzz_trajectory)
     add_executable(${target} fuzz/${target}.cpp)
     target_link_libraries(${target} PRIVATE strapdown::io)
-    target_compile_options(${target} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined)
+    target_compile_options(${target} PRIVATE ${strapdown_flags} -g -O1 -fsanitize=fuzzer,address,undefined)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
 endif()
